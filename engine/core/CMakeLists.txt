@@ -1,0 +1,3 @@
+specula_module(core
+  SOURCES image_io.cpp atomic_file.cpp malloc_tuning.cpp
+  DEPS OpenImageIO::OpenImageIO fmt::fmt)

@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# specula_test(NAME SOURCES ... DEPS ... [LABELS ...]) builds one GoogleTest binary and registers
+# each of its tests with ctest. Vulkan tests always run with the Khronos validation layer on
+# (tests/gpu/gpu_test_fixture.h fails a test on any validation message).
+function(specula_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main specula_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE SPECULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SPECULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(labels ${T_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${labels}" TIMEOUT 600
+               ENVIRONMENT "SPECULA_VALIDATION=1;SPECULA_SHADER_DIR=${SPECULA_SHADER_DIR}")
+endfunction()
+
+foreach(module core gpu envmap ecs scene raytrace render atlas compress profile tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

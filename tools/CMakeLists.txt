@@ -1,0 +1,12 @@
+# The `specula` command line. Each subcommand lives in its own tools/specula/cmd_*.cpp file and
+# registers itself with the registry (command_registry.h); adding a file adds a subcommand.
+file(GLOB SPECULA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specula/cmd_*.cpp)
+add_executable(specula specula/main.cpp specula/command_registry.cpp ${SPECULA_COMMAND_SOURCES})
+target_link_libraries(specula PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json specula_warnings)
+foreach(module core gpu envmap ecs scene raytrace render atlas compress profile)
+  if(TARGET specula_${module})
+    target_link_libraries(specula PRIVATE specula_${module})
+  endif()
+endforeach()
+target_compile_definitions(specula PRIVATE SPECULA_SHADER_DIR_DEFAULT="${SPECULA_SHADER_DIR}")
+set_target_properties(specula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# One-step setup for a fresh Debian 12 machine (run as root). Idempotent: packages are installed
+# only when missing and the build is incremental.
+#
+#   bash tools/setup.sh demo   # install, build (release) and render the demo to out/demo.png
+#   bash tools/setup.sh test   # install, build (release) and run every test with ctest -j2
+#
+# SPECULA_PRESET=debug|asan-ubsan picks another CMake preset (default: release).
+set -euo pipefail
+mode=${1:-}
+cd "$(dirname "$0")/.."
+
+# Build tools, libraries (see third_party/NOTICE.md), the lavapipe driver and validation layer.
+packages=(
+  cmake ninja-build g++ pkg-config git
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  glslang-dev glslang-tools spirv-tools
+  libglm-dev libembree-dev libopenimageio-dev openimageio-tools libtinygltf-dev
+  nlohmann-json3-dev libtbb-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libstb-dev
+)
+# Real test data: glTF sample and broken files; CC0 HDR environments and matcaps.
+test_packages=(assimp-testmodels blender-data)
+
+case "$mode" in
+  demo) ;;
+  test) packages+=("${test_packages[@]}") ;;
+  *) echo "usage: bash tools/setup.sh demo|test" >&2; exit 2 ;;
+esac
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+preset=${SPECULA_PRESET:-release}
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"
+
+case "$mode" in
+  demo)
+    mkdir -p out
+    "build/$preset/specula" demo -o out/demo.png
+    echo "setup: wrote out/demo.png"
+    ;;
+  test)
+    ctest --preset "$preset" -j2
+    ;;
+esac
