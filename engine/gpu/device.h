@@ -1,0 +1,61 @@
+#pragma once
+// The logical device: creates every GPU object. Each create_* validates its descriptor first
+// (usage flags, format support, bind group against layout, ...) and throws gpu::Error naming the
+// descriptor's label; only valid calls reach Vulkan.
+#include <memory>
+
+#include "gpu/adapter.h"
+#include "gpu/bind_group.h"
+#include "gpu/buffer.h"
+#include "gpu/command_encoder.h"
+#include "gpu/pipeline.h"
+#include "gpu/query_set.h"
+#include "gpu/sampler.h"
+#include "gpu/shader_module.h"
+#include "gpu/texture.h"
+
+namespace specula::gpu {
+
+namespace detail { struct DeviceShared; struct DeviceOwner; }
+
+struct Limits {
+  uint32_t max_texture_dimension_2d = 0;
+  uint32_t max_texture_array_layers = 0;
+  uint32_t max_bind_groups = 0;
+  uint32_t max_push_constant_size = 0;
+  uint64_t min_uniform_buffer_offset_alignment = 0;
+  uint64_t min_storage_buffer_offset_alignment = 0;
+  uint32_t max_multiview_view_count = 0;
+};
+
+class Device {
+ public:
+  Device(std::shared_ptr<detail::DeviceOwner> owner, Adapter adapter);
+
+  Buffer create_buffer(const BufferDescriptor& desc) const;
+  Texture create_texture(const TextureDescriptor& desc) const;
+  Sampler create_sampler(const SamplerDescriptor& desc = {}) const;
+  BindGroupLayout create_bind_group_layout(const BindGroupLayoutDescriptor& desc) const;
+  BindGroup create_bind_group(const BindGroupDescriptor& desc) const;
+  PipelineLayout create_pipeline_layout(const PipelineLayoutDescriptor& desc) const;
+  ShaderModule create_shader_module(const ShaderModuleDescriptor& desc) const;
+  RenderPipeline create_render_pipeline(const RenderPipelineDescriptor& desc) const;
+  ComputePipeline create_compute_pipeline(const ComputePipelineDescriptor& desc) const;
+  CommandEncoder create_command_encoder(const CommandEncoderDescriptor& desc = {}) const;
+  QuerySet create_query_set(const QuerySetDescriptor& desc) const;
+
+  // Releases resources whose GPU work is done and runs completion callbacks; wait blocks until
+  // all submitted work is done.
+  void poll(bool wait = false) const;
+
+  const Adapter& adapter() const { return adapter_; }
+  const Limits& limits() const { return limits_; }
+  const std::shared_ptr<detail::DeviceShared>& shared() const;
+
+ private:
+  std::shared_ptr<detail::DeviceOwner> owner_;
+  Adapter adapter_;
+  Limits limits_;
+};
+
+}  // namespace specula::gpu

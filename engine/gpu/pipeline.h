@@ -1,0 +1,122 @@
+#pragma once
+// Render and compute pipelines. Viewport and scissor are always dynamic state.
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gpu/bind_group.h"
+#include "gpu/format.h"
+#include "gpu/shader_module.h"
+#include "gpu/types.h"
+
+namespace specula::gpu {
+
+struct VertexAttribute {
+  VertexFormat format = VertexFormat::Float32x3;
+  uint64_t offset = 0;
+  uint32_t shader_location = 0;
+};
+struct VertexBufferLayout {
+  uint64_t array_stride = 0;
+  VertexStepMode step_mode = VertexStepMode::Vertex;
+  std::vector<VertexAttribute> attributes;
+};
+struct VertexState {
+  ShaderModule module;
+  std::vector<VertexBufferLayout> buffers;
+};
+
+struct BlendComponent {
+  BlendOperation operation = BlendOperation::Add;
+  BlendFactor src_factor = BlendFactor::One;
+  BlendFactor dst_factor = BlendFactor::Zero;
+};
+struct BlendState {
+  BlendComponent color;
+  BlendComponent alpha;
+  static const BlendState REPLACE;
+  static const BlendState ALPHA_BLENDING;
+  static const BlendState ADDITIVE;
+};
+struct ColorTargetState {
+  TextureFormat format = TextureFormat::RGBA8Unorm;
+  std::optional<BlendState> blend;
+  ColorWrites write_mask = ColorWrites::All;
+};
+struct FragmentState {
+  ShaderModule module;
+  std::vector<ColorTargetState> targets;
+};
+struct PrimitiveState {
+  PrimitiveTopology topology = PrimitiveTopology::TriangleList;
+  FrontFace front_face = FrontFace::Ccw;
+  CullMode cull_mode = CullMode::None;
+};
+struct DepthStencilState {
+  TextureFormat format = TextureFormat::Depth32Float;
+  bool depth_write_enabled = true;
+  CompareFunction depth_compare = CompareFunction::Less;
+  float depth_bias_constant = 0.0f;
+  float depth_bias_slope_scale = 0.0f;
+};
+
+struct RenderPipelineDescriptor {
+  std::string label = "render pipeline";
+  PipelineLayout layout;
+  VertexState vertex;
+  std::optional<FragmentState> fragment;
+  PrimitiveState primitive;
+  std::optional<DepthStencilState> depth_stencil;
+  uint32_t multiview_mask = 0;  // bit i renders view i (gl_ViewIndex); must equal the pass's view mask
+};
+
+class RenderPipeline {
+ public:
+  struct State {
+    std::shared_ptr<detail::DeviceShared> device;
+    RenderPipelineDescriptor desc;
+    std::shared_ptr<PipelineLayout::State> layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    ~State();
+  };
+  RenderPipeline() = default;
+  explicit RenderPipeline(std::shared_ptr<State> state) : state_(std::move(state)) {}
+  const std::string& label() const { return state_->desc.label; }
+  explicit operator bool() const { return bool(state_); }
+  const std::shared_ptr<State>& state() const { return state_; }
+  bool operator==(const RenderPipeline& o) const { return state_ == o.state_; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+struct ComputePipelineDescriptor {
+  std::string label = "compute pipeline";
+  PipelineLayout layout;
+  ShaderModule module;
+};
+
+class ComputePipeline {
+ public:
+  struct State {
+    std::shared_ptr<detail::DeviceShared> device;
+    ComputePipelineDescriptor desc;
+    std::shared_ptr<PipelineLayout::State> layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    ~State();
+  };
+  ComputePipeline() = default;
+  explicit ComputePipeline(std::shared_ptr<State> state) : state_(std::move(state)) {}
+  const std::string& label() const { return state_->desc.label; }
+  explicit operator bool() const { return bool(state_); }
+  const std::shared_ptr<State>& state() const { return state_; }
+  bool operator==(const ComputePipeline& o) const { return state_ == o.state_; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace specula::gpu

@@ -1,0 +1,54 @@
+#pragma once
+// The device's queue: submits command buffers and performs writes and read-backs. Writes are
+// ordered before every command buffer submitted after them (WebGPU semantics).
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "gpu/buffer.h"
+#include "gpu/command_encoder.h"
+#include "gpu/texture.h"
+
+namespace specula::gpu {
+
+namespace detail { struct DeviceOwner; }
+
+struct TextureDataLayout {
+  uint64_t offset = 0;
+  uint32_t bytes_per_row = 0;   // 0: tightly packed (whole blocks for compressed formats)
+  uint32_t rows_per_image = 0;  // texel rows per layer; 0: tightly packed
+};
+
+class Queue {
+ public:
+  explicit Queue(std::shared_ptr<detail::DeviceOwner> owner) : owner_(std::move(owner)) {}
+
+  void submit(std::span<const CommandBuffer> command_buffers);
+  void submit(const CommandBuffer& command_buffer) { submit(std::span(&command_buffer, 1)); }
+
+  void write_buffer(const Buffer& buffer, uint64_t offset, std::span<const std::byte> data);
+  template <typename T>
+  void write_buffer_typed(const Buffer& buffer, uint64_t offset, std::span<const T> data) {
+    write_buffer(buffer, offset, std::as_bytes(data));
+  }
+  // Block-compressed formats take whole 4x4 blocks; bytes_per_row then counts block rows' bytes.
+  void write_texture(const ImageCopyTexture& dst, std::span<const std::byte> data, const TextureDataLayout& layout,
+                     Extent3d size);
+
+  // Runs `callback` from Device::poll once all work submitted so far is done.
+  void on_submitted_work_done(std::function<void()> callback);
+  void wait_idle();
+
+  // Blocking read-back for tools and tests: one mip level of `layer_count` layers starting at
+  // `base_layer`, tightly packed (rows of bytes_per_row(format, width)).
+  std::vector<std::byte> read_texture(const Texture& texture, uint32_t mip_level = 0, uint32_t base_layer = 0,
+                                      uint32_t layer_count = 1);
+  std::vector<std::byte> read_buffer(const Buffer& buffer, uint64_t offset = 0, uint64_t size = 0);
+
+ private:
+  std::shared_ptr<detail::DeviceOwner> owner_;
+};
+
+}  // namespace specula::gpu

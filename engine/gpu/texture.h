@@ -1,0 +1,111 @@
+#pragma once
+// Textures and their views. The layer tracks each subresource's image layout itself (see
+// layout_tracker.h); users never write barriers.
+#include <vulkan/vulkan.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gpu/format.h"
+#include "gpu/types.h"
+
+namespace specula::gpu {
+
+namespace detail { struct DeviceShared; }
+
+struct TextureDescriptor {
+  std::string label = "texture";
+  Extent3d size;
+  uint32_t mip_level_count = 1;
+  uint32_t sample_count = 1;
+  TextureDimension dimension = TextureDimension::D2;
+  TextureFormat format = TextureFormat::RGBA8Unorm;
+  TextureUsage usage = TextureUsage::None;
+};
+
+struct TextureViewDescriptor {
+  std::string label;                    // empty: "<texture label> view"
+  TextureFormat format = TextureFormat::Undefined;  // Undefined: the texture's format
+  // Undefined: D2 for one layer, D2Array for several (D3 for 3D textures); Cube and CubeArray
+  // must be asked for.
+  TextureViewDimension dimension = TextureViewDimension::Undefined;
+  TextureAspect aspect = TextureAspect::All;
+  uint32_t base_mip_level = 0;
+  uint32_t mip_level_count = 0;  // 0: all remaining
+  uint32_t base_array_layer = 0;
+  uint32_t array_layer_count = 0;  // 0: all remaining
+};
+
+class TextureView;
+
+class Texture {
+ public:
+  struct State {
+    std::shared_ptr<detail::DeviceShared> device;
+    TextureDescriptor desc;
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    // Layout of each subresource (layer * mip_level_count + mip) as of the last submission.
+    std::vector<VkImageLayout> layouts;
+    uint32_t layer_count() const {
+      return desc.dimension == TextureDimension::D3 ? 1 : desc.size.depth_or_array_layers;
+    }
+    ~State();
+  };
+
+  Texture() = default;
+  explicit Texture(std::shared_ptr<State> state) : state_(std::move(state)) {}
+
+  TextureView create_view(const TextureViewDescriptor& desc = {}) const;
+
+  const TextureDescriptor& descriptor() const { return state_->desc; }
+  TextureFormat format() const { return state_->desc.format; }
+  Extent3d size() const { return state_->desc.size; }
+  uint32_t width() const { return state_->desc.size.width; }
+  uint32_t height() const { return state_->desc.size.height; }
+  uint32_t mip_level_count() const { return state_->desc.mip_level_count; }
+  uint32_t layer_count() const { return state_->layer_count(); }
+  const std::string& label() const { return state_->desc.label; }
+
+  explicit operator bool() const { return bool(state_); }
+  const std::shared_ptr<State>& state() const { return state_; }
+  bool operator==(const Texture& o) const { return state_ == o.state_; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+class TextureView {
+ public:
+  struct State {
+    std::shared_ptr<Texture::State> texture;
+    std::string label;
+    TextureFormat format;
+    TextureViewDimension dimension;
+    TextureAspect aspect;
+    uint32_t base_mip = 0, mip_count = 1, base_layer = 0, layer_count = 1;
+    VkImageView view = VK_NULL_HANDLE;
+    uint32_t width() const { return std::max(1u, texture->desc.size.width >> base_mip); }
+    uint32_t height() const { return std::max(1u, texture->desc.size.height >> base_mip); }
+    ~State();
+  };
+
+  TextureView() = default;
+  explicit TextureView(std::shared_ptr<State> state) : state_(std::move(state)) {}
+
+  Texture texture() const { return Texture(state_->texture); }
+  TextureFormat format() const { return state_->format; }
+  TextureViewDimension dimension() const { return state_->dimension; }
+  const std::string& label() const { return state_->label; }
+
+  explicit operator bool() const { return bool(state_); }
+  const std::shared_ptr<State>& state() const { return state_; }
+  bool operator==(const TextureView& o) const { return state_ == o.state_; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace specula::gpu
