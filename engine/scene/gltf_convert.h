@@ -1,0 +1,32 @@
+#pragma once
+// tinygltf::Model -> plain data, one function per kind of object (each in its own gltf_*.cpp).
+// Internal to engine/scene; the public entry point is gltf_import.h.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "scene/gltf_import.h"
+#include "scene/gltf_model.h"
+
+namespace specula::scene::detail {
+
+struct ConvertContext {
+  const tinygltf::Model& model;
+  const std::string& file;
+  std::vector<std::string>& warnings;
+};
+
+std::vector<Mesh> convert_meshes(const ConvertContext& context);          // gltf_geometry.cpp
+std::vector<Material> convert_materials(const ConvertContext& context);   // gltf_materials.cpp
+std::vector<Texture> convert_textures(const ConvertContext& context);     // gltf_materials.cpp
+std::vector<Camera> convert_cameras(const ConvertContext& context);       // gltf_nodes.cpp
+// Fills scene.nodes (with world transforms) and scene.root_nodes.
+void convert_nodes(const ConvertContext& context, ImportedScene& scene);  // gltf_nodes.cpp
+// color_spaces[i] says how /images/i is used (sRGB colour or linear data).
+std::vector<ImportedImage> decode_images(const ConvertContext& context, const LoadedModel& loaded,
+                                         const std::vector<ColorSpace>& color_spaces, const GltfImportOptions& options);  // gltf_images.cpp
+// Counts on the checked JSON document, with the glTF-Validator's meaning.
+GltfStats compute_gltf_stats(const nlohmann::json& document);  // gltf_stats.cpp
+
+}  // namespace specula::scene::detail

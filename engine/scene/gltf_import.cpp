@@ -1,0 +1,81 @@
+// The import pipeline: read and split the file, check the JSON structure (our messages, with JSON
+// pointers), check external resources, let tinygltf load buffers and image bytes, then convert to
+// plain data. Each step lives in its own gltf_*.cpp.
+#include "scene/gltf_import.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+#include "core/error.h"
+#include "scene/gltf_convert.h"
+#include "scene/gltf_json_check.h"
+#include "scene/gltf_resources_check.h"
+#include "scene/gltf_source.h"
+
+namespace specula::scene {
+namespace {
+
+nlohmann::json parse_json(const detail::GltfSource& source) {
+  try {
+    return nlohmann::json::parse(source.json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
+    std::string what = e.what();
+    if (auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+    throw InputError(source.file, "invalid JSON: " + what);
+  }
+}
+
+// Base colour and emissive textures hold sRGB-encoded colour; every other use is linear data.
+std::vector<ColorSpace> image_color_spaces(const std::vector<Material>& materials, const std::vector<Texture>& textures, std::size_t image_count) {
+  std::vector<ColorSpace> spaces(image_count, ColorSpace::Linear);
+  for (const auto& m : materials)
+    for (const TextureRef* ref : {&m.base_color_texture, &m.emissive_texture})
+      if (ref->present() && textures[std::size_t(ref->texture)].image >= 0)
+        spaces[std::size_t(textures[std::size_t(ref->texture)].image)] = ColorSpace::Srgb;
+  return spaces;
+}
+
+// Extensions whose data the importer reads. Other required extensions give a warning, not an error:
+// the validator accepts such files, and `specula info` must still count them.
+constexpr std::array<std::string_view, 3> kSupportedExtensions = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                                                                   "KHR_mesh_quantization"};
+
+void warn_about_required_extensions(const nlohmann::json& document, ImportedScene& scene) {
+  auto required = document.find("extensionsRequired");
+  if (required == document.end()) return;
+  for (std::size_t i = 0; i < required->size(); ++i) {
+    const auto name = (*required)[i].get<std::string>();
+    if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), name) == kSupportedExtensions.end())
+      scene.warnings.push_back(fmt::format("{}: /extensionsRequired/{}: {} is not supported; the file is imported without it", scene.source, i, name));
+  }
+}
+
+}  // namespace
+
+ImportedScene import_gltf(const std::filesystem::path& file, const GltfImportOptions& options) {
+  const detail::GltfSource source = detail::read_gltf_source(file);
+  const nlohmann::json document = parse_json(source);
+  detail::check_gltf_document(document, source);
+  detail::check_gltf_resources(document, source);
+  const detail::LoadedModel loaded = detail::load_gltf_model(source, document);
+
+  ImportedScene scene;
+  scene.source = source.file;
+  warn_about_required_extensions(document, scene);
+  const detail::ConvertContext context{loaded.model, source.file, scene.warnings};
+  scene.stats = detail::compute_gltf_stats(document);
+  scene.meshes = detail::convert_meshes(context);
+  scene.materials = detail::convert_materials(context);
+  scene.textures = detail::convert_textures(context);
+  scene.cameras = detail::convert_cameras(context);
+  detail::convert_nodes(context, scene);
+  scene.images = detail::decode_images(context, loaded, image_color_spaces(scene.materials, scene.textures, loaded.model.images.size()), options);
+  return scene;
+}
+
+}  // namespace specula::scene

@@ -1,0 +1,25 @@
+#pragma once
+// Reading a glTF file from disk: a .gltf is JSON text; a .glb is a container (12-byte header, a
+// JSON chunk and an optional BIN chunk) that is split here with every length checked, so truncated
+// or padded-wrong files fail with a message instead of reading past the end.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace specula::scene::detail {
+
+struct GltfSource {
+  std::string file;                  // as given, for messages
+  std::filesystem::path base_dir;    // where relative URIs resolve
+  std::vector<std::uint8_t> bytes;   // the whole file
+  bool is_glb = false;
+  std::string json_text;             // the JSON (the JSON chunk for .glb)
+  std::size_t bin_chunk_size = 0;    // .glb only; 0 when there is no BIN chunk
+  bool has_bin_chunk = false;
+  std::size_t bin_chunk_offset = 0;  // .glb only: where the BIN chunk's data starts in `bytes`
+};
+
+GltfSource read_gltf_source(const std::filesystem::path& file);
+
+}  // namespace specula::scene::detail
