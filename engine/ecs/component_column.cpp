@@ -53,6 +53,7 @@ void ComponentColumn::swap_remove_entry(std::uint32_t pos, Tick tick) {
   set_sparse(removed.index, kAbsent);
   assert(removals_.empty() || removals_.back().tick <= tick);
   removals_.push_back(Removal{removed, tick});
+  note_changed(tick);  // a removal is a change of the set, for any_changed_since
 }
 
 }  // namespace specula::ecs

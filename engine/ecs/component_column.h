@@ -55,10 +55,16 @@ class ComponentColumn {
   Tick changed_tick(std::uint32_t pos) const { return changed_[pos]; }
   void stamp_changed(std::uint32_t pos, Tick tick) {
     changed_[pos] = tick;
+    note_changed(tick);
+  }
+  // The two halves of stamp_changed, for loops that stamp many entries with one tick: they call
+  // note_changed once after the loop instead of once per entry.
+  void stamp_changed_entry(std::uint32_t pos, Tick tick) { changed_[pos] = tick; }
+  void note_changed(Tick tick) {
     if (tick > last_changed_) last_changed_ = tick;
   }
-  // The largest changed tick any entry ever had, removed entries included: lets "did anything
-  // change since N" answer in O(1) when the answer is no.
+  // The latest tick at which any entry was inserted, stamped changed or removed: lets "did
+  // anything of this type change since N" answer in O(1).
   Tick last_changed() const { return last_changed_; }
   std::span<const Removal> removed_after(Tick since) const { return removals_after(removals_, since); }
   void trim_removed(Tick up_to) { trim_removals(removals_, up_to); }

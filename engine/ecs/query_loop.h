@@ -87,6 +87,7 @@ class QueryLoop {
                    std::index_sequence<I...>) {
     const auto entities = std::get<D>(storages)->entities();
     const std::size_t count = entities.size();
+    bool visited_any = false;
     for (std::size_t j = 0; j < count; ++j) {
       const Entity entity = entities[j];
       std::array<std::uint32_t, kCount> pos{};
@@ -95,14 +96,20 @@ class QueryLoop {
             pos[I] != ComponentColumn::kAbsent) &&
            ...);
       if (!has_all || !filter.accepts(entity)) continue;
+      visited_any = true;
       (stamp_if_mutable<Ts>(std::get<I>(storages), pos[I], stamp), ...);
       call_system(fn, entity, std::get<I>(storages)->at(pos[I])...);
     }
+    if (visited_any) (note_if_mutable<Ts>(std::get<I>(storages), stamp), ...);
   }
 
   template <class T>
   static void stamp_if_mutable(StorageFor<T>* storage, std::uint32_t pos, Tick stamp) {
-    if constexpr (!std::is_const_v<T>) storage->stamp_changed(pos, stamp);
+    if constexpr (!std::is_const_v<T>) storage->stamp_changed_entry(pos, stamp);
+  }
+  template <class T>
+  static void note_if_mutable(StorageFor<T>* storage, Tick stamp) {
+    if constexpr (!std::is_const_v<T>) storage->note_changed(stamp);
   }
 };
 

@@ -126,8 +126,8 @@ class World {
   Tick added_tick(Entity entity) const;
   template <class T>
   Tick changed_tick(Entity entity) const;
-  // True when some T was inserted or mutably accessed after `since` (components removed since
-  // then included: test removed_since for removals themselves). O(1) when nothing changed.
+  // True when some T was inserted, mutably accessed or removed (despawns included) after
+  // `since`. O(1).
   template <class T>
   bool any_changed_since(Tick since) const;
   // The entities whose T has changed (resp. added) tick > since.

@@ -63,7 +63,8 @@ bool World::remove(Entity entity) {
 
 template <class T>
 const T& World::get(Entity entity) const {
-  return find_storage<T>()->at(position_or_throw<T>("get", entity));
+  const std::uint32_t pos = position_or_throw<T>("get", entity);  // first: throws when there is no storage
+  return find_storage<T>()->at(pos);
 }
 
 template <class T>

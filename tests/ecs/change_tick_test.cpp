@@ -105,18 +105,19 @@ TEST(EcsChangeTick, RemovalsAndDespawnsAreReportedOncePerTickRange) {
   EXPECT_EQ(world.removed_since<Health>(0), std::vector<Entity>{a});
 }
 
-TEST(EcsChangeTick, RemovalMakesAnyChangedReportButNotChangedSince) {
-  // any_changed_since keeps the removed entry's stamp: a probe that sees an object vanish must
-  // re-render even though no remaining component changed.
+TEST(EcsChangeTick, RemovalCountsForAnyChangedButNotForChangedSince) {
+  // A probe that sees an object vanish must re-render although no remaining component changed.
   World world;
-  const Entity e = world.spawn(Position{});
+  const Entity e = world.spawn(Position{}, Health{});
   world.spawn(Position{});
   const Tick seen = world.advance_tick();
-  world.get_mut<Position>(e);
+  EXPECT_FALSE(world.any_changed_since<Position>(seen));
   world.despawn(e);
   EXPECT_TRUE(world.any_changed_since<Position>(seen));
   EXPECT_TRUE(world.changed_since<Position>(seen).empty());
   EXPECT_EQ(world.removed_since<Position>(seen), std::vector<Entity>{e});
+  const Tick seen2 = world.advance_tick();
+  EXPECT_FALSE(world.any_changed_since<Position>(seen2));
 }
 
 // The probe pattern from docs/ecs.md: an on_change probe re-renders in exactly the frames after
