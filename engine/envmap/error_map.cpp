@@ -64,8 +64,8 @@ Image render_error_map(Mapping mapping, int size, const Radiance& reference, Err
   report.resampling_relative_rms = std::sqrt(squared / weight_sum);
 
   const std::string name(mapping_name(mapping));
-  draw_text(out, kMargin, kMargin + 2, name + ": round trip error (rad)", 3, white);
-  draw_text(out, kMargin, kMargin + panel_block + 2, name + " " + std::to_string(size) + ": resampling error (relative)", 3, white);
+  draw_text(out, kMargin, kMargin + 2, name + ": round trip error (rad)", 2, white);
+  draw_text(out, kMargin, kMargin + panel_block + 2, name + " " + std::to_string(size) + ": resampling error (relative)", 2, white);
   const int bar_w = pw - 80;
   draw_log_colour_bar(out, kMargin + 40, kMargin + kTitleHeight + ph + 6, bar_w, 10, kRoundtripLogMin, kRoundtripLogMax);
   draw_log_colour_bar(out, kMargin + 40, kMargin + panel_block + kTitleHeight + ph + 6, bar_w, 10, kResamplingLogMin,
