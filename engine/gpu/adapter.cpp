@@ -82,6 +82,8 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
                                         .synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE};
   VkPhysicalDeviceVulkan12Features en12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, .pNext = &en13};
   en12.hostQueryReset = VK_TRUE;
+  en12.shaderOutputLayer = have12.shaderOutputLayer;
+  en12.shaderOutputViewportIndex = have12.shaderOutputViewportIndex;
   en12.timelineSemaphore = VK_TRUE;
   en12.scalarBlockLayout = have12.scalarBlockLayout;
   en12.descriptorIndexing = have12.descriptorIndexing;

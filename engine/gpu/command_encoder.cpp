@@ -14,6 +14,7 @@ namespace detail {
 constexpr uint32_t kMaxTimestampsPerEncoder = 256;
 
 EncoderState::~EncoderState() {
+  for (VkImageView v : layer_views) vkDestroyImageView(device->device, v, nullptr);
   if (timestamp_pool) vkDestroyQueryPool(device->device, timestamp_pool, nullptr);
   if (pool) vkDestroyCommandPool(device->device, pool, nullptr);
 }

@@ -73,6 +73,7 @@ struct EncoderState {
   std::vector<std::shared_ptr<QuerySet::State>> query_sets_used;
   std::vector<PassReport> reports;
   std::vector<std::pair<uint32_t, uint32_t>> report_queries;  // begin/end query per report
+  std::vector<VkImageView> layer_views;  // made by emulated multiview passes
   VkQueryPool timestamp_pool = VK_NULL_HANDLE;
   uint32_t timestamps_used = 0;
   bool pass_open = false;

@@ -5,6 +5,7 @@
 
 #include "gpu/device.h"
 #include "gpu/error.h"
+#include "gpu/multiview_emulation.h"
 #include "gpu/vk_convert.h"
 #include "gpu/vulkan_context.h"
 
@@ -130,8 +131,25 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
   s->device = d;
   s->desc = desc;
   s->layout = desc.layout.state();
-  detail::check(vkCreateGraphicsPipelines(d->device, VK_NULL_HANDLE, 1, &info, nullptr, &s->pipeline),
-                "vkCreateGraphicsPipelines", "RenderPipeline", desc.label);
+  auto create = [&](bool emulated, uint32_t view) {
+    detail::MultiviewSpecialization spec(emulated, view);
+    stages[0].pSpecializationInfo = &spec.info;
+    stages[1].pSpecializationInfo = &spec.info;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    detail::check(vkCreateGraphicsPipelines(d->device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+                  "vkCreateGraphicsPipelines", "RenderPipeline", desc.label);
+    return pipeline;
+  };
+  if (desc.multiview_mask && !detail::multiview_is_native(*this)) {
+    rendering.viewMask = 0;  // see multiview_emulation.h
+    const uint32_t views = uint32_t(32 - __builtin_clz(desc.multiview_mask));
+    s->view_pipelines.assign(views, VK_NULL_HANDLE);
+    for (uint32_t v = 0; v < views; ++v)
+      if (desc.multiview_mask & (1u << v)) s->view_pipelines[v] = create(true, v);
+    s->pipeline = s->view_pipelines[__builtin_ctz(desc.multiview_mask)];
+  } else {
+    s->pipeline = create(false, 0);
+  }
   return RenderPipeline(std::move(s));
 }
 

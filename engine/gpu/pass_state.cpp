@@ -69,7 +69,7 @@ void PassState::flush_bind_groups(const char* pass_type, const char* command, Vk
     const VkPipelineLayout pl = layout->layout;
     const VkDescriptorSet set = groups[i]->set;
     const std::vector<uint32_t> offsets = group_offsets[i];
-    commands.push_back([=](VkCommandBuffer cb) {
+    commands.push_back([=](VkCommandBuffer cb, uint32_t) {
       vkCmdBindDescriptorSets(cb, bind_point, pl, i, 1, &set, uint32_t(offsets.size()), offsets.data());
     });
   }
@@ -94,14 +94,14 @@ void PassState::set_push_constants(const char* pass_type, ShaderStage stages, ui
   const VkPipelineLayout pl = layout->layout;
   const VkShaderStageFlags vk_stages = to_vk(stages);
   std::vector<std::byte> bytes(data.begin(), data.end());
-  commands.push_back([pl, vk_stages, offset, bytes = std::move(bytes)](VkCommandBuffer cb) {
+  commands.push_back([pl, vk_stages, offset, bytes = std::move(bytes)](VkCommandBuffer cb, uint32_t) {
     vkCmdPushConstants(cb, pl, vk_stages, offset, uint32_t(bytes.size()), bytes.data());
   });
 }
 
 void PassState::record(std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> attachments,
-                       const std::function<void(VkCommandBuffer)>& begin, const std::function<void(VkCommandBuffer)>& end_fn,
-                       bool compute) {
+                       const std::function<void(VkCommandBuffer, uint32_t)>& begin,
+                       const std::function<void(VkCommandBuffer)>& end_fn, bool compute) {
   // Every subresource the pass touches, with the one layout it needs for the whole pass.
   std::map<std::pair<const Texture::State*, uint32_t>, VkImageLayout> needed;  // (texture, subresource index)
   std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> uses = std::move(attachments);
@@ -126,9 +126,14 @@ void PassState::record(std::vector<std::pair<std::shared_ptr<TextureView::State>
   const auto queries = encoder->reserve_pass_timestamps();
   VkCommandBuffer cb = encoder->cb;
   if (queries) vkCmdWriteTimestamp2(cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, encoder->timestamp_pool, queries->first);
-  begin(cb);
-  for (auto& c : commands) c(cb);
-  end_fn(cb);
+  // Emulated multiview replays the whole pass once per view (multiview_emulation.h).
+  const uint32_t views = emulated_view_mask ? emulated_view_mask : 1u;
+  for (uint32_t view = 0; view < 32; ++view) {
+    if (!(views & (1u << view))) continue;
+    begin(cb, view);
+    for (auto& c : commands) c(cb, view);
+    end_fn(cb);
+  }
   if (queries) vkCmdWriteTimestamp2(cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, encoder->timestamp_pool, queries->second);
   encoder->reports.push_back({.label = label, .compute = compute, .counters = counters});
   encoder->report_queries.push_back(queries ? *queries : std::pair<uint32_t, uint32_t>{0, 0});

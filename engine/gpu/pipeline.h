@@ -80,6 +80,8 @@ class RenderPipeline {
     RenderPipelineDescriptor desc;
     std::shared_ptr<PipelineLayout::State> layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    // Emulated multiview (multiview_emulation.h): one pipeline per view, indexed by view.
+    std::vector<VkPipeline> view_pipelines;
     ~State();
   };
   RenderPipeline() = default;

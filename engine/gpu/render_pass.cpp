@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "gpu/error.h"
+#include "gpu/multiview_emulation.h"
 #include "gpu/vk_convert.h"
 #include "gpu/vulkan_context.h"
 
@@ -100,11 +101,15 @@ void RenderPass::set_pipeline(const RenderPipeline& pipeline) {
     fail(fmt::format("multiview mask is {:#x} in the pipeline but {:#x} in the pass", pd.multiview_mask, desc_.view_mask));
 
   pipeline_ = p;
+  pipeline_emulates_multiview_ = !p->view_pipelines.empty();
   pass_.on_pipeline_layout(p->layout);
   ++pass_.counters.pipeline_binds;
   pass_.encoder->retained.push_back(p);
   const VkPipeline vk = p->pipeline;
-  pass_.commands.push_back([vk](VkCommandBuffer cb) { vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, vk); });
+  const std::vector<VkPipeline> per_view = p->view_pipelines;
+  pass_.commands.push_back([vk, per_view](VkCommandBuffer cb, uint32_t view) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, per_view.empty() ? vk : per_view[view]);
+  });
 }
 
 void RenderPass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
@@ -130,7 +135,7 @@ void RenderPass::set_vertex_buffer(uint32_t slot, const Buffer& buffer, uint64_t
   pass_.encoder->buffers_used.push_back(buffer.state());
   const VkBuffer vk = buffer.state()->buffer;
   const VkDeviceSize off = offset;
-  pass_.commands.push_back([=](VkCommandBuffer cb) { vkCmdBindVertexBuffers(cb, slot, 1, &vk, &off); });
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdBindVertexBuffers(cb, slot, 1, &vk, &off); });
 }
 
 void RenderPass::set_index_buffer(const Buffer& buffer, IndexFormat format, uint64_t offset) {
@@ -153,7 +158,7 @@ void RenderPass::set_index_buffer(const Buffer& buffer, IndexFormat format, uint
   pass_.encoder->buffers_used.push_back(buffer.state());
   const VkBuffer vk = buffer.state()->buffer;
   const VkIndexType type = format == IndexFormat::Uint16 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32;
-  pass_.commands.push_back([=](VkCommandBuffer cb) { vkCmdBindIndexBuffer(cb, vk, offset, type); });
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdBindIndexBuffer(cb, vk, offset, type); });
 }
 
 void RenderPass::set_push_constants(ShaderStage stages, uint32_t offset, std::span<const std::byte> data) {
@@ -168,7 +173,7 @@ void RenderPass::set_viewport(float x, float y, float width, float height, float
                 fmt::format("set_viewport({}, {}, {}, {}) is outside the {}x{} attachments or has a bad depth range", x, y,
                             width, height, width_, height_));
   VkViewport vp{x, y, width, height, min_depth, max_depth};
-  pass_.commands.push_back([vp](VkCommandBuffer cb) { vkCmdSetViewport(cb, 0, 1, &vp); });
+  pass_.commands.push_back([vp](VkCommandBuffer cb, uint32_t) { vkCmdSetViewport(cb, 0, 1, &vp); });
 }
 
 void RenderPass::set_scissor(uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
@@ -177,7 +182,7 @@ void RenderPass::set_scissor(uint32_t x, uint32_t y, uint32_t width, uint32_t he
     throw Error(ErrorKind::OutOfBounds, kType, pass_.label,
                 fmt::format("set_scissor({}, {}, {}, {}) is outside the {}x{} attachments", x, y, width, height, width_, height_));
   VkRect2D r{{int32_t(x), int32_t(y)}, {width, height}};
-  pass_.commands.push_back([r](VkCommandBuffer cb) { vkCmdSetScissor(cb, 0, 1, &r); });
+  pass_.commands.push_back([r](VkCommandBuffer cb, uint32_t) { vkCmdSetScissor(cb, 0, 1, &r); });
 }
 
 void RenderPass::check_draw(const char* command, bool indexed, uint32_t vertex_or_index_end, uint32_t instance_end) {
@@ -225,14 +230,14 @@ void RenderPass::count_triangles(uint32_t count, uint32_t instances) {
 void RenderPass::draw(uint32_t vertex_count, uint32_t instance_count, uint32_t first_vertex, uint32_t first_instance) {
   check_draw("draw", false, first_vertex + vertex_count, first_instance + instance_count);
   count_triangles(vertex_count, instance_count);
-  pass_.commands.push_back([=](VkCommandBuffer cb) { vkCmdDraw(cb, vertex_count, instance_count, first_vertex, first_instance); });
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDraw(cb, vertex_count, instance_count, first_vertex, first_instance); });
 }
 
 void RenderPass::draw_indexed(uint32_t index_count, uint32_t instance_count, uint32_t first_index, int32_t base_vertex,
                               uint32_t first_instance) {
   check_draw("draw_indexed", true, first_index + index_count, first_instance + instance_count);
   count_triangles(index_count, instance_count);
-  pass_.commands.push_back([=](VkCommandBuffer cb) {
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) {
     vkCmdDrawIndexed(cb, index_count, instance_count, first_index, base_vertex, first_instance);
   });
 }
@@ -248,7 +253,7 @@ void RenderPass::draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t o
   ++pass_.counters.draw_calls;
   pass_.encoder->buffers_used.push_back(indirect_buffer.state());
   const VkBuffer vk = indirect_buffer.state()->buffer;
-  pass_.commands.push_back([=](VkCommandBuffer cb) { vkCmdDrawIndexedIndirect(cb, vk, offset, 1, kCommandSize); });
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDrawIndexedIndirect(cb, vk, offset, 1, kCommandSize); });
 }
 
 void RenderPass::end() {
@@ -282,11 +287,23 @@ void RenderPass::end() {
     attachments.emplace_back(d.view.state(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
     pass_.encoder->retained.push_back(d.view.state());
   }
-  const uint32_t w = width_, h = height_, mask = desc_.view_mask;
+  const uint32_t w = width_, h = height_;
   const bool has_depth = desc_.depth_stencil_attachment.has_value();
+  const bool emulated = desc_.view_mask && pipeline_emulates_multiview_;
+  // Emulated multiview: one single-layer view per attachment and view, rendered without a mask.
+  std::vector<std::vector<VkImageView>> layer_views;  // [view][attachment]
+  if (emulated) {
+    pass_.emulated_view_mask = desc_.view_mask;
+    layer_views = detail::create_layer_views(*pass_.encoder, desc_, desc_.view_mask);
+  }
+  const uint32_t mask = emulated ? 0 : desc_.view_mask;
   pass_.record(
       std::move(attachments),
-      [&](VkCommandBuffer cb) {
+      [&](VkCommandBuffer cb, uint32_t view) {
+        if (emulated) {
+          for (size_t i = 0; i < colors.size(); ++i) colors[i].imageView = layer_views[view][i];
+          if (has_depth) depth.imageView = layer_views[view].back();
+        }
         VkRenderingInfo info{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                              .renderArea = {{0, 0}, {w, h}},
                              .layerCount = 1,
@@ -338,7 +355,7 @@ void ComputePass::set_pipeline(const ComputePipeline& pipeline) {
   ++pass_.counters.pipeline_binds;
   pass_.encoder->retained.push_back(pipeline_);
   const VkPipeline vk = pipeline_->pipeline;
-  pass_.commands.push_back([vk](VkCommandBuffer cb) { vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, vk); });
+  pass_.commands.push_back([vk](VkCommandBuffer cb, uint32_t) { vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, vk); });
 }
 
 void ComputePass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
@@ -354,14 +371,14 @@ void ComputePass::dispatch(uint32_t x, uint32_t y, uint32_t z) {
   if (!pipeline_) throw Error(ErrorKind::MissingPipeline, "ComputePass", pass_.label, "dispatch before set_pipeline");
   pass_.flush_bind_groups("ComputePass", "dispatch", VK_PIPELINE_BIND_POINT_COMPUTE);
   ++pass_.counters.draw_calls;
-  pass_.commands.push_back([=](VkCommandBuffer cb) { vkCmdDispatch(cb, x, y, z); });
+  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDispatch(cb, x, y, z); });
 }
 
 void ComputePass::end() {
   pass_.check_open("ComputePass");
   pass_.ended = true;
   pass_.encoder->pass_open = false;
-  pass_.record({}, [](VkCommandBuffer) {}, [](VkCommandBuffer) {}, true);
+  pass_.record({}, [](VkCommandBuffer, uint32_t) {}, [](VkCommandBuffer) {}, true);
 }
 
 }  // namespace specula::gpu

@@ -21,13 +21,16 @@ inline constexpr uint32_t kMaxBindGroups = 4;
 inline constexpr uint32_t kMaxVertexBuffers = 8;
 
 namespace detail {
-using RecordedCommand = std::function<void(VkCommandBuffer)>;
+// A command recorded in a pass, replayed at end(); `view` is the view being replayed when
+// multiview is emulated (multiview_emulation.h), else 0.
+using RecordedCommand = std::function<void(VkCommandBuffer, uint32_t view)>;
 
 // State shared by render and compute passes: bound groups, counters, deferred commands.
 struct PassState {
   EncoderState* encoder = nullptr;
   std::string label;
   std::vector<RecordedCommand> commands;
+  uint32_t emulated_view_mask = 0;  // non-zero: replay once per view bit
   std::array<std::shared_ptr<BindGroup::State>, kMaxBindGroups> groups{};
   std::array<std::vector<uint32_t>, kMaxBindGroups> group_offsets{};
   std::array<bool, kMaxBindGroups> dirty{};        // set but not yet bound in Vulkan
@@ -48,8 +51,8 @@ struct PassState {
   void check_open(const char* pass_type) const;
   // Layout transitions for the attachments and every texture bound in the pass, then replay.
   void record(std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> attachments,
-              const std::function<void(VkCommandBuffer)>& begin, const std::function<void(VkCommandBuffer)>& end_fn,
-              bool compute);
+              const std::function<void(VkCommandBuffer, uint32_t view)>& begin,
+              const std::function<void(VkCommandBuffer)>& end_fn, bool compute);
 };
 }  // namespace detail
 
@@ -95,6 +98,7 @@ class RenderPass {
   RenderPassDescriptor desc_;
   uint32_t width_ = 0, height_ = 0;
   std::shared_ptr<RenderPipeline::State> pipeline_;
+  bool pipeline_emulates_multiview_ = false;  // all multiview pipelines of a device agree
   std::array<VertexBinding, kMaxVertexBuffers> vertex_{};
   std::shared_ptr<Buffer::State> index_buffer_;
   IndexFormat index_format_ = IndexFormat::Uint32;

@@ -126,6 +126,8 @@ ShaderModule::State::~State() {
   if (module) vkDestroyShaderModule(device->device, module, nullptr);
 }
 RenderPipeline::State::~State() {
+  for (VkPipeline v : view_pipelines)
+    if (v != pipeline) vkDestroyPipeline(device->device, v, nullptr);
   if (pipeline) vkDestroyPipeline(device->device, pipeline, nullptr);
 }
 ComputePipeline::State::~State() {

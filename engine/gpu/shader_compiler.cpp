@@ -101,7 +101,8 @@ std::vector<uint32_t> compile_glsl(const ShaderSource& source) {
   if (source.stage == ShaderStage::None)
     throw Error(ErrorKind::InvalidDescriptor, "ShaderModule", label, "no shader stage given");
 
-  std::string preamble;
+  // As glslangValidator does: #include is always available.
+  std::string preamble = "#extension GL_GOOGLE_include_directive : require\n";
   for (const auto& [name, value] : source.defines) preamble += fmt::format("#define {} {}\n", name, value);
 
   const EShLanguage lang = to_language(source.stage);

@@ -38,6 +38,11 @@ struct DeviceShared {
   VkPhysicalDeviceFeatures features{};  // what was enabled
   bool timestamps = false;              // the queue family has valid timestamp bits
   std::string label;
+  // Whether view i of a multiview pass lands in layer i (probed on the first multiview
+  // pipeline; see multiview_emulation.h). Guarded by multiview_probe_once.
+  std::once_flag multiview_probe_once;
+  bool multiview_native = true;
+  bool probing_multiview = false;  // the probe itself must build a native multiview pipeline
 
   // Submission tracking: submission n signals `timeline` to n.
   VkSemaphore timeline = VK_NULL_HANDLE;
