@@ -193,7 +193,9 @@ TEST_F(MultiviewProbeTest, DetectsLavapipeLayerDefect) {
   const bool native = detail::multiview_is_native(device);
   std::printf("adapter '%s' (%s): native multiview %s\n", adapter_.info().name.c_str(), adapter_.info().driver.c_str(),
               native ? "works" : "is broken, emulated");
-  if (adapter_.info().driver.find("Mesa 22.3") != std::string::npos) EXPECT_FALSE(native);
+  if (adapter_.info().driver.find("Mesa 22.3") != std::string::npos) {
+    EXPECT_FALSE(native);
+  }
 }
 
 }  // namespace
