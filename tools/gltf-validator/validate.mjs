@@ -29,14 +29,16 @@ function findModels(root) {
   return found.sort();
 }
 
-function trimReport(report, relative) {
+function trimReport(report, relative, root) {
+  // Messages of IO errors quote absolute paths; keep the reports independent of the machine.
+  const portable = (text) => text.split(path.resolve(root) + path.sep).join('');
   const errors = report.issues.messages.filter((m) => m.severity === kSeverityError);
   const errorCounts = {};
   const kept = [];
   for (const m of errors) {
     errorCounts[m.code] = (errorCounts[m.code] ?? 0) + 1;
     if (errorCounts[m.code] <= kMaxMessagesPerCode) {
-      kept.push({ code: m.code, pointer: m.pointer ?? null, message: m.message });
+      kept.push({ code: m.code, pointer: m.pointer ?? null, message: portable(m.message) });
     }
   }
   const info = {};
@@ -57,7 +59,7 @@ function trimReport(report, relative) {
   };
 }
 
-async function validateOne(file, relative) {
+async function validateOne(file, relative, root) {
   const bytes = new Uint8Array(fs.readFileSync(file));
   const report = await validator.validateBytes(bytes, {
     uri: relative,
@@ -68,7 +70,7 @@ async function validateOne(file, relative) {
       fs.readFile(resource, (err, data) => (err ? reject(err.toString()) : resolve(new Uint8Array(data))));
     }),
   });
-  return trimReport(report, relative);
+  return trimReport(report, relative, root);
 }
 
 async function main() {
@@ -82,7 +84,7 @@ async function main() {
     const relative = path.relative(root, file).split(path.sep).join('/');
     const outFile = path.join(outDir, `${relative}.json`);
     try {
-      const report = await validateOne(file, relative);
+      const report = await validateOne(file, relative, root);
       fs.mkdirSync(path.dirname(outFile), { recursive: true });
       fs.writeFileSync(outFile, `${JSON.stringify(report, null, 2)}\n`);
       console.log(`${relative}: ${report.issues.numErrors} errors`);

@@ -1,0 +1,127 @@
+// Structural errors the validator reports are rejected by `specula info` with one line naming the
+// file and a JSON pointer, an exit code in 1..127 (not a signal), and no crash.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "scene/gltf_test_support.h"
+
+namespace specula::scene::test {
+namespace {
+
+// The validator codes the importer must reject (issue 3); NODE_LOOP is the validator's code for
+// cycles in the node graph and ACCESSOR_INVALID_FLOAT its code for non-finite positions.
+const std::set<std::string> kStructuralCodes = {"ACCESSOR_INDEX_OOB", "BUFFER_VIEW_TOO_LONG", "IO_ERROR", "UNRESOLVED_REFERENCE",
+                                                "INVALID_INDEX", "NODE_LOOP", "TYPE_MISMATCH", "ACCESSOR_INVALID_FLOAT"};
+constexpr int kMaxExitCode = 127;  // 128 and above mean "killed by a signal" to a shell
+
+void expect_one_line_rejection(const RunResult& run, const std::string& file, const std::string& what) {
+  EXPECT_GE(run.exit_code, 1) << what;
+  EXPECT_LE(run.exit_code, kMaxExitCode) << what;
+  ASSERT_FALSE(run.output.empty()) << what;
+  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << what << ": not one line:\n" << run.output;
+  EXPECT_NE(run.output.find(file), std::string::npos) << what << ": message does not name the file: " << run.output;
+  EXPECT_NE(run.output.find(": /"), std::string::npos) << what << ": message has no JSON pointer: " << run.output;
+}
+
+// The JSON pointer in "error: <file>: <pointer>: <what>".
+std::string pointer_in(const std::string& output, const std::string& file) {
+  const auto start = output.find(file + ": /");
+  if (start == std::string::npos) return "";
+  const auto begin = start + file.size() + 2;
+  return output.substr(begin, output.find(": ", begin) - begin);
+}
+
+TEST(GltfRejection, EveryStructuralErrorInTheTestModelsIsRejectedAtTheValidatorsPointer) {
+  ASSERT_EQ(missing_data_message(), "");
+  std::set<std::string> codes_seen;
+  for (const auto& relative : model_files()) {
+    const auto report = report_for(relative);
+    if (report.is_null()) continue;
+    bool structural = false;
+    std::vector<std::string> pointers;  // where the validator found errors
+    for (const auto& error : report["issues"]["errors"]) {
+      pointers.push_back(error["pointer"].is_string() ? error["pointer"].get<std::string>() : "");
+      if (kStructuralCodes.count(error["code"])) {
+        structural = true;
+        codes_seen.insert(error["code"]);
+      }
+    }
+    if (!structural) continue;
+    const std::string file = (kModelDir / relative).string();
+    const auto run = run_specula({"info", file});
+    expect_one_line_rejection(run, file, relative);
+    // Ours is at or below one of the validator's pointers (a missing required member is reported
+    // at the member, the validator reports the object).
+    const auto ours = pointer_in(run.output, file);
+    bool matches = false;
+    for (const auto& theirs : pointers) matches = matches || (!theirs.empty() && ours.rfind(theirs, 0) == 0);
+    EXPECT_TRUE(matches) << relative << ": rejected at '" << ours << "', validator: " << nlohmann::json(pointers).dump();
+  }
+  for (const auto& code : kStructuralCodes) EXPECT_TRUE(codes_seen.count(code)) << "no test model has " << code;
+}
+
+// Files whose only validator errors are not structural (non-unit normals, missing tangents) are
+// imported: rendering them is still well defined.
+TEST(GltfRejection, NonStructuralValidatorErrorsAreAccepted) {
+  ASSERT_EQ(missing_data_message(), "");
+  for (const char* relative : {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", "ClearCoat-glTF/ClearCoatTest.gltf"}) {
+    const auto run = run_specula({"info", (kModelDir / relative).string()});
+    EXPECT_EQ(run.exit_code, 0) << relative << ": " << run.output;
+  }
+}
+
+// Broken files the package has no example of, written here.
+// A one-triangle buffer: 3 VEC3 floats (36 bytes) then 3 u16 indices (6 bytes), as a data URI.
+constexpr const char* kTriangleBuffer =
+    R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="}])";
+
+std::string with_triangle(const std::string& rest) {
+  return std::string(R"({"asset":{"version":"2.0"},)") + kTriangleBuffer +
+         R"(,"bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)" + rest + "}";
+}
+
+TEST(GltfRejection, GeneratedBrokenFilesAreRejectedAtTheirPointer) {
+  const std::string accessors =
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}])";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // accessor longer than its buffer view
+      {with_triangle(R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}])"), "/accessors/0"},
+      // a node with two parents
+      {with_triangle(accessors + R"(,"nodes":[{"children":[2]},{"children":[2]},{}])"), "/nodes/1/children/0"},
+      // a node that is its own child
+      {with_triangle(accessors + R"(,"nodes":[{"children":[0]}])"), "/nodes/0/children/0"},
+      // sparse index beyond the accessor
+      {with_triangle(R"("accessors":[{"componentType":5126,"count":2,"type":"VEC3","sparse":{"count":1,"indices":{"bufferView":1,"byteOffset":4,"componentType":5123},"values":{"bufferView":0}}}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}])"), "/accessors/0/sparse/indices"},
+      // attribute accessor index out of range
+      {with_triangle(accessors + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":7}}]}])"), "/meshes/0/primitives/0/attributes/POSITION"},
+      // required field of the wrong type
+      {with_triangle(R"("accessors":[{"bufferView":0,"componentType":"float","count":3,"type":"VEC3"}])"), "/accessors/0/componentType"},
+      // not JSON at all
+      {"{\"asset\": ", ""},
+  };
+  const auto dir = fresh_temp_dir("generated");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto file = (dir / ("case" + std::to_string(i) + ".gltf")).string();
+    write_text(file, cases[i].first);
+    const auto run = run_specula({"info", file});
+    EXPECT_GE(run.exit_code, 1) << file;
+    EXPECT_LE(run.exit_code, kMaxExitCode) << file;
+    EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
+    EXPECT_NE(run.output.find(file + ": " + cases[i].second), std::string::npos) << "case " << i << ": " << run.output;
+  }
+}
+
+TEST(GltfRejection, MissingImageIsAnIoErrorAtItsUri) {
+  ASSERT_EQ(missing_data_message(), "");
+  const auto dir = fresh_temp_dir("missing-image");
+  std::filesystem::copy(kModelDir / "BoxTextured-glTF/BoxTextured.gltf", dir);
+  std::filesystem::copy(kModelDir / "BoxTextured-glTF/BoxTextured0.bin", dir);
+  const auto file = (dir / "BoxTextured.gltf").string();
+  const auto run = run_specula({"info", file});
+  expect_one_line_rejection(run, file, "missing image");
+  EXPECT_EQ(pointer_in(run.output, file), "/images/0/uri") << run.output;
+}
+
+}  // namespace
+}  // namespace specula::scene::test
