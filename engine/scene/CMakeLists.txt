@@ -13,4 +13,10 @@ specula_module(scene
     gltf_resources_check.cpp
     gltf_source.cpp
     gltf_stats.cpp
-  DEPS specula_core TinyGLTF::TinyGLTF glm::glm fmt::fmt nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+    json_position.cpp
+    scene_file_components.cpp
+    scene_file_fields.cpp
+    scene_file_load.cpp
+    scene_file_save.cpp
+    scene_file_suggest.cpp
+  DEPS specula_core specula_ecs specula_envmap TinyGLTF::TinyGLTF glm::glm fmt::fmt nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)

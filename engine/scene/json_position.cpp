@@ -44,8 +44,9 @@ class Reader {
     return {line_, column};
   }
 
-  [[noreturn]] void fail(const std::string& what) const {
-    const TextPosition p = position_at(at_);
+  [[noreturn]] void fail(const std::string& what) const { fail_at(position_at(at_), what); }
+
+  [[noreturn]] void fail_at(TextPosition p, const std::string& what) const {
     std::string pointer;
     for (const auto& segment : path_) pointer += "/" + segment;
     throw InputError(fmt::format("{}:{}:{}", file_, p.line, p.column),
@@ -125,7 +126,7 @@ class Reader {
       member.key = string();
       for (const auto& other : v.members)
         if (other.key == member.key)
-          fail(fmt::format("duplicate key \"{}\" (first at line {}, column {})", member.key,
+          fail_at(member.key_position, fmt::format("duplicate key \"{}\" (first at line {}, column {})", member.key,
                            other.key_position.line, other.key_position.column));
       skip_whitespace();
       expect(':', "after an object key");

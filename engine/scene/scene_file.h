@@ -20,6 +20,9 @@
 
 namespace specula::scene {
 
+// The only format version so far; a file without "version" is read as this one.
+inline constexpr int kSceneFormatVersion = 1;
+
 enum class AssetKind { Gltf, Image };
 
 struct Asset {

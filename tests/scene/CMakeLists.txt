@@ -7,3 +7,8 @@ specula_test(scene_gltf_tests
 if(TARGET specula)
   add_dependencies(scene_gltf_tests specula)
 endif()
+
+# Scene files (docs/scene-format.md): loading, one test per error kind, round trip, scene-check.
+specula_test(test_scene_files
+  SOURCES scene_file_load_test.cpp scene_file_errors_test.cpp scene_file_round_trip_test.cpp
+  DEPS specula_scene fmt::fmt)

@@ -1,0 +1,34 @@
+#pragma once
+// The words a scene file uses for enum values, shared by the reader and the writer so that the
+// two cannot drift apart. Each table is indexed by the enum's value.
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+#include "envmap/mapping.h"
+#include "scene/light.h"
+#include "scene/probe.h"
+#include "scene/projector.h"
+
+namespace specula::scene {
+
+inline constexpr std::array<std::string_view, 3> kLightTypeNames = {"directional", "point", "spot"};
+inline constexpr std::array<std::string_view, 4> kProbeUpdateNames = {"every_frame", "once", "time_sliced",
+                                                                      "on_change"};
+inline constexpr std::array<std::string_view, 4> kAntiProjectionNames = {"none", "reject", "clamp", "frustum"};
+// envmap::mapping_name of each of envmap::kAllMappings, in that order.
+inline const std::array<std::string_view, envmap::kAllMappings.size()>& mapping_names_table() {
+  static const auto table = [] {
+    std::array<std::string_view, envmap::kAllMappings.size()> names{};
+    for (std::size_t i = 0; i < names.size(); ++i) names[i] = envmap::mapping_name(envmap::kAllMappings[i]);
+    return names;
+  }();
+  return table;
+}
+
+template <std::size_t N, class Enum>
+std::string_view name_of(const std::array<std::string_view, N>& names, Enum value) {
+  return names[static_cast<std::size_t>(value)];
+}
+
+}  // namespace specula::scene
