@@ -27,9 +27,9 @@ MallocTuning tune() {
   // mallopt with M_MMAP_THRESHOLD also switches off glibc's dynamic threshold, which would
   // otherwise move the threshold back down after the first large free.
   const bool ok = mallopt(M_MMAP_THRESHOLD, kMmapThreshold) == 1 && mallopt(M_TRIM_THRESHOLD, kTrimThreshold) == 1 &&
-                  mallopt(M_ARENA_MAX, kArenaMax) == 1 && mallopt(M_TOP_PAD, 16 << 20) == 1;
+                  mallopt(M_ARENA_MAX, kArenaMax) == 1;
   t.applied = ok;
-  t.description = ok ? "mallopt: mmap_threshold=32MiB trim_threshold=1GiB arena_max=1 top_pad=16MiB"
+  t.description = ok ? "mallopt: mmap_threshold=32MiB trim_threshold=1GiB arena_max=1"
                      : "mallopt failed; glibc defaults in effect";
   return t;
 }
