@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "gpu/handle.h"
 #include "gpu/buffer.h"
 #include "gpu/format.h"
 #include "gpu/sampler.h"
@@ -59,25 +60,20 @@ struct BindGroupLayoutDescriptor {
   std::vector<BindGroupLayoutEntry> entries;
 };
 
-class BindGroupLayout {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    BindGroupLayoutDescriptor desc;
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    const BindGroupLayoutEntry* find(uint32_t binding) const;
-    // Two layouts are compatible when their entries are equal (WebGPU compares by value).
-    bool compatible_with(const State& other) const { return desc.entries == other.desc.entries; }
-    ~State();
-  };
-  BindGroupLayout() = default;
-  explicit BindGroupLayout(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->desc.label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
+struct BindGroupLayoutState {
+  std::shared_ptr<detail::DeviceShared> device;
+  BindGroupLayoutDescriptor desc;
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  const BindGroupLayoutEntry* find(uint32_t binding) const;
+  // Two layouts are compatible when their entries are equal (WebGPU compares by value).
+  bool compatible_with(const BindGroupLayoutState& other) const { return desc.entries == other.desc.entries; }
+  ~BindGroupLayoutState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class BindGroupLayout : public Handle<BindGroupLayoutState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->desc.label; }
 };
 
 struct BufferBinding {
@@ -98,29 +94,23 @@ struct BindGroupDescriptor {
   std::vector<BindGroupEntry> entries;
 };
 
-class BindGroup {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    std::string label;
-    std::shared_ptr<BindGroupLayout::State> layout;
-    std::vector<BindGroupEntry> entries;  // keeps the resources alive
-    // Views bound for sampling and for storage; render passes move them into the right layout.
-    std::vector<std::shared_ptr<TextureView::State>> sampled_views, storage_views;
-    uint32_t dynamic_offset_count = 0;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    ~State();
-  };
-  BindGroup() = default;
-  explicit BindGroup(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const BindGroup& o) const { return state_ == o.state_; }
+struct BindGroupState {
+  std::shared_ptr<detail::DeviceShared> device;
+  std::string label;
+  std::shared_ptr<BindGroupLayout::State> layout;
+  std::vector<BindGroupEntry> entries;  // keeps the resources alive
+  // Views bound for sampling and for storage; render passes move them into the right layout.
+  std::vector<std::shared_ptr<TextureView::State>> sampled_views, storage_views;
+  uint32_t dynamic_offset_count = 0;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  ~BindGroupState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class BindGroup : public Handle<BindGroupState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->label; }
 };
 
 struct PushConstantRange {
@@ -135,22 +125,17 @@ struct PipelineLayoutDescriptor {
   std::vector<PushConstantRange> push_constant_ranges;
 };
 
-class PipelineLayout {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    PipelineLayoutDescriptor desc;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    ~State();
-  };
-  PipelineLayout() = default;
-  explicit PipelineLayout(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->desc.label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
+struct PipelineLayoutState {
+  std::shared_ptr<detail::DeviceShared> device;
+  PipelineLayoutDescriptor desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  ~PipelineLayoutState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class PipelineLayout : public Handle<PipelineLayoutState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->desc.label; }
 };
 
 }  // namespace specula::gpu

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "gpu/handle.h"
 #include "gpu/types.h"
 
 namespace specula::gpu {
@@ -22,21 +23,19 @@ struct BufferDescriptor {
   bool mapped_at_creation = false;  // only with MapWrite or MapRead
 };
 
-class Buffer {
+struct BufferState {
+  std::shared_ptr<detail::DeviceShared> device;
+  BufferDescriptor desc;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  std::byte* mapped = nullptr;  // persistent mapping of host-visible buffers
+  uint64_t last_use = 0;        // timeline value of the last submission that used it
+  ~BufferState();
+};
+
+class Buffer : public Handle<BufferState> {
  public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    BufferDescriptor desc;
-    VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    std::byte* mapped = nullptr;  // persistent mapping of host-visible buffers
-    uint64_t last_use = 0;        // timeline value of the last submission that used it
-    ~State();
-  };
-
-  Buffer() = default;
-  explicit Buffer(std::shared_ptr<State> state) : state_(std::move(state)) {}
-
+  using Handle::Handle;
   uint64_t size() const { return state_->desc.size; }
   BufferUsage usage() const { return state_->desc.usage; }
   const std::string& label() const { return state_->desc.label; }
@@ -47,13 +46,6 @@ class Buffer {
   // Needs MapWrite. Writes are visible to work submitted after unmap().
   std::span<std::byte> map_write();
   void unmap() {}
-
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const Buffer& o) const { return state_ == o.state_; }
-
- private:
-  std::shared_ptr<State> state_;
 };
 
 }  // namespace specula::gpu

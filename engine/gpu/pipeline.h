@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/handle.h"
 #include "gpu/bind_group.h"
 #include "gpu/format.h"
 #include "gpu/shader_module.h"
@@ -73,26 +74,20 @@ struct RenderPipelineDescriptor {
   uint32_t multiview_mask = 0;  // bit i renders view i (gl_ViewIndex); must equal the pass's view mask
 };
 
-class RenderPipeline {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    RenderPipelineDescriptor desc;
-    std::shared_ptr<PipelineLayout::State> layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    // Emulated multiview (multiview_emulation.h): one pipeline per view, indexed by view.
-    std::vector<VkPipeline> view_pipelines;
-    ~State();
-  };
-  RenderPipeline() = default;
-  explicit RenderPipeline(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->desc.label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const RenderPipeline& o) const { return state_ == o.state_; }
+struct RenderPipelineState {
+  std::shared_ptr<detail::DeviceShared> device;
+  RenderPipelineDescriptor desc;
+  std::shared_ptr<PipelineLayout::State> layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  // Emulated multiview (multiview_emulation.h): one pipeline per view, indexed by view.
+  std::vector<VkPipeline> view_pipelines;
+  ~RenderPipelineState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class RenderPipeline : public Handle<RenderPipelineState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->desc.label; }
 };
 
 struct ComputePipelineDescriptor {
@@ -101,24 +96,18 @@ struct ComputePipelineDescriptor {
   ShaderModule module;
 };
 
-class ComputePipeline {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    ComputePipelineDescriptor desc;
-    std::shared_ptr<PipelineLayout::State> layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    ~State();
-  };
-  ComputePipeline() = default;
-  explicit ComputePipeline(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->desc.label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const ComputePipeline& o) const { return state_ == o.state_; }
+struct ComputePipelineState {
+  std::shared_ptr<detail::DeviceShared> device;
+  ComputePipelineDescriptor desc;
+  std::shared_ptr<PipelineLayout::State> layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  ~ComputePipelineState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class ComputePipeline : public Handle<ComputePipelineState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->desc.label; }
 };
 
 }  // namespace specula::gpu

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "gpu/handle.h"
+
 namespace specula::gpu {
 
 namespace detail { struct DeviceShared; }
@@ -17,26 +19,21 @@ struct QuerySetDescriptor {
   uint32_t count = 0;
 };
 
-class QuerySet {
+struct QuerySetState {
+  std::shared_ptr<detail::DeviceShared> device;
+  QuerySetDescriptor desc;
+  VkQueryPool pool = VK_NULL_HANDLE;
+  uint64_t last_use = 0;
+  ~QuerySetState();
+};
+
+class QuerySet : public Handle<QuerySetState> {
  public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    QuerySetDescriptor desc;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    uint64_t last_use = 0;
-    ~State();
-  };
-  QuerySet() = default;
-  explicit QuerySet(std::shared_ptr<State> state) : state_(std::move(state)) {}
+  using Handle::Handle;
   // Waits for the submitted work that writes the queries; returns nanoseconds (timestamp period
   // applied). A query never written reads as 0.
   std::vector<uint64_t> read_timestamps_ns() const;
   uint32_t count() const { return state_->desc.count; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-
- private:
-  std::shared_ptr<State> state_;
 };
 
 }  // namespace specula::gpu

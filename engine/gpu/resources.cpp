@@ -16,7 +16,7 @@
 
 namespace specula::gpu {
 
-Buffer::State::~State() {
+BufferState::~BufferState() {
   if (buffer) vkDestroyBuffer(device->device, buffer, nullptr);
   if (memory) vkFreeMemory(device->device, memory, nullptr);
 }
@@ -35,12 +35,12 @@ std::span<std::byte> Buffer::map_write() {
   return {state_->mapped, size_t(state_->desc.size)};
 }
 
-Texture::State::~State() {
+TextureState::~TextureState() {
   if (image) vkDestroyImage(device->device, image, nullptr);
   if (memory) vkFreeMemory(device->device, memory, nullptr);
 }
 
-TextureView::State::~State() {
+TextureViewState::~TextureViewState() {
   if (view) vkDestroyImageView(texture->device->device, view, nullptr);
 }
 
@@ -94,7 +94,7 @@ TextureView Texture::create_view(const TextureViewDescriptor& d) const {
   return TextureView(std::move(v));
 }
 
-Sampler::State::~State() {
+SamplerState::~SamplerState() {
   if (sampler) vkDestroySampler(device->device, sampler, nullptr);
 }
 
@@ -108,7 +108,7 @@ SamplerDescriptor SamplerDescriptor::linear_repeat(std::string label) {
           .mipmap_filter = FilterMode::Linear};
 }
 
-BindGroupLayout::State::~State() {
+BindGroupLayoutState::~BindGroupLayoutState() {
   if (layout) vkDestroyDescriptorSetLayout(device->device, layout, nullptr);
 }
 const BindGroupLayoutEntry* BindGroupLayout::State::find(uint32_t binding) const {
@@ -116,21 +116,21 @@ const BindGroupLayoutEntry* BindGroupLayout::State::find(uint32_t binding) const
     if (e.binding == binding) return &e;
   return nullptr;
 }
-BindGroup::State::~State() {
+BindGroupState::~BindGroupState() {
   if (pool) vkDestroyDescriptorPool(device->device, pool, nullptr);
 }
-PipelineLayout::State::~State() {
+PipelineLayoutState::~PipelineLayoutState() {
   if (layout) vkDestroyPipelineLayout(device->device, layout, nullptr);
 }
-ShaderModule::State::~State() {
+ShaderModuleState::~ShaderModuleState() {
   if (module) vkDestroyShaderModule(device->device, module, nullptr);
 }
-RenderPipeline::State::~State() {
+RenderPipelineState::~RenderPipelineState() {
   for (VkPipeline v : view_pipelines)
     if (v != pipeline) vkDestroyPipeline(device->device, v, nullptr);
   if (pipeline) vkDestroyPipeline(device->device, pipeline, nullptr);
 }
-ComputePipeline::State::~State() {
+ComputePipelineState::~ComputePipelineState() {
   if (pipeline) vkDestroyPipeline(device->device, pipeline, nullptr);
 }
 
@@ -141,7 +141,7 @@ const BlendState BlendState::ALPHA_BLENDING{
 const BlendState BlendState::ADDITIVE{{BlendOperation::Add, BlendFactor::One, BlendFactor::One},
                                       {BlendOperation::Add, BlendFactor::One, BlendFactor::One}};
 
-QuerySet::State::~State() {
+QuerySetState::~QuerySetState() {
   if (pool) vkDestroyQueryPool(device->device, pool, nullptr);
 }
 

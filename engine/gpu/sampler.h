@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "gpu/handle.h"
 #include "gpu/types.h"
 
 namespace specula::gpu {
@@ -29,23 +30,17 @@ struct SamplerDescriptor {
   static SamplerDescriptor linear_repeat(std::string label = "linear repeat");
 };
 
-class Sampler {
- public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    SamplerDescriptor desc;
-    VkSampler sampler = VK_NULL_HANDLE;
-    ~State();
-  };
-  Sampler() = default;
-  explicit Sampler(std::shared_ptr<State> state) : state_(std::move(state)) {}
-  const std::string& label() const { return state_->desc.label; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const Sampler& o) const { return state_ == o.state_; }
+struct SamplerState {
+  std::shared_ptr<detail::DeviceShared> device;
+  SamplerDescriptor desc;
+  VkSampler sampler = VK_NULL_HANDLE;
+  ~SamplerState();
+};
 
- private:
-  std::shared_ptr<State> state_;
+class Sampler : public Handle<SamplerState> {
+ public:
+  using Handle::Handle;
+  const std::string& label() const { return state_->desc.label; }
 };
 
 }  // namespace specula::gpu

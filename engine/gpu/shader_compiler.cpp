@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
-#include <regex>
+#include <cstring>
 #include <sstream>
 
 #include "gpu/error.h"
@@ -58,16 +58,11 @@ class Includer : public glslang::TShader::Includer {
 std::string reformat_log(const std::string& log) {
   std::istringstream in(log);
   std::string line, out;
-  static const std::regex prefixed(R"(^(ERROR|WARNING): (.*)$)");
   while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, prefixed)) {
-      std::string body = m[2];
-      if (body.find("compilation errors") != std::string::npos) continue;  // summary line
-      out += body + "\n";
-    } else if (!line.empty()) {
-      out += line + "\n";
-    }
+    for (const char* prefix : {"ERROR: ", "WARNING: "})
+      if (line.rfind(prefix, 0) == 0) line.erase(0, std::strlen(prefix));
+    if (line.empty() || line.find("compilation errors") != std::string::npos) continue;  // summary line
+    out += line + "\n";
   }
   if (!out.empty() && out.back() == '\n') out.pop_back();
   return out;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "gpu/handle.h"
 #include "gpu/shader_compiler.h"
 
 namespace specula::gpu {
@@ -15,24 +16,19 @@ struct ShaderModuleDescriptor {
   ShaderSource source;
 };
 
-class ShaderModule {
+struct ShaderModuleState {
+  std::shared_ptr<detail::DeviceShared> device;
+  std::string label;
+  ShaderStage stage = ShaderStage::None;
+  VkShaderModule module = VK_NULL_HANDLE;
+  ~ShaderModuleState();
+};
+
+class ShaderModule : public Handle<ShaderModuleState> {
  public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    std::string label;
-    ShaderStage stage = ShaderStage::None;
-    VkShaderModule module = VK_NULL_HANDLE;
-    ~State();
-  };
-  ShaderModule() = default;
-  explicit ShaderModule(std::shared_ptr<State> state) : state_(std::move(state)) {}
+  using Handle::Handle;
   const std::string& label() const { return state_->label; }
   ShaderStage stage() const { return state_->stage; }
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-
- private:
-  std::shared_ptr<State> state_;
 };
 
 }  // namespace specula::gpu

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/handle.h"
 #include "gpu/format.h"
 #include "gpu/types.h"
 
@@ -40,24 +41,22 @@ struct TextureViewDescriptor {
 
 class TextureView;
 
-class Texture {
+struct TextureState {
+  std::shared_ptr<detail::DeviceShared> device;
+  TextureDescriptor desc;
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  // Layout of each subresource (layer * mip_level_count + mip) as of the last submission.
+  std::vector<VkImageLayout> layouts;
+  uint32_t layer_count() const {
+    return desc.dimension == TextureDimension::D3 ? 1 : desc.size.depth_or_array_layers;
+  }
+  ~TextureState();
+};
+
+class Texture : public Handle<TextureState> {
  public:
-  struct State {
-    std::shared_ptr<detail::DeviceShared> device;
-    TextureDescriptor desc;
-    VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    // Layout of each subresource (layer * mip_level_count + mip) as of the last submission.
-    std::vector<VkImageLayout> layouts;
-    uint32_t layer_count() const {
-      return desc.dimension == TextureDimension::D3 ? 1 : desc.size.depth_or_array_layers;
-    }
-    ~State();
-  };
-
-  Texture() = default;
-  explicit Texture(std::shared_ptr<State> state) : state_(std::move(state)) {}
-
+  using Handle::Handle;
   TextureView create_view(const TextureViewDescriptor& desc = {}) const;
 
   const TextureDescriptor& descriptor() const { return state_->desc; }
@@ -68,44 +67,28 @@ class Texture {
   uint32_t mip_level_count() const { return state_->desc.mip_level_count; }
   uint32_t layer_count() const { return state_->layer_count(); }
   const std::string& label() const { return state_->desc.label; }
-
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const Texture& o) const { return state_ == o.state_; }
-
- private:
-  std::shared_ptr<State> state_;
 };
 
-class TextureView {
+struct TextureViewState {
+  std::shared_ptr<Texture::State> texture;
+  std::string label;
+  TextureFormat format;
+  TextureViewDimension dimension;
+  TextureAspect aspect;
+  uint32_t base_mip = 0, mip_count = 1, base_layer = 0, layer_count = 1;
+  VkImageView view = VK_NULL_HANDLE;
+  uint32_t width() const { return std::max(1u, texture->desc.size.width >> base_mip); }
+  uint32_t height() const { return std::max(1u, texture->desc.size.height >> base_mip); }
+  ~TextureViewState();
+};
+
+class TextureView : public Handle<TextureViewState> {
  public:
-  struct State {
-    std::shared_ptr<Texture::State> texture;
-    std::string label;
-    TextureFormat format;
-    TextureViewDimension dimension;
-    TextureAspect aspect;
-    uint32_t base_mip = 0, mip_count = 1, base_layer = 0, layer_count = 1;
-    VkImageView view = VK_NULL_HANDLE;
-    uint32_t width() const { return std::max(1u, texture->desc.size.width >> base_mip); }
-    uint32_t height() const { return std::max(1u, texture->desc.size.height >> base_mip); }
-    ~State();
-  };
-
-  TextureView() = default;
-  explicit TextureView(std::shared_ptr<State> state) : state_(std::move(state)) {}
-
+  using Handle::Handle;
   Texture texture() const { return Texture(state_->texture); }
   TextureFormat format() const { return state_->format; }
   TextureViewDimension dimension() const { return state_->dimension; }
   const std::string& label() const { return state_->label; }
-
-  explicit operator bool() const { return bool(state_); }
-  const std::shared_ptr<State>& state() const { return state_; }
-  bool operator==(const TextureView& o) const { return state_ == o.state_; }
-
- private:
-  std::shared_ptr<State> state_;
 };
 
 }  // namespace specula::gpu
