@@ -1,0 +1,30 @@
+#pragma once
+// What a ray that leaves the scene sees: the frame's environment image in its mapping (envmap
+// sample: bilinear with the mapping's addressing, like the rasterizer's sampler), rotated
+// world-from-map and scaled by its intensity; black when the frame has no environment.
+#include <glm/glm.hpp>
+
+#include <optional>
+
+#include "envmap/env_map.h"
+#include "render/frame_data.h"
+
+namespace specula::raytrace {
+
+class EnvironmentRadiance {
+ public:
+  EnvironmentRadiance() = default;  // black
+  // Loads the image (InputError naming it when it cannot be read).
+  explicit EnvironmentRadiance(const std::optional<render::EnvironmentData>& environment);
+  // An environment already in memory: world_to_map is taken from the map.
+  EnvironmentRadiance(envmap::EnvMap map, float intensity);
+
+  glm::vec3 operator()(const glm::vec3& world_direction) const;
+  bool present() const { return map_.has_value(); }
+
+ private:
+  std::optional<envmap::EnvMap> map_;
+  float intensity_ = 1.0f;
+};
+
+}  // namespace specula::raytrace

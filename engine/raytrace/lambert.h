@@ -1,0 +1,32 @@
+#pragma once
+// The shading model of render/shading_model.h evaluated at one surface point, for the CPU:
+//   radiance = emissive + base * (kAmbient + ambient + sum over lights of max(n.l, 0) * E_light)
+// (ambient: the scene's settings.ambient, FrameData::ambient)
+// with E_light as that header defines it (directional lux; point and spot candela / d^2 with the
+// glTF range window; spot smoothstep between the cone cosines). No shadows: the model has none.
+#include <glm/glm.hpp>
+
+#include <span>
+
+#include "render/frame_data.h"
+
+namespace specula::raytrace {
+
+struct SurfaceSample {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit, on the side the viewer is
+  glm::vec3 base_color{1.0f};          // linear
+  glm::vec3 emissive{0.0f};            // linear radiance
+};
+
+// A point light closer than this (metres) is evaluated at this distance, so that a light on a
+// surface gives a large finite value instead of infinity.
+inline constexpr float kMinLightDistance = 1e-4f;
+
+// Irradiance-like term E_light * max(n.l, 0) of one light.
+glm::vec3 light_contribution(const render::LightData& light, const glm::vec3& position, const glm::vec3& normal);
+
+glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const render::LightData> lights,
+                        const glm::vec3& scene_ambient);
+
+}  // namespace specula::raytrace

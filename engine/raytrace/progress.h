@@ -1,0 +1,24 @@
+#pragma once
+// Progress of a long command on stderr: "trace: 40%" lines at every 10%, from whichever worker
+// thread completes the unit that crosses a step (one fprintf per line, so lines never interleave).
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+namespace specula::raytrace {
+
+class Progress {
+ public:
+  // `enabled` false makes it silent (library callers, benchmarks).
+  Progress(std::string label, uint64_t total_units, bool enabled);
+  void advance(uint64_t units = 1);
+  void finish();
+
+ private:
+  std::string label_;
+  uint64_t total_ = 1;
+  bool enabled_ = true;
+  std::atomic<uint64_t> done_{0};
+};
+
+}  // namespace specula::raytrace

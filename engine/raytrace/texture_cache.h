@@ -1,0 +1,30 @@
+#pragma once
+// The decoded textures a frame's materials sample, shared between instances of the same asset,
+// and per instance the one the shading model reads (base colour).
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "raytrace/texture_sampler.h"
+#include "raytrace/trace_scene.h"
+
+namespace specula::raytrace {
+
+struct InstanceTextures {
+  const LinearTexture* base_color = nullptr;  // nullptr: none (the factor alone)
+};
+
+class TextureCache {
+ public:
+  explicit TextureCache(const TraceScene& scene);
+
+  const InstanceTextures& of(uint32_t instance) const { return per_instance_[instance]; }
+
+ private:
+  const LinearTexture* texture(const scene::ImportedScene& asset, const scene::TextureRef& ref);
+
+  std::map<std::pair<const scene::ImportedScene*, int>, LinearTexture> textures_;  // node-stable
+  std::vector<InstanceTextures> per_instance_;
+};
+
+}  // namespace specula::raytrace

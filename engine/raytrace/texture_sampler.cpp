@@ -1,0 +1,119 @@
+#include "raytrace/texture_sampler.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "core/image.h"
+
+namespace specula::raytrace {
+namespace {
+
+const std::array<float, 256>& srgb_byte_table() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) t[size_t(i)] = srgb_to_linear(float(i) / 255.0f);
+    return t;
+  }();
+  return table;
+}
+
+// Vulkan's wrapping of an integer texel coordinate (spec "Wrapping Operation").
+int wrap(int i, int size, scene::Wrap mode) {
+  switch (mode) {
+    case scene::Wrap::Repeat: {
+      const int m = i % size;
+      return m < 0 ? m + size : m;
+    }
+    case scene::Wrap::ClampToEdge:
+      return std::clamp(i, 0, size - 1);
+    case scene::Wrap::MirroredRepeat: {
+      int t = i % (2 * size);
+      if (t < 0) t += 2 * size;
+      const int mirrored = t - size >= 0 ? t - size : -(1 + (t - size));
+      return (size - 1) - mirrored;
+    }
+  }
+  return 0;
+}
+
+const glm::vec4& texel(const LinearTexture& texture, const LinearTexture::Level& level, int x, int y) {
+  x = wrap(x, level.width, texture.sampler.wrap_u);
+  y = wrap(y, level.height, texture.sampler.wrap_v);
+  return level.texels[size_t(y) * size_t(level.width) + size_t(x)];
+}
+
+glm::vec4 sample_level(const LinearTexture& texture, int index, const glm::vec2& uv, scene::Filter filter) {
+  const LinearTexture::Level& level = texture.levels[size_t(index)];
+  // Non-finite uvs (degenerate triangles) read texel (0, 0) rather than overflow the index.
+  const bool finite = std::isfinite(uv.x) && std::isfinite(uv.y);
+  const float u = finite ? uv.x * float(level.width) : 0.0f, v = finite ? uv.y * float(level.height) : 0.0f;
+  if (filter == scene::Filter::Nearest) return texel(texture, level, int(std::floor(u)), int(std::floor(v)));
+  const float su = u - 0.5f, sv = v - 0.5f;
+  const float fu = std::floor(su), fv = std::floor(sv);
+  const int x0 = int(fu), y0 = int(fv);
+  const float a = su - fu, b = sv - fv;
+  const glm::vec4 top = glm::mix(texel(texture, level, x0, y0), texel(texture, level, x0 + 1, y0), a);
+  const glm::vec4 bottom = glm::mix(texel(texture, level, x0, y0 + 1), texel(texture, level, x0 + 1, y0 + 1), a);
+  return glm::mix(top, bottom, b);
+}
+
+}  // namespace
+
+LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sampler& sampler) {
+  LinearTexture out;
+  out.sampler = sampler;
+  const bool srgb = image.color_space == scene::ColorSpace::Srgb;
+  const auto& table = srgb_byte_table();
+  for (const scene::MipLevel& mip : image.mips) {
+    LinearTexture::Level level;
+    level.width = mip.width;
+    level.height = mip.height;
+    const size_t count = size_t(mip.width) * size_t(mip.height);
+    level.texels.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+      glm::vec4 c;
+      if (image.format == scene::PixelFormat::Rgba8) {
+        const uint8_t* p = mip.rgba8.data() + 4 * i;
+        for (int k = 0; k < 3; ++k) c[k] = srgb ? table[p[k]] : float(p[k]) / 255.0f;
+        c.a = float(p[3]) / 255.0f;
+      } else {
+        const float* p = mip.rgba32f.data() + 4 * i;
+        for (int k = 0; k < 3; ++k) c[k] = srgb ? srgb_to_linear(p[k]) : p[k];
+        c.a = p[3];
+      }
+      level.texels[i] = c;
+    }
+    out.levels.push_back(std::move(level));
+  }
+  if (!sampler.use_mipmaps && out.levels.size() > 1) out.levels.resize(1);
+  return out;
+}
+
+float texture_lod(const LinearTexture& texture, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
+  const glm::vec2 size(float(texture.levels[0].width), float(texture.levels[0].height));
+  const float rho = std::max(glm::length(duv_dx * size), glm::length(duv_dy * size));
+  if (!(rho > 0.0f)) return -std::numeric_limits<float>::infinity();
+  return std::log2(rho);
+}
+
+glm::vec4 sample_texture(const LinearTexture& texture, const glm::vec2& uv, float lod) {
+  const scene::Sampler& s = texture.sampler;
+  if (!(lod > 0.0f)) return sample_level(texture, 0, uv, s.mag_filter);
+  const int last = int(texture.levels.size()) - 1;
+  if (last == 0) return sample_level(texture, 0, uv, s.min_filter);
+  const float lambda = std::min(lod, float(last));
+  if (s.mip_filter == scene::Filter::Nearest) {
+    const int level = std::clamp(int(std::ceil(lambda + 0.5f)) - 1, 0, last);
+    return sample_level(texture, level, uv, s.min_filter);
+  }
+  const int low = int(std::floor(lambda));
+  const int high = std::min(low + 1, last);
+  const float t = lambda - float(low);
+  const glm::vec4 a = sample_level(texture, low, uv, s.min_filter);
+  if (t == 0.0f || high == low) return a;
+  return glm::mix(a, sample_level(texture, high, uv, s.min_filter), t);
+}
+
+}  // namespace specula::raytrace

@@ -1,0 +1,156 @@
+#include "raytrace/trace_scene.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <chrono>
+#include <cstring>
+#include <limits>
+
+namespace specula::raytrace {
+namespace {
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool same_primitive(const render::DrawItem& a, const render::DrawItem& b) {
+  return a.asset == b.asset && a.mesh == b.mesh && a.primitive == b.primitive;
+}
+
+void set_transform(RTCGeometry instance, const glm::mat4& world) {
+  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, glm::value_ptr(world));
+  rtcCommitGeometry(instance);
+}
+
+}  // namespace
+
+TraceInstance make_trace_instance(const render::DrawItem& draw) {
+  TraceInstance out;
+  out.draw = draw;
+  const glm::mat3 linear(draw.world);
+  const float det = glm::determinant(linear);
+  // A singular matrix (scale 0) flattens the object: its normals are meaningless, keep them finite.
+  out.normal_matrix = std::abs(det) > std::numeric_limits<float>::min() ? glm::transpose(glm::inverse(linear)) : glm::mat3(1.0f);
+  out.front_face_sign = det < 0.0f ? -1.0f : 1.0f;
+  out.traced = draw.asset != nullptr && draw.geometry().triangle_count() > 0;
+  return out;
+}
+
+TraceScene::TraceScene(const render::FrameData& frame, const TraceSceneOptions& options) : options_(options) {
+  build(frame);
+}
+
+TraceScene::~TraceScene() { release(); }
+
+void TraceScene::release() {
+  for (RTCGeometry g : instance_geometries_)
+    if (g != nullptr) rtcReleaseGeometry(g);
+  instance_geometries_.clear();
+  if (top_ != nullptr) rtcReleaseScene(top_);
+  top_ = nullptr;
+  for (auto& [key, scene] : bottom_levels_) rtcReleaseScene(scene);
+  bottom_levels_.clear();
+  instances_.clear();
+  triangle_count_ = 0;
+}
+
+RTCScene TraceScene::bottom_level(const render::DrawItem& draw) {
+  const PrimitiveKey key{draw.asset.get(), draw.mesh, draw.primitive};
+  if (auto it = bottom_levels_.find(key); it != bottom_levels_.end()) return it->second;
+  const scene::Primitive& p = draw.geometry();
+  RTCDevice device = device_.get();
+  RTCGeometry mesh = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               sizeof(glm::vec3), p.positions.size()));
+  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(uint32_t), p.triangle_count()));
+  check_embree(device, "rtcSetNewGeometryBuffer");
+  std::memcpy(vertices, p.positions.data(), p.positions.size() * sizeof(glm::vec3));
+  std::memcpy(indices, p.indices.data(), p.triangle_count() * 3 * sizeof(uint32_t));
+  rtcCommitGeometry(mesh);
+  RTCScene scene = rtcNewScene(device);
+  rtcAttachGeometry(scene, mesh);
+  rtcReleaseGeometry(mesh);
+  rtcCommitScene(scene);
+  check_embree(device, "building a primitive's BVH");
+  bottom_levels_.emplace(key, scene);
+  return scene;
+}
+
+void TraceScene::build(const render::FrameData& frame) {
+  RTCDevice device = device_.get();
+  top_ = rtcNewScene(device);
+  if (options_.dynamic) {
+    rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_LOW);
+  }
+  instances_.reserve(frame.draws.size());
+  instance_geometries_.assign(frame.draws.size(), nullptr);
+  for (uint32_t i = 0; i < frame.draws.size(); ++i) {
+    instances_.push_back(make_trace_instance(frame.draws[i]));
+    if (!instances_[i].traced) continue;
+    RTCGeometry instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, bottom_level(frame.draws[i]));
+    rtcSetGeometryTimeStepCount(instance, 1);
+    set_transform(instance, frame.draws[i].world);
+    rtcAttachGeometryByID(top_, instance, i);  // instance id == draw index
+    instance_geometries_[i] = instance;
+    triangle_count_ += frame.draws[i].geometry().triangle_count();
+  }
+  rtcCommitScene(top_);
+  check_embree(device, "building the top-level BVH");
+}
+
+UpdateCost TraceScene::rebuild(const render::FrameData& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  release();
+  build(frame);
+  return {.milliseconds = milliseconds_since(start), .moved_instances = uint32_t(instances_.size()), .rebuilt = true};
+}
+
+UpdateCost TraceScene::update(const render::FrameData& frame) {
+  bool same_layout = frame.draws.size() == instances_.size();
+  for (size_t i = 0; same_layout && i < instances_.size(); ++i)
+    same_layout = same_primitive(frame.draws[i], instances_[i].draw);
+  if (!same_layout) return rebuild(frame);
+
+  const auto start = std::chrono::steady_clock::now();
+  UpdateCost cost;
+  for (uint32_t i = 0; i < instances_.size(); ++i) {
+    const bool moved = frame.draws[i].world != instances_[i].draw.world;
+    instances_[i] = make_trace_instance(frame.draws[i]);  // materials may change without moving
+    if (!moved || instance_geometries_[i] == nullptr) continue;
+    set_transform(instance_geometries_[i], frame.draws[i].world);
+    ++cost.moved_instances;
+  }
+  if (cost.moved_instances > 0) rtcCommitScene(top_);
+  check_embree(device_.get(), "updating instance transforms");
+  cost.milliseconds = milliseconds_since(start);
+  return cost;
+}
+
+std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near,
+                                         float t_far) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x;
+  rh.ray.org_y = origin.y;
+  rh.ray.org_z = origin.z;
+  rh.ray.tnear = t_near;
+  rh.ray.dir_x = direction.x;
+  rh.ray.dir_y = direction.y;
+  rh.ray.dir_z = direction.z;
+  rh.ray.time = 0.0f;
+  rh.ray.tfar = t_far;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(top_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return Hit{.instance = rh.hit.instID[0], .triangle = rh.hit.primID, .u = rh.hit.u, .v = rh.hit.v, .t = rh.ray.tfar};
+}
+
+}  // namespace specula::raytrace

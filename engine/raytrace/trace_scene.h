@@ -1,0 +1,91 @@
+#pragma once
+// The Embree scene of one extracted frame (render/frame_data.h): one triangle geometry (its own
+// bottom-level BVH) per distinct glTF primitive, and one instance of it per DrawItem carrying the
+// item's world matrix. Instance i of the top-level scene is draws[i], so a hit names its DrawItem.
+//
+// When objects move, update() writes the new transforms into the instances and recommits the
+// top-level scene only: the per-primitive BVHs are never touched (Embree's REFIT quality applies to
+// vertex-buffer changes, which instancing avoids). rebuild() starts from scratch. Both report
+// their cost; `specula bench-trace` charts them.
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <vector>
+
+#include "raytrace/embree_device.h"
+#include "render/frame_data.h"
+
+namespace specula::raytrace {
+
+struct TraceSceneOptions {
+  // Top-level BVH for scenes whose objects move every frame: RTC_SCENE_FLAG_DYNAMIC with
+  // RTC_BUILD_QUALITY_LOW commits faster and traces a little slower.
+  bool dynamic = false;
+};
+
+// A DrawItem as the tracer shades it, with the matrices derived once.
+struct TraceInstance {
+  render::DrawItem draw;
+  glm::mat3 normal_matrix{1.0f};  // inverse transpose of the world matrix's upper 3x3
+  float front_face_sign = 1.0f;   // -1 when det(world) < 0: glTF then makes clockwise triangles front faces
+  bool traced = false;            // false for primitives without triangles (no Embree instance)
+};
+
+struct Hit {
+  uint32_t instance = 0;   // index into FrameData::draws
+  uint32_t triangle = 0;   // triangle index within the primitive
+  float u = 0, v = 0;      // Embree barycentrics: p = (1-u-v) p0 + u p1 + v p2
+  float t = 0;             // ray parameter (world units when the direction is unit length)
+};
+
+struct UpdateCost {
+  double milliseconds = 0;
+  uint32_t moved_instances = 0;
+  bool rebuilt = false;  // true when update() had to fall back to a rebuild
+};
+
+class TraceScene {
+ public:
+  explicit TraceScene(const render::FrameData& frame, const TraceSceneOptions& options = {});
+  ~TraceScene();
+  TraceScene(const TraceScene&) = delete;
+  TraceScene& operator=(const TraceScene&) = delete;
+
+  // Moves the instances to `frame`'s world matrices. The frame must draw the same primitives in the
+  // same order (the same entities, animated); otherwise this rebuilds and says so.
+  UpdateCost update(const render::FrameData& frame);
+  // Throws everything away and builds `frame` from scratch (bottom-level BVHs included).
+  UpdateCost rebuild(const render::FrameData& frame);
+
+  // Closest hit along origin + t * direction for t in [t_near, t_far]; direction need not be unit.
+  std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near, float t_far) const;
+
+  const TraceInstance& instance(uint32_t index) const { return instances_[index]; }
+  size_t instance_count() const { return instances_.size(); }
+  size_t distinct_primitive_count() const { return bottom_levels_.size(); }
+  uint64_t triangle_count() const { return triangle_count_; }  // over all instances
+  RTCScene top_level() const { return top_; }
+
+ private:
+  using PrimitiveKey = std::tuple<const scene::ImportedScene*, uint32_t, uint32_t>;
+  void build(const render::FrameData& frame);
+  void release();
+  RTCScene bottom_level(const render::DrawItem& draw);
+
+  EmbreeDevice device_;
+  TraceSceneOptions options_;
+  RTCScene top_ = nullptr;
+  std::map<PrimitiveKey, RTCScene> bottom_levels_;
+  std::vector<TraceInstance> instances_;
+  std::vector<RTCGeometry> instance_geometries_;  // parallel to instances_; nullptr when untraced
+  uint64_t triangle_count_ = 0;
+};
+
+// The matrices of TraceInstance for a world matrix.
+TraceInstance make_trace_instance(const render::DrawItem& draw);
+
+}  // namespace specula::raytrace

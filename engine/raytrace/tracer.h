@@ -1,0 +1,49 @@
+#pragma once
+// Radiance along a ray: the closest hit shaded by the shading model (lambert.h) with its inputs
+// from surface_hit.h; reflective materials mix in the true mirror reflection, traced recursively up
+// to max_depth bounces; rays that leave the scene read the environment.
+//
+// Faces the rasterizer would not draw are passed through: back faces of single-sided materials
+// (glTF back-face culling) and alpha-mask texels below the cutoff. Blend is drawn as opaque.
+#include <glm/glm.hpp>
+
+#include <span>
+
+#include "raytrace/environment_radiance.h"
+#include "raytrace/ray_footprint.h"
+#include "raytrace/texture_cache.h"
+#include "raytrace/trace_scene.h"
+
+namespace specula::raytrace {
+
+struct TraceSettings {
+  // Mirror bounces traced per path; a mirror hit with no bounce left reads the environment in
+  // the mirrored direction instead (what a probe-less mirror shows). 0: mirrors only show it.
+  int max_depth = 4;
+};
+
+// Skipped surfaces per ray before it counts as escaped: enough for any sane stack of culled faces,
+// and a bound that keeps a ray between two coincident culled faces from looping.
+inline constexpr int kMaxPassThrough = 64;
+
+class Tracer {
+ public:
+  Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
+         std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings);
+
+  // Linear radiance arriving at ray.origin from ray.direction (unit); hits outside
+  // [t_near, t_far] are ignored (beyond t_far the environment shows, as behind a far plane).
+  glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth = 0) const;
+
+  const TraceScene& scene() const { return scene_; }
+
+ private:
+  const TraceScene& scene_;
+  const TextureCache& textures_;
+  const EnvironmentRadiance& environment_;
+  std::span<const render::LightData> lights_;
+  glm::vec3 scene_ambient_{0.0f};
+  TraceSettings settings_;
+};
+
+}  // namespace specula::raytrace

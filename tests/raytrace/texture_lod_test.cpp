@@ -1,0 +1,99 @@
+// Texture sampling and the LOD rule (texture_sampler.h, ray_footprint.h) against values worked out
+// by hand: a mip chain whose level k is the constant k/8 makes the sampled value read back lambda.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "raytrace/frame_tracer.h"
+#include "raytrace/texture_sampler.h"
+#include "raytrace/trace_image.h"
+#include "render/shading_model.h"
+#include "test_scenes.h"
+
+namespace specula::raytrace {
+namespace {
+
+// A linear RGBA8 image of size x size whose level k holds the byte 32 k everywhere.
+scene::ImportedImage level_coded_image(int size) {
+  scene::ImportedImage image;
+  image.color_space = scene::ColorSpace::Linear;
+  for (int s = size, k = 0; s >= 1; s /= 2, ++k) {
+    scene::MipLevel level;
+    level.width = level.height = s;
+    level.rgba8.assign(size_t(s) * size_t(s) * 4, uint8_t(32 * k));
+    image.mips.push_back(std::move(level));
+  }
+  return image;
+}
+
+TEST(RaytraceTextureLod, LambdaIsLog2OfTheLongerScaledDerivative) {
+  const LinearTexture t = decode_texture(level_coded_image(64), {});
+  EXPECT_FLOAT_EQ(texture_lod(t, {1.0f / 64, 0}, {0, 1.0f / 64}), 0.0f);
+  EXPECT_FLOAT_EQ(texture_lod(t, {4.0f / 64, 0}, {0, 1.0f / 64}), 2.0f);
+  EXPECT_FLOAT_EQ(texture_lod(t, {3.0f / 64, 4.0f / 64}, {0, 1.0f / 64}), std::log2(5.0f));
+  EXPECT_EQ(texture_lod(t, {0, 0}, {0, 0}), -std::numeric_limits<float>::infinity());
+}
+
+TEST(RaytraceTextureLod, LinearMipFilterBlendsNeighbouringLevelsAndClampsToTheChain) {
+  const LinearTexture t = decode_texture(level_coded_image(64), {});
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.7f}, -2.0f).r, 0.0f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.7f}, 1.0f).r, 32.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.7f}, 2.25f).r, 2.25f * 32.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.7f}, 40.0f).r, 6.0f * 32.0f / 255.0f, 1e-6f);  // 7 levels: 0..6
+}
+
+// A 2x1 image without mips: texel 0 black, texel 1 with the given channels.
+scene::ImportedImage two_texel_image(scene::ColorSpace space, uint8_t r, uint8_t g, uint8_t b) {
+  scene::ImportedImage image;
+  image.color_space = space;
+  scene::MipLevel level;
+  level.width = 2;
+  level.height = 1;
+  level.rgba8 = {0, 0, 0, 255, r, g, b, 255};
+  image.mips.push_back(level);
+  return image;
+}
+
+TEST(RaytraceTextureLod, BilinearWeightsAndWrapModesFollowVulkan) {
+  const scene::ImportedImage image = two_texel_image(scene::ColorSpace::Linear, 255, 0, 0);  // red: 0, 1
+  scene::Sampler repeat;
+  const LinearTexture r = decode_texture(image, repeat);
+  EXPECT_NEAR(sample_texture(r, {0.25f, 0.5f}, 0.0f).r, 0.0f, 1e-6f);   // texel 0's centre
+  EXPECT_NEAR(sample_texture(r, {0.5f, 0.5f}, 0.0f).r, 0.5f, 1e-6f);    // between the centres
+  EXPECT_NEAR(sample_texture(r, {0.0f, 0.5f}, 0.0f).r, 0.5f, 1e-6f);    // wraps to texel 1
+  scene::Sampler clamp;
+  clamp.wrap_u = scene::Wrap::ClampToEdge;
+  EXPECT_NEAR(sample_texture(decode_texture(image, clamp), {0.0f, 0.5f}, 0.0f).r, 0.0f, 1e-6f);
+  scene::Sampler mirror;
+  mirror.wrap_u = scene::Wrap::MirroredRepeat;
+  EXPECT_NEAR(sample_texture(decode_texture(image, mirror), {1.25f, 0.5f}, 0.0f).r, 1.0f, 1e-6f);  // mirrored: texel 1
+  scene::Sampler nearest;
+  nearest.mag_filter = scene::Filter::Nearest;
+  EXPECT_NEAR(sample_texture(decode_texture(image, nearest), {0.49f, 0.5f}, 0.0f).r, 0.0f, 1e-6f);
+}
+
+TEST(RaytraceTextureLod, SrgbTexelsAreDecodedBeforeFiltering) {
+  const scene::ImportedImage image = two_texel_image(scene::ColorSpace::Srgb, 255, 255, 255);
+  EXPECT_NEAR(sample_texture(decode_texture(image, {}), {0.5f, 0.5f}, 0.0f).g, 0.5f, 1e-6f);  // not srgb_to_linear(0.5)
+}
+
+// A fronto-parallel textured quad: uv is affine in screen space there, so the quad footprint gives
+// the exact texels-per-pixel ratio. 90 degree fov at distance 1 and 64 rows: a pixel is 1/32 m;
+// the 2 m quad carries `size` texels across, so lambda = log2(size / 64).
+TEST(RaytraceTextureLod, CameraFootprintOnAFrontoParallelQuadGivesTheTexelsPerPixelRatio) {
+  for (auto [size, lambda] : {std::pair{64, 0.0f}, {128, 1.0f}, {256, 2.0f}, {512, 3.0f}}) {
+    auto asset = test::asset_from_mesh(test::make_quad(1.0f));
+    asset->images.push_back(level_coded_image(size));
+    asset->textures.push_back({.image = 0});
+    render::FrameData frame;
+    frame.draws.push_back(test::draw_of(asset, glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}), {1, 1, 1}));
+    frame.draws[0].material.base_color_texture.texture = 0;
+    frame.camera = test::look_at_camera({0, 0, 1}, {0, 0, 0}, 64, 64, 90.0f);
+    const Image image = trace_image(FrameTracer(frame));
+    const float expected = render::kAmbient * std::max(lambda, 0.0f) * 32.0f / 255.0f;
+    for (auto [x, y] : {std::pair{31, 31}, {32, 32}, {10, 50}}) EXPECT_NEAR(image.at(x, y)[0], expected, 1e-5f) << size;
+  }
+}
+
+}  // namespace
+}  // namespace specula::raytrace
