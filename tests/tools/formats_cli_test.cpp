@@ -1,0 +1,61 @@
+// `specula formats --json` must describe exactly what the device lets Device::create_texture do:
+// every format it calls sampled can be created as a sampled texture, every format it calls
+// unsupported is refused with UnsupportedFormat. On lavapipe, DESIGN.md §4's measured facts hold:
+// BC1-BC7 sample, ETC2 and ASTC are absent.
+#include <nlohmann/json.hpp>
+
+#include "gpu/gpu_test_fixture.h"
+#include "run_specula.h"
+
+namespace specula::gpu::testing {
+namespace {
+
+class FormatsCliTest : public GpuTest {};
+
+TEST_F(FormatsCliTest, TableMatchesWhatTheDeviceAccepts) {
+  const auto run = specula::testing::run_specula("formats --json");
+  ASSERT_EQ(run.exit_code, 0);
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j.at("adapter").get<std::string>(), adapter_.info().name);
+  int checked = 0;
+  for (const auto& row : j.at("formats")) {
+    const auto format = parse_format(row.at("format").get<std::string>());
+    ASSERT_TRUE(format) << row.dump();
+    const FormatInfo& f = format_info(*format);
+    const Extent3d size{f.block_width * 2, f.block_height * 2, 1};
+    if (row.at("sampled").get<bool>()) {
+      EXPECT_NO_THROW(device.create_texture({.label = f.name.data(), .size = size, .format = *format,
+                                             .usage = TextureUsage::TextureBinding}))
+          << f.name;
+    } else if (!row.at("supported").get<bool>()) {
+      try {
+        device.create_texture({.label = f.name.data(), .size = size, .format = *format, .usage = TextureUsage::TextureBinding});
+        ADD_FAILURE() << f.name << " was created although the table says unsupported";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::UnsupportedFormat) << e.what();
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+}
+
+TEST_F(FormatsCliTest, LavapipeSamplesBcButNotEtc2OrAstc) {
+  if (adapter_.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "lavapipe-specific facts";
+  const auto j = nlohmann::json::parse(specula::testing::run_specula("formats --json").out);
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : j.at("formats")) rows[row.at("format").get<std::string>()] = row;
+  for (const char* bc : {"bc1-rgba-unorm", "bc2-rgba-unorm", "bc3-rgba-unorm", "bc4-r-unorm", "bc5-rg-unorm",
+                         "bc6h-rgb-ufloat", "bc7-rgba-unorm"}) {
+    ASSERT_TRUE(rows.count(bc)) << bc;
+    EXPECT_TRUE(rows[bc].at("sampled").get<bool>()) << bc;
+    EXPECT_TRUE(rows[bc].at("filterable").get<bool>()) << bc;
+  }
+  for (const char* absent : {"etc2-rgb8unorm", "astc-4x4-unorm"}) {
+    ASSERT_TRUE(rows.count(absent)) << absent;  // compressed formats are listed even when absent
+    EXPECT_FALSE(rows[absent].at("supported").get<bool>()) << absent;
+  }
+}
+
+}  // namespace
+}  // namespace specula::gpu::testing
