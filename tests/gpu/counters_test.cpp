@@ -131,3 +131,35 @@ TEST_F(LifetimeTest, LayoutsResolveAtSubmitAndInFlightResourcesStayAlive) {
 
 }  // namespace
 }  // namespace specula::gpu::testing
+
+namespace specula::gpu::testing {
+namespace {
+
+class QueueTest : public GpuTest {};
+
+TEST_F(QueueTest, WorkDoneCallbackRunsOnceTheWorkIsDoneAndTimestampsAdvance) {
+  Buffer a = device.create_buffer({.label = "a", .size = 1 << 20, .usage = BufferUsage::CopySrc | BufferUsage::CopyDst});
+  Buffer b = device.create_buffer({.label = "b", .size = 1 << 20, .usage = BufferUsage::CopySrc | BufferUsage::CopyDst});
+  QuerySet stamps = device.create_query_set({.label = "stamps", .count = 2});
+  CommandEncoder enc = device.create_command_encoder({.label = "copy"});
+  enc.write_timestamp(stamps, 0);
+  enc.copy_buffer_to_buffer(a, 0, b, 0, 1 << 20);
+  enc.write_timestamp(stamps, 1);
+  queue.submit(enc.finish());
+  int calls = 0;
+  queue.on_submitted_work_done([&] { ++calls; });
+  device.poll(true);
+  EXPECT_EQ(calls, 1);
+  device.poll(true);
+  EXPECT_EQ(calls, 1);  // once only
+  const std::vector<uint64_t> ns = stamps.read_timestamps_ns();
+  ASSERT_EQ(ns.size(), 2u);
+  EXPECT_GT(ns[0], 0u);
+  EXPECT_GE(ns[1], ns[0]);
+  // With nothing in flight the callback runs at once.
+  queue.on_submitted_work_done([&] { ++calls; });
+  EXPECT_EQ(calls, 2);
+}
+
+}  // namespace
+}  // namespace specula::gpu::testing
