@@ -22,6 +22,9 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
     if (!s.finished) throw Error(ErrorKind::InvalidState, "Queue", d->label, fmt::format("submit of '{}' before finish()", s.label));
     if (s.submitted) throw Error(ErrorKind::InvalidState, "Queue", d->label, fmt::format("'{}' was already submitted", s.label));
   }
+  // Release what finished submissions retained (and run their callbacks) so that a frame loop
+  // that never calls Device::poll does not accumulate them.
+  d->poll(false);
   std::lock_guard lock(d->mutex);
   for (const CommandBuffer& cb : command_buffers) {
     auto& s = *cb.state();

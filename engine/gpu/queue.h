@@ -37,7 +37,8 @@ class Queue {
   void write_texture(const ImageCopyTexture& dst, std::span<const std::byte> data, const TextureDataLayout& layout,
                      Extent3d size);
 
-  // Runs `callback` from Device::poll once all work submitted so far is done.
+  // Runs `callback` once all work submitted so far is done, from Device::poll or the next
+  // submit (immediately when nothing is in flight).
   void on_submitted_work_done(std::function<void()> callback);
   void wait_idle();
 
