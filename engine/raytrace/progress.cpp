@@ -15,8 +15,11 @@ void Progress::advance(uint64_t units) {
   const uint64_t before = done_.fetch_add(units, std::memory_order_relaxed);
   if (!enabled_) return;
   const uint64_t step_before = before * kSteps / total_, step_after = (before + units) * kSteps / total_;
-  if (step_after > step_before && step_after < kSteps)
-    std::fprintf(stderr, "%s: %d%%\n", label_.c_str(), int(step_after * 100 / kSteps));
+  if (step_after == step_before || step_after >= kSteps) return;
+  const std::lock_guard lock(print_mutex_);
+  if (step_after <= printed_step_) return;  // a later step was printed first
+  printed_step_ = step_after;
+  std::fprintf(stderr, "%s: %d%%\n", label_.c_str(), int(step_after * 100 / kSteps));
 }
 
 void Progress::finish() {

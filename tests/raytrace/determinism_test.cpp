@@ -4,12 +4,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "raytrace/bake_all.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/trace_image.h"
+#include "cli_support.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
@@ -42,10 +41,6 @@ bool same_pixels(const Image& a, const Image& b) {
          std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)) == 0;
 }
 
-std::string bytes_of(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 TEST(RaytraceDeterminism, TraceGivesTheSameBytesOnOneAndTwoThreads) {
   const FrameTracer tracer(busy_frame(), EnvironmentRadiance(test::gradient_envmap(32), 1.0f));
@@ -88,7 +83,7 @@ TEST(RaytraceDeterminism, ThreeShardsWriteTheSameFilesAsOneUnshardedBake) {
   ASSERT_EQ(sharded.size(), 4u);
   ASSERT_EQ(whole.size(), 4u);
   for (const auto& f : whole) {
-    const std::string a = bytes_of(f), b = bytes_of(root / "sharded" / f.filename());
+    const std::string a = test::exr_bytes_without_timestamp(f), b = test::exr_bytes_without_timestamp(root / "sharded" / f.filename());
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, b) << f.filename();
   }

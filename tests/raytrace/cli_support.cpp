@@ -1,0 +1,78 @@
+#include "cli_support.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace specula::raytrace::test {
+
+RunResult run_specula(const std::vector<std::string>& args) {
+  std::string command = std::string(SPECULA_BINARY_DIR) + "/specula";
+  for (const std::string& a : args) command += " '" + a + "'";
+  command += " 2>&1";
+  RunResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+std::filesystem::path fresh_directory(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("specula_raytrace_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::filesystem::path scene_variant(const std::string& name, const std::filesystem::path& directory, bool diffuse,
+                                    int extra_probes) {
+  const std::filesystem::path scenes = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes";
+  std::ifstream in(scenes / (name + ".json"));
+  nlohmann::json scene = nlohmann::json::parse(in);
+  for (auto& kind : scene["assets"].items())
+    for (auto& asset : kind.value().items()) {
+      const std::filesystem::path p = asset.value().get<std::string>();
+      if (p.is_relative()) asset.value() = (scenes / p).lexically_normal().string();
+    }
+  for (auto& entity : scene["entities"])
+    if (diffuse && entity.contains("material_override")) entity["material_override"].erase("reflective");
+  for (int i = 0; i < extra_probes; ++i)
+    scene["entities"].push_back({{"name", "probe_" + std::to_string(i)},
+                                 {"transform", {{"translation", {-1.0 + 0.6 * i, 1.0 + 0.2 * i, 0.5 - 0.3 * i}}}},
+                                 {"probe", {{"mapping", i % 2 == 0 ? "cube" : "octahedral"}, {"size", 8}}}});
+  const std::filesystem::path out = directory / (name + (diffuse ? "-diffuse" : "") + ".json");
+  std::ofstream(out) << scene.dump(2);
+  return out;
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string exr_bytes_without_timestamp(const std::filesystem::path& path) {
+  std::string bytes = file_bytes(path);
+  static const std::string kAttribute("capDate\0string\0", 15);
+  // One per header: multi-part files (cube faces) carry one in each part.
+  for (size_t at = bytes.find(kAttribute); at != std::string::npos; at = bytes.find(kAttribute, at + 1)) {
+    const size_t size_at = at + kAttribute.size();
+    if (size_at + 4 > bytes.size()) break;
+    const uint32_t length = uint32_t(uint8_t(bytes[size_at])) | uint32_t(uint8_t(bytes[size_at + 1])) << 8 |
+                            uint32_t(uint8_t(bytes[size_at + 2])) << 16 | uint32_t(uint8_t(bytes[size_at + 3])) << 24;
+    for (size_t i = size_at + 4; i < std::min(bytes.size(), size_at + 4 + length); ++i) bytes[i] = '#';
+  }
+  return bytes;
+}
+
+}  // namespace specula::raytrace::test

@@ -1,0 +1,94 @@
+// The commands end to end through the specula binary: thread-count determinism, shards against an
+// unsharded bake, SIGINT leaving no file behind.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli_support.h"
+
+extern char** environ;
+
+namespace specula::raytrace {
+namespace {
+
+TEST(RaytraceCli, TraceWritesTheSameBytesOnOneAndTwoThreads) {
+  const auto dir = test::fresh_directory("cli_threads");
+  const auto scene = test::scene_variant("cornell-mirror", dir, false);
+  for (const char* threads : {"1", "2"}) {
+    const auto r = test::run_specula({"trace", scene.string(), "-o", (dir / (std::string(threads) + ".exr")).string(),
+                                      "--width", "64", "--height", "36", "--spp", "2", "--threads", threads});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("trace: 100%"), std::string::npos) << "progress on stderr";
+  }
+  EXPECT_EQ(test::exr_bytes_without_timestamp(dir / "1.exr"), test::exr_bytes_without_timestamp(dir / "2.exr"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RaytraceCli, ThreeShardsOfBakeAllEqualOneUnshardedBakeByteForByte) {
+  const auto dir = test::fresh_directory("cli_shards");
+  const auto scene = test::scene_variant("cornell-mirror", dir, false, 4);  // 5 probes
+  for (int i = 0; i < 3; ++i) {
+    const auto r = test::run_specula({"bake", scene.string(), "--all", "--out", (dir / "sharded").string(), "--shard",
+                                      std::to_string(i) + "/3", "--size", "8", "--threads", i == 1 ? "1" : "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto r = test::run_specula({"bake", scene.string(), "--all", "--out", (dir / "whole").string(), "--size", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "whole")) {
+    ++files;
+    const std::string whole = test::exr_bytes_without_timestamp(entry.path());
+    EXPECT_FALSE(whole.empty());
+    EXPECT_EQ(whole, test::exr_bytes_without_timestamp(dir / "sharded" / entry.path().filename())) << entry.path().filename();
+  }
+  EXPECT_EQ(files, 5);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "sharded"), {}), 5);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RaytraceCli, BadShardAndUnknownProbeAreInputErrors) {
+  const auto dir = test::fresh_directory("cli_errors");
+  const auto scene = test::scene_variant("cornell-mirror", dir, false);
+  auto r = test::run_specula({"bake", scene.string(), "--all", "--out", dir.string(), "--shard", "3/3"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("0..2"), std::string::npos) << r.output;
+  r = test::run_specula({"bake", scene.string(), "--probe", "nope", "-o", (dir / "p.exr").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("room_probe"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RaytraceCli, SigintStopsATraceWithoutLeavingAFile) {
+  const auto dir = test::fresh_directory("cli_sigint");
+  const auto scene = test::scene_variant("cornell-mirror", dir, false);
+  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
+  const std::string out = (dir / "ref.exr").string();
+  // Big enough to take many seconds, so the signal lands while it traces.
+  std::vector<std::string> args = {binary, "trace", scene.string(), "-o", out, "--width", "1920", "--height", "1080",
+                                   "--spp", "64", "--threads", "1"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Nothing else either: no temporary file of an interrupted write.
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().extension(), ".json") << entry.path();
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace specula::raytrace

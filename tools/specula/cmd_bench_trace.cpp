@@ -1,0 +1,121 @@
+// specula bench-trace SCENE.json --json: Embree throughput raw and through the bake, on 1 and 2
+// threads, BVH update costs, and a 6x128^2 cube probe traced (docs/commands/bench-trace.md).
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "command_registry.h"
+#include "raytrace/bake_all.h"
+#include "raytrace/frame_source.h"
+#include "raytrace/frame_tracer.h"
+#include "raytrace/throughput.h"
+
+namespace {
+
+namespace rt = specula::raytrace;
+
+struct BenchTraceArgs {
+  std::string scene;
+  bool json = false;
+  uint64_t frame = 0;
+  int size = 128;
+  double seconds = 0.5;
+};
+
+// The cube the issue compares with the rasterizer: 6 faces of 128^2.
+constexpr int kCubeFaceSize = 128;
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run_bench_trace(const BenchTraceArgs& a) {
+  rt::SceneFrames frames(a.scene);
+  const specula::render::FrameData frame = frames.frame({.frame = a.frame});
+  auto start = std::chrono::steady_clock::now();
+  const rt::FrameTracer tracer(frame);
+  const double build_ms = ms_since(start);  // BVHs, textures and environment
+
+  // Where the probe rays start: the first probe by name, else the camera.
+  rt::ProbePlacement at{.centre = frame.camera.position, .near = frame.camera.lens.near, .far = frame.camera.lens.far};
+  std::string origin = "camera";
+  if (!frame.probes.empty()) {
+    const size_t first = rt::probes_of_shard(frame.probes, {0, 1}).front();
+    at = rt::placement_of(frame.probes[first]);
+    origin = "probe " + frame.probes[first].name;
+  }
+  const auto mapping = specula::envmap::Mapping::Cube;
+  const auto rays = rt::probe_texel_rays(at, mapping, a.size);
+  nlohmann::json out;
+  out["scene"] = a.scene;
+  out["origin"] = origin;
+  out["triangles"] = tracer.scene().triangle_count();
+  out["instances"] = tracer.scene().instance_count();
+  out["distinct_primitives"] = tracer.scene().distinct_primitive_count();
+  out["rays_per_pass"] = rays.size();
+  out["build_ms"] = build_ms;
+  for (int threads : {1, 2}) {
+    const rt::Throughput raw = rt::raw_intersect_throughput(tracer.scene(), rays, at.near, at.far, threads, a.seconds);
+    const rt::Throughput bake = rt::bake_throughput(
+        tracer.tracer(), at, {.mapping = mapping, .size = a.size, .spp = 1, .threads = threads}, a.seconds);
+    out[fmt::format("raw_mrays_{}t", threads)] = raw.mrays_per_second;
+    out[fmt::format("bake_mrays_{}t", threads)] = bake.mrays_per_second;
+    out[fmt::format("hit_fraction_{}t", threads)] = double(raw.hits) / double(raw.rays);
+  }
+  const double raw1 = out["raw_mrays_1t"], raw2 = out["raw_mrays_2t"];
+  const double bake1 = out["bake_mrays_1t"], bake2 = out["bake_mrays_2t"];
+  out["bake_over_raw_1t"] = bake1 / raw1;
+  out["bake_over_raw_2t"] = bake2 / raw2;
+  out["raw_scaling_1_to_2t"] = raw2 / raw1;
+  out["bake_scaling_1_to_2t"] = bake2 / bake1;
+  out["goal_bake_ge_80pct_raw"] = bake1 / raw1 >= 0.8 && bake2 / raw2 >= 0.8;
+  out["goal_scaling_ge_1_7"] = bake2 / bake1 >= 1.7;
+
+  // One 6x128^2 cube probe, shaded, on every hardware thread: best of three.
+  double trace_cube_ms = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    start = std::chrono::steady_clock::now();
+    const auto cube = rt::bake_probe(tracer.tracer(), at, {.mapping = mapping, .size = kCubeFaceSize});
+    trace_cube_ms = std::min(trace_cube_ms, ms_since(start));
+  }
+  out["trace_cube_ms"] = trace_cube_ms;
+  out["raster_cube_ms"] = nullptr;
+  out["raster_cube_note"] = "the forward renderer has no probe (cube) pass yet; the probe issue adds it";
+
+  // BVH costs when objects move: the next frame's transforms written in place (top level
+  // recommitted), against a rebuild from scratch.
+  rt::TraceScene moving(frame);
+  const specula::render::FrameData next = frames.frame({.frame = a.frame + 1});
+  const rt::UpdateCost update = moving.update(next);
+  out["update_ms"] = update.milliseconds;
+  out["update_rebuilt"] = update.rebuilt;
+  out["update_moved_instances"] = update.moved_instances;
+  out["rebuild_ms"] = moving.rebuild(next).milliseconds;
+  rt::TraceScene dynamic(frame, {.dynamic = true});
+  out["update_dynamic_ms"] = dynamic.update(next).milliseconds;
+
+  if (a.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    for (const auto& [key, value] : out.items()) std::printf("%-26s %s\n", key.c_str(), value.dump().c_str());
+  }
+  return 0;
+}
+
+const specula::cli::SpeculaCommand kBenchTrace([](CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("bench-trace", "Measure Embree throughput raw and through the bake (1 and 2 threads)");
+  auto a = std::make_shared<BenchTraceArgs>();
+  cmd->add_option("SCENE", a->scene, "Scene file (scenes/*.json)")->required();
+  cmd->add_flag("--json", a->json, "Print one JSON object");
+  cmd->add_option("--frame", a->frame, "Frame index")->capture_default_str();
+  cmd->add_option("--size", a->size, "Cube face size of the measured rays")->check(CLI::Range(4, 4096))->capture_default_str();
+  cmd->add_option("--seconds", a->seconds, "Minimum time per measurement")->check(CLI::Range(0.01, 60.0))->capture_default_str();
+  cmd->callback([a, &exit_code] { exit_code = run_bench_trace(*a); });
+});
+
+}  // namespace
