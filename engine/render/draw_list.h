@@ -1,0 +1,31 @@
+#pragma once
+// The draw list: every draw of a frame as (sort key, what to draw). The renderer fills it in
+// scene order (queue), sorts it (sort) and walks it (render), applying only the state that
+// changed since the previous draw.
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "render/sort_key.h"
+
+namespace specula::render {
+
+enum class SortMode {
+  None,   // scene order: the order draws were added
+  State,  // ascending sort key: pass, pipeline, material, front to back (sort_key.h)
+};
+
+// "none" / "state"; throws std::invalid_argument for anything else.
+SortMode parse_sort_mode(std::string_view text);
+std::string_view to_string(SortMode mode);
+
+struct DrawCommand {
+  uint64_t key = 0;
+  uint32_t item = 0;  // index into FrameData::draws, or kBackgroundItem
+  static constexpr uint32_t kBackgroundItem = 0xFFFFFFFFu;
+};
+
+// Stable, so equal keys keep scene order and the result is deterministic.
+void sort_draw_list(std::vector<DrawCommand>& commands, SortMode mode);
+
+}  // namespace specula::render

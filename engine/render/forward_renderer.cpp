@@ -1,0 +1,235 @@
+#include "render/forward_renderer.h"
+
+#include <chrono>
+#include <map>
+#include <optional>
+
+#include "gpu/render_pass.h"
+#include "render/environment_texture.h"
+#include "render/frame_uniforms.h"
+#include "render/frustum.h"
+#include "render/gpu_assets.h"
+#include "render/material_cache.h"
+
+namespace specula::render {
+namespace {
+
+using namespace specula::gpu;
+using Clock = std::chrono::steady_clock;
+
+constexpr TextureFormat kColorFormat = TextureFormat::RGBA8UnormSrgb;
+constexpr TextureFormat kDepthFormat = TextureFormat::Depth32Float;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct ObjectPush {
+  glm::mat4 model;
+};
+
+}  // namespace
+
+struct ForwardRenderer::Resources {
+  const Device& device;
+  Queue& queue;
+  BindGroupLayout frame_layout, material_layout;
+  RenderPipeline lit, reflective, background;
+  Buffer frame_buffer;
+  GpuAssets assets;
+  MaterialCache materials;
+  std::map<std::pair<std::string, int>, EnvironmentTexture> environments;  // by path and mapping
+  EnvironmentTexture no_environment;
+  std::optional<std::pair<std::string, int>> bound_environment;
+  BindGroup frame_group;
+  Texture color, depth;
+  std::vector<DrawCommand> commands;  // reused across frames
+
+  Resources(const Device& d, Queue& q, BindGroupLayout frame_l, BindGroupLayout material_l)
+      : device(d), queue(q), frame_layout(std::move(frame_l)), material_layout(std::move(material_l)),
+        assets(d, q), materials(d, q, material_layout), no_environment(black_environment(d, q)) {}
+
+  void prepare_targets(uint32_t width, uint32_t height);
+  void prepare_frame_group(const FrameData& frame, const std::string& where);
+  void queue_draws(const FrameData& frame, const RenderOptions& options, FrameStats& stats);
+  void record(RenderPass& pass, const FrameData& frame, FrameStats& stats);
+  const RenderPipeline& pipeline(uint32_t id) const {
+    return id == uint32_t(ForwardPipeline::Lit) ? lit : id == uint32_t(ForwardPipeline::Reflective) ? reflective : background;
+  }
+};
+
+ForwardRenderer::~ForwardRenderer() = default;
+
+ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) {
+  const ShaderStage vf = ShaderStage::Vertex | ShaderStage::Fragment;
+  BindGroupLayout frame_layout = device.create_bind_group_layout(
+      {.label = "forward frame",
+       .entries = {{0, vf, BufferBindingLayout{.min_binding_size = sizeof(FrameUniforms)}},
+                   {1, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {2, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+  BindGroupLayout material_layout = device.create_bind_group_layout(
+      {.label = "forward material",
+       .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(MaterialUniforms)}},
+                   {1, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {2, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+  r_ = std::make_unique<Resources>(device, queue, frame_layout, material_layout);
+
+  PipelineLayout surface_layout = device.create_pipeline_layout(
+      {.label = "forward surface", .bind_group_layouts = {frame_layout, material_layout},
+       .push_constant_ranges = {{ShaderStage::Vertex, 0, sizeof(ObjectPush)}}});
+  PipelineLayout background_layout =
+      device.create_pipeline_layout({.label = "forward background", .bind_group_layouts = {frame_layout}});
+  auto module = [&](ShaderStage stage, const char* path, std::vector<std::pair<std::string, std::string>> defines = {}) {
+    return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
+  };
+  const ShaderModule mesh_vs = module(ShaderStage::Vertex, "forward/mesh.vert");
+  const VertexBufferLayout vertex_layout{.array_stride = sizeof(ForwardVertex),
+                                         .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
+                                                        {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
+                                                        {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+  auto surface = [&](const char* label, ShaderModule fragment) {
+    return device.create_render_pipeline(
+        {.label = label, .layout = surface_layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},
+         .fragment = FragmentState{.module = std::move(fragment), .targets = {{.format = kColorFormat}}},
+         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less}});
+  };
+  r_->lit = surface("forward lit", module(ShaderStage::Fragment, "forward/lit.frag"));
+  r_->reflective = surface("forward reflective", module(ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}));
+  r_->background = device.create_render_pipeline(
+      {.label = "forward background", .layout = background_layout,
+       .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
+       .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag"), .targets = {{.format = kColorFormat}}},
+       .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
+                                          .depth_compare = CompareFunction::LessEqual}});
+  r_->frame_buffer = device.create_buffer(
+      {.label = "forward frame uniforms", .size = sizeof(FrameUniforms), .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+}
+
+void ForwardRenderer::Resources::prepare_targets(uint32_t width, uint32_t height) {
+  if (color && color.width() == width && color.height() == height) return;
+  color = device.create_texture({.label = "forward colour", .size = {width, height}, .format = kColorFormat,
+                                 .usage = TextureUsage::RenderAttachment | TextureUsage::CopySrc});
+  depth = device.create_texture({.label = "forward depth", .size = {width, height}, .format = kDepthFormat,
+                                 .usage = TextureUsage::RenderAttachment});
+}
+
+void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, const std::string& where) {
+  const FrameUniforms u = pack_frame_uniforms(frame, where);
+  queue.write_buffer(frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
+  std::optional<std::pair<std::string, int>> env_key;
+  if (frame.environment) env_key = std::pair{frame.environment->image_path.string(), int(frame.environment->mapping)};
+  if (frame_group && env_key == bound_environment) return;
+  const EnvironmentTexture* env = &no_environment;
+  if (env_key) {
+    auto it = environments.find(*env_key);
+    if (it == environments.end())
+      it = environments.emplace(*env_key, load_environment_texture(device, queue, frame.environment->image_path,
+                                                                   frame.environment->mapping)).first;
+    env = &it->second;
+  }
+  frame_group = device.create_bind_group({.label = "forward frame", .layout = frame_layout,
+                                          .entries = {{0, BufferBinding{frame_buffer}}, {1, env->view}, {2, env->sampler}}});
+  bound_environment = env_key;
+}
+
+// Queue: culls each item against the camera frustum and gives each survivor a key.
+void ForwardRenderer::Resources::queue_draws(const FrameData& frame, const RenderOptions& options, FrameStats& stats) {
+  const Frustum frustum = frustum_from_view_projection(frame.camera.view_projection());
+  const glm::mat4& view = frame.camera.view;
+  commands.clear();
+  for (uint32_t i = 0; i < frame.draws.size(); ++i) {
+    const DrawItem& item = frame.draws[i];
+    if (options.frustum_culling && !intersects(frustum, item.world_bounds)) {
+      ++stats.culled;
+      continue;
+    }
+    assets.prepare(item.asset);
+    const GpuMaterial& material = materials.get(item, assets);
+    const bool mirror = item.reflective && item.reflective->reflectivity > 0.0f;
+    const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+    const float view_depth = -(view * glm::vec4(centre, 1.0f)).z;
+    commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
+                                         .pipeline = uint32_t(mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit),
+                                         .material = material.id, .depth = view_depth}),
+                        i});
+  }
+  if (frame.environment)
+    commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background),
+                                         .pipeline = uint32_t(ForwardPipeline::Background)}),
+                        DrawCommand::kBackgroundItem});
+}
+
+// Render: walks the list and sets only the state that differs from the previous draw's.
+void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame, FrameStats& stats) {
+  pass.set_bind_group(0, frame_group);
+  std::optional<uint32_t> current_pipeline;
+  const BindGroup::State* current_material = nullptr;
+  const GpuAsset* current_asset = nullptr;
+  for (const DrawCommand& c : commands) {
+    const SortKeyFields key = decode_sort_key(c.key);
+    if (key.pipeline != current_pipeline) {
+      pass.set_pipeline(pipeline(key.pipeline));
+      current_pipeline = key.pipeline;
+    }
+    if (c.item == DrawCommand::kBackgroundItem) {
+      pass.draw(3);
+      continue;
+    }
+    const DrawItem& item = frame.draws[c.item];
+    const GpuMaterial& material = materials.get(item, assets);
+    if (material.bind_group.state().get() != current_material) {
+      pass.set_bind_group(1, material.bind_group);
+      current_material = material.bind_group.state().get();
+    }
+    const GpuAsset& asset = assets.prepare(item.asset);
+    if (&asset != current_asset) {
+      pass.set_vertex_buffer(0, asset.vertices);
+      pass.set_index_buffer(asset.indices, IndexFormat::Uint32);
+      current_asset = &asset;
+    }
+    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{item.world});
+    const GpuPrimitive& p = asset.primitives[item.mesh][item.primitive];
+    if (p.index_count == 0) continue;
+    pass.draw_indexed(p.index_count, 1, p.first_index, p.base_vertex);
+    ++stats.drawn;
+    stats.triangles += p.index_count / 3;
+  }
+}
+
+RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOptions& options) {
+  Resources& r = *r_;
+  RenderedFrame out;
+  out.width = frame.camera.width;
+  out.height = frame.camera.height;
+  out.stats.draw_items = uint32_t(frame.draws.size());
+
+  auto start = Clock::now();  // prepare
+  r.prepare_targets(out.width, out.height);
+  r.prepare_frame_group(frame, options.label);
+  out.stats.cpu_prepare_ms = ms_since(start);
+
+  start = Clock::now();  // queue, sort
+  r.queue_draws(frame, options, out.stats);
+  sort_draw_list(r.commands, options.sort);
+  out.stats.materials = uint32_t(r.materials.size());
+  out.stats.cpu_queue_ms = ms_since(start);
+
+  start = Clock::now();  // render
+  CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
+  {
+    RenderPass pass = encoder.begin_render_pass(
+        {.label = "forward main",
+         .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
+         .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
+    r.record(pass, frame, out.stats);
+  }
+  CommandBuffer commands = encoder.finish();
+  out.stats.cpu_record_ms = ms_since(start);
+
+  r.queue.submit(commands);
+  if (options.read_back) out.rgba = r.queue.read_texture(r.color);
+  out.passes = commands.pass_reports();
+  return out;
+}
+
+}  // namespace specula::render

@@ -1,0 +1,71 @@
+#pragma once
+// The forward renderer: draws one FrameData (render/extract.h) with a depth and colour pass.
+//
+//   render::ForwardRenderer renderer(device, queue);
+//   render::RenderedFrame image = renderer.render(frame, {.sort = render::SortMode::State});
+//
+// One frame is one readable chain (Bevy's habit): prepare (GPU copies of new assets, materials,
+// the environment, the frame uniforms) -> queue (cull each draw item against the camera frustum,
+// give each survivor a sort key) -> sort -> render (walk the keys, bind only what changed, draw)
+// -> submit and read back. GPU resources persist across frames; each asset is uploaded once.
+// Target: RGBA8UnormSrgb (the shader writes tone-mapped linear colour; the target applies the
+// sRGB curve), Depth32Float. docs/rendering.md has the details.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gpu/device.h"
+#include "gpu/pass_counters.h"
+#include "gpu/queue.h"
+#include "render/draw_list.h"
+#include "render/frame_data.h"
+
+namespace specula::render {
+
+struct RenderOptions {
+  SortMode sort = SortMode::State;
+  bool frustum_culling = true;
+  bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
+  std::string label = "frame";  // names the scene in errors
+};
+
+struct FrameStats {
+  uint32_t draw_items = 0;  // in the FrameData
+  uint32_t culled = 0;      // dropped by frustum culling
+  uint32_t drawn = 0;       // draw calls of surfaces (the background is one more)
+  uint64_t triangles = 0;   // of the drawn surfaces
+  uint32_t materials = 0;   // distinct material bind groups prepared so far
+  double cpu_prepare_ms = 0.0;  // uploads, uniforms
+  double cpu_queue_ms = 0.0;    // culling, sort keys and sorting
+  double cpu_record_ms = 0.0;   // recording the pass and finishing the command buffer
+};
+
+struct RenderedFrame {
+  uint32_t width = 0, height = 0;
+  std::vector<std::byte> rgba;          // sRGB-encoded RGBA8, top row first
+  std::vector<gpu::PassReport> passes;  // the main pass, with counters and GPU time
+  FrameStats stats;
+};
+
+// Sort-key pipeline ids (the 8-bit field of sort_key.h), in the order they are drawn.
+enum class ForwardPipeline : uint32_t { Lit = 0, Reflective = 1, Background = 2 };
+// Sort-key passes: surfaces first, then the background behind them.
+enum class ForwardPass : uint32_t { Opaque = 0, Background = 1 };
+
+class ForwardRenderer {
+ public:
+  ForwardRenderer(const gpu::Device& device, gpu::Queue& queue);
+  ~ForwardRenderer();
+  ForwardRenderer(const ForwardRenderer&) = delete;
+  ForwardRenderer& operator=(const ForwardRenderer&) = delete;
+
+  RenderedFrame render(const FrameData& frame, const RenderOptions& options = {});
+
+ private:
+  struct Resources;
+  std::unique_ptr<Resources> r_;
+};
+
+}  // namespace specula::render

@@ -1,0 +1,51 @@
+#include "render/frame_uniforms.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "render/shading_model.h"
+
+namespace specula::render {
+
+FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& where) {
+  if (frame.lights.size() > kMaxLights)
+    throw InputError(where, std::to_string(frame.lights.size()) + " lights; the forward renderer takes at most " +
+                                std::to_string(kMaxLights));
+  FrameUniforms u;
+  u.view_proj = frame.camera.view_projection();
+  u.inverse_view_proj = glm::inverse(u.view_proj);
+  u.camera_position = glm::vec4(frame.camera.position, 1.0f);
+  u.ambient = glm::vec4(glm::vec3(kAmbient) + frame.ambient, 0.0f);
+  if (frame.environment) {
+    u.map_from_world = glm::mat4_cast(glm::conjugate(glm::normalize(frame.environment->rotation)));
+    u.environment = {frame.environment->intensity, 1.0f, float(int(frame.environment->mapping)), 0.0f};
+  }
+  u.light_count.x = int(frame.lights.size());
+  for (size_t i = 0; i < frame.lights.size(); ++i) {
+    const LightData& l = frame.lights[i];
+    LightUniform& o = u.lights[i];
+    const float type = l.light.type == scene::LightType::Directional ? 0.0f : l.light.type == scene::LightType::Point ? 1.0f : 2.0f;
+    o.position_type = glm::vec4(l.position, type);
+    o.direction_range = glm::vec4(l.direction, l.light.range.value_or(0.0f));
+    o.radiance = glm::vec4(l.light.color * l.light.intensity, 0.0f);
+    o.cone = {std::cos(glm::radians(l.light.outer_cone_degrees)), std::cos(glm::radians(l.light.inner_cone_degrees)), 0.0f, 0.0f};
+  }
+  return u;
+}
+
+MaterialUniforms pack_material_uniforms(const scene::Material& m, const std::optional<scene::Reflective>& reflective,
+                                        bool has_texture) {
+  MaterialUniforms u;
+  u.base_color = m.base_color_factor;
+  u.emissive_reflectivity = glm::vec4(m.emissive_factor, reflective ? reflective->reflectivity : 0.0f);
+  // KHR_texture_transform's 3x3 (column-major) as two rows applied to (u, v, 1).
+  const glm::mat3 t = m.base_color_texture.transform.matrix();
+  u.uv_transform_s = {t[0][0], t[1][0], t[2][0], 0.0f};
+  u.uv_transform_t = {t[0][1], t[1][1], t[2][1], 0.0f};
+  u.flags = {has_texture ? 1.0f : 0.0f, m.double_sided ? 1.0f : 0.0f,
+             m.alpha_mode == scene::AlphaMode::Mask ? m.alpha_cutoff : -1.0f, 0.0f};
+  return u;
+}
+
+}  // namespace specula::render

@@ -1,0 +1,57 @@
+#pragma once
+// Prepare: GPU copies of imported glTF assets, made once per asset and kept across frames. Each
+// asset gets one vertex buffer and one index buffer holding all its primitives (so draws of one
+// asset share their buffer binds), and a texture per base-colour image with its whole mip chain.
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "gpu/device.h"
+#include "gpu/queue.h"
+#include "scene/gltf_scene.h"
+
+namespace specula::render {
+
+// The vertex layout of shaders/forward/mesh.vert.
+struct ForwardVertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 uv;  // TEXCOORD_0, (0, 0) when absent
+};
+
+struct GpuPrimitive {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  int32_t base_vertex = 0;
+};
+
+struct GpuAsset {
+  gpu::Buffer vertices, indices;
+  std::vector<std::vector<GpuPrimitive>> primitives;  // [mesh][primitive]
+  std::map<int, gpu::Texture> images;                 // by image index, uploaded on first use
+};
+
+class GpuAssets {
+ public:
+  GpuAssets(const gpu::Device& device, gpu::Queue& queue);
+
+  // The asset's buffers, uploading them on first use. The cache keeps `asset` alive.
+  GpuAsset& prepare(const std::shared_ptr<const scene::ImportedScene>& asset);
+  // A view of the image behind glTF texture `texture` of the asset: RGBA8UnormSrgb for colour
+  // images, every mip level of the import.
+  gpu::TextureView texture_view(const std::shared_ptr<const scene::ImportedScene>& asset, int texture);
+  // One sampler per distinct glTF wrap/filter combination.
+  gpu::Sampler sampler(const scene::Sampler& sampler);
+  // A 1x1 white texture for materials without a base-colour texture.
+  const gpu::TextureView& white() const { return white_; }
+
+ private:
+  const gpu::Device& device_;
+  gpu::Queue& queue_;
+  std::map<const scene::ImportedScene*, std::pair<std::shared_ptr<const scene::ImportedScene>, GpuAsset>> assets_;
+  std::map<std::tuple<int, int, int, int, int, bool>, gpu::Sampler> samplers_;
+  gpu::TextureView white_;
+};
+
+}  // namespace specula::render

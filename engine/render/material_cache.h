@@ -1,0 +1,36 @@
+#pragma once
+// One bind group per distinct resolved material (factors after overrides, base-colour texture and
+// sampler): draws that look the same share a bind, so sorting by material id saves binds. Ids
+// are dense, in first-use order, and go into the sort key's material field.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gpu/device.h"
+#include "render/frame_data.h"
+#include "render/gpu_assets.h"
+
+namespace specula::render {
+
+struct GpuMaterial {
+  uint32_t id = 0;
+  gpu::BindGroup bind_group;
+};
+
+class MaterialCache {
+ public:
+  MaterialCache(const gpu::Device& device, gpu::Queue& queue, gpu::BindGroupLayout layout);
+
+  const GpuMaterial& get(const DrawItem& item, GpuAssets& assets);
+  std::size_t size() const { return materials_.size(); }
+
+ private:
+  const gpu::Device& device_;
+  gpu::Queue& queue_;
+  gpu::BindGroupLayout layout_;
+  std::map<std::string, GpuMaterial> materials_;  // by the bytes of what the bind group holds
+};
+
+}  // namespace specula::render

@@ -1,0 +1,40 @@
+#version 460
+// Forward pass fragment shader: Lambert lights and ambient (shading.glsl), the base-colour
+// texture, and for reflective materials (REFLECTIVE defined) the distant environment mixed in by
+// reflectivity. Outputs tone-mapped linear colour; the sRGB target encodes it.
+#include "forward/frame.glsl"
+layout(set = 1, binding = 0) uniform Material {
+  vec4 base_color;             // linear factor
+  vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
+  vec4 uv_transform_s;         // KHR_texture_transform rows: u' = dot(s.xyz, (u, v, 1))
+  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1))
+  vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque)
+} material;
+layout(set = 1, binding = 1) uniform texture2D base_color_texture;
+layout(set = 1, binding = 2) uniform sampler base_color_sampler;
+layout(location = 0) in vec3 v_world;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec2 v_uv;
+layout(location = 0) out vec4 color;
+
+void main() {
+  vec3 n = normalize(v_normal);
+  if (material.flags.y != 0.0 && !gl_FrontFacing) n = -n;
+  vec4 base = material.base_color;
+  if (material.flags.x != 0.0) {
+    vec3 uv1 = vec3(v_uv, 1.0);
+    vec2 uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
+    base *= texture(sampler2D(base_color_texture, base_color_sampler), uv);
+  }
+  if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < frame.light_count.x; ++i) sum += light_contribution(frame.lights[i], v_world, n);
+  vec3 radiance = material.emissive_reflectivity.rgb + base.rgb * (frame.ambient.rgb + sum);
+#ifdef REFLECTIVE
+  vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
+  vec3 r = reflect(v, n);
+  // Probes come in a later issue: for now every reflective surface reads the distant environment.
+  radiance = mix(radiance, environment_radiance(r), material.emissive_reflectivity.a);
+#endif
+  color = vec4(tone_map(radiance), 1.0);
+}

@@ -1,0 +1,18 @@
+#version 460
+// Forward pass vertex shader: object -> world -> clip. Normals by the inverse transpose, so
+// non-uniform scale (the room's walls, stretched boxes) keeps them perpendicular.
+#include "forward/frame.glsl"
+layout(push_constant) uniform Object { mat4 model; } object;
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 0) out vec3 v_world;
+layout(location = 1) out vec3 v_normal;
+layout(location = 2) out vec2 v_uv;
+void main() {
+  vec4 world = object.model * vec4(position, 1.0);
+  v_world = world.xyz;
+  v_normal = transpose(inverse(mat3(object.model))) * normal;
+  v_uv = uv;
+  gl_Position = frame.view_proj * world;
+}

@@ -1,0 +1,10 @@
+#version 460
+// The background: a full-screen triangle on the far plane (depth 1), drawn after the opaque
+// draws with depth test LessEqual, so it fills only pixels no surface covered.
+#include "common/fullscreen.glsl"
+layout(location = 0) out vec2 v_ndc;
+void main() {
+  vec2 p = fullscreen_position(gl_VertexIndex);
+  v_ndc = p;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
