@@ -1,0 +1,62 @@
+// specula render SCENE.json -o OUT.png: renders a scene file headless with the forward renderer
+// (docs/commands/render.md). Deterministic: frame N is the scene at N / 30 s.
+#include <fmt/format.h>
+
+#include "command_registry.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "gpu/instance.h"
+#include "render/scene_session.h"
+
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  std::string output;
+  uint64_t frame = 0;
+  uint64_t frames = 1;
+  uint32_t width = 960, height = 540;
+  std::string camera;
+};
+
+// out.png with several frames: out_0007.png for frame 7.
+std::filesystem::path numbered(const std::filesystem::path& output, uint64_t frame) {
+  std::filesystem::path p = output;
+  p.replace_filename(fmt::format("{}_{:04d}{}", output.stem().string(), frame, output.extension().string()));
+  return p;
+}
+
+int run_render(const RenderArgs& args) {
+  specula::gpu::Instance instance;
+  const specula::gpu::Adapter adapter = instance.request_adapter();
+  auto [device, queue] = adapter.request_device({.label = "render"});
+  specula::render::SceneSession session(device, queue, args.scene,
+                                        {.width = args.width, .height = args.height, .camera = args.camera});
+  for (uint64_t f = args.frame; f < args.frame + args.frames; ++f) {
+    const specula::render::RenderedFrame frame = session.render(f);
+    const std::filesystem::path out = args.frames > 1 ? numbered(args.output, f) : std::filesystem::path(args.output);
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    // The bytes are already sRGB-encoded by the sRGB target: store them as they are.
+    specula::save_image(out, specula::image_from_rgba8(frame.rgba.data(), int(frame.width), int(frame.height)),
+                        specula::Encoding::Linear);
+    fmt::print("{}: frame {} ({:.3f} s), {} draws, {} culled, {} triangles\n", out.string(), f,
+               specula::render::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
+  }
+  return 0;
+}
+
+const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("render", "Render a scene file with the forward renderer (headless, deterministic)");
+  auto args = std::make_shared<RenderArgs>();
+  cmd->add_option("scene", args->scene, "Scene file (docs/scene-format.md)")->required();
+  cmd->add_option("-o,--output", args->output, "Output image (PNG; EXR keeps the 8-bit sRGB values)")->required();
+  cmd->add_option("--frame", args->frame, "First frame to render (time = frame / 30 s)")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Number of frames; more than one writes OUT_NNNN.ext")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{100000}))->capture_default_str();
+  cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
+  cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
+  cmd->add_option("--camera", args->camera, "Name of the camera entity (default: the scene's)");
+  cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
+});
+
+}  // namespace
