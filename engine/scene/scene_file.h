@@ -72,6 +72,10 @@ inline void save_scene(const LoadedScene& scene, const std::filesystem::path& pa
 std::string scene_to_json(const ecs::World& world, const SceneDescription& description,
                           const std::filesystem::path& path);
 
+// The camera to render from: settings.camera's entity, else the first entity (in index order)
+// with a PerspectiveCamera, else kNullEntity.
+ecs::Entity render_camera(const LoadedScene& scene);
+
 // The live entity whose Name is `name`, or kNullEntity.
 ecs::Entity find_entity(const ecs::World& world, std::string_view name);
 

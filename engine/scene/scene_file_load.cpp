@@ -124,8 +124,11 @@ LoadedScene load_scene_text(std::string_view text, const std::filesystem::path& 
   SceneContext context(SceneFields(file), scene.description);
   const SceneFields& f = context.fields();
   const ObjectFields top(f, Field{&root, ""}, {"version", "assets", "settings", "entities"});
-  if (const auto v = top.get("version"))
-    f.integer(*v, kSceneFormatVersion, kSceneFormatVersion);
+  if (const auto v = top.get("version")) {
+    f.expect_kind(*v, JsonValue::Kind::Number);
+    f.check(v->value->number == kSceneFormatVersion, *v,
+            fmt::format("unsupported version {} (this build reads version {})", v->value->number, kSceneFormatVersion));
+  }
   const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
   if (const auto v = top.get("assets")) read_assets(f, *v, base, scene.description);
 
@@ -203,6 +206,13 @@ LoadedScene load_scene(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), fmt::format("cannot open scene file: {}", std::strerror(errno)));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return load_scene_text(text, path);
+}
+
+ecs::Entity render_camera(const LoadedScene& scene) {
+  if (!scene.description.settings.camera.empty()) return find_entity(scene.world, scene.description.settings.camera);
+  for (const ecs::Entity e : scene.world.entities())
+    if (scene.world.has<PerspectiveCamera>(e)) return e;
+  return ecs::kNullEntity;
 }
 
 ecs::Entity find_entity(const ecs::World& world, std::string_view name) {

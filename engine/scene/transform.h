@@ -12,7 +12,9 @@ namespace specula::scene {
 // own pose looks down its local -Z.
 struct Transform {
   glm::vec3 translation{0.0f};                   // metres, in the parent's frame
-  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};    // unit quaternion (glm order: w, x, y, z)
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};    // unit quaternion (glm order: w, x, y, z); kept
+                                                 // as the file wrote it (unit within 1e-3), so
+                                                 // normalise before building a matrix
   glm::vec3 scale{1.0f};                         // per axis, non-zero (negative mirrors)
   ecs::Entity parent = ecs::kNullEntity;         // kNullEntity: a root of the scene
 

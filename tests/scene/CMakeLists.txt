@@ -10,5 +10,8 @@ endif()
 
 # Scene files (docs/scene-format.md): loading, one test per error kind, round trip, scene-check.
 specula_test(test_scene_files
-  SOURCES scene_file_load_test.cpp scene_file_errors_test.cpp scene_file_round_trip_test.cpp
-  DEPS specula_scene fmt::fmt)
+  SOURCES scene_file_load_test.cpp scene_file_errors_test.cpp scene_file_round_trip_test.cpp scene_file_cli_test.cpp
+  DEPS specula_scene fmt::fmt nlohmann_json::nlohmann_json)
+if(TARGET specula)
+  add_dependencies(test_scene_files specula)
+endif()

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "core/error.h"
@@ -59,6 +60,17 @@ TEST(SceneFileErrors, ColumnsCountCharactersNotBytes) {
   EXPECT_EQ(load_error("{\"é\": 1,,}"), kFile.string() + ":1:9: /: malformed JSON: expected a string key");
 }
 
+TEST(SceneFileErrors, DeepNestingIsRejectedNotARecursionCrash) {
+  const std::string text = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(load_error(text).rfind(kFile.string() + ":1:130: ", 0), 0u) << load_error(text);
+  EXPECT_NE(load_error(text).find("malformed JSON: nested deeper than 128 levels"), std::string::npos);
+}
+
+TEST(SceneFileErrors, UnsupportedVersion) {
+  EXPECT_EQ(load_error(R"({"version": 2})"),
+            kFile.string() + ":1:13: /version: unsupported version 2 (this build reads version 1)");
+}
+
 TEST(SceneFileErrors, DuplicateJsonKey) {
   const std::string line = R"({"name": "a", "name": "b"})";
   EXPECT_EQ(load_error(scene_with(line)),
@@ -108,6 +120,9 @@ struct RangeCase {
   const char* message;
 };
 
+// ctest lists each case by its message rather than by its bytes.
+void PrintTo(const RangeCase& c, std::ostream* out) { *out << c.message; }
+
 class SceneFileOutOfRange : public ::testing::TestWithParam<RangeCase> {};
 
 TEST_P(SceneFileOutOfRange, NamesTheValueAndItsLimits) {
@@ -116,7 +131,7 @@ TEST_P(SceneFileOutOfRange, NamesTheValueAndItsLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Values, SceneFileOutOfRange,
+    SceneFile, SceneFileOutOfRange,
     ::testing::Values(
         RangeCase{R"({"name": "c", "camera": {"fov_y_degrees": 180}})", "180",
                   "/entities/0/camera/fov_y_degrees: must be in (0, 180), got 180"},

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "scene/scene_file.h"
 
@@ -47,6 +49,15 @@ TEST_F(SceneFileLoad, AssetsResolveAgainstTheSceneFile) {
 TEST_F(SceneFileLoad, SettingsAreInTheDescription) {
   EXPECT_EQ(scene_->description.settings.ambient, glm::vec3(0.03f, 0.03f, 0.04f));
   EXPECT_EQ(scene_->description.settings.camera, "main_camera");
+}
+
+TEST_F(SceneFileLoad, RenderCameraIsTheSettingsCameraElseTheFirst) {
+  EXPECT_EQ(render_camera(*scene_), entity("main_camera"));
+  LoadedScene without_setting = load_scene(kDataDir / "full.json");
+  without_setting.description.settings.camera.clear();
+  EXPECT_EQ(render_camera(without_setting), entity("main_camera"));  // the first one in the file
+  without_setting.description.settings.camera = "side_camera";
+  EXPECT_EQ(render_camera(without_setting), entity("side_camera"));
 }
 
 TEST_F(SceneFileLoad, TransformsResolveParentsAndUniformScale) {
@@ -141,6 +152,24 @@ TEST_F(SceneFileLoad, KeyframesDefaultToTheTransform) {
   // The last key gives neither, so it takes the entity's Transform.
   EXPECT_EQ(a.keyframes[2].translation, glm::vec3(1, 0.5f, 0));
   EXPECT_EQ(a.keyframes[2].rotation, glm::quat(1, 0, 0, 0));
+}
+
+TEST(SceneFileDocs, ExampleInTheFormatDocGivesTheSameWorldAsTheTestScene) {
+  std::ifstream in(std::filesystem::path(SPECULA_SOURCE_DIR) / "docs/scene-format.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const auto start = text.find("```json\n");
+  ASSERT_NE(start, std::string::npos);
+  const auto end = text.find("```", start + 8);
+  ASSERT_NE(end, std::string::npos);
+  // Resolved against the test data, where the example's assets are.
+  const auto path = kDataDir / "full.json";
+  const LoadedScene from_doc = load_scene_text(text.substr(start + 8, end - start - 8), path);
+  const LoadedScene from_file = load_scene(path);
+  // The saved text is deterministic and covers every component, so equal text means equal worlds.
+  EXPECT_EQ(scene_to_json(from_doc.world, from_doc.description, path),
+            scene_to_json(from_file.world, from_file.description, path));
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+// `specula scene-check`: a valid scene prints its summary and exits 0; a bad one prints one
+// `error: file:line:column: pointer: message` line and exits 2.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+const std::string kSpecula = std::string(SPECULA_BINARY_DIR) + "/specula";
+const std::filesystem::path kDataDir = std::filesystem::path(SPECULA_SOURCE_DIR) / "tests/scene/data/scene_files";
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run_specula(const std::string& arguments) {
+  CommandResult result;
+  FILE* pipe = popen((kSpecula + " " + arguments + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST(SceneFileCli, ValidSceneSummaryCountsComponents) {
+  const CommandResult r = run_specula("scene-check --json " + (kDataDir / "full.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["entities"], 12);
+  EXPECT_EQ(j["gltfAssets"], 1);
+  EXPECT_EQ(j["imageAssets"], 2);
+  EXPECT_EQ(j["cameras"], 2);
+  EXPECT_EQ(j["lights"], 3);
+  EXPECT_EQ(j["probes"], 1);
+  EXPECT_EQ(j["projectors"], 2);
+  EXPECT_EQ(j["animations"], 1);
+  EXPECT_EQ(j["environment"], "sky");
+}
+
+TEST(SceneFileCli, BadSceneExitsTwoWithOneErrorLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "specula_scene_file_cli";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "bad.json";
+  std::ofstream(file) << "{\n  \"entities\": [{\"name\": \"p\", \"probe\": {\"size\": -4}}]\n}\n";
+  const CommandResult r = run_specula("scene-check " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "error: " + file.string() + ":2:48: /entities/0/probe/size: must be in 1..4096, got -4\n");
+}
+
+}  // namespace
