@@ -2,7 +2,7 @@
 # One-step setup for a fresh Debian 12 machine (run as root). Idempotent: packages are installed
 # only when missing and the build is incremental.
 #
-#   bash tools/setup.sh demo   # install, build (release) and render the demo to out/demo.png
+#   bash tools/setup.sh demo   # install, build (release) and render scenes/cornell-mirror.json to out/demo.png
 #   bash tools/setup.sh test   # install, build (release) and run every test with ctest -j2
 #
 # SPECULA_PRESET=debug|asan-ubsan picks another CMake preset (default: release).
@@ -18,12 +18,12 @@ packages=(
   libglm-dev libembree-dev libopenimageio-dev openimageio-tools libtinygltf-dev
   nlohmann-json3-dev libtbb-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libstb-dev
 )
-# Real test data: glTF sample and broken files; CC0 HDR environments and matcaps.
-test_packages=(assimp-testmodels blender-data)
+# Real data: glTF sample and broken files; CC0 HDR environments and matcaps. The bundled scenes
+# read blender-data's environments (cornell-mirror's window) and assimp-testmodels (gallery).
+data_packages=(assimp-testmodels blender-data)
 
 case "$mode" in
-  demo) ;;
-  test) packages+=("${test_packages[@]}") ;;
+  demo|test) packages+=("${data_packages[@]}") ;;
   *) echo "usage: bash tools/setup.sh demo|test" >&2; exit 2 ;;
 esac
 
@@ -45,8 +45,8 @@ cmake --build --preset "$preset"
 case "$mode" in
   demo)
     mkdir -p out
-    "build/$preset/specula" demo -o out/demo.png
-    echo "setup: wrote out/demo.png"
+    "build/$preset/specula" render scenes/cornell-mirror.json -o out/demo.png
+    echo "setup: wrote out/demo.png (scenes/cornell-mirror.json; 'build/$preset/specula demo' renders the procedural scene)"
     ;;
   test)
     ctest --preset "$preset" -j2
