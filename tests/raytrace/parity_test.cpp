@@ -1,0 +1,112 @@
+// Parity, the reason the ground truth can be trusted: on scenes with no mirrors, `specula render`
+// (rasterizer, lavapipe) and `specula trace` (Embree) of the same frame agree to >= 40 dB PSNR
+// (OpenImageIO's comparison), and away from silhouettes and texture edges no pixel differs by more
+// than kMaxInteriorDifference. Then every difference measured later belongs to a reflection method.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "cli_support.h"
+
+namespace specula::raytrace::test {
+namespace {
+
+constexpr double kMinPsnrDb = 40.0;
+// Away from edges both sides interpolate the same attributes and sample the same mips; what is
+// left is rasterizer float precision and texture filtering precision (8 sub-texel bits on
+// lavapipe): 3/255 of the 8-bit output.
+constexpr float kMaxInteriorDifference = 3.0f / 255.0f;
+// A pixel is an edge pixel when its 3x3 neighbourhood in either image spans more than this.
+constexpr float kEdgeContrast = 0.04f;
+
+struct Comparison {
+  double psnr_db = 0;
+  float max_interior_difference = 0;
+  int interior_pixels = 0;
+};
+
+Comparison compare_renders(const std::filesystem::path& scene, const std::filesystem::path& dir, int frame) {
+  const auto raster = dir / "raster.png", traced = dir / "traced.png";
+  const std::vector<std::string> size = {"--width", "240", "--height", "136", "--frame", std::to_string(frame)};
+  std::vector<std::string> render_args = {"render", scene.string(), "-o", raster.string()};
+  std::vector<std::string> trace_args = {"trace", scene.string(), "-o", traced.string()};
+  render_args.insert(render_args.end(), size.begin(), size.end());
+  trace_args.insert(trace_args.end(), size.begin(), size.end());
+  const RunResult r = run_specula(render_args), t = run_specula(trace_args);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(t.exit_code, 0) << t.output;
+  OIIO::ImageBuf a(raster.string()), b(traced.string());
+  a.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  b.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  OIIO::ROI rgb = a.roi();
+  rgb.chbegin = 0, rgb.chend = 3;  // colour only: the two writers need not agree on alpha
+  const OIIO::ImageBufAlgo::CompareResults cr = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f, rgb);
+  Comparison c;
+  c.psnr_db = cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error) : 200.0;
+  const OIIO::ROI roi = a.roi();
+  auto value = [](const OIIO::ImageBuf& im, int x, int y, int ch) {
+    float v[4] = {};
+    im.getpixel(x, y, v, 4);
+    return v[ch];
+  };
+  for (int y = roi.ybegin + 1; y < roi.yend - 1; ++y)
+    for (int x = roi.xbegin + 1; x < roi.xend - 1; ++x) {
+      bool edge = false;
+      for (int ch = 0; ch < 3 && !edge; ++ch)
+        for (const OIIO::ImageBuf* im : {&a, &b}) {
+          float lo = 1e9f, hi = -1e9f;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const float v = value(*im, x + dx, y + dy, ch);
+              lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+          if (hi - lo > kEdgeContrast) edge = true;
+        }
+      if (edge) continue;
+      ++c.interior_pixels;
+      for (int ch = 0; ch < 3; ++ch)
+        c.max_interior_difference = std::max(c.max_interior_difference, std::abs(value(a, x, y, ch) - value(b, x, y, ch)));
+    }
+  std::printf("parity: PSNR %.2f dB, max interior difference %.4f (%.1f/255) over %d interior pixels\n", c.psnr_db,
+              c.max_interior_difference, c.max_interior_difference * 255.0f, c.interior_pixels);
+  return c;
+}
+
+TEST(RaytraceParity, CornellMirrorWithTheMirrorMadeDiffuse) {
+  const auto dir = fresh_directory("parity_cornell");
+  const auto scene = scene_variant("cornell-mirror", dir, /*diffuse=*/true);
+  for (int frame : {0, 17}) {  // the box moves between them
+    const Comparison c = compare_renders(scene, dir, frame);
+    EXPECT_GE(c.psnr_db, kMinPsnrDb) << "frame " << frame;
+    EXPECT_GT(c.interior_pixels, 240 * 136 / 3) << "the edge mask must leave most of the image";
+    EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference) << "frame " << frame;
+  }
+}
+
+TEST(RaytraceParity, TexturedGltfScene) {
+  const std::filesystem::path box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
+  ASSERT_TRUE(std::filesystem::exists(box)) << "needs Debian's assimp-testmodels (bash tools/setup.sh test installs it)";
+  const auto dir = fresh_directory("parity_textured");
+  const auto scene = dir / "textured.json";
+  std::ofstream(scene) << R"({
+  "version": 1,
+  "assets": {"gltf": {"box": ")" << box.string() << R"("}},
+  "settings": {"ambient": [0.05, 0.05, 0.05], "camera": "camera"},
+  "entities": [
+    {"name": "box", "transform": {"rotation": [0.2, 0.35, 0.05, 0.9137833], "scale": 1.2}, "mesh": {"asset": "box"}},
+    {"name": "camera", "transform": {"translation": [0, 0, 3.2]}, "camera": {"fov_y_degrees": 50, "near": 0.1, "far": 20}},
+    {"name": "sun", "transform": {"rotation": [-0.3, 0.2, 0, 0.9327379]}, "light": {"type": "directional", "intensity": 2.5}},
+    {"name": "lamp", "transform": {"translation": [1.5, 1.5, 2]}, "light": {"type": "point", "intensity": 3, "range": 10}}
+  ]
+})";
+  const Comparison c = compare_renders(scene, dir, 0);
+  EXPECT_GE(c.psnr_db, kMinPsnrDb);
+  EXPECT_GT(c.interior_pixels, 1000);
+  EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+}
+
+}  // namespace
+}  // namespace specula::raytrace::test
