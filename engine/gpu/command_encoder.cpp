@@ -154,32 +154,32 @@ void CommandEncoder::copy_buffer_to_buffer(const Buffer& src, uint64_t src_offse
   state_->buffers_used.push_back(dst.state());
 }
 
-void CommandEncoder::copy_buffer_to_texture(const ImageCopyBuffer& src, const ImageCopyTexture& dst, Extent3d size) {
-  state_->check_recording("copy_buffer_to_texture");
-  const VkBufferImageCopy region = check_image_copy("copy_buffer_to_texture", state_->label, src, dst, size,
-                                                    BufferUsage::CopySrc, TextureUsage::CopyDst);
+// Both directions of a buffer <-> texture copy: validate, move the texture's subresources to the
+// transfer layout, record, and keep both resources alive.
+static void record_image_copy(detail::EncoderState& e, const char* command, const ImageCopyBuffer& b, const ImageCopyTexture& t,
+                       Extent3d size, bool to_texture) {
+  e.check_recording(command);
+  const VkBufferImageCopy region =
+      check_image_copy(command, e.label, b, t, size, to_texture ? BufferUsage::CopySrc : BufferUsage::CopyDst,
+                       to_texture ? TextureUsage::CopyDst : TextureUsage::CopySrc);
+  const VkImageLayout layout = to_texture ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
   std::vector<VkImageMemoryBarrier2> barriers;
-  state_->tracker.require(dst.texture.state(), {dst.mip_level, 1, dst.origin.z, size.depth_or_array_layers},
-                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, barriers);
-  state_->barrier(barriers);
-  vkCmdCopyBufferToImage(state_->cb, src.buffer.state()->buffer, dst.texture.state()->image,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-  state_->buffers_used.push_back(src.buffer.state());
-  state_->retained.push_back(dst.texture.state());
+  e.tracker.require(t.texture.state(), {t.mip_level, 1, t.origin.z, size.depth_or_array_layers}, layout, barriers);
+  e.barrier(barriers);
+  if (to_texture)
+    vkCmdCopyBufferToImage(e.cb, b.buffer.state()->buffer, t.texture.state()->image, layout, 1, &region);
+  else
+    vkCmdCopyImageToBuffer(e.cb, t.texture.state()->image, layout, b.buffer.state()->buffer, 1, &region);
+  e.buffers_used.push_back(b.buffer.state());
+  e.retained.push_back(t.texture.state());
+}
+
+void CommandEncoder::copy_buffer_to_texture(const ImageCopyBuffer& src, const ImageCopyTexture& dst, Extent3d size) {
+  record_image_copy(*state_, "copy_buffer_to_texture", src, dst, size, /*to_texture=*/true);
 }
 
 void CommandEncoder::copy_texture_to_buffer(const ImageCopyTexture& src, const ImageCopyBuffer& dst, Extent3d size) {
-  state_->check_recording("copy_texture_to_buffer");
-  const VkBufferImageCopy region = check_image_copy("copy_texture_to_buffer", state_->label, dst, src, size,
-                                                    BufferUsage::CopyDst, TextureUsage::CopySrc);
-  std::vector<VkImageMemoryBarrier2> barriers;
-  state_->tracker.require(src.texture.state(), {src.mip_level, 1, src.origin.z, size.depth_or_array_layers},
-                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, barriers);
-  state_->barrier(barriers);
-  vkCmdCopyImageToBuffer(state_->cb, src.texture.state()->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         dst.buffer.state()->buffer, 1, &region);
-  state_->buffers_used.push_back(dst.buffer.state());
-  state_->retained.push_back(src.texture.state());
+  record_image_copy(*state_, "copy_texture_to_buffer", dst, src, size, /*to_texture=*/false);
 }
 
 void CommandEncoder::write_timestamp(const QuerySet& query_set, uint32_t index) {
