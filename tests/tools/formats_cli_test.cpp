@@ -59,3 +59,21 @@ TEST_F(FormatsCliTest, LavapipeSamplesBcButNotEtc2OrAstc) {
 
 }  // namespace
 }  // namespace specula::gpu::testing
+
+namespace specula::gpu::testing {
+namespace {
+
+TEST(AdapterSelectionTest, SpeculaAdapterPicksByNameAndRejectsUnknownNames) {
+  Instance instance;
+  const std::vector<Adapter> adapters = instance.enumerate_adapters();
+  ASSERT_FALSE(adapters.empty());
+  const std::string name = adapters.back().info().name;
+  const auto picked = specula::testing::run_specula("formats --json", "SPECULA_ADAPTER='" + name + "'");
+  ASSERT_EQ(picked.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(picked.out).at("adapter").get<std::string>(), name);
+  const auto unknown = specula::testing::run_specula("formats", "SPECULA_ADAPTER=no-such-gpu");
+  EXPECT_EQ(unknown.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace specula::gpu::testing

@@ -1,5 +1,7 @@
 #pragma once
 // Runs the built `specula` binary with arguments and captures stdout and the exit code.
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <string>
 
@@ -10,8 +12,9 @@ struct RunResult {
   std::string out;
 };
 
-inline RunResult run_specula(const std::string& args) {
-  const std::string cmd = std::string(SPECULA_BINARY_DIR) + "/specula " + args + " 2>/dev/null";
+// `env` is prepended to the command line as shell assignments, e.g. "SPECULA_ADAPTER=x".
+inline RunResult run_specula(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(SPECULA_BINARY_DIR) + "/specula " + args + " 2>/dev/null";
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
