@@ -13,3 +13,6 @@ specula_test(render_benchmark SOURCES sort_benchmark.cpp render_test_support.cpp
 
 # The generator of scenes/assets (a tool, built with the tests that check its output).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tools/scene_generator ${PROJECT_BINARY_DIR}/tools/scene_generator)
+
+# Projector math (names ProjectorMath*): texture matrix, uv of known points, anti-projection modes.
+specula_test(test_projector_math SOURCES projector_math_test.cpp DEPS specula_render)
