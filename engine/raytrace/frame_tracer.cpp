@@ -1,6 +1,13 @@
 #include "raytrace/frame_tracer.h"
 
 namespace specula::raytrace {
+namespace {
+std::vector<render::ProjectorLight> projector_lights(const render::FrameData& frame) {
+  std::vector<render::ProjectorLight> out;
+  for (const render::ProjectorData& p : frame.projectors) out.push_back(render::make_projector_light(p.projector));
+  return out;
+}
+}  // namespace
 
 FrameTracer::FrameTracer(const render::FrameData& frame, const TraceSettings& settings)
     : FrameTracer(frame, EnvironmentRadiance(frame.environment), settings) {}
@@ -10,6 +17,7 @@ FrameTracer::FrameTracer(const render::FrameData& frame, EnvironmentRadiance env
       scene_(frame_),
       textures_(scene_),
       environment_(std::move(environment)),
-      tracer_(scene_, textures_, environment_, frame_.lights, frame_.ambient, settings) {}
+      projectors_(projector_lights(frame_)),
+      tracer_(scene_, textures_, environment_, frame_.lights, frame_.ambient, settings, projectors_) {}
 
 }  // namespace specula::raytrace

@@ -3,6 +3,7 @@
 // textures, the environment and the Tracer over them. Commands build one and then trace images
 // or bake probes with it.
 #include <optional>
+#include <vector>
 
 #include "raytrace/environment_radiance.h"
 #include "raytrace/texture_cache.h"
@@ -28,6 +29,7 @@ class FrameTracer {
   TraceScene scene_;
   TextureCache textures_;
   EnvironmentRadiance environment_;
+  std::vector<render::ProjectorLight> projectors_;  // frame.projectors with their decoded images
   Tracer tracer_;
 };
 

@@ -25,11 +25,13 @@ float past(float t) { return std::nextafter(t, std::numeric_limits<float>::infin
 }  // namespace
 
 Tracer::Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
-               std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings)
+               std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
+               std::span<const render::ProjectorLight> projectors)
     : scene_(scene),
       textures_(textures),
       environment_(environment),
       lights_(lights),
+      projectors_(projectors),
       scene_ambient_(scene_ambient),
       settings_(settings) {}
 
@@ -46,9 +48,15 @@ glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayF
       t_near = past(hit->t);
       continue;
     }
-    const glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
+    glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
                                             .base_color = glm::vec3(surface.base_color), .emissive = surface.emissive},
                                            lights_, scene_ambient_);
+    if (!projectors_.empty()) {
+      glm::vec3 projected(0.0f);
+      for (const render::ProjectorLight& p : projectors_)
+        projected += render::projector_contribution(p, surface.position, surface.shading_normal);
+      shaded += glm::vec3(surface.base_color) * projected;
+    }
     if (!instance.draw.reflective || instance.draw.reflective->reflectivity <= 0.0f) return shaded;
     const Ray mirrored{.origin = offset_origin(surface.position, surface.front_face ? surface.geometric_normal
                                                                                     : -surface.geometric_normal),

@@ -13,6 +13,7 @@
 #include "raytrace/ray_footprint.h"
 #include "raytrace/texture_cache.h"
 #include "raytrace/trace_scene.h"
+#include "render/projector_math.h"
 
 namespace specula::raytrace {
 
@@ -29,7 +30,8 @@ inline constexpr int kMaxPassThrough = 64;
 class Tracer {
  public:
   Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
-         std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings);
+         std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
+         std::span<const render::ProjectorLight> projectors = {});
 
   // Linear radiance arriving at ray.origin from ray.direction (unit); hits outside
   // [t_near, t_far] are ignored (beyond t_far the environment shows, as behind a far plane).
@@ -42,6 +44,7 @@ class Tracer {
   const TextureCache& textures_;
   const EnvironmentRadiance& environment_;
   std::span<const render::LightData> lights_;
+  std::span<const render::ProjectorLight> projectors_;  // textured lights (projector_math.h), exact per hit
   glm::vec3 scene_ambient_{0.0f};
   TraceSettings settings_;
 };

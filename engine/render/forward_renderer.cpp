@@ -1,6 +1,9 @@
 #include "render/forward_renderer.h"
 
+#include <glm/gtc/packing.hpp>
+
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -10,6 +13,7 @@
 #include "render/frustum.h"
 #include "render/gpu_assets.h"
 #include "render/material_cache.h"
+#include "render/projector_math.h"
 
 namespace specula::render {
 namespace {
@@ -41,13 +45,21 @@ struct ForwardRenderer::Resources {
   std::map<std::pair<std::string, int>, EnvironmentTexture> environments;  // by path and mapping
   EnvironmentTexture no_environment;
   std::optional<std::pair<std::string, int>> bound_environment;
+  std::map<std::string, TextureView> projector_textures;  // by path, linear RGBA16F
+  std::vector<std::string> bound_projectors;               // texture paths of the bound slots
+  Sampler projector_sampler;                               // bilinear, clamp-to-border black
   BindGroup frame_group;
   Texture color, depth;
   std::vector<DrawCommand> commands;  // reused across frames
 
   Resources(const Device& d, Queue& q, BindGroupLayout frame_l, BindGroupLayout material_l)
       : device(d), queue(q), frame_layout(std::move(frame_l)), material_layout(std::move(material_l)),
-        assets(d, q), materials(d, q, material_layout), no_environment(black_environment(d, q)) {}
+        assets(d, q), materials(d, q, material_layout), no_environment(black_environment(d, q)),
+        projector_sampler(d.create_sampler({.label = "projector sampler", .address_mode_u = AddressMode::ClampToBorder,
+                                            .address_mode_v = AddressMode::ClampToBorder,
+                                            .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
+                                            .border_color = BorderColor::TransparentBlack})) {}
+  const TextureView& projector_texture(const std::filesystem::path& path);
 
   void prepare_targets(uint32_t width, uint32_t height);
   void prepare_frame_group(const FrameData& frame, const std::string& where);
@@ -66,7 +78,13 @@ ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) {
       {.label = "forward frame",
        .entries = {{0, vf, BufferBindingLayout{.min_binding_size = sizeof(FrameUniforms)}},
                    {1, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {2, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+                   {2, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {3, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {4, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {5, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {6, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {7, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+  static_assert(kMaxProjectors == 4, "the frame layout has bindings 3..6 for projector textures");
   BindGroupLayout material_layout = device.create_bind_group_layout(
       {.label = "forward material",
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(MaterialUniforms)}},
@@ -118,7 +136,9 @@ void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, con
   queue.write_buffer(frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
   std::optional<std::pair<std::string, int>> env_key;
   if (frame.environment) env_key = std::pair{frame.environment->image_path.string(), int(frame.environment->mapping)};
-  if (frame_group && env_key == bound_environment) return;
+  std::vector<std::string> projector_keys;
+  for (const ProjectorData& p : frame.projectors) projector_keys.push_back(p.projector.texture_path.string());
+  if (frame_group && env_key == bound_environment && projector_keys == bound_projectors) return;
   const EnvironmentTexture* env = &no_environment;
   if (env_key) {
     auto it = environments.find(*env_key);
@@ -127,9 +147,30 @@ void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, con
                                                                    frame.environment->mapping)).first;
     env = &it->second;
   }
-  frame_group = device.create_bind_group({.label = "forward frame", .layout = frame_layout,
-                                          .entries = {{0, BufferBinding{frame_buffer}}, {1, env->view}, {2, env->sampler}}});
+  std::vector<BindGroupEntry> entries = {{0, BufferBinding{frame_buffer}}, {1, env->view}, {2, env->sampler}};
+  for (uint32_t i = 0; i < kMaxProjectors; ++i)
+    entries.push_back({3 + i, i < frame.projectors.size() ? projector_texture(frame.projectors[i].projector.texture_path)
+                                                          : no_environment.view});
+  entries.push_back({7, projector_sampler});
+  frame_group = device.create_bind_group({.label = "forward frame", .layout = frame_layout, .entries = std::move(entries)});
   bound_environment = env_key;
+  bound_projectors = std::move(projector_keys);
+}
+
+const TextureView& ForwardRenderer::Resources::projector_texture(const std::filesystem::path& path) {
+  auto it = projector_textures.find(path.string());
+  if (it != projector_textures.end()) return it->second;
+  const ProjectorTexture image = load_projector_texture(path);
+  std::vector<uint16_t> halfs(image.texels.size() * 4);
+  for (size_t i = 0; i < image.texels.size(); ++i)
+    for (int c = 0; c < 4; ++c) halfs[i * 4 + c] = glm::packHalf1x16(image.texels[i][c]);
+  Texture t = device.create_texture({.label = "projector " + path.filename().string(),
+                                     .size = {uint32_t(image.width), uint32_t(image.height)},
+                                     .format = TextureFormat::RGBA16Float,
+                                     .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
+  queue.write_texture({.texture = t}, std::as_bytes(std::span(halfs)), {},
+                      {uint32_t(image.width), uint32_t(image.height), 1});
+  return projector_textures.emplace(path.string(), t.create_view()).first->second;
 }
 
 // Queue: culls each item against the camera frustum and gives each survivor a key.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/projector_math.h"
 #include "render/shading_model.h"
 
 namespace specula::render {
@@ -12,6 +13,9 @@ FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& whe
   if (frame.lights.size() > kMaxLights)
     throw InputError(where, std::to_string(frame.lights.size()) + " lights; the forward renderer takes at most " +
                                 std::to_string(kMaxLights));
+  if (frame.projectors.size() > kMaxProjectors)
+    throw InputError(where, std::to_string(frame.projectors.size()) +
+                                " projectors; the forward renderer takes at most " + std::to_string(kMaxProjectors));
   FrameUniforms u;
   u.view_proj = frame.camera.view_projection();
   u.inverse_view_proj = glm::inverse(u.view_proj);
@@ -30,6 +34,17 @@ FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& whe
     o.direction_range = glm::vec4(l.direction, l.light.range.value_or(0.0f));
     o.radiance = glm::vec4(l.light.color * l.light.intensity, 0.0f);
     o.cone = {std::cos(glm::radians(l.light.outer_cone_degrees)), std::cos(glm::radians(l.light.inner_cone_degrees)), 0.0f, 0.0f};
+  }
+  u.projector_count.x = int(frame.projectors.size());
+  for (size_t i = 0; i < frame.projectors.size(); ++i) {
+    const scene::Projector& p = frame.projectors[i].projector;
+    ProjectorUniform& o = u.projectors[i];
+    const glm::mat4 view = projector_view(p);
+    o.texture_matrix = projector_texture_matrix(p);
+    o.depth_row = -glm::vec4(view[0][2], view[1][2], view[2][2], view[3][2]);
+    o.position_kind = glm::vec4(p.position, p.projection == scene::ProjectionKind::Orthographic ? 1.0f : 0.0f);
+    o.direction_mode = glm::vec4(glm::normalize(p.direction), float(int(p.anti_projection)));
+    o.params = {p.near, p.far, p.soft_edge, p.intensity};
   }
   return u;
 }

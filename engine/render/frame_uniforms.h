@@ -22,6 +22,18 @@ struct LightUniform {
   glm::vec4 cone{0.0f};             // x cos(outer), y cos(inner)
 };
 
+// Projectors (docs/projectors.md): one fixed array in the frame block, and one texture binding
+// per slot (frame group bindings 3 .. 3 + kMaxProjectors - 1), so they add no per-object state.
+inline constexpr uint32_t kMaxProjectors = 4;
+
+struct ProjectorUniform {
+  glm::mat4 texture_matrix{1.0f};   // bias * projection * view (projector_math.h)
+  glm::vec4 depth_row{0.0f};        // depth = dot(depth_row, (p, 1)) = -z_view
+  glm::vec4 position_kind{0.0f};    // xyz position; w: 0 perspective, 1 orthographic
+  glm::vec4 direction_mode{0.0f};   // xyz unit direction; w: AntiProjection (0 none, 1 reject, 2 clamp, 3 frustum)
+  glm::vec4 params{0.0f};           // x near, y far, z soft_edge, w intensity
+};
+
 struct FrameUniforms {
   glm::mat4 view_proj{1.0f};
   glm::mat4 inverse_view_proj{1.0f};
@@ -31,8 +43,11 @@ struct FrameUniforms {
   glm::vec4 environment{0.0f};  // x intensity, y present, z mapping
   glm::ivec4 light_count{0};
   std::array<LightUniform, kMaxLights> lights{};
+  glm::ivec4 projector_count{0};
+  std::array<ProjectorUniform, kMaxProjectors> projectors{};
 };
-static_assert(sizeof(LightUniform) == 64 && sizeof(FrameUniforms) == 3 * 64 + 4 * 16 + kMaxLights * 64,
+static_assert(sizeof(LightUniform) == 64 && sizeof(ProjectorUniform) == 128 &&
+                  sizeof(FrameUniforms) == 3 * 64 + 4 * 16 + kMaxLights * 64 + 16 + kMaxProjectors * 128,
               "std140 layout: vec4 and mat4 members only, no padding");
 
 struct MaterialUniforms {
@@ -43,7 +58,8 @@ struct MaterialUniforms {
   glm::vec4 flags{0.0f, 0.0f, -1.0f, 0.0f};  // x has texture, y double-sided, z mask cutoff (< 0: none)
 };
 
-// Throws InputError (naming `where`) when the frame has more than kMaxLights lights.
+// Throws InputError (naming `where`) when the frame has more than kMaxLights lights or more
+// than kMaxProjectors projectors.
 FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& where);
 MaterialUniforms pack_material_uniforms(const scene::Material& material, const std::optional<scene::Reflective>& reflective,
                                         bool has_texture);

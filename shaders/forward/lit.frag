@@ -29,6 +29,7 @@ void main() {
   if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < frame.light_count.x; ++i) sum += light_contribution(frame.lights[i], v_world, n);
+  for (int i = 0; i < frame.projector_count.x; ++i) sum += projector_contribution(i, v_world, n);
   vec3 radiance = material.emissive_reflectivity.rgb + base.rgb * (frame.ambient.rgb + sum);
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface

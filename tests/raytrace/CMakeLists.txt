@@ -4,3 +4,9 @@ specula_test(test_raytrace
   DEPS specula_raytrace nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 # The CLI tests run the specula binary: build it first.
 add_dependencies(test_raytrace specula)
+
+# Projectors (names ProjectorParity*): raster vs trace on scenes/projector.json, anti-projection counts.
+specula_test(test_projector_parity
+  SOURCES projector_parity_test.cpp cli_support.cpp
+  DEPS specula_raytrace nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+add_dependencies(test_projector_parity specula)

@@ -91,5 +91,18 @@ TEST(ProjectorMath, FrustumSoftEdgeFades) {
   EXPECT_EQ(evaluate_projector(p, {0, 0, -11}).weight, 0.0f);    // beyond far
 }
 
+TEST(ProjectorMath, GrazingReceiverStretchesTheImage) {
+  // On a receiver tilted by theta away from facing the projector, one texel covers 1/cos(theta)
+  // times the length along the surface: du/da shrinks by cos(theta).
+  const scene::Projector p = perspective(scene::AntiProjection::Frustum);
+  auto du_da = [&](float theta) {
+    const glm::vec3 c{0, 0, -4}, along{std::cos(theta), 0, std::sin(theta)};
+    const float a = 0.01f;
+    return (evaluate_projector(p, c + a * along).uv.x - evaluate_projector(p, c - a * along).uv.x) / (2 * a);
+  };
+  const float theta = glm::radians(75.0f);
+  EXPECT_NEAR(du_da(0.0f) / du_da(theta), 1.0f / std::cos(theta), 0.01f / std::cos(theta));
+}
+
 }  // namespace
 }  // namespace specula::render
