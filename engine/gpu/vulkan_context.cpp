@@ -63,7 +63,6 @@ DeviceShared::~DeviceShared() {
   if (!device) return;
   vkDeviceWaitIdle(device);
   in_flight.clear();
-  if (internal_pool) vkDestroyCommandPool(device, internal_pool, nullptr);
   if (timeline) vkDestroySemaphore(device, timeline, nullptr);
   vkDestroyDevice(device, nullptr);
 }

@@ -46,7 +46,6 @@ struct DeviceShared {
 
   // Submission tracking: submission n signals `timeline` to n.
   VkSemaphore timeline = VK_NULL_HANDLE;
-  VkCommandPool internal_pool = VK_NULL_HANDLE;  // for layout preludes and queue writes
   std::mutex mutex;                              // guards the queue and the fields below
   uint64_t last_submitted = 0;
   struct InFlight {
