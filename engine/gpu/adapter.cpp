@@ -128,7 +128,8 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
 
   auto owner = std::make_shared<detail::DeviceOwner>();
   owner->shared = shared;
-  return {Device(owner, *this), Queue(owner)};
+  Device device(owner, *this);
+  return {device, Queue(device)};
 }
 
 }  // namespace specula::gpu

@@ -46,9 +46,7 @@ bool probe(const Device& device) {
     pass.set_pipeline(pipeline);
     pass.draw(3);
   }
-  auto owner = std::make_shared<DeviceOwner>();
-  owner->shared = device.shared();
-  Queue queue(owner);
+  Queue queue(device);
   queue.submit(enc.finish());
   const std::vector<std::byte> texels = queue.read_texture(target, 0, 0, 2);
   return std::to_integer<int>(texels[4]) == 255;  // layer 1, red channel

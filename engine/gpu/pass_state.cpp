@@ -15,7 +15,7 @@ void PassState::check_open(const char* pass_type) const {
 }
 
 void PassState::set_bind_group(const char* pass_type, uint32_t index, const BindGroup& group,
-                               std::span<const uint32_t> dynamic_offsets, VkPipelineBindPoint) {
+                               std::span<const uint32_t> dynamic_offsets) {
   check_open(pass_type);
   if (!group) throw Error(ErrorKind::InvalidDescriptor, pass_type, label, fmt::format("set_bind_group({}): group is not set", index));
   if (index >= kMaxBindGroups)

@@ -9,14 +9,8 @@
 #include "gpu/vulkan_context.h"
 
 namespace specula::gpu {
-namespace {
-
-Device device_of(const std::shared_ptr<detail::DeviceOwner>& owner);
-
-}  // namespace
-
 void Queue::submit(std::span<const CommandBuffer> command_buffers) {
-  const auto& d = owner_->shared;
+  const auto& d = device_.shared();
   for (const CommandBuffer& cb : command_buffers) {
     auto& s = *cb.state();
     if (!s.finished) throw Error(ErrorKind::InvalidState, "Queue", d->label, fmt::format("submit of '{}' before finish()", s.label));
@@ -63,7 +57,7 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
 }
 
 void Queue::on_submitted_work_done(std::function<void()> callback) {
-  const auto& d = owner_->shared;
+  const auto& d = device_.shared();
   std::unique_lock lock(d->mutex);
   if (d->in_flight.empty()) {
     lock.unlock();
@@ -73,10 +67,10 @@ void Queue::on_submitted_work_done(std::function<void()> callback) {
   d->in_flight.back().on_done.push_back(std::move(callback));
 }
 
-void Queue::wait_idle() { owner_->shared->poll(true); }
+void Queue::wait_idle() { device_.shared()->poll(true); }
 
 void Queue::write_buffer(const Buffer& buffer, uint64_t offset, std::span<const std::byte> data) {
-  const auto& d = owner_->shared;
+  const auto& d = device_.shared();
   if (!buffer) throw Error(ErrorKind::InvalidDescriptor, "Queue", d->label, "write_buffer: buffer is not set");
   if (!has(buffer.usage(), BufferUsage::CopyDst))
     throw Error(ErrorKind::MissingUsage, "Queue", d->label, fmt::format("write_buffer: buffer '{}' lacks usage CopyDst", buffer.label()));
@@ -86,7 +80,7 @@ void Queue::write_buffer(const Buffer& buffer, uint64_t offset, std::span<const 
     throw Error(ErrorKind::OutOfBounds, "Queue", d->label,
                 fmt::format("write_buffer: {} bytes at {} exceed buffer '{}' of {} bytes", data.size(), offset, buffer.label(), buffer.size()));
   if (data.empty()) return;
-  Device device = device_of(owner_);
+  const Device& device = device_;
   Buffer staging = device.create_buffer({.label = buffer.label() + " staging", .size = data.size(),
                                          .usage = BufferUsage::MapWrite | BufferUsage::CopySrc});
   std::memcpy(staging.state()->mapped, data.data(), data.size());
@@ -97,14 +91,14 @@ void Queue::write_buffer(const Buffer& buffer, uint64_t offset, std::span<const 
 
 void Queue::write_texture(const ImageCopyTexture& dst, std::span<const std::byte> data, const TextureDataLayout& layout,
                           Extent3d size) {
-  const auto& d = owner_->shared;
+  const auto& d = device_.shared();
   if (!dst.texture) throw Error(ErrorKind::InvalidDescriptor, "Queue", d->label, "write_texture: texture is not set");
   if (!has(dst.texture.descriptor().usage, TextureUsage::CopyDst))
     throw Error(ErrorKind::MissingUsage, "Queue", d->label,
                 fmt::format("write_texture: texture '{}' lacks usage CopyDst", dst.texture.label()));
   if (layout.offset > data.size())
     throw Error(ErrorKind::OutOfBounds, "Queue", d->label, "write_texture: layout.offset is past the end of the data");
-  Device device = device_of(owner_);
+  const Device& device = device_;
   // The staging copy keeps the caller's row pitch; the encoder's copy validation checks the size.
   Buffer staging = device.create_buffer({.label = dst.texture.label() + " staging", .size = std::max<uint64_t>(4, data.size()),
                                          .usage = BufferUsage::MapWrite | BufferUsage::CopySrc});
@@ -118,7 +112,7 @@ void Queue::write_texture(const ImageCopyTexture& dst, std::span<const std::byte
 
 std::vector<std::byte> Queue::read_texture(const Texture& texture, uint32_t mip_level, uint32_t base_layer,
                                            uint32_t layer_count) {
-  Device device = device_of(owner_);
+  const Device& device = device_;
   const TextureFormat f = texture.format();
   const uint32_t w = std::max(1u, texture.width() >> mip_level), h = std::max(1u, texture.height() >> mip_level);
   const uint64_t row = bytes_per_row(f, w);
@@ -134,7 +128,7 @@ std::vector<std::byte> Queue::read_texture(const Texture& texture, uint32_t mip_
 }
 
 std::vector<std::byte> Queue::read_buffer(const Buffer& buffer, uint64_t offset, uint64_t size) {
-  Device device = device_of(owner_);
+  const Device& device = device_;
   if (size == 0) size = buffer.size() - offset;
   Buffer readback = device.create_buffer({.label = buffer.label() + " readback", .size = size,
                                           .usage = BufferUsage::MapRead | BufferUsage::CopyDst});
@@ -144,13 +138,5 @@ std::vector<std::byte> Queue::read_buffer(const Buffer& buffer, uint64_t offset,
   auto bytes = readback.map_read();
   return {bytes.begin(), bytes.end()};
 }
-
-namespace {
-
-Device device_of(const std::shared_ptr<detail::DeviceOwner>& owner) {
-  return Device(owner, Adapter(owner->shared->instance, owner->shared->physical));
-}
-
-}  // namespace
 
 }  // namespace specula::gpu

@@ -9,11 +9,10 @@
 
 #include "gpu/buffer.h"
 #include "gpu/command_encoder.h"
+#include "gpu/device.h"
 #include "gpu/texture.h"
 
 namespace specula::gpu {
-
-namespace detail { struct DeviceOwner; }
 
 struct TextureDataLayout {
   uint64_t offset = 0;
@@ -23,7 +22,8 @@ struct TextureDataLayout {
 
 class Queue {
  public:
-  explicit Queue(std::shared_ptr<detail::DeviceOwner> owner) : owner_(std::move(owner)) {}
+  // The queue keeps its device, whose staging buffers and encoders its writes and read-backs use.
+  explicit Queue(Device device) : device_(std::move(device)) {}
 
   void submit(std::span<const CommandBuffer> command_buffers);
   void submit(const CommandBuffer& command_buffer) { submit(std::span(&command_buffer, 1)); }
@@ -49,7 +49,7 @@ class Queue {
   std::vector<std::byte> read_buffer(const Buffer& buffer, uint64_t offset = 0, uint64_t size = 0);
 
  private:
-  std::shared_ptr<detail::DeviceOwner> owner_;
+  Device device_;
 };
 
 }  // namespace specula::gpu

@@ -113,7 +113,7 @@ void RenderPass::set_pipeline(const RenderPipeline& pipeline) {
 }
 
 void RenderPass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
-  pass_.set_bind_group(kType, index, group, dynamic_offsets, VK_PIPELINE_BIND_POINT_GRAPHICS);
+  pass_.set_bind_group(kType, index, group, dynamic_offsets);
 }
 
 void RenderPass::set_vertex_buffer(uint32_t slot, const Buffer& buffer, uint64_t offset) {
@@ -359,7 +359,7 @@ void ComputePass::set_pipeline(const ComputePipeline& pipeline) {
 }
 
 void ComputePass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
-  pass_.set_bind_group("ComputePass", index, group, dynamic_offsets, VK_PIPELINE_BIND_POINT_COMPUTE);
+  pass_.set_bind_group("ComputePass", index, group, dynamic_offsets);
 }
 
 void ComputePass::set_push_constants(uint32_t offset, std::span<const std::byte> data) {

@@ -41,7 +41,7 @@ struct PassState {
   bool ended = false;
 
   void set_bind_group(const char* pass_type, uint32_t index, const BindGroup& group,
-                      std::span<const uint32_t> dynamic_offsets, VkPipelineBindPoint bind_point);
+                      std::span<const uint32_t> dynamic_offsets);
   void set_push_constants(const char* pass_type, ShaderStage stages, uint32_t offset, std::span<const std::byte> data);
   // A new pipeline: rebind groups in Vulkan if its layout differs (counted as nothing new).
   void on_pipeline_layout(const std::shared_ptr<PipelineLayout::State>& new_layout);
