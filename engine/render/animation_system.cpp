@@ -2,6 +2,8 @@
 
 #include <cassert>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "scene/transform.h"
 
@@ -25,14 +27,22 @@ AnimationSample sample_animation(const scene::Animation& animation, float time_s
 }
 
 std::size_t apply_animation(ecs::World& world, float time_seconds) {
+  // Read first and write only what moves: a Transform stamped changed makes on_change probes
+  // re-render (render/probe_schedule.h), so a finished or paused track must not stamp it.
+  std::vector<std::pair<ecs::Entity, AnimationSample>> moved;
   std::size_t animated = 0;
-  world.each<const scene::Animation, scene::Transform>([&](const scene::Animation& animation, scene::Transform& transform) {
-    if (animation.keyframes.empty()) return;
-    const AnimationSample s = sample_animation(animation, time_seconds);
+  world.each<const scene::Animation, const scene::Transform>(
+      [&](ecs::Entity e, const scene::Animation& animation, const scene::Transform& transform) {
+        if (animation.keyframes.empty()) return;
+        ++animated;
+        const AnimationSample s = sample_animation(animation, time_seconds);
+        if (s.translation != transform.translation || s.rotation != transform.rotation) moved.emplace_back(e, s);
+      });
+  for (const auto& [e, s] : moved) {
+    scene::Transform& transform = world.get_mut<scene::Transform>(e);
     transform.translation = s.translation;
     transform.rotation = s.rotation;
-    ++animated;
-  });
+  }
   return animated;
 }
 

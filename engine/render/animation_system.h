@@ -19,8 +19,9 @@ struct AnimationSample {
 // Precondition: at least one keyframe.
 AnimationSample sample_animation(const scene::Animation& animation, float time_seconds);
 
-// Writes every animated entity's sampled translation and rotation into its Transform (stamping
-// it changed); scale and parent stay. Returns how many entities were animated.
+// Writes every animated entity's sampled translation and rotation into its Transform; scale and
+// parent stay. Only Transforms whose value changes are stamped changed. Returns how many
+// entities have an animation.
 std::size_t apply_animation(ecs::World& world, float time_seconds);
 
 }  // namespace specula::render

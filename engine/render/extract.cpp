@@ -66,6 +66,7 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
                         const ExtractOptions& options) {
   FrameData frame;
   frame.frame_index = options.frame_index;
+  frame.change_tick = world.tick();
   frame.time_seconds = options.time_seconds;
   frame.ambient = description.settings.ambient;
   const auto transforms = world_transforms(world);
@@ -84,7 +85,8 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
   for (ecs::Entity e : entities)
     if (const auto* probe = world.try_get<scene::EnvironmentProbe>(e)) {
       probe_index[e] = int(frame.probes.size());
-      frame.probes.push_back({entity_name(world, e), e.to_bits(), glm::vec3(world_of(e)[3]), *probe});
+      frame.probes.push_back({entity_name(world, e), e.to_bits(), glm::vec3(world_of(e)[3]), *probe,
+                             pose(e) ? pose(e)->changed_tick : 0});
     }
 
   for (ecs::Entity e : entities) {

@@ -74,6 +74,7 @@ struct ProbeData {
   uint64_t entity = 0;
   glm::vec3 position{0.0f};        // world space centre
   scene::EnvironmentProbe probe;
+  uint64_t changed_tick = 0;       // last tick its Transform (or an ancestor's) changed
 };
 
 struct ProjectorData {
@@ -83,6 +84,9 @@ struct ProjectorData {
 
 struct FrameData {
   uint64_t frame_index = 0;
+  // The world's change tick at extraction: every change stamped so far has a tick <= this one.
+  // A probe updated at this frame has seen all of them (on_change, render/probe_schedule.h).
+  uint64_t change_tick = 0;
   float time_seconds = 0.0f;
   CameraData camera;
   std::vector<DrawItem> draws;

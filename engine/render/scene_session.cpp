@@ -11,9 +11,12 @@ SceneSession::SceneSession(const gpu::Device& device, gpu::Queue& queue, const s
 FrameData SceneSession::extract(uint64_t frame_index) {
   const float t = frame_time(frame_index);
   apply_animation(scene_.world, t);
-  return extract_frame(scene_.world, scene_.description, assets_,
-                       {.frame_index = frame_index, .time_seconds = t, .width = options_.width,
-                        .height = options_.height, .camera = options_.camera});
+  FrameData frame = extract_frame(scene_.world, scene_.description, assets_,
+                                  {.frame_index = frame_index, .time_seconds = t, .width = options_.width,
+                                   .height = options_.height, .camera = options_.camera});
+  // Close the tick: changes made before the next extract are stamped newer than this frame.
+  scene_.world.advance_tick();
+  return frame;
 }
 
 RenderedFrame SceneSession::render(uint64_t frame_index, RenderOptions options) {
