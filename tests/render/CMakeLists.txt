@@ -16,3 +16,10 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tools/scene_generator ${PROJECT_BINARY_DI
 
 # Projector math (names ProjectorMath*): texture matrix, uv of known points, anti-projection modes.
 specula_test(test_projector_math SOURCES projector_math_test.cpp DEPS specula_render)
+
+# Each further test binary of tests/render (probes, conversion, ...) is declared in its own
+# NAME.cmake next to its sources.
+file(GLOB render_test_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(part ${render_test_parts})
+  include(${part})
+endforeach()
