@@ -108,6 +108,7 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
   e.shaderStorageImageWriteWithoutFormat = h.shaderStorageImageWriteWithoutFormat;
   e.shaderStorageImageReadWithoutFormat = h.shaderStorageImageReadWithoutFormat;
   e.depthClamp = h.depthClamp;
+  e.shaderClipDistance = h.shaderClipDistance;  // the dual-paraboloid probe pass clips at its hemisphere
   e.shaderFloat64 = h.shaderFloat64;
   shared->features = e;
 
