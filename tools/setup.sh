@@ -17,6 +17,9 @@ packages=(
   glslang-dev glslang-tools spirv-tools
   libglm-dev libembree-dev libopenimageio-dev openimageio-tools libtinygltf-dev
   nlohmann-json3-dev libtbb-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libstb-dev
+  # gnuplot draws the speed-against-accuracy charts (engine/profile runs it as a child process;
+  # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
+  gnuplot-nox
 )
 # Real data: glTF sample and broken files; CC0 HDR environments and matcaps. The bundled scenes
 # read blender-data's environments (cornell-mirror's window) and assimp-testmodels (gallery).
