@@ -43,11 +43,13 @@ const std::array<Vec, 3> kAxes = {glm::normalize(Vec(1, 2, 3)), glm::normalize(V
                                   glm::normalize(Vec(2, -3, 1))};
 constexpr std::array<double, 3> kPhases = {0.3, 1.1, 2.0};
 
-Vec analytic(const Vec& d) {
+Vec plane_waves(const Vec& d, double wave_number) {
   Vec f;
-  for (int c = 0; c < 3; ++c) f[c] = 0.5 + kAmplitude * std::sin(kWaveNumber * glm::dot(kAxes[c], d) + kPhases[c]);
+  for (int c = 0; c < 3; ++c) f[c] = 0.5 + kAmplitude * std::sin(wave_number * glm::dot(kAxes[c], d) + kPhases[c]);
   return f;
 }
+
+Vec analytic(const Vec& d) { return plane_waves(d, kWaveNumber); }
 
 // ---------------------------------------------------------------------------------------------
 // Error model. Derivative bounds of f on the unit sphere, any channel:
@@ -241,7 +243,8 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
 
   // The analytic environment at level-0 texel centres of a probe cube (directions from engine/envmap's
   // cube inverse), mips built on the GPU.
-  PatternCube pattern_cube(int size, CubeDefect defect = CubeDefect::None) {
+  PatternCube pattern_cube(int size, CubeDefect defect = CubeDefect::None,
+                           const std::function<Vec(const Vec&)>& environment = analytic) {
     PatternCube cube{uploadable_probe(Mapping::Cube, size, "pattern cube"), envmap::make_envmap(Mapping::Cube, size, 3)};
     std::vector<uint16_t> halfs(size_t(6) * size * size * 4);
     for (int face = 0; face < 6; ++face)
@@ -251,7 +254,7 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
           int source_face = face;
           if (defect == CubeDefect::TransposedPlusZ && face == 4) uv = {uv.y, uv.x};
           if (defect == CubeDefect::SwappedPlusMinusY && (face == 2 || face == 3)) source_face = 5 - face;
-          const Vec f = analytic(envmap::inverse(Mapping::Cube, source_face, uv));
+          const Vec f = environment(envmap::inverse(Mapping::Cube, source_face, uv));
           uint16_t* texel = &halfs[((size_t(face) * size + y) * size + x) * 4];
           for (int c = 0; c < 3; ++c) {
             texel[c] = glm::packHalf1x16(float(f[c]));
@@ -415,6 +418,42 @@ TEST_F(ProbeConversionTest, NinetyDegreeTurnMovesTheContentAsTheRotationSays) {
         for (int k = 0; k < 3; ++k)
           EXPECT_NEAR(turned.layers[0].at(w / 2, y)[k], still.layers[0].at(w / 4, y)[k], kHalfFloatSlack) << "row " << y;
     }
+  }
+}
+
+// The LOD rule prefilters: the plane waves at wave number 60 (wavelength 6°, 6.7 texels of the
+// 128² cube) converted to 16-texel maps (11° texels, far past Nyquist) are compared with the CPU
+// resample's texel averages (8×8 strata), the ideal of a prefiltered map. Point samples at texel
+// centres (what reading level 0, λ = 0, amounts to) alias: the converted map must be much closer to
+// the averages than they are.
+TEST_F(ProbeConversionTest, DownsizingPrefiltersInsteadOfAliasing) {
+  auto pattern = [](const Vec& d) { return plane_waves(d, 60.0); };
+  const PatternCube cube = pattern_cube(kCubeSize, CubeDefect::None, pattern);
+  ProbeConverter converter(device);
+  for (Mapping mapping : {Mapping::Equirect, Mapping::Octahedral, Mapping::DualParaboloid}) {
+    SCOPED_TRACE(std::string(envmap::mapping_name(mapping)));
+    const int size = 16;
+    const envmap::EnvMap gpu_map = convert(converter, cube, mapping, size, glm::mat3(1.0f));
+    const envmap::EnvMap averages = envmap::resample(cube.map, mapping, size, {.samples = 8});
+    double gpu_sq = 0, point_sq = 0;
+    size_t count = 0;
+    const int w = gpu_map.width(), h = gpu_map.height();
+    for (int layer = 0; layer < int(gpu_map.layers.size()); ++layer)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const glm::dvec2 uv((x + 0.5) / w, (y + 0.5) / h);
+          if (outside_disc(mapping, uv)) continue;
+          const Vec average = texel_rgb(averages, layer, x, y);
+          const Vec gpu = texel_rgb(gpu_map, layer, x, y) - average;
+          const Vec point = pattern(envmap::inverse(mapping, layer, uv)) - average;
+          gpu_sq += glm::dot(gpu, gpu);
+          point_sq += glm::dot(point, point);
+          ++count;
+        }
+    const double gpu_rmse = std::sqrt(gpu_sq / (3.0 * count)), point_rmse = std::sqrt(point_sq / (3.0 * count));
+    std::printf("%s %d: RMSE against texel averages: converted %.4f, point samples %.4f\n",
+                std::string(envmap::mapping_name(mapping)).c_str(), size, gpu_rmse, point_rmse);
+    EXPECT_LT(gpu_rmse, 0.5 * point_rmse);
   }
 }
 
