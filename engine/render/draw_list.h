@@ -22,6 +22,9 @@ std::string_view to_string(SortMode mode);
 struct DrawCommand {
   uint64_t key = 0;
   uint32_t item = 0;  // index into FrameData::draws, or kBackgroundItem
+  // A part of the item's primitive (indices relative to its first index), from cluster culling;
+  // index_count 0 draws the whole primitive.
+  uint32_t first_index = 0, index_count = 0;
   static constexpr uint32_t kBackgroundItem = 0xFFFFFFFFu;
 };
 

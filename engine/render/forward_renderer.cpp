@@ -4,15 +4,10 @@
 
 #include <chrono>
 #include <filesystem>
-#include <map>
-#include <optional>
 
-#include "gpu/render_pass.h"
-#include "render/environment_texture.h"
-#include "render/frame_uniforms.h"
+#include "render/forward_resources.h"
 #include "render/frustum.h"
-#include "render/gpu_assets.h"
-#include "render/material_cache.h"
+#include "render/probe_lookup.h"
 #include "render/projector_math.h"
 
 namespace specula::render {
@@ -28,75 +23,74 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-struct ObjectPush {
-  glm::mat4 model;
-};
+Texture empty_texture(const Device& device, const char* label, uint32_t layers) {
+  return device.create_texture({.label = label, .size = {1, 1, layers}, .format = TextureFormat::RGBA16Float,
+                                .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
+}
 
 }  // namespace
 
-struct ForwardRenderer::Resources {
-  const Device& device;
-  Queue& queue;
-  BindGroupLayout frame_layout, material_layout;
-  RenderPipeline lit, reflective, background;
-  Buffer frame_buffer;
-  GpuAssets assets;
-  MaterialCache materials;
-  std::map<std::pair<std::string, int>, EnvironmentTexture> environments;  // by path and mapping
-  EnvironmentTexture no_environment;
-  std::optional<std::pair<std::string, int>> bound_environment;
-  std::map<std::string, TextureView> projector_textures;  // by path, linear RGBA16F
-  std::vector<std::string> bound_projectors;               // texture paths of the bound slots
-  Sampler projector_sampler;                               // bilinear, clamp-to-border black
-  BindGroup frame_group;
-  Texture color, depth;
-  std::vector<DrawCommand> commands;  // reused across frames
-
-  Resources(const Device& d, Queue& q, BindGroupLayout frame_l, BindGroupLayout material_l)
-      : device(d), queue(q), frame_layout(std::move(frame_l)), material_layout(std::move(material_l)),
-        assets(d, q), materials(d, q, material_layout), no_environment(black_environment(d, q)),
-        projector_sampler(d.create_sampler({.label = "projector sampler", .address_mode_u = AddressMode::ClampToBorder,
-                                            .address_mode_v = AddressMode::ClampToBorder,
-                                            .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
-                                            .border_color = BorderColor::TransparentBlack})) {}
-  const TextureView& projector_texture(const std::filesystem::path& path);
-
-  void prepare_targets(uint32_t width, uint32_t height);
-  void prepare_frame_group(const FrameData& frame, const std::string& where);
-  void queue_draws(const FrameData& frame, const RenderOptions& options, FrameStats& stats);
-  void record(RenderPass& pass, const FrameData& frame, FrameStats& stats);
-  const RenderPipeline& pipeline(uint32_t id) const {
-    return id == uint32_t(ForwardPipeline::Lit) ? lit : id == uint32_t(ForwardPipeline::Reflective) ? reflective : background;
-  }
-};
+ForwardRenderer::Resources::Resources(const Device& d, Queue& q)
+    : device(d), queue(q),
+      frame_layout(d.create_bind_group_layout(
+          {.label = "forward frame",
+           .entries = {{0, ShaderStage::Vertex | ShaderStage::Fragment,
+                        BufferBindingLayout{.min_binding_size = sizeof(FrameUniforms)}},
+                       {1, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {2, ShaderStage::Fragment, SamplerBindingLayout{}},
+                       {3, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {4, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {5, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {6, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {7, ShaderStage::Fragment, SamplerBindingLayout{}}}})),
+      material_layout(d.create_bind_group_layout(
+          {.label = "forward material",
+           .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(MaterialUniforms)}},
+                       {1, ShaderStage::Fragment, TextureBindingLayout{}},
+                       {2, ShaderStage::Fragment, SamplerBindingLayout{}}}})),
+      probe_layout(d.create_bind_group_layout(
+          {.label = "forward probe lookup",
+           .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(ProbeLookupUniforms)}},
+                       {1, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::Cube}},
+                       {2, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::D2Array}},
+                       {3, ShaderStage::Fragment, SamplerBindingLayout{}}}})),
+      assets(d, q), materials(d, q, material_layout), no_environment(black_environment(d, q)),
+      projector_sampler(d.create_sampler({.label = "projector sampler", .address_mode_u = AddressMode::ClampToBorder,
+                                          .address_mode_v = AddressMode::ClampToBorder,
+                                          .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
+                                          .border_color = BorderColor::TransparentBlack})),
+      probe_sampler(d.create_sampler({.label = "probe sampler", .mag_filter = FilterMode::Linear,
+                                      .min_filter = FilterMode::Linear, .mipmap_filter = FilterMode::Linear})),
+      probe_wrap_sampler(d.create_sampler({.label = "probe sampler (wraps in s)", .address_mode_u = AddressMode::Repeat,
+                                           .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
+                                           .mipmap_filter = FilterMode::Linear})),
+      empty_cube(empty_texture(d, "no cube probe", 6)), empty_layers(empty_texture(d, "no layered probe", 1)) {
+  static_assert(kMaxProjectors == 4, "the frame layout has bindings 3..6 for projector textures");
+  const PushConstantRange push{ShaderStage::Vertex, 0, sizeof(ObjectPush)};
+  surface_layout = d.create_pipeline_layout(
+      {.label = "forward surface", .bind_group_layouts = {frame_layout, material_layout}, .push_constant_ranges = {push}});
+  reflective_layout = d.create_pipeline_layout({.label = "forward reflective",
+                                                .bind_group_layouts = {frame_layout, material_layout, probe_layout},
+                                                .push_constant_ranges = {push}});
+  background_layout = d.create_pipeline_layout(
+      {.label = "forward background", .bind_group_layouts = {frame_layout}, .push_constant_ranges = {push}});
+  frame_buffer = d.create_buffer(
+      {.label = "forward frame uniforms", .size = sizeof(FrameUniforms), .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+  // Surfaces without a probe read the distant environment through the same bind group slot.
+  Buffer lookup = d.create_buffer({.label = "environment lookup", .size = sizeof(ProbeLookupUniforms),
+                                   .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+  const ProbeLookupUniforms none{};
+  q.write_buffer(lookup, 0, std::as_bytes(std::span(&none, 1)));
+  environment_lookup_group = d.create_bind_group(
+      {.label = "environment lookup", .layout = probe_layout,
+       .entries = {{0, BufferBinding{lookup}}, {1, empty_cube.create_view({.dimension = TextureViewDimension::Cube})},
+                   {2, empty_layers.create_view({.dimension = TextureViewDimension::D2Array})}, {3, probe_sampler}}});
+}
 
 ForwardRenderer::~ForwardRenderer() = default;
 
-ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) {
-  const ShaderStage vf = ShaderStage::Vertex | ShaderStage::Fragment;
-  BindGroupLayout frame_layout = device.create_bind_group_layout(
-      {.label = "forward frame",
-       .entries = {{0, vf, BufferBindingLayout{.min_binding_size = sizeof(FrameUniforms)}},
-                   {1, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {2, ShaderStage::Fragment, SamplerBindingLayout{}},
-                   {3, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {4, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {5, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {6, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {7, ShaderStage::Fragment, SamplerBindingLayout{}}}});
-  static_assert(kMaxProjectors == 4, "the frame layout has bindings 3..6 for projector textures");
-  BindGroupLayout material_layout = device.create_bind_group_layout(
-      {.label = "forward material",
-       .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(MaterialUniforms)}},
-                   {1, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {2, ShaderStage::Fragment, SamplerBindingLayout{}}}});
-  r_ = std::make_unique<Resources>(device, queue, frame_layout, material_layout);
-
-  PipelineLayout surface_layout = device.create_pipeline_layout(
-      {.label = "forward surface", .bind_group_layouts = {frame_layout, material_layout},
-       .push_constant_ranges = {{ShaderStage::Vertex, 0, sizeof(ObjectPush)}}});
-  PipelineLayout background_layout =
-      device.create_pipeline_layout({.label = "forward background", .bind_group_layouts = {frame_layout}});
+ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) : r_(std::make_unique<Resources>(device, queue)) {
+  Resources& r = *r_;
   auto module = [&](ShaderStage stage, const char* path, std::vector<std::pair<std::string, std::string>> defines = {}) {
     return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
   };
@@ -105,22 +99,21 @@ ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) {
                                          .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
                                                         {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
                                                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
-  auto surface = [&](const char* label, ShaderModule fragment) {
+  auto surface = [&](const char* label, const PipelineLayout& layout, ShaderModule fragment) {
     return device.create_render_pipeline(
-        {.label = label, .layout = surface_layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},
+        {.label = label, .layout = layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},
          .fragment = FragmentState{.module = std::move(fragment), .targets = {{.format = kColorFormat}}},
          .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less}});
   };
-  r_->lit = surface("forward lit", module(ShaderStage::Fragment, "forward/lit.frag"));
-  r_->reflective = surface("forward reflective", module(ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}));
-  r_->background = device.create_render_pipeline(
-      {.label = "forward background", .layout = background_layout,
+  r.lit = surface("forward lit", r.surface_layout, module(ShaderStage::Fragment, "forward/lit.frag"));
+  r.reflective = surface("forward reflective", r.reflective_layout,
+                         module(ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}));
+  r.background = device.create_render_pipeline(
+      {.label = "forward background", .layout = r.background_layout,
        .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
        .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag"), .targets = {{.format = kColorFormat}}},
        .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
                                           .depth_compare = CompareFunction::LessEqual}});
-  r_->frame_buffer = device.create_buffer(
-      {.label = "forward frame uniforms", .size = sizeof(FrameUniforms), .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
 }
 
 void ForwardRenderer::Resources::prepare_targets(uint32_t width, uint32_t height) {
@@ -131,6 +124,26 @@ void ForwardRenderer::Resources::prepare_targets(uint32_t width, uint32_t height
                                  .usage = TextureUsage::RenderAttachment});
 }
 
+const EnvironmentTexture& ForwardRenderer::Resources::environment_texture(const FrameData& frame) {
+  if (!frame.environment) return no_environment;
+  const std::pair<std::string, int> key{frame.environment->image_path.string(), int(frame.environment->mapping)};
+  auto it = environments.find(key);
+  if (it == environments.end())
+    it = environments.emplace(key, load_environment_texture(device, queue, frame.environment->image_path,
+                                                            frame.environment->mapping)).first;
+  return it->second;
+}
+
+BindGroup ForwardRenderer::Resources::make_frame_group(const FrameData& frame, const Buffer& uniforms, const std::string& label) {
+  const EnvironmentTexture& env = environment_texture(frame);
+  std::vector<BindGroupEntry> entries = {{0, BufferBinding{uniforms}}, {1, env.view}, {2, env.sampler}};
+  for (uint32_t i = 0; i < kMaxProjectors; ++i)
+    entries.push_back({3 + i, i < frame.projectors.size() ? projector_texture(frame.projectors[i].projector.texture_path)
+                                                          : no_environment.view});
+  entries.push_back({7, projector_sampler});
+  return device.create_bind_group({.label = label, .layout = frame_layout, .entries = std::move(entries)});
+}
+
 void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, const std::string& where) {
   const FrameUniforms u = pack_frame_uniforms(frame, where);
   queue.write_buffer(frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
@@ -139,20 +152,7 @@ void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, con
   std::vector<std::string> projector_keys;
   for (const ProjectorData& p : frame.projectors) projector_keys.push_back(p.projector.texture_path.string());
   if (frame_group && env_key == bound_environment && projector_keys == bound_projectors) return;
-  const EnvironmentTexture* env = &no_environment;
-  if (env_key) {
-    auto it = environments.find(*env_key);
-    if (it == environments.end())
-      it = environments.emplace(*env_key, load_environment_texture(device, queue, frame.environment->image_path,
-                                                                   frame.environment->mapping)).first;
-    env = &it->second;
-  }
-  std::vector<BindGroupEntry> entries = {{0, BufferBinding{frame_buffer}}, {1, env->view}, {2, env->sampler}};
-  for (uint32_t i = 0; i < kMaxProjectors; ++i)
-    entries.push_back({3 + i, i < frame.projectors.size() ? projector_texture(frame.projectors[i].projector.texture_path)
-                                                          : no_environment.view});
-  entries.push_back({7, projector_sampler});
-  frame_group = device.create_bind_group({.label = "forward frame", .layout = frame_layout, .entries = std::move(entries)});
+  frame_group = make_frame_group(frame, frame_buffer, "forward frame");
   bound_environment = env_key;
   bound_projectors = std::move(projector_keys);
 }
@@ -171,6 +171,12 @@ const TextureView& ForwardRenderer::Resources::projector_texture(const std::file
   queue.write_texture({.texture = t}, std::as_bytes(std::span(halfs)), {},
                       {uint32_t(image.width), uint32_t(image.height), 1});
   return projector_textures.emplace(path.string(), t.create_view()).first->second;
+}
+
+const BindGroup& ForwardRenderer::Resources::lookup_group_of(const FrameData& frame, const DrawItem& item) {
+  if (item.probe < 0) return environment_lookup_group;
+  const auto it = probes.find(frame.probes[size_t(item.probe)].name);
+  return it == probes.end() ? environment_lookup_group : it->second.lookup_group;
 }
 
 // Queue: culls each item against the camera frustum and gives each survivor a key.
@@ -201,18 +207,26 @@ void ForwardRenderer::Resources::queue_draws(const FrameData& frame, const Rende
 }
 
 // Render: walks the list and sets only the state that differs from the previous draw's.
-void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame, FrameStats& stats) {
-  pass.set_bind_group(0, frame_group);
-  std::optional<uint32_t> current_pipeline;
+void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame, const std::vector<DrawCommand>& list,
+                                        const BindGroup& group, const PassPipelines& pipelines, glm::ivec4 view,
+                                        FrameStats& stats) {
+  pass.set_bind_group(0, group);
+  const RenderPipeline* current_pipeline = nullptr;
   const BindGroup::State* current_material = nullptr;
+  const BindGroup::State* current_lookup = nullptr;
   const GpuAsset* current_asset = nullptr;
-  for (const DrawCommand& c : commands) {
+  for (const DrawCommand& c : list) {
     const SortKeyFields key = decode_sort_key(c.key);
-    if (key.pipeline != current_pipeline) {
-      pass.set_pipeline(pipeline(key.pipeline));
-      current_pipeline = key.pipeline;
+    const RenderPipeline* p = key.pipeline == uint32_t(ForwardPipeline::Background) ? pipelines.background
+                              : key.pipeline == uint32_t(ForwardPipeline::Reflective) && pipelines.reflective
+                                  ? pipelines.reflective
+                                  : pipelines.lit;
+    if (p != current_pipeline) {
+      pass.set_pipeline(*p);
+      current_pipeline = p;
     }
     if (c.item == DrawCommand::kBackgroundItem) {
+      pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{glm::mat4(1.0f), view});
       pass.draw(3);
       continue;
     }
@@ -222,18 +236,26 @@ void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame
       pass.set_bind_group(1, material.bind_group);
       current_material = material.bind_group.state().get();
     }
+    if (p == pipelines.reflective) {
+      const BindGroup& lookup = lookup_group_of(frame, item);
+      if (lookup.state().get() != current_lookup) {
+        pass.set_bind_group(2, lookup);
+        current_lookup = lookup.state().get();
+      }
+    }
     const GpuAsset& asset = assets.prepare(item.asset);
     if (&asset != current_asset) {
       pass.set_vertex_buffer(0, asset.vertices);
       pass.set_index_buffer(asset.indices, IndexFormat::Uint32);
       current_asset = &asset;
     }
-    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{item.world});
-    const GpuPrimitive& p = asset.primitives[item.mesh][item.primitive];
-    if (p.index_count == 0) continue;
-    pass.draw_indexed(p.index_count, 1, p.first_index, p.base_vertex);
+    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{item.world, view});
+    const GpuPrimitive& prim = asset.primitives[item.mesh][item.primitive];
+    const uint32_t count = c.index_count ? c.index_count : prim.index_count;
+    if (count == 0) continue;
+    pass.draw_indexed(count, 1, prim.first_index + c.first_index, prim.base_vertex);
     ++stats.drawn;
-    stats.triangles += p.index_count / 3;
+    stats.triangles += count / 3;
   }
 }
 
@@ -249,6 +271,10 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
   r.prepare_frame_group(frame, options.label);
   out.stats.cpu_prepare_ms = ms_since(start);
 
+  CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
+  // Probes first: the main pass reads what they render this frame.
+  out.probes = r.update_probes(encoder, frame, options, options.label);
+
   start = Clock::now();  // queue, sort
   r.queue_draws(frame, options, out.stats);
   sort_draw_list(r.commands, options.sort);
@@ -256,13 +282,12 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
   out.stats.cpu_queue_ms = ms_since(start);
 
   start = Clock::now();  // render
-  CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
   {
     RenderPass pass = encoder.begin_render_pass(
         {.label = "forward main",
          .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
-    r.record(pass, frame, out.stats);
+    r.record(pass, frame, r.commands, r.frame_group, {&r.lit, &r.reflective, &r.background}, glm::ivec4(0), out.stats);
   }
   CommandBuffer commands = encoder.finish();
   out.stats.cpu_record_ms = ms_since(start);
@@ -270,6 +295,11 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
   r.queue.submit(commands);
   if (options.read_back) out.rgba = r.queue.read_texture(r.color);
   out.passes = commands.pass_reports();
+  // Each probe's GPU time: its passes name "probe NAME " (render passes) or its textures, which
+  // are labelled so (conversion and mip passes).
+  for (ProbeReport& p : out.probes)
+    for (const gpu::PassReport& pass : out.passes)
+      if (pass.label.find("probe " + p.name + " ") != std::string::npos && pass.gpu_time_ms > 0) p.gpu_ms += pass.gpu_time_ms;
   return out;
 }
 

@@ -24,9 +24,23 @@
 
 namespace specula::render {
 
+// How cube probe faces are rendered (docs/probes.md).
+enum class ProbeFaces {
+  PerFace,    // one pass per face, each culled against its own frustum (and mesh clusters)
+  Multiview,  // all six faces in one multiview pass; culled only by the probe's far distance
+};
+// How dual-paraboloid probes are made.
+enum class ParaboloidMethod {
+  Direct,    // two passes with the vertex warp of shaders/forward/probe_paraboloid.glsl
+  FromCube,  // render the cube, then convert it on the GPU (as every other mapping is)
+};
+
 struct RenderOptions {
   SortMode sort = SortMode::State;
   bool frustum_culling = true;
+  ProbeFaces probe_faces = ProbeFaces::PerFace;
+  bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
+  ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
   std::string label = "frame";  // names the scene in errors
 };
@@ -42,10 +56,25 @@ struct FrameStats {
   double cpu_record_ms = 0.0;   // recording the pass and finishing the command buffer
 };
 
+// What one probe's update did this frame (docs/probes.md).
+struct ProbeReport {
+  std::string name;
+  envmap::Mapping mapping = envmap::Mapping::Cube;
+  int size = 0;
+  uint32_t faces_rendered = 0;        // cube faces (or paraboloid halves) rendered this frame
+  uint32_t passes = 0;                // render passes recorded for them
+  bool converted = false;             // the map was rebuilt from the cube (or its mips) this frame
+  uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
+  uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
+  uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
+  double gpu_ms = 0.0;                // GPU time of its passes (render, conversion, mips)
+};
+
 struct RenderedFrame {
   uint32_t width = 0, height = 0;
   std::vector<std::byte> rgba;          // sRGB-encoded RGBA8, top row first
-  std::vector<gpu::PassReport> passes;  // the main pass, with counters and GPU time
+  std::vector<gpu::PassReport> passes;  // probe passes (if any) then the main pass, with counters and GPU time
+  std::vector<ProbeReport> probes;      // one per probe of the frame, in FrameData order
   FrameStats stats;
 };
 

@@ -17,9 +17,10 @@ FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& whe
     throw InputError(where, std::to_string(frame.projectors.size()) +
                                 " projectors; the forward renderer takes at most " + std::to_string(kMaxProjectors));
   FrameUniforms u;
-  u.view_proj = frame.camera.view_projection();
-  u.inverse_view_proj = glm::inverse(u.view_proj);
+  u.view_proj[0] = frame.camera.view_projection();
+  u.inverse_view_proj[0] = glm::inverse(u.view_proj[0]);
   u.camera_position = glm::vec4(frame.camera.position, 1.0f);
+  u.view_forward = glm::vec4(-glm::vec3(glm::inverse(frame.camera.view)[2]), 0.0f);
   u.ambient = glm::vec4(glm::vec3(kAmbient) + frame.ambient, 0.0f);
   if (frame.environment) {
     u.map_from_world = glm::mat4_cast(glm::conjugate(glm::normalize(frame.environment->rotation)));
@@ -59,7 +60,8 @@ MaterialUniforms pack_material_uniforms(const scene::Material& m, const std::opt
   u.uv_transform_s = {t[0][0], t[1][0], t[2][0], 0.0f};
   u.uv_transform_t = {t[0][1], t[1][1], t[2][1], 0.0f};
   u.flags = {has_texture ? 1.0f : 0.0f, m.double_sided ? 1.0f : 0.0f,
-             m.alpha_mode == scene::AlphaMode::Mask ? m.alpha_cutoff : -1.0f, 0.0f};
+             m.alpha_mode == scene::AlphaMode::Mask ? m.alpha_cutoff : -1.0f,
+             reflective && reflective->box_parallax ? 1.0f : 0.0f};
   return u;
 }
 

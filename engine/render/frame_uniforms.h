@@ -34,11 +34,17 @@ struct ProjectorUniform {
   glm::vec4 params{0.0f};           // x near, y far, z soft_edge, w intensity
 };
 
+// Views of one pass: the camera's main pass uses view 0; a probe's passes one view per cube face
+// (multiview, or one face per pass selected by a push constant: shaders/forward/mesh.vert).
+inline constexpr uint32_t kMaxViews = 6;
+
 struct FrameUniforms {
-  glm::mat4 view_proj{1.0f};
-  glm::mat4 inverse_view_proj{1.0f};
+  std::array<glm::mat4, kMaxViews> view_proj{};
+  std::array<glm::mat4, kMaxViews> inverse_view_proj{};
   glm::mat4 map_from_world{1.0f};
-  glm::vec4 camera_position{0.0f};
+  glm::vec4 camera_position{0.0f};  // the eye: the camera, or the probe centre in probe passes
+  glm::vec4 view_forward{0.0f};     // xyz: the camera's forward (world): hemispherical's viewer at infinity
+  glm::vec4 probe_range{0.0f};      // probe passes: x near, y far (dual-paraboloid depth)
   glm::vec4 ambient{0.0f};
   glm::vec4 environment{0.0f};  // x intensity, y present, z mapping
   glm::ivec4 light_count{0};
@@ -47,7 +53,8 @@ struct FrameUniforms {
   std::array<ProjectorUniform, kMaxProjectors> projectors{};
 };
 static_assert(sizeof(LightUniform) == 64 && sizeof(ProjectorUniform) == 128 &&
-                  sizeof(FrameUniforms) == 3 * 64 + 4 * 16 + kMaxLights * 64 + 16 + kMaxProjectors * 128,
+                  sizeof(FrameUniforms) ==
+                      (2 * kMaxViews + 1) * 64 + 6 * 16 + kMaxLights * 64 + 16 + kMaxProjectors * 128,
               "std140 layout: vec4 and mat4 members only, no padding");
 
 struct MaterialUniforms {
@@ -55,7 +62,8 @@ struct MaterialUniforms {
   glm::vec4 emissive_reflectivity{0.0f};
   glm::vec4 uv_transform_s{1.0f, 0.0f, 0.0f, 0.0f};
   glm::vec4 uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};
-  glm::vec4 flags{0.0f, 0.0f, -1.0f, 0.0f};  // x has texture, y double-sided, z mask cutoff (< 0: none)
+  // x has texture, y double-sided, z mask cutoff (< 0: none), w box-parallax correction (reflective)
+  glm::vec4 flags{0.0f, 0.0f, -1.0f, 0.0f};
 };
 
 // Throws InputError (naming `where`) when the frame has more than kMaxLights lights or more

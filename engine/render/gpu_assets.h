@@ -9,6 +9,7 @@
 
 #include "gpu/device.h"
 #include "gpu/queue.h"
+#include "render/mesh_clusters.h"
 #include "scene/gltf_scene.h"
 
 namespace specula::render {
@@ -24,6 +25,7 @@ struct GpuPrimitive {
   uint32_t first_index = 0;
   uint32_t index_count = 0;
   int32_t base_vertex = 0;
+  std::vector<MeshCluster> clusters;  // for culling parts of the primitive (probe faces)
 };
 
 struct GpuAsset {

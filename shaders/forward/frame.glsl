@@ -5,12 +5,15 @@
 #include "forward/projector.glsl"
 
 const int MAX_LIGHTS = 16;  // frame_uniforms.h kMaxLights
+const int MAX_VIEWS = 6;    // frame_uniforms.h kMaxViews
 
 layout(set = 0, binding = 0) uniform Frame {
-  mat4 view_proj;
-  mat4 inverse_view_proj;  // clip -> world, for the sky's view rays
+  mat4 view_proj[MAX_VIEWS];          // view 0: the camera; probe passes: one per cube face
+  mat4 inverse_view_proj[MAX_VIEWS];  // clip -> world, for the sky's view rays
   mat4 map_from_world;     // inverse of the environment's world-from-map rotation
-  vec4 camera_position;    // xyz
+  vec4 camera_position;    // xyz: the eye (the camera, or the probe centre in probe passes)
+  vec4 view_forward;       // xyz: the camera's forward, hemispherical's viewer at infinity
+  vec4 probe_range;        // probe passes: x near, y far
   vec4 ambient;            // rgb: kAmbient + the scene's settings.ambient
   vec4 environment;        // x: intensity, y: 1 when the scene has an environment, z: its mapping
   ivec4 light_count;       // x

@@ -1,14 +1,19 @@
 #version 460
 // Forward pass fragment shader: Lambert lights and ambient (shading.glsl), the base-colour
-// texture, and for reflective materials (REFLECTIVE defined) the distant environment mixed in by
-// reflectivity. Outputs tone-mapped linear colour; the sRGB target encodes it.
+// texture, and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
+// distant environment) mixed in by reflectivity. Outputs tone-mapped linear colour; the sRGB
+// target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
 #include "forward/frame.glsl"
+#ifdef REFLECTIVE
+#include "forward/probe_lookup.glsl"
+#endif
 layout(set = 1, binding = 0) uniform Material {
   vec4 base_color;             // linear factor
   vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
   vec4 uv_transform_s;         // KHR_texture_transform rows: u' = dot(s.xyz, (u, v, 1))
   vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1))
-  vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque)
+  vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque);
+                               // w: box-parallax correction of the reflection
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
@@ -34,8 +39,11 @@ void main() {
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
   vec3 r = reflect(v, n);
-  // Probes come in a later issue: for now every reflective surface reads the distant environment.
-  radiance = mix(radiance, environment_radiance(r), material.emissive_reflectivity.a);
+  radiance = mix(radiance, probe_radiance(v_world, n, r, material.flags.w != 0.0), material.emissive_reflectivity.a);
 #endif
+#ifdef LINEAR_OUTPUT
+  color = vec4(radiance, 1.0);
+#else
   color = vec4(tone_map(radiance), 1.0);
+#endif
 }

@@ -1,8 +1,12 @@
 #version 460
 // Forward pass vertex shader: object -> world -> clip. Normals by the inverse transpose, so
 // non-uniform scale (the room's walls, stretched boxes) keeps them perpendicular.
+// PARABOLOID: a dual-paraboloid probe pass (probe_paraboloid.glsl) instead of a view matrix.
 #include "forward/frame.glsl"
-layout(push_constant) uniform Object { mat4 model; } object;
+#include "forward/object.glsl"
+#ifdef PARABOLOID
+#include "forward/probe_paraboloid.glsl"
+#endif
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
@@ -14,5 +18,9 @@ void main() {
   v_world = world.xyz;
   v_normal = transpose(inverse(mat3(object.model))) * normal;
   v_uv = uv;
-  gl_Position = frame.view_proj * world;
+#ifdef PARABOLOID
+  gl_Position = paraboloid_clip_position(world.xyz, object.view.y, gl_ClipDistance[0]);
+#else
+  gl_Position = frame.view_proj[forward_view_index()] * world;
+#endif
 }

@@ -1,6 +1,7 @@
 // `specula render` and `specula profile` as a user runs them: cornell-mirror renders to a PNG
 // (small, for speed), --frames writes numbered images, bad input exits 2, and profile's JSON has
 // the documented keys.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -81,7 +82,11 @@ TEST(RenderCli, ProfileJsonHasTheDocumentedKeys) {
   const auto& f = j["frames"][0];
   for (const char* key : {"frame", "draws", "culled", "triangles", "cpu_record_ms", "gpu_time_ms", "passes"})
     EXPECT_TRUE(f.contains(key)) << key;
-  const auto& c = f["passes"][0]["counters"];
+  // Probe passes come first; the camera's pass is "forward main".
+  const auto main_pass = std::find_if(f["passes"].begin(), f["passes"].end(),
+                                      [](const nlohmann::json& p) { return p["label"] == "forward main"; });
+  ASSERT_NE(main_pass, f["passes"].end()) << f["passes"].dump();
+  const auto& c = (*main_pass)["counters"];
   for (const char* key : {"pipeline_binds", "bind_group_binds", "textures_bound", "vertex_buffer_binds",
                           "index_buffer_binds", "push_constant_updates", "draw_calls", "triangles"})
     EXPECT_TRUE(c.contains(key)) << key;

@@ -1,0 +1,229 @@
+// Probe updates of the forward renderer (docs/probes.md): before the main pass, every probe that a
+// visible reflective surface reads is brought up to date as its policy asks (probe_schedule.h):
+// cube faces one pass per face with per-face culling, or six at once in a multiview pass; a
+// dual-paraboloid probe directly in two warped passes; every other mapping converted from the
+// cube on the GPU; mip chains rebuilt after each update.
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "render/forward_resources.h"
+#include "render/frustum.h"
+#include "render/probe_conversion.h"
+#include "render/probe_lookup.h"
+#include "render/probe_mips.h"
+#include "render/probe_views.h"
+
+namespace specula::render {
+namespace {
+
+using namespace specula::gpu;
+
+constexpr TextureFormat kDepthFormat = TextureFormat::Depth32Float;
+
+bool reads_probe(const DrawItem& item, int probe) { return item.probe == probe; }
+
+// The camera's rotation world <- eye: hemispherical maps are made in eye space.
+glm::mat3 world_from_eye(const FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
+
+// A single level, single (or multiview: every) layer view of a probe texture for a pass.
+TextureView attachment_view(const Texture& t, int layer) {
+  if (layer < 0) return t.create_view({.dimension = TextureViewDimension::D2Array, .mip_level_count = 1});
+  return t.create_view({.dimension = TextureViewDimension::D2, .mip_level_count = 1,
+                        .base_array_layer = uint32_t(layer), .array_layer_count = 1});
+}
+
+}  // namespace
+
+void ForwardRenderer::Resources::make_probe_pipelines() {
+  if (probe_pipelines) return;
+  auto module = [&](ShaderStage stage, const char* path, std::vector<std::pair<std::string, std::string>> defines) {
+    defines.emplace_back("LINEAR_OUTPUT", "1");
+    return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
+  };
+  const VertexBufferLayout vertex_layout{.array_stride = sizeof(ForwardVertex),
+                                         .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
+                                                        {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
+                                                        {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+  auto make = [&](const std::string& label, bool paraboloid, uint32_t mask) {
+    std::vector<std::pair<std::string, std::string>> defines;
+    if (paraboloid) defines.emplace_back("PARABOLOID", "1");
+    ProbePipelines::Pair pair;
+    pair.lit = device.create_render_pipeline(
+        {.label = "probe lit " + label, .layout = surface_layout,
+         .vertex = {.module = module(ShaderStage::Vertex, "forward/mesh.vert", defines), .buffers = {vertex_layout}},
+         .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/lit.frag", defines),
+                                   .targets = {{.format = kProbeFormat}}},
+         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
+         .multiview_mask = mask});
+    pair.background = device.create_render_pipeline(
+        {.label = "probe background " + label, .layout = background_layout,
+         .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert", defines)},
+         .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag", defines),
+                                   .targets = {{.format = kProbeFormat}}},
+         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
+                                            .depth_compare = CompareFunction::LessEqual},
+         .multiview_mask = mask});
+    return pair;
+  };
+  probe_pipelines = ProbePipelines{make("face", false, 0), make("multiview", false, 0x3F), make("paraboloid", true, 0),
+                                   ProbeConverter(device), ProbeMipBuilder(device)};
+}
+
+ProbeResources& ForwardRenderer::Resources::probe_resources(const ProbeData& probe, const RenderOptions& options) {
+  const envmap::Mapping mapping = probe.probe.mapping;
+  const int size = probe.probe.size;
+  const bool direct = mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct;
+  auto it = probes.find(probe.name);
+  if (it != probes.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
+    return it->second;
+  const std::string label = "probe " + probe.name;
+  ProbeResources r;
+  r.mapping = mapping;
+  r.size = size;
+  r.direct = direct;
+  if (!direct) r.cube = create_probe_texture(device, envmap::Mapping::Cube, size, label + " cube");
+  r.map = mapping == envmap::Mapping::Cube ? r.cube : create_probe_texture(device, mapping, size, label + " map");
+  const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
+  const uint32_t layers = direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
+  r.depth = device.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
+                                   .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
+  r.memory_bytes = probe_texture_bytes(mapping, size) + (r.cube && mapping != envmap::Mapping::Cube
+                                                             ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
+                   uint64_t(extent.width) * uint64_t(extent.height) * layers * 4;
+  r.frame_buffer = device.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
+                                         .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+  r.lookup_buffer = device.create_buffer({.label = label + " lookup", .size = sizeof(ProbeLookupUniforms),
+                                          .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+  const bool cube = mapping == envmap::Mapping::Cube;
+  const bool wraps = mapping == envmap::Mapping::Equirect || mapping == envmap::Mapping::Cylindrical ||
+                     mapping == envmap::Mapping::CylindricalAtan;
+  r.lookup_group = device.create_bind_group(
+      {.label = label + " lookup", .layout = probe_layout,
+       .entries = {{0, BufferBinding{r.lookup_buffer}},
+                   {1, (cube ? r.map : empty_cube).create_view({.dimension = TextureViewDimension::Cube})},
+                   {2, (cube ? empty_layers : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
+                   {3, wraps ? probe_wrap_sampler : probe_sampler}}});
+  return probes.insert_or_assign(probe.name, std::move(r)).first->second;
+}
+
+std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncoder& encoder, const FrameData& frame,
+                                                                   const RenderOptions& options, const std::string& where) {
+  std::vector<ProbeReport> reports;
+  if (frame.probes.empty()) return reports;  // no probes, no probe work at all
+  const std::vector<bool> used = probes_in_use(frame, options.frustum_culling);
+  for (int p = 0; p < int(frame.probes.size()); ++p) {
+    const ProbeData& probe = frame.probes[size_t(p)];
+    ProbeReport& report = reports.emplace_back();
+    report.name = probe.name;
+    report.mapping = probe.probe.mapping;
+    report.size = probe.probe.size;
+    if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
+    make_probe_pipelines();
+    ProbeResources& res = probe_resources(probe, options);
+    report.memory_bytes = res.memory_bytes;
+    const uint32_t face_count = res.direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
+    const uint32_t faces = plan_probe_update(frame, p, face_count, true, res.schedule);
+
+    // Items the probe can see at all, and the triangles they hold.
+    std::vector<uint32_t> in_range;
+    for (uint32_t i = 0; i < frame.draws.size(); ++i) {
+      const DrawItem& item = frame.draws[i];
+      if (reads_probe(item, p) || !within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds))
+        continue;
+      in_range.push_back(i);
+      report.triangles_in_range += assets.prepare(item.asset).primitives[item.mesh][item.primitive].index_count / 3;
+    }
+
+    const std::string label = "probe " + probe.name;
+    if (faces != 0) {
+      FrameUniforms u = pack_frame_uniforms(frame, where);
+      u.camera_position = glm::vec4(probe.position, 1.0f);
+      u.probe_range = {probe.probe.near, probe.probe.far, 0.0f, 0.0f};
+      for (uint32_t f = 0; f < kCubeProbeFaces; ++f) {
+        u.view_proj[f] = cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
+        u.inverse_view_proj[f] = glm::inverse(u.view_proj[f]);
+      }
+      queue.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
+      const BindGroup group = make_frame_group(frame, res.frame_buffer, label + " frame");
+
+      // One pass: the items of `list` (culled by `keep`, or split into visible clusters) into `layer`.
+      auto pass_for = [&](const std::string& pass_label, const ProbePipelines::Pair& pipes, const Texture& target,
+                          int layer, uint32_t view_mask, glm::ivec4 view, const Frustum* frustum) {
+        std::vector<DrawCommand> list;
+        for (uint32_t i : in_range) {
+          const DrawItem& item = frame.draws[i];
+          if (frustum && !intersects(*frustum, item.world_bounds)) continue;
+          const GpuMaterial& material = materials.get(item, assets);
+          const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+          const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque), .pipeline = uint32_t(ForwardPipeline::Lit),
+                                                .material = material.id, .depth = glm::distance(centre, probe.position)});
+          const GpuPrimitive& prim = assets.prepare(item.asset).primitives[item.mesh][item.primitive];
+          if (!frustum || !options.probe_culling || prim.clusters.size() <= 1) {
+            list.push_back({key, i});
+            continue;
+          }
+          // Cluster culling: runs of visible clusters become one draw each.
+          for (const MeshCluster& c : prim.clusters) {
+            if (!intersects(*frustum, transform_aabb(item.world, c.bounds))) continue;
+            if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
+              list.back().index_count += c.index_count;
+            else
+              list.push_back({key, i, c.first_index, c.index_count});
+          }
+        }
+        if (frame.environment)
+          list.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background), .pipeline = uint32_t(ForwardPipeline::Background)}),
+                          DrawCommand::kBackgroundItem});
+        sort_draw_list(list, options.sort);
+        FrameStats stats;
+        RenderPass pass = encoder.begin_render_pass(
+            {.label = pass_label,
+             .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
+             .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
+             .view_mask = view_mask});
+        record(pass, frame, list, group, {&pipes.lit, nullptr, &pipes.background}, view, stats);
+        report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
+        ++report.passes;
+      };
+
+      const ProbePipelines& pipes = *probe_pipelines;
+      if (res.direct) {
+        for (int layer = 0; layer < int(kDualParaboloidProbeFaces); ++layer)
+          if (faces & (1u << layer))
+            pass_for(label + " paraboloid " + std::to_string(layer), pipes.paraboloid, res.map, layer, 0,
+                     {0, layer, 0, 0}, nullptr);
+      } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
+        pass_for(label + " multiview", pipes.multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
+      } else {
+        for (uint32_t f = 0; f < kCubeProbeFaces; ++f) {
+          if (!(faces & (1u << f))) continue;
+          const Frustum frustum = frustum_from_view_projection(u.view_proj[f]);
+          pass_for(label + " face " + std::to_string(f), pipes.face, res.cube, int(f), 0, {int(f), -1, 0, 0},
+                   options.probe_culling ? &frustum : nullptr);
+        }
+      }
+      report.faces_rendered = uint32_t(std::popcount(faces));
+    }
+
+    // Conversion: after any face update, and for hemispherical maps whenever the camera turned
+    // (the map lives in eye space, so it is rebuilt for each camera view).
+    const glm::mat3 view_rotation = world_from_eye(frame);
+    const bool hemispherical = probe.probe.mapping == envmap::Mapping::Hemispherical;
+    const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
+    if (faces == 0 && !turned) continue;
+    const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
+    if (res.cube && faces != 0) probe_pipelines->mips.build(encoder, res.cube);
+    if (res.cube && res.map != res.cube) {
+      probe_pipelines->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
+      probe_pipelines->mips.build(encoder, res.map);
+    } else if (res.direct) {
+      probe_pipelines->mips.build(encoder, res.map);
+    }
+    res.converted_for_view = view_rotation;
+    report.converted = true;
+    const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
+    queue.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+  }
+  return reports;
+}
+
+}  // namespace specula::render

@@ -1,0 +1,26 @@
+#pragma once
+// How a reflective surface reads its probe: the std140 block of shaders/forward/probe_lookup.glsl
+// (bind group 2) and the C++ twin of its box-parallax step.
+#include <glm/glm.hpp>
+
+#include "render/frame_data.h"
+
+namespace specula::render {
+
+struct ProbeLookupUniforms {
+  glm::vec4 centre{0.0f};
+  glm::vec4 box_min{0.0f};
+  glm::vec4 box_max{0.0f};
+  glm::ivec4 mode{0};              // x: 1 a probe (0: the distant environment), y: mapping, z: has a parallax box
+  glm::mat4 map_from_world{1.0f};  // hemispherical: the eye frame of the camera the map was made for
+};
+static_assert(sizeof(ProbeLookupUniforms) == 4 * 16 + 64, "std140: vec4 and mat4 members only");
+
+// map_from_world is the identity except for hemispherical maps, which live in eye space.
+ProbeLookupUniforms pack_probe_lookup(const ProbeData& probe, const glm::mat3& map_from_world);
+
+// Where the ray p + t d (t > 0) leaves the axis-aligned box, for p inside it (box parallax: the
+// lookup direction becomes exit point - probe centre). The shader's box_exit_point.
+glm::vec3 box_exit_point(const glm::vec3& p, const glm::vec3& d, const scene::Box& box);
+
+}  // namespace specula::render
