@@ -3,9 +3,14 @@
 // engine/envmap's cube inverse), the cube's mips are built, and the cube is converted to every
 // mapping at three sizes. Each texel is compared with (1) the analytic function along the texel
 // centre's direction and (2) engine/envmap's CPU resample of the same cube, against a bound derived
-// per texel from the filters involved (see "Error model"). Any disagreement between the face
+// per texel from the filters involved (see "Error model"), and (3) the documented LOD rule replayed
+// on the CPU (envmap's seamless bilinear filter on the GPU's own mip levels, blended at λ), which
+// must agree to half-float rounding away from cube corners. Any disagreement between the face
 // order/orientation engine/envmap uploads with and the one Vulkan's samplerCube reads shows up as
 // errors of the environment's amplitude, far past the bounds (CubeFaceMismatchIsCaught proves it).
+// Mutations of convert_cube.comp that these tests were seen to catch: λ = 0 (aliasing,
+// DownsizingPrefiltersInsteadOfAliasing), λ doubled, Ω_c a quarter of its value (λ + 1), λ + ½
+// (the replayed rule), texel centres a quarter texel off (every mapping, and the 90° turn).
 #include <gtest/gtest.h>
 
 #include <glm/gtc/packing.hpp>
@@ -61,25 +66,29 @@ Vec analytic(const Vec& d) { return plane_waves(d, kWaveNumber); }
 constexpr double kG = kAmplitude * kWaveNumber;
 constexpr double kKs = kAmplitude * kWaveNumber * kWaveNumber;
 constexpr double kKt = kAmplitude * (kWaveNumber * kWaveNumber + 2 * kWaveNumber);
-// (1) GPU against f. The cube holds f at level-0 texel centres; level L is the mean of 2^L×2^L of
-// them and is read bilinearly, so the filter reproduces functions linear in face uv and its error is
-// at most ½·M2·Kt, M2 the kernel's second moment: (n²−1)h²/6 of the box (n = 2^L) plus t(1−t)H² per
-// axis of bilinear weights (H = n h), <= 2H²/3 in all: error <= Kt·H²/3. With h² = Ω_c for a
-// square texel, the rule λ = ½ log2(Ω_t/Ω_c) makes H² = Ω_t; cube texels are up to √3:1 oblong
-// (h_u² + h_v² <= 2.31 Ω_c instead of 2 Ω_c: ×1.155) and blending levels ⌊λ⌋ and ⌈λ⌉ costs up to
-// max_t (1+3t)/4^t = 1.263 over the level with H² = Ω_t. Hence, per texel,
-//   B_gpu = 1.263 · 1.155 / 3 · Kt · max(Ω_t, Ω_c) + q.
+// (1) GPU against f. The cube holds f at level-0 texel centres (spacing h); a level-L texel is the
+// mean of n×n of them (n = 2^L) and is read bilinearly (spacing H = n h). The filter reproduces
+// functions linear in face uv, so its error is at most ½·M2·Kt, M2 the kernel's second moment
+// about the sample point: per axis (n²−1)h²/12 of the box plus t(1−t)H² <= H²/4 of the bilinear
+// weights, 2H²/3 for both axes: error <= Kt·H²/3. For a square texel h² = Ω_c, and the LOD rule
+// λ = ½ log2(Ω̂_t/Ω_c) asks for H² = Ω̂_t (Ω̂_t the rule's central-difference estimate, which near a
+// disc rim exceeds the texel's area inside the disc; λ < 0 reads level 0: H² = Ω_c). Cube texels
+// are up to √3:1 oblong (h_u² + h_v² <= 2.31 Ω_c instead of 2 Ω_c: ×1.155), and blending levels
+// ⌊λ⌋ and ⌈λ⌉ costs up to max_t (1+3t)/4^t = 1.263 over the level with H² = Ω̂_t. Per texel:
+//   B_gpu = 1.263 · 1.155 / 3 · Kt · max(Ω_t, Ω̂_t, Ω_c) + seam term + q.
 constexpr double kGpuFilterFactor = 1.263 * 1.155 / 3.0;
 // q: RGBA16Float rounding of values below 1: the uploaded cube texels to nearest (½ ulp = 2^-12),
 // the stored result as the driver converts (Vulkan allows round-toward-zero: 1 ulp = 2^-11), and
 // the filter arithmetic, 2^-10 in all.
 constexpr double kHalfFloatSlack = 0x1p-10;
-// At a cube corner Vulkan filters with the average of the three texels that meet there in place of
-// the missing fourth. Its bilinear weight is at most ¼ (the sample lies inside a face, half a texel
-// or more from it in both axes), and it stands for a texel at most one texel spacing τ (in face
-// coordinates, which overstate angles) from the three: first order, B_gpu gains ¼·G·τ where the
-// sample lies in a corner texel of level ⌈λ⌉, the coarser of the two levels read.
-constexpr double kCornerFactor = 0.25;
+// Across a face edge seamless filtering is only first-order accurate, which the linear-reproduction
+// argument above misses. A tap on the far face a distance δ (face units) past the edge sits at
+// along-edge coordinate v on its own face but at v·(1+δ) in the near face's extended grid: sheared
+// by |v|·δ <= |v|·τ/2 (τ the texel of level ⌈λ⌉, the coarser one read) with bilinear weight <= ½,
+// an error <= ¼·G·τ·|v| where the sample lies in an edge texel (face units overstate angles). In a
+// corner texel both edges shear, and Vulkan stands the average of the three texels meeting there
+// in for the missing fourth (weight <= ¼, at most τ away): ¾·G·τ in all.
+constexpr double kSeamFactor = 0.25;
 // (2) GPU against the CPU resample: |gpu − cpu| <= B_gpu + B_cpu, where the CPU result is the
 // solid-angle weighted mean of S×S jittered samples (one per stratum) of the bilinear level-0 cube:
 //   B_cpu = G (|x̄| + ρ) + ½ Ks (max |x_s| + ρ)² + 1.155/4 · Kt · Ω_c + ½ ulp,
@@ -165,23 +174,27 @@ TexelGeometry texel_geometry(Mapping mapping, int layer, int x, int y, int width
   return g;
 }
 
-// ¼·G·τ where the world direction `d` falls in a corner texel of the coarser level read.
-double cube_corner_term(const Vec& d, double target_solid_angle) {
+// The seam terms of the model where the world direction `d` falls in an edge or corner texel of the
+// coarser level read.
+double cube_seam_term(const Vec& d, double target_solid_angle) {
   const Vec a = glm::abs(glm::normalize(d));
   const double m = std::max(a.x, std::max(a.y, a.z));
-  const double second = a.x + a.y + a.z - m - std::min(a.x, std::min(a.y, a.z));  // middle |component|
+  const double across = std::min(a.x, std::min(a.y, a.z)) / m;  // the smaller |face coordinate|
+  const double along = (a.x + a.y + a.z - m) / m - across;       // the larger one
   const double lod = 0.5 * std::log2(target_solid_angle / cube_texel_solid_angle(d));
-  // 0.1 of slack: the shader estimates Ω_t by central differences, this test by exact triangles.
+  // 0.1 of slack: the shader estimates Ω̂_t in float.
   const int level = std::clamp(int(std::ceil(lod + 0.1)), 0, int(full_mip_count(kCubeSize, kCubeSize)) - 1);
   const double texel = 2.0 * double(1 << level) / kCubeSize;  // τ in face coordinates [-1, 1]
-  return second / m > 1.0 - texel ? kCornerFactor * kG * texel : 0.0;
+  if (across > 1.0 - texel) return 3.0 * kSeamFactor * kG * texel;
+  if (along > 1.0 - texel) return kSeamFactor * kG * texel * across;
+  return 0.0;
 }
 
 double gpu_bound(const TexelGeometry& g) {
-  // The filter width is the one the LOD rule asks for (Ω̂_t, which near a disc rim exceeds the
-  // texel's area inside the disc), the area the texel really covers, or the cube's texel.
+  // The filter width is the one the LOD rule asks for (Ω̂_t), the area the texel covers, or the
+  // cube's texel, whichever is largest.
   const double area = std::max(g.solid_angle, g.lod_solid_angle);
-  return kGpuFilterFactor * kKt * std::max(area, g.cube_solid_angle) + cube_corner_term(g.world_centre, area) +
+  return kGpuFilterFactor * kKt * std::max(area, g.cube_solid_angle) + cube_seam_term(g.world_centre, area) +
          kHalfFloatSlack;
 }
 
@@ -217,6 +230,24 @@ struct ErrorStats {
 Vec texel_rgb(const envmap::EnvMap& map, int layer, int x, int y) {
   const float* p = map.layers[size_t(layer)].at(x, y);
   return {p[0], p[1], p[2]};
+}
+
+// The LOD rule replayed on the CPU: λ = ½ log2(Ω̂_t/Ω_c) in double, clamped to the chain, and
+// envmap's seamless bilinear `sample` of levels ⌊λ⌋ and ⌈λ⌉ of the GPU's own mips, blended. Returns
+// the largest channel difference from the GPU's value, or −1 where a level read has its corner texel
+// in the footprint: there Vulkan averages three texels for the missing one and `sample` does not.
+double rule_difference(const std::vector<envmap::EnvMap>& levels, const Vec& world, double lod_solid_angle, const Vec& gpu) {
+  const int last = int(levels.size()) - 1;
+  const double lod = std::clamp(0.5 * std::log2(lod_solid_angle / cube_texel_solid_angle(world)), 0.0, double(last));
+  const int below = int(std::floor(lod)), above = std::min(below + 1, last);
+  const Vec a = glm::abs(glm::normalize(world));
+  const double across = std::min(a.x, std::min(a.y, a.z)) / std::max(a.x, std::max(a.y, a.z));
+  if (across > 1.0 - 2.0 * double(1 << above) / kCubeSize) return -1;
+  const double t = lod - below;
+  const Vec rule = (1 - t) * Vec(glm::vec3(envmap::sample(levels[size_t(below)], glm::vec3(world)))) +
+                   t * Vec(glm::vec3(envmap::sample(levels[size_t(above)], glm::vec3(world))));
+  const Vec d = glm::abs(rule - gpu);
+  return std::max(d.x, std::max(d.y, d.z));
 }
 
 // How a test may corrupt the cube it uploads, to prove that orientation errors are caught.
@@ -278,10 +309,12 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
 
   struct Comparison {
     ErrorStats analytic, cpu;
+    double max_rule_difference = 0;  // GPU against the LOD rule applied on the CPU to the GPU's mips
     size_t outside_disc = 0, outside_disc_not_black = 0;
   };
 
-  // Both comparisons for every texel of a converted map.
+  // The three comparisons for every texel of a converted map (the error model assumes a cube of
+  // kCubeSize).
   Comparison compare(const PatternCube& cube, const envmap::EnvMap& gpu_map, Mapping mapping, int size,
                      const glm::mat3& world_from_map, bool with_cpu = true) {
     envmap::EnvMap cpu_map;
@@ -289,6 +322,9 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
       cpu_map = envmap::resample(cube.map, mapping, size,
                                  {.samples = kCpuSamples, .world_to_map = glm::transpose(world_from_map)});
     const glm::dmat3 rotation(world_from_map);
+    std::vector<envmap::EnvMap> levels;
+    for (uint32_t level = 0; level < cube.texture.mip_level_count(); ++level)
+      levels.push_back(read_probe_map(queue, cube.texture, Mapping::Cube, cube.map.width(), level));
     Comparison result;
     const int w = gpu_map.width(), h = gpu_map.height();
     for (int layer = 0; layer < int(gpu_map.layers.size()); ++layer)
@@ -302,6 +338,8 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
           }
           const TexelGeometry g = texel_geometry(mapping, layer, x, y, w, h, rotation);
           result.analytic.add(glm::abs(gpu - analytic(rotation * g.centre)), gpu_bound(g));
+          const double rule = rule_difference(levels, rotation * g.centre, g.lod_solid_angle, gpu);
+          if (rule >= 0) result.max_rule_difference = std::max(result.max_rule_difference, rule);
           if (with_cpu) result.cpu.add(glm::abs(gpu - texel_rgb(cpu_map, layer, x, y)), gpu_bound(g) + cpu_bound(g));
         }
     return result;
@@ -339,6 +377,9 @@ TEST_P(ProbeConversionToMapping, MatchesTheAnalyticEnvironmentAndTheCpuResample)
     std::printf("%-16s %4d | %25.4g %8.4g %8.4g %8.4g %6.3f | %20.4g %8.4g %8.4g %8.4g %6.3f\n",
                 std::string(envmap::mapping_name(mapping)).c_str(), size, a.max_error, a.max_bound, a.rmse(),
                 a.rms_bound(), a.worst_ratio, r.max_error, r.max_bound, r.rmse(), r.rms_bound(), r.worst_ratio);
+    std::printf("%-16s %4d | the LOD rule replayed on the CPU: max difference %.3g\n",
+                std::string(envmap::mapping_name(mapping)).c_str(), size, c.max_rule_difference);
+    EXPECT_LE(c.max_rule_difference, kHalfFloatSlack);
     EXPECT_EQ(a.violations, 0u) << "texels past their analytic bound (worst error/bound " << a.worst_ratio << ")";
     EXPECT_EQ(r.violations, 0u) << "texels past their CPU-resample bound (worst error/bound " << r.worst_ratio << ")";
     EXPECT_LE(a.max_error, a.max_bound);
