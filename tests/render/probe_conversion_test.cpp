@@ -405,11 +405,12 @@ INSTANTIATE_TEST_SUITE_P(ProbeConversion, ProbeConversionToMapping, ::testing::V
 // two faces swapped, the errors exceed the bounds many times over.
 TEST_F(ProbeConversionTest, CubeFaceMismatchIsCaught) {
   ProbeConverter converter(device);
-  for (CubeDefect defect : {CubeDefect::TransposedPlusZ, CubeDefect::SwappedPlusMinusY}) {
+  for (const auto& [defect, name] : {std::pair{CubeDefect::TransposedPlusZ, "+z face transposed"},
+                                     std::pair{CubeDefect::SwappedPlusMinusY, "+y and -y swapped"}}) {
     const PatternCube cube = pattern_cube(kCubeSize, defect);
     const envmap::EnvMap map = convert(converter, cube, Mapping::Equirect, 64, glm::mat3(1.0f));
     const Comparison c = compare(cube, map, Mapping::Equirect, 64, glm::mat3(1.0f), false);
-    std::printf("defect %d: %zu of %zu texels past the bound, worst error/bound %.1f\n", int(defect),
+    std::printf("%s: %zu of %zu texels past the bound, worst error/bound %.1f\n", name,
                 c.analytic.violations, c.analytic.texels, c.analytic.worst_ratio);
     EXPECT_GT(c.analytic.violations, c.analytic.texels / 50);  // a face is 1/6 of the sphere
     EXPECT_GT(c.analytic.worst_ratio, 5.0);
