@@ -53,6 +53,8 @@ std::vector<std::filesystem::path> bake_all(const FrameTracer& tracer, const std
   std::filesystem::create_directories(directory);
   const auto& probes = tracer.frame().probes;
   std::vector<std::filesystem::path> written;
+  // Probes of one mapping and size trace the same directions: build them once (bake_probe.h).
+  std::vector<BakeRays> shared_rays;
   for (size_t index : probes_of_shard(probes, shard)) {
     const render::ProbeData& probe = probes[index];
     const BakeOptions bake{.mapping = options.mapping_override.value_or(probe.probe.mapping),
@@ -61,7 +63,9 @@ std::vector<std::filesystem::path> bake_all(const FrameTracer& tracer, const std
                            .threads = options.threads,
                            .progress = options.progress,
                            .label = "bake " + probe.name};
-    const envmap::EnvMap map = bake_probe(tracer.tracer(), placement_of(probe), bake);
+    auto rays = std::find_if(shared_rays.begin(), shared_rays.end(), [&](const BakeRays& r) { return r.fits(tracer.tracer(), bake); });
+    if (rays == shared_rays.end()) rays = shared_rays.emplace(shared_rays.end(), tracer.tracer(), bake);
+    const envmap::EnvMap map = bake_probe(tracer.tracer(), placement_of(tracer.frame(), index), bake, *rays);
     const std::filesystem::path file = probe_file(directory, probe.name);
     envmap::save_envmap(file, map);
     written.push_back(file);

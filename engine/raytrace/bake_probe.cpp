@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <stdexcept>
+
 #include "envmap/envmap.h"
 #include "raytrace/parallel.h"
 #include "raytrace/progress.h"
@@ -12,51 +14,102 @@
 namespace specula::raytrace {
 namespace {
 
-glm::vec3 direction_at(envmap::Mapping mapping, int layer, double u, double v) {
-  return envmap::inverse<float>(mapping, layer, glm::vec2(float(u), float(v)));
-}
-
-// The rays through the texel's centre and its right and lower neighbours' centres (left and upper
-// on the last column and row: only the length of the difference matters to the LOD).
-RayFootprint texel_footprint(envmap::Mapping mapping, int layer, int x, int y, int w, int h, const glm::vec3& origin) {
-  const double cu = (x + 0.5) / w, cv = (y + 0.5) / h;
-  const double du = (x + 1 < w ? 1.0 : -1.0) / w, dv = (y + 1 < h ? 1.0 : -1.0) / h;
-  return {.base = {origin, direction_at(mapping, layer, cu, cv)},
-          .dx = {origin, direction_at(mapping, layer, cu + du, cv)},
-          .dy = {origin, direction_at(mapping, layer, cu, cv + dv)},
-          .valid = true};
-}
+// Rows per parallel task: a 128-wide row of shaded texels is ~10-50 us of work, so TBB's own
+// splitting (auto_partitioner) balances without overhead; building the rays is cheaper per row
+// and gets bigger tasks.
+constexpr int kBuildRowGrain = 8;
 
 }  // namespace
 
-ProbePlacement placement_of(const render::ProbeData& probe) {
-  return {.centre = probe.position, .near = probe.probe.near, .far = probe.probe.far};
+BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options)
+    : mapping_(options.mapping),
+      size_(options.size),
+      spp_(std::max(options.spp, 1u)),
+      world_from_map_(options.world_from_map),
+      rotated_(options.world_from_map != glm::mat3(1.0f)),
+      environment_(&tracer.environment()) {
+  const envmap::LayerExtent extent = envmap::layer_extent(mapping_, size_);
+  layers_ = envmap::layer_count(mapping_);
+  width_ = extent.width;
+  height_ = extent.height;
+  const size_t texels = size_t(layers_) * size_t(height_) * size_t(width_);
+  centres_.resize(texels);
+  if (spp_ == 1) sky_.resize(texels);
+  run_on_threads(options.threads, [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, layers_ * height_, kBuildRowGrain), [&](const tbb::blocked_range<int>& rows) {
+      for (int row = rows.begin(); row < rows.end(); ++row) {
+        const int layer = row / height_, y = row % height_;
+        for (int x = 0; x < width_; ++x) {
+          const size_t i = size_t(row) * size_t(width_) + size_t(x);
+          centres_[i] = direction(layer, (x + 0.5) / width_, (y + 0.5) / height_);
+          if (spp_ == 1) sky_[i] = (*environment_)(centres_[i]);
+        }
+      }
+    });
+  });
+}
+
+glm::vec3 BakeRays::direction(int layer, double u, double v) const {
+  const glm::vec3 d = envmap::inverse<float>(mapping_, layer, glm::vec2(float(u), float(v)));
+  return rotated_ ? world_from_map_ * d : d;
+}
+
+bool BakeRays::fits(const Tracer& tracer, const BakeOptions& options) const {
+  return options.mapping == mapping_ && options.size == size_ && std::max(options.spp, 1u) == spp_ &&
+         options.world_from_map == world_from_map_ && &tracer.environment() == environment_;
+}
+
+ProbePlacement placement_of(const render::FrameData& frame, size_t index) {
+  const render::ProbeData& probe = frame.probes.at(index);
+  return {.centre = probe.position, .near = probe.probe.near, .far = probe.probe.far, .probe = int(index)};
 }
 
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options) {
+  return bake_probe(tracer, placement, options, BakeRays(tracer, options));
+}
+
+envmap::EnvMap bake_probe(const Tracer& full_tracer, const ProbePlacement& placement, const BakeOptions& options,
+                          const BakeRays& rays) {
+  if (!rays.fits(full_tracer, options))
+    throw std::invalid_argument("bake_probe: the BakeRays were built for another mapping, size, spp, rotation or environment");
+  const Tracer tracer = full_tracer.seen_by_probe(placement.probe);
   envmap::EnvMap map = envmap::make_envmap(options.mapping, options.size, 3);
-  const int layers = int(map.layers.size()), w = map.width(), h = map.height();
+  const int layers = rays.layers(), w = rays.width(), h = rays.height();
   const uint32_t strata = std::max(options.spp, 1u);
+  const glm::vec3 origin = placement.centre;
+  const std::vector<glm::vec3>& centres = rays.centres();
   Progress progress(options.label, uint64_t(layers) * uint64_t(h), options.progress);
   run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, layers * h), [&](const tbb::blocked_range<int>& rows) {
       for (int row = rows.begin(); row < rows.end(); ++row) {
         const int layer = row / h, y = row % h;
+        const glm::vec3* centre = centres.data() + size_t(row) * size_t(w);
+        // The footprint's neighbours are the right and lower texel centres (left and upper on the
+        // last column and row: only the length of the difference matters to the LOD).
+        const glm::vec3* below = h > 1 ? centre + (y + 1 < h ? w : -w) : nullptr;
+        float* out = map.layers[size_t(layer)].at(0, y);
         for (int x = 0; x < w; ++x) {
-          const RayFootprint footprint = texel_footprint(options.mapping, layer, x, y, w, h, placement.centre);
-          glm::vec3 sum(0.0f);
-          for (uint32_t j = 0; j < strata; ++j)
-            for (uint32_t i = 0; i < strata; ++i) {
-              Uniform2 jitter;  // the centre for S = 1
-              if (strata > 1) jitter = sample_uniform2(uint32_t(layer), uint64_t(y) * uint64_t(w) + uint64_t(x), j * strata + i);
-              const double u = (x + (i + jitter.x) / strata) / w, v = (y + (j + jitter.y) / strata) / h;
-              const Ray ray{placement.centre, direction_at(options.mapping, layer, u, v)};
-              sum += tracer.radiance(ray, placement.near, placement.far, footprint);
-            }
-          store_rgb(map.layers[size_t(layer)].at(x, y), sum / float(strata * strata));
+          const glm::vec3 right = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : rays.direction(layer, (x - 0.5) / w, (y + 0.5) / h);
+          const glm::vec3 lower = below ? below[x] : rays.direction(layer, (x + 0.5) / w, (y - 0.5) / h);
+          const RayFootprint footprint{.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
+          glm::vec3 value;
+          if (strata == 1) {
+            value = tracer.radiance(footprint.base, placement.near, placement.far, footprint,
+                                    rays.sky()[size_t(row) * size_t(w) + size_t(x)]);
+          } else {
+            glm::vec3 sum(0.0f);
+            for (uint32_t j = 0; j < strata; ++j)
+              for (uint32_t i = 0; i < strata; ++i) {
+                const Uniform2 jitter = sample_uniform2(uint32_t(layer), uint64_t(y) * uint64_t(w) + uint64_t(x), j * strata + i);
+                const double u = (x + (i + jitter.x) / strata) / w, v = (y + (j + jitter.y) / strata) / h;
+                sum += tracer.radiance({origin, rays.direction(layer, u, v)}, placement.near, placement.far, footprint);
+              }
+            value = sum / float(strata * strata);
+          }
+          store_rgb(out + 3 * x, value);
         }
-        progress.advance();
       }
+      progress.advance(uint64_t(rows.size()));
     });
   });
   progress.finish();

@@ -7,8 +7,14 @@
 //          averaged: the mean over the texel's footprint (per uv area; the solid-angle weighting
 //          inside one texel is left out, an O(1/N^2) difference).
 // Rays run from probe.near to probe.far; beyond far the environment shows, as past a far plane.
-// The map frame is the world frame (world_to_map = identity) for every mapping.
+// Directions: d_map = envmap::inverse(mapping, layer, uv), world ray = world_from_map * d_map
+// (identity by default: the map frame is the world frame; hemispherical probes live in the
+// camera's eye space, so their bake passes the camera's world-from-eye rotation).
+// A probe does not see the surfaces that read it: draw items with DrawItem::probe == the baked
+// probe are left out (Tracer::seen_by_probe), as the rasterizer's probe pass leaves them out.
 #include <glm/glm.hpp>
+
+#include <vector>
 
 #include "envmap/env_map.h"
 #include "raytrace/frame_tracer.h"
@@ -22,17 +28,55 @@ struct BakeOptions {
   int threads = 0;        // 0: all hardware threads
   bool progress = false;  // "bake NAME: N%" lines on stderr
   std::string label = "bake";
+  glm::mat3 world_from_map{1.0f};  // rotation from the map frame to the world
 };
 
 struct ProbePlacement {
   glm::vec3 centre{0.0f};
   float near = 0.05f;
   float far = 100.0f;
+  int probe = -1;  // index into FrameData::probes of the probe baked (its readers are left out); -1: none
+};
+
+// What a bake traces before it meets any geometry: the world direction of every texel centre and,
+// for S = 1, the environment along it. It depends on the mapping, size, spp, world_from_map and
+// the tracer's environment, not on the probe's position or the geometry, so a probe rebaked every
+// frame, or probes sharing mapping and size, build it once (24 bytes per texel for S = 1, 12 else).
+class BakeRays {
+ public:
+  // Built in parallel on options.threads.
+  BakeRays(const Tracer& tracer, const BakeOptions& options);
+
+  // Whether a bake with `options` by `tracer` may use these rays.
+  bool fits(const Tracer& tracer, const BakeOptions& options) const;
+
+  int layers() const { return layers_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Texel (x, y) of `layer`: index (layer * height + y) * width + x.
+  const std::vector<glm::vec3>& centres() const { return centres_; }
+  const std::vector<glm::vec3>& sky() const { return sky_; }  // empty for S > 1
+  // World direction of map uv (u, v) in `layer` (what centres() holds at texel centres).
+  glm::vec3 direction(int layer, double u, double v) const;
+
+ private:
+  envmap::Mapping mapping_;
+  int size_ = 0, layers_ = 0, width_ = 0, height_ = 0;
+  uint32_t spp_ = 1;
+  glm::mat3 world_from_map_{1.0f};
+  bool rotated_ = false;
+  const EnvironmentRadiance* environment_ = nullptr;
+  std::vector<glm::vec3> centres_;
+  std::vector<glm::vec3> sky_;
 };
 
 // Linear RGB radiance, 3 channels per layer.
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options);
+// With rays built earlier (throws std::invalid_argument when they do not fit the options).
+envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
+                          const BakeRays& rays);
 
-ProbePlacement placement_of(const render::ProbeData& probe);
+// The probe at `index` of frame.probes, with that index (so that its readers are left out).
+ProbePlacement placement_of(const render::FrameData& frame, size_t index);
 
 }  // namespace specula::raytrace

@@ -69,10 +69,8 @@ glm::vec3 shading_normal_at(const TraceInstance& instance, const scene::Primitiv
 
 }  // namespace
 
-SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
-                            const Ray& ray, const RayFootprint& footprint) {
+SurfaceHit surface_geometry(const TraceInstance& instance, const Hit& hit, const Ray& ray) {
   const scene::Primitive& p = instance.draw.geometry();
-  const scene::Material& m = instance.draw.material;
   const Corners c = corners(p, hit.triangle);
   const glm::mat4& world = instance.draw.world;
   const glm::vec3 p0 = glm::vec3(world * glm::vec4(p.positions[c.index[0]], 1.0f));
@@ -88,13 +86,26 @@ SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTexture
   s.front_face = glm::dot(s.geometric_normal, ray.direction) <= 0.0f;
   s.shading_normal = shading_normal_at(instance, p, c, b, s.geometric_normal);
   if (!s.front_face) s.shading_normal = -s.shading_normal;  // gl_FrontFacing ? n : -n
+  return s;
+}
 
-  const FootprintBarycentrics fb = footprint_barycentrics(s.plane, footprint);
+void sample_material(SurfaceHit& s, const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
+                     const RayFootprint& footprint) {
+  const scene::Primitive& p = instance.draw.geometry();
+  const scene::Material& m = instance.draw.material;
   s.base_color = m.base_color_factor;
-  if (textures.base_color) s.base_color *= sample_ref(*textures.base_color, p, c, m.base_color_texture, b, fb);
+  if (textures.base_color)
+    s.base_color *= sample_ref(*textures.base_color, p, corners(p, hit.triangle), m.base_color_texture,
+                               glm::vec2(hit.u, hit.v), footprint_barycentrics(s.plane, footprint));
   // COLOR_0 and the emissive texture are not part of the shading model (shaders/forward/lit.frag
   // reads neither); reading them here would break parity.
   s.emissive = m.emissive_factor;
+}
+
+SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
+                            const Ray& ray, const RayFootprint& footprint) {
+  SurfaceHit s = surface_geometry(instance, hit, ray);
+  sample_material(s, instance, textures, hit, footprint);
   return s;
 }
 

@@ -27,6 +27,13 @@ struct SurfaceHit {
 SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
                             const Ray& ray, const RayFootprint& footprint);
 
+// evaluate_surface in two steps, so that a hit the rasterizer would cull is known before the
+// texture is sampled: the geometry (position, normals, plane, facing; base_color and emissive
+// left at their defaults), then the material (base colour with its texture, emissive).
+SurfaceHit surface_geometry(const TraceInstance& instance, const Hit& hit, const Ray& ray);
+void sample_material(SurfaceHit& surface, const TraceInstance& instance, const InstanceTextures& textures,
+                     const Hit& hit, const RayFootprint& footprint);
+
 // The footprint of the mirror-reflected ray: each footprint ray reflected about the interpolated
 // normal at its own point on the hit triangle's plane. Invalid in, or any ray parallel, gives invalid.
 RayFootprint reflect_footprint(const TraceInstance& instance, const Hit& hit, const SurfaceHit& surface,

@@ -2,15 +2,11 @@
 // Throughput measurements for `specula bench-trace`: the same rays traced raw (rtcIntersect1 and
 // nothing else) and through the whole bake (shading included), on a given number of threads.
 #include <span>
-#include <vector>
 
 #include "raytrace/bake_probe.h"
 #include "raytrace/trace_scene.h"
 
 namespace specula::raytrace {
-
-// The bake's primary rays of a probe: one per texel centre of every layer of `mapping` at `size`.
-std::vector<Ray> probe_texel_rays(const ProbePlacement& placement, envmap::Mapping mapping, int size);
 
 struct Throughput {
   double mrays_per_second = 0;
@@ -19,13 +15,17 @@ struct Throughput {
   uint64_t hits = 0;      // raw only: how many of them hit (a sanity check that the rays do work)
 };
 
-// rtcIntersect1 over `rays` on `threads` threads, repeated until at least `min_seconds` have passed.
-Throughput raw_intersect_throughput(const TraceScene& scene, std::span<const Ray> rays, float t_near, float t_far,
+// rtcIntersect1 of the rays from `origin` along `directions` (the bake's texel centres,
+// BakeRays::centres) with ray mask `mask` (the bake's: Tracer::ray_mask), on `threads` threads,
+// repeated until at least `min_seconds` have passed.
+Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& origin,
+                                    std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
                                     int threads, double min_seconds);
 
-// bake_probe repeated until at least `min_seconds`; counts primary rays (texels x spp^2), so the
+// bake_probe repeated until at least `min_seconds`, with `rays` built once (nullptr: each bake
+// builds its own, as a one-off `specula bake` does). Counts primary rays (texels x spp^2), so the
 // mirror bounces a bake traces count as shading cost.
 Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
-                           double min_seconds);
+                           const BakeRays* rays, double min_seconds);
 
 }  // namespace specula::raytrace

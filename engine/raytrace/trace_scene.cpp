@@ -22,7 +22,13 @@ void set_transform(RTCGeometry instance, const glm::mat4& world) {
   rtcCommitGeometry(instance);
 }
 
+constexpr int kMaskedProbes = 31;  // bits 1..31; bit 0 is everything else
+
 }  // namespace
+
+uint32_t instance_mask(int probe) { return probe >= 0 && probe < kMaskedProbes ? 2u << probe : 1u; }
+
+uint32_t ray_mask_without(int probe) { return probe >= 0 && probe < kMaskedProbes ? ~(2u << probe) : kMaskAll; }
 
 TraceInstance make_trace_instance(const render::DrawItem& draw) {
   TraceInstance out;
@@ -92,6 +98,7 @@ void TraceScene::build(const render::FrameData& frame) {
     RTCGeometry instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(instance, bottom_level(frame.draws[i]));
     rtcSetGeometryTimeStepCount(instance, 1);
+    rtcSetGeometryMask(instance, instance_mask(frame.draws[i].probe));
     set_transform(instance, frame.draws[i].world);
     rtcAttachGeometryByID(top_, instance, i);  // instance id == draw index
     instance_geometries_[i] = instance;
@@ -116,21 +123,29 @@ UpdateCost TraceScene::update(const render::FrameData& frame) {
 
   const auto start = std::chrono::steady_clock::now();
   UpdateCost cost;
+  bool recommit = false;
   for (uint32_t i = 0; i < instances_.size(); ++i) {
     const bool moved = frame.draws[i].world != instances_[i].draw.world;
+    const bool remasked = frame.draws[i].probe != instances_[i].draw.probe;
     instances_[i] = make_trace_instance(frame.draws[i]);  // materials may change without moving
-    if (!moved || instance_geometries_[i] == nullptr) continue;
+    if (instance_geometries_[i] == nullptr) continue;
+    if (remasked) {
+      rtcSetGeometryMask(instance_geometries_[i], instance_mask(frame.draws[i].probe));
+      rtcCommitGeometry(instance_geometries_[i]);
+      recommit = true;
+    }
+    if (!moved) continue;
     set_transform(instance_geometries_[i], frame.draws[i].world);
     ++cost.moved_instances;
   }
-  if (cost.moved_instances > 0) rtcCommitScene(top_);
+  if (cost.moved_instances > 0 || recommit) rtcCommitScene(top_);
   check_embree(device_.get(), "updating instance transforms");
   cost.milliseconds = milliseconds_since(start);
   return cost;
 }
 
 std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near,
-                                         float t_far) const {
+                                         float t_far, uint32_t mask) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -143,7 +158,7 @@ std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec
   rh.ray.dir_z = direction.z;
   rh.ray.time = 0.0f;
   rh.ray.tfar = t_far;
-  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.mask = mask;
   rh.ray.id = 0;
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;

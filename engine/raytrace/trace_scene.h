@@ -42,6 +42,15 @@ struct Hit {
   float t = 0;             // ray parameter (world units when the direction is unit length)
 };
 
+// Embree ray masks (rtcSetGeometryMask on each instance) that let a probe's bake skip the surfaces
+// reading that probe without a second intersection: an instance that reads probe p < 31 carries
+// bit 1 + p, every other instance bit 0. Probes from 31 on share bit 0, so for them the tracer's
+// exact per-hit test (Tracer, "a probe does not see its readers") does the work alone.
+inline constexpr uint32_t kMaskAll = 0xFFFFFFFFu;
+uint32_t instance_mask(int probe);
+// The ray mask that hides the instances reading `probe` (-1: hides nothing).
+uint32_t ray_mask_without(int probe);
+
 struct UpdateCost {
   double milliseconds = 0;
   uint32_t moved_instances = 0;
@@ -61,8 +70,10 @@ class TraceScene {
   // Throws everything away and builds `frame` from scratch (bottom-level BVHs included).
   UpdateCost rebuild(const render::FrameData& frame);
 
-  // Closest hit along origin + t * direction for t in [t_near, t_far]; direction need not be unit.
-  std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near, float t_far) const;
+  // Closest hit along origin + t * direction for t in [t_near, t_far] among the instances whose
+  // mask shares a bit with `mask`; direction need not be unit.
+  std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near, float t_far,
+                               uint32_t mask = kMaskAll) const;
 
   const TraceInstance& instance(uint32_t index) const { return instances_[index]; }
   size_t instance_count() const { return instances_.size(); }

@@ -35,40 +35,72 @@ Tracer::Tracer(const TraceScene& scene, const TextureCache& textures, const Envi
       scene_ambient_(scene_ambient),
       settings_(settings) {}
 
+Tracer Tracer::seen_by_probe(int probe) const {
+  Tracer out = *this;
+  out.hidden_probe_ = probe;
+  out.ray_mask_ = ray_mask_without(probe);
+  return out;
+}
+
 glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth) const {
+  return trace(ray, t_near, t_far, footprint, depth, [&] { return environment_(ray.direction); });
+}
+
+glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                           const glm::vec3& sky) const {
+  return trace(ray, t_near, t_far, footprint, 0, [&] { return sky; });
+}
+
+std::optional<VisibleHit> Tracer::visible_hit(const Ray& ray, float t_near, float t_far,
+                                              const RayFootprint& footprint) const {
   for (int skipped = 0; skipped < kMaxPassThrough; ++skipped) {
-    const auto hit = scene_.intersect(ray.origin, ray.direction, t_near, t_far);
-    if (!hit) return environment_(ray.direction);
+    const auto hit = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
+    if (!hit) return std::nullopt;
     const TraceInstance& instance = scene_.instance(hit->instance);
     const scene::Material& material = instance.draw.material;
-    const SurfaceHit surface = evaluate_surface(instance, textures_.of(hit->instance), *hit, ray, footprint);
-    const bool culled = !surface.front_face && !material.double_sided;
-    const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && surface.base_color.a < material.alpha_cutoff;
-    if (culled || cut_out) {
-      t_near = past(hit->t);
-      continue;
+    // Culling and hiding are decided before the texture is sampled: a skipped hit costs no texels.
+    const bool hidden = hidden_probe_ >= 0 && instance.draw.probe == hidden_probe_;
+    if (!hidden) {
+      VisibleHit out{*hit, surface_geometry(instance, *hit, ray)};
+      if (out.surface.front_face || material.double_sided) {
+        sample_material(out.surface, instance, textures_.of(hit->instance), *hit, footprint);
+        const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && out.surface.base_color.a < material.alpha_cutoff;
+        if (!cut_out) return out;
+      }
     }
-    glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
-                                            .base_color = glm::vec3(surface.base_color), .emissive = surface.emissive},
-                                           lights_, scene_ambient_);
-    if (!projectors_.empty()) {
-      glm::vec3 projected(0.0f);
-      for (const render::ProjectorLight& p : projectors_)
-        projected += render::projector_contribution(p, surface.position, surface.shading_normal);
-      shaded += glm::vec3(surface.base_color) * projected;
-    }
-    if (!instance.draw.reflective || instance.draw.reflective->reflectivity <= 0.0f) return shaded;
-    const Ray mirrored{.origin = offset_origin(surface.position, surface.front_face ? surface.geometric_normal
-                                                                                    : -surface.geometric_normal),
-                       .direction = glm::normalize(glm::reflect(ray.direction, surface.shading_normal))};
-    const glm::vec3 reflection =
-        depth >= settings_.max_depth
-            ? environment_(mirrored.direction)
-            : radiance(mirrored, 0.0f, std::numeric_limits<float>::infinity(),
-                       reflect_footprint(instance, *hit, surface, footprint), depth + 1);
-    return glm::mix(shaded, reflection, instance.draw.reflective->reflectivity);
+    t_near = past(hit->t);
   }
-  return environment_(ray.direction);
+  return std::nullopt;
+}
+
+// `escaped()` is the environment along ray.direction: a ray that shows the sky shows it in this
+// very direction (skipping a face changes t_near only).
+template <typename Escaped>
+glm::vec3 Tracer::trace(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
+                        const Escaped& escaped) const {
+  const std::optional<VisibleHit> visible = visible_hit(ray, t_near, t_far, footprint);
+  if (!visible) return escaped();
+  const SurfaceHit& surface = visible->surface;
+  const TraceInstance& instance = scene_.instance(visible->hit.instance);
+  glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
+                                    .base_color = glm::vec3(surface.base_color), .emissive = surface.emissive},
+                                   lights_, scene_ambient_);
+  if (!projectors_.empty()) {
+    glm::vec3 projected(0.0f);
+    for (const render::ProjectorLight& p : projectors_)
+      projected += render::projector_contribution(p, surface.position, surface.shading_normal);
+    shaded += glm::vec3(surface.base_color) * projected;
+  }
+  if (!instance.draw.reflective || instance.draw.reflective->reflectivity <= 0.0f) return shaded;
+  const Ray mirrored{.origin = offset_origin(surface.position, surface.front_face ? surface.geometric_normal
+                                                                                  : -surface.geometric_normal),
+                     .direction = glm::normalize(glm::reflect(ray.direction, surface.shading_normal))};
+  const glm::vec3 reflection =
+      depth >= settings_.max_depth
+          ? environment_(mirrored.direction)
+          : radiance(mirrored, 0.0f, std::numeric_limits<float>::infinity(),
+                     reflect_footprint(instance, visible->hit, surface, footprint), depth + 1);
+  return glm::mix(shaded, reflection, instance.draw.reflective->reflectivity);
 }
 
 }  // namespace specula::raytrace

@@ -11,6 +11,7 @@
 
 #include "raytrace/environment_radiance.h"
 #include "raytrace/ray_footprint.h"
+#include "raytrace/surface_hit.h"
 #include "raytrace/texture_cache.h"
 #include "raytrace/trace_scene.h"
 #include "render/projector_math.h"
@@ -27,6 +28,12 @@ struct TraceSettings {
 // and a bound that keeps a ray between two coincident culled faces from looping.
 inline constexpr int kMaxPassThrough = 64;
 
+// The surface a ray sees: its hit and the surface's shading inputs.
+struct VisibleHit {
+  Hit hit;
+  SurfaceHit surface;
+};
+
 class Tracer {
  public:
   Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
@@ -36,8 +43,24 @@ class Tracer {
   // Linear radiance arriving at ray.origin from ray.direction (unit); hits outside
   // [t_near, t_far] are ignored (beyond t_far the environment shows, as behind a far plane).
   glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth = 0) const;
+  // The same, with the environment along ray.direction already known (a bake caches it per texel):
+  // a ray that escapes, at once or past culled faces, returns `sky` instead of looking it up.
+  glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                     const glm::vec3& sky) const;
+
+  // The first hit the rasterizer would draw (culled back faces and alpha cut-outs passed through);
+  // nullopt when the ray escapes.
+  std::optional<VisibleHit> visible_hit(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint) const;
+
+  // This tracer as probe `probe` (index into FrameData::probes) sees the scene: without the draw
+  // items that read it (DrawItem::probe == probe), mirror bounces included. A probe's surfaces
+  // would otherwise see themselves from inside (a mirror sphere centred on its probe). -1: all.
+  Tracer seen_by_probe(int probe) const;
 
   const TraceScene& scene() const { return scene_; }
+  const EnvironmentRadiance& environment() const { return environment_; }
+  // The ray mask of TraceScene::intersect that this tracer's rays carry.
+  uint32_t ray_mask() const { return ray_mask_; }
 
  private:
   const TraceScene& scene_;
@@ -47,6 +70,12 @@ class Tracer {
   std::span<const render::ProjectorLight> projectors_;  // textured lights (projector_math.h), exact per hit
   glm::vec3 scene_ambient_{0.0f};
   TraceSettings settings_;
+  int hidden_probe_ = -1;          // seen_by_probe: draw items reading it are passed through
+  uint32_t ray_mask_ = kMaskAll;   // ... and most of them never reported (trace_scene.h)
+
+  template <typename Escaped>
+  glm::vec3 trace(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
+                  const Escaped& escaped) const;
 };
 
 }  // namespace specula::raytrace

@@ -48,7 +48,7 @@ int bake_one(const BakeArgs& a, const rt::FrameTracer& tracer) {
                                 .threads = a.threads,
                                 .progress = true,
                                 .label = "bake " + it->name};
-  specula::envmap::save_envmap(a.output, rt::bake_probe(tracer.tracer(), rt::placement_of(*it), options));
+  specula::envmap::save_envmap(a.output, rt::bake_probe(tracer.tracer(), rt::placement_of(tracer.frame(), size_t(it - probes.begin())), options));
   std::printf("%s: probe %s (%s, size %d, %ux%u rays per texel) -> %s\n", a.scene.c_str(), it->name.c_str(),
               std::string(specula::envmap::mapping_name(options.mapping)).c_str(), options.size, a.spp, a.spp, a.output.c_str());
   return 0;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,7 @@ struct BenchTraceArgs {
   uint64_t frame = 0;
   int size = 128;
   double seconds = 0.5;
+  int repeat = 3;
 };
 
 // The cube the issue compares with the rasterizer: 6 faces of 128^2.
@@ -41,46 +43,72 @@ int run_bench_trace(const BenchTraceArgs& a) {
   const rt::FrameTracer tracer(frame);
   const double build_ms = ms_since(start);  // BVHs, textures and environment
 
-  // Where the probe rays start: the first probe by name, else the camera.
+  // Where the probe rays start: the first probe by name (its readers left out), else the camera.
   rt::ProbePlacement at{.centre = frame.camera.position, .near = frame.camera.lens.near, .far = frame.camera.lens.far};
   std::string origin = "camera";
   if (!frame.probes.empty()) {
     const size_t first = rt::probes_of_shard(frame.probes, {0, 1}).front();
-    at = rt::placement_of(frame.probes[first]);
+    at = rt::placement_of(frame, first);
     origin = "probe " + frame.probes[first].name;
   }
   const auto mapping = specula::envmap::Mapping::Cube;
-  const auto rays = rt::probe_texel_rays(at, mapping, a.size);
+  const rt::BakeOptions bake_options{.mapping = mapping, .size = a.size, .spp = 1};
+  start = std::chrono::steady_clock::now();
+  const rt::BakeRays rays(tracer.tracer(), bake_options);
+  const double rays_ms = ms_since(start);
+  // Raw traces exactly the bake's primary rays: its texel-centre directions with its ray mask.
+  const uint32_t mask = tracer.tracer().seen_by_probe(at.probe).ray_mask();
   nlohmann::json out;
   out["scene"] = a.scene;
   out["origin"] = origin;
   out["triangles"] = tracer.scene().triangle_count();
   out["instances"] = tracer.scene().instance_count();
   out["distinct_primitives"] = tracer.scene().distinct_primitive_count();
-  out["rays_per_pass"] = rays.size();
+  out["rays_per_pass"] = rays.centres().size();
+  out["repetitions"] = a.repeat;
   out["build_ms"] = build_ms;
+  out["bake_rays_ms"] = rays_ms;
+  // Best of a.repeat, each measurement at least a.seconds long; raw and bake interleaved so that
+  // both see the same machine (other processes only ever slow a measurement down).
+  rt::Throughput raw[2], bake[2], oneshot[2];
+  for (int r = 0; r < a.repeat; ++r)
+    for (int threads : {1, 2}) {
+      const auto better = [](rt::Throughput& best, const rt::Throughput& t) {
+        if (t.mrays_per_second > best.mrays_per_second) best = t;
+      };
+      rt::BakeOptions options = bake_options;
+      options.threads = threads;
+      better(raw[threads - 1], rt::raw_intersect_throughput(tracer.scene(), at.centre, rays.centres(), at.near, at.far,
+                                                             mask, threads, a.seconds));
+      better(bake[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, &rays, a.seconds));
+      better(oneshot[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, nullptr, a.seconds));
+    }
   for (int threads : {1, 2}) {
-    const rt::Throughput raw = rt::raw_intersect_throughput(tracer.scene(), rays, at.near, at.far, threads, a.seconds);
-    const rt::Throughput bake = rt::bake_throughput(
-        tracer.tracer(), at, {.mapping = mapping, .size = a.size, .spp = 1, .threads = threads}, a.seconds);
-    out[fmt::format("raw_mrays_{}t", threads)] = raw.mrays_per_second;
-    out[fmt::format("bake_mrays_{}t", threads)] = bake.mrays_per_second;
-    out[fmt::format("hit_fraction_{}t", threads)] = double(raw.hits) / double(raw.rays);
+    out[fmt::format("raw_mrays_{}t", threads)] = raw[threads - 1].mrays_per_second;
+    out[fmt::format("bake_mrays_{}t", threads)] = bake[threads - 1].mrays_per_second;
+    out[fmt::format("bake_oneshot_mrays_{}t", threads)] = oneshot[threads - 1].mrays_per_second;
+    out[fmt::format("hit_fraction_{}t", threads)] = double(raw[threads - 1].hits) / double(raw[threads - 1].rays);
   }
   const double raw1 = out["raw_mrays_1t"], raw2 = out["raw_mrays_2t"];
   const double bake1 = out["bake_mrays_1t"], bake2 = out["bake_mrays_2t"];
+  const double once1 = out["bake_oneshot_mrays_1t"], once2 = out["bake_oneshot_mrays_2t"];
   out["bake_over_raw_1t"] = bake1 / raw1;
   out["bake_over_raw_2t"] = bake2 / raw2;
+  out["bake_oneshot_over_raw_1t"] = once1 / raw1;
+  out["bake_oneshot_over_raw_2t"] = once2 / raw2;
   out["raw_scaling_1_to_2t"] = raw2 / raw1;
   out["bake_scaling_1_to_2t"] = bake2 / bake1;
+  out["bake_oneshot_scaling_1_to_2t"] = once2 / once1;
   out["goal_bake_ge_80pct_raw"] = bake1 / raw1 >= 0.8 && bake2 / raw2 >= 0.8;
   out["goal_scaling_ge_1_7"] = bake2 / bake1 >= 1.7;
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) out["load_average_1min"] = load[0];  // a shared machine: read scaling with it
 
   // One 6x128^2 cube probe, shaded, on every hardware thread: best of three.
   double trace_cube_ms = 1e300;
   for (int i = 0; i < 3; ++i) {
     start = std::chrono::steady_clock::now();
-    const auto cube = rt::bake_probe(tracer.tracer(), at, {.mapping = mapping, .size = kCubeFaceSize});
+    const auto cube = rt::bake_probe(tracer.tracer(), at, {.mapping = mapping, .size = kCubeFaceSize});  // one-off
     trace_cube_ms = std::min(trace_cube_ms, ms_since(start));
   }
   out["trace_cube_ms"] = trace_cube_ms;
@@ -115,6 +143,7 @@ const specula::cli::SpeculaCommand kBenchTrace([](CLI::App& app, int& exit_code)
   cmd->add_option("--frame", a->frame, "Frame index")->capture_default_str();
   cmd->add_option("--size", a->size, "Cube face size of the measured rays")->check(CLI::Range(4, 4096))->capture_default_str();
   cmd->add_option("--seconds", a->seconds, "Minimum time per measurement")->check(CLI::Range(0.01, 60.0))->capture_default_str();
+  cmd->add_option("--repeat", a->repeat, "Measurements of each kind; the best counts")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = run_bench_trace(*a); });
 });
 
