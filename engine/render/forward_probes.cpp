@@ -10,6 +10,7 @@
 #include "render/probe_conversion.h"
 #include "render/probe_lookup.h"
 #include "render/probe_mips.h"
+#include "render/probe_readback.h"
 #include "render/probe_views.h"
 
 namespace specula::render {
@@ -224,6 +225,16 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     queue.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
   }
   return reports;
+}
+
+std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& name) const {
+  const auto it = r_->probes.find(name);
+  if (it == r_->probes.end() || !it->second.schedule.ever_rendered) return std::nullopt;
+  const ProbeResources& res = it->second;
+  envmap::EnvMap map = read_probe_map(r_->queue, res.map, res.mapping, res.size);
+  if (res.converted_for_view && res.mapping == envmap::Mapping::Hemispherical)
+    map.world_to_map = glm::transpose(*res.converted_for_view);
+  return map;
 }
 
 }  // namespace specula::render

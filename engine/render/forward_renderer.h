@@ -13,9 +13,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "envmap/env_map.h"
 #include "gpu/device.h"
 #include "gpu/pass_counters.h"
 #include "gpu/queue.h"
@@ -91,6 +93,10 @@ class ForwardRenderer {
   ForwardRenderer& operator=(const ForwardRenderer&) = delete;
 
   RenderedFrame render(const FrameData& frame, const RenderOptions& options = {});
+  // Level 0 of what surfaces read for probe `name` (linear RGB; for hemispherical maps
+  // world_to_map is the eye frame it was last converted for); nullopt when it was never updated.
+  // Blocking: a read-back.
+  std::optional<envmap::EnvMap> read_probe(const std::string& name) const;
 
  private:
   struct Resources;

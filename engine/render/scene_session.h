@@ -38,6 +38,7 @@ class SceneSession {
   RenderedFrame render(uint64_t frame_index, RenderOptions options = {});
 
   scene::LoadedScene& scene() { return scene_; }
+  ForwardRenderer& renderer() { return renderer_; }
 
  private:
   scene::LoadedScene scene_;

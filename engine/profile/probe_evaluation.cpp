@@ -1,0 +1,198 @@
+#include "profile/probe_evaluation.h"
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "envmap/envmap.h"
+#include "raytrace/bake_probe.h"
+#include "raytrace/frame_tracer.h"
+#include "raytrace/reflective_mask.h"
+#include "raytrace/trace_image.h"
+#include "render/scene_session.h"
+#include "render/shading_model.h"
+
+namespace specula::profile {
+namespace {
+
+double psnr_of(double mse) { return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY; }
+
+// Display value (tone map, sRGB curve) of a linear radiance, as the rasterizer writes it.
+glm::vec3 display(const glm::vec3& linear) {
+  const glm::vec3 t = render::tone_map(linear);
+  return {linear_to_srgb(t.r), linear_to_srgb(t.g), linear_to_srgb(t.b)};
+}
+
+struct FrameError {
+  double mse = 0.0;
+  size_t pixels = 0;
+};
+
+// Squared error per channel over the mirror pixels: the render (sRGB bytes) against the traced
+// reference (linear radiance).
+FrameError frame_error(const render::RenderedFrame& f, const Image& reference, const std::vector<uint8_t>& mask) {
+  FrameError e;
+  double sum = 0.0;
+  for (uint32_t y = 0; y < f.height; ++y)
+    for (uint32_t x = 0; x < f.width; ++x) {
+      const size_t i = size_t(y) * f.width + x;
+      if (!mask[i]) continue;
+      const float* r = reference.at(int(x), int(y));
+      const glm::vec3 want = display({r[0], r[1], r[2]});
+      for (int c = 0; c < 3; ++c) {
+        const double got = double(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0;
+        sum += (got - want[c]) * (got - want[c]);
+      }
+      ++e.pixels;
+    }
+  e.mse = e.pixels ? sum / double(3 * e.pixels) : 0.0;
+  return e;
+}
+
+// Tone-mapped squared error of a probe map against its bake over the texels the mapping uses.
+double map_mse(const envmap::EnvMap& probe, const envmap::EnvMap& bake) {
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t l = 0; l < probe.layers.size(); ++l) {
+    const Image& a = probe.layers[l];
+    const Image& b = bake.layers[l];
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x) {
+        if (envmap::is_disc_map(probe.mapping)) {
+          const glm::vec2 st = {2.0f * (x + 0.5f) / float(a.width) - 1.0f, 2.0f * (y + 0.5f) / float(a.height) - 1.0f};
+          if (glm::dot(st, st) > 1.0f) continue;
+        }
+        const float* pa = a.at(x, y);
+        const float* pb = b.at(x, y);
+        const glm::vec3 da = render::tone_map({pa[0], pa[1], pa[2]});
+        const glm::vec3 db = render::tone_map({pb[0], pb[1], pb[2]});
+        for (int c = 0; c < 3; ++c) sum += double(da[c] - db[c]) * double(da[c] - db[c]);
+        ++n;
+      }
+  }
+  return n ? sum / double(3 * n) : 0.0;
+}
+
+void turn_camera(render::FrameData& frame, float degrees) {
+  if (degrees == 0.0f) return;
+  // Yaw about world up through the camera: view' = view * (T(p) R T(-p))^-1.
+  const glm::vec3 p = frame.camera.position;
+  const glm::mat4 turn = glm::translate(glm::mat4(1.0f), p) * glm::rotate(glm::mat4(1.0f), glm::radians(degrees), {0, 1, 0}) *
+                         glm::translate(glm::mat4(1.0f), -p);
+  frame.camera.view = frame.camera.view * glm::inverse(turn);
+}
+
+render::FrameData with_method(render::FrameData frame, const ProbeMethod& m, int size, scene::ProbeUpdate policy) {
+  for (render::ProbeData& p : frame.probes) {
+    p.probe.mapping = m.mapping;
+    p.probe.size = size;
+    p.probe.update = {policy, 1};
+  }
+  return frame;
+}
+
+void set_parallax(render::FrameData& frame, bool on) {
+  for (render::DrawItem& d : frame.draws)
+    if (d.reflective) d.reflective->box_parallax = on && d.probe >= 0 && frame.probes[size_t(d.probe)].probe.parallax_box;
+}
+
+void save_frame(const std::filesystem::path& path, const render::RenderedFrame& f) {
+  Image image(int(f.width), int(f.height), 3);
+  for (size_t i = 0; i < size_t(f.width) * f.height; ++i)
+    for (int c = 0; c < 3; ++c) image.pixels[i * 3 + size_t(c)] = srgb_to_linear(float(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0f);
+  save_image(path, image, Encoding::Srgb);
+}
+
+}  // namespace
+
+std::vector<ProbeMethod> all_probe_methods() {
+  std::vector<ProbeMethod> methods;
+  for (envmap::Mapping m : envmap::kRobustMappings) methods.push_back({m, false, std::string(envmap::mapping_name(m))});
+  methods.push_back({envmap::Mapping::DualParaboloid, true, "dual-paraboloid-direct"});
+  return methods;
+}
+
+ProbeMethod parse_probe_method(const std::string& name) {
+  std::string names;
+  for (const ProbeMethod& m : all_probe_methods()) {
+    if (m.name == name) return m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  throw std::invalid_argument("unknown probe method '" + name + "' (methods: " + names + ")");
+}
+
+std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o) {
+  const std::string where = o.scene.string();
+  render::SceneSession session(device, queue, o.scene, {.width = o.width, .height = o.height});
+  const render::FrameData base = session.extract(o.frame);
+  if (base.probes.empty()) throw InputError(where, "the scene has no probes to evaluate");
+  if (std::none_of(base.draws.begin(), base.draws.end(), [](const render::DrawItem& d) { return d.reflective && d.probe >= 0; }))
+    throw InputError(where, "no reflective surface reads a probe");
+
+  // The ground truth of the measured (turned) view, traced once.
+  render::FrameData measured_view = base;
+  turn_camera(measured_view, o.turn_degrees);
+  if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
+  const raytrace::FrameTracer tracer(measured_view);
+  const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
+  const std::vector<uint8_t> mask = raytrace::reflective_pixel_mask(tracer, o.threads);
+  if (!o.frames_dir.empty()) {
+    std::filesystem::create_directories(o.frames_dir);
+    save_image(o.frames_dir / "reference.png", raytrace::tone_mapped(reference), Encoding::Srgb);
+  }
+  const size_t probe_index = size_t(std::find_if(base.draws.begin(), base.draws.end(),
+                                                 [](const render::DrawItem& d) { return d.reflective && d.probe >= 0; })->probe);
+
+  std::vector<MethodResult> results;
+  const size_t total = o.methods.size() * o.sizes.size() * o.parallax.size();
+  for (const ProbeMethod& method : o.methods)
+    for (int size : o.sizes) {
+      // A fresh renderer per method and size: the update measured is a first, full one.
+      render::ForwardRenderer renderer(device, queue);
+      render::RenderOptions options{.read_back = false, .label = where};
+      options.paraboloid = method.direct ? render::ParaboloidMethod::Direct : render::ParaboloidMethod::FromCube;
+      std::vector<double> update_ms;
+      uint64_t memory = 0;
+      const render::FrameData updating = with_method(base, method, size, scene::ProbeUpdate::EveryFrame);
+      for (int r = 0; r < std::max(1, o.update_repeats); ++r) {
+        const render::RenderedFrame f = renderer.render(updating, options);
+        update_ms.push_back(f.probes[probe_index].gpu_ms);
+        memory = f.probes[probe_index].memory_bytes;
+      }
+      std::sort(update_ms.begin(), update_ms.end());
+
+      // The measured frames: the probe stays as updated (policy once), the camera turned.
+      render::FrameData shown = with_method(measured_view, method, size, scene::ProbeUpdate::Once);
+      std::optional<double> map_psnr;
+      for (bool parallax : o.parallax) {
+        if (o.progress)
+          std::fprintf(stderr, "evaluate: %zu/%zu %s %d%s\n", results.size() + 1, total, method.name.c_str(), size,
+                       parallax ? " parallax" : "");
+        set_parallax(shown, parallax);
+        const render::RenderedFrame f = renderer.render(shown, {.paraboloid = options.paraboloid, .label = where});
+        const FrameError e = frame_error(f, reference, mask);
+        if (!map_psnr) {
+          const envmap::EnvMap probe_map = *renderer.read_probe(shown.probes[probe_index].name);
+          raytrace::BakeOptions bake{.mapping = method.mapping, .size = size, .spp = o.bake_spp, .threads = o.threads,
+                                     .label = where};
+          bake.world_from_map = glm::transpose(probe_map.world_to_map);
+          const envmap::EnvMap baked = raytrace::bake_probe(tracer.tracer(), raytrace::placement_of(shown, probe_index), bake);
+          map_psnr = psnr_of(map_mse(probe_map, baked));
+        }
+        results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_of(e.mse),
+                           .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
+                           .memory_bytes = memory});
+        if (!o.frames_dir.empty())
+          save_frame(o.frames_dir / fmt::format("{}-{}{}.png", method.name, size, parallax ? "-parallax" : ""), f);
+      }
+    }
+  return results;
+}
+
+}  // namespace specula::profile

@@ -1,0 +1,59 @@
+#pragma once
+// `specula evaluate` (docs/commands/evaluate.md, docs/probes.md): every probe method at every
+// size, with and without box parallax, measured on one frame against the Embree ground truth:
+//   psnr_db / rmse  the rendered frame against `specula trace` of the same frame, over the pixels
+//                   whose primary ray sees a mirror (raytrace/reflective_mask.h), in display values
+//                   (tone-mapped, sRGB, 0..1);
+//   map_psnr_db     the probe's map against `specula bake` of the same mapping and size, both tone
+//                   mapped, over the texels the mapping uses (the disc of a disc map): the mapping
+//                   and resampling error alone;
+//   update_ms       the probe's full update (GPU timestamps of its passes: render, convert, mips),
+//                   the median of `update_repeats` updates;
+//   memory_bytes    its textures (map, cube it was converted from, depth).
+// Methods: the seven mappings, dual-paraboloid made from the cube, and "dual-paraboloid-direct"
+// rendered in two warped passes. Every probe of the frame gets the method; the measured frame is
+// rendered after the probe update with the camera turned by `turn_degrees` (yaw), so a
+// view-dependent map (hemispherical) is shown to a camera other than the one it was first made for.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "envmap/mapping.h"
+#include "gpu/device.h"
+#include "gpu/queue.h"
+#include "profile/method_result.h"
+
+namespace specula::profile {
+
+struct ProbeMethod {
+  envmap::Mapping mapping = envmap::Mapping::Cube;
+  bool direct = false;  // dual-paraboloid only: two warped passes instead of conversion from a cube
+  std::string name;     // the mapping's name, or "dual-paraboloid-direct"
+};
+// All methods, in a fixed order.
+std::vector<ProbeMethod> all_probe_methods();
+// By name; throws std::invalid_argument naming the valid names.
+ProbeMethod parse_probe_method(const std::string& name);
+
+struct EvaluationOptions {
+  std::filesystem::path scene;
+  uint64_t frame = 0;
+  uint32_t width = 320, height = 180;
+  std::vector<int> sizes = {64, 128, 256, 512};
+  std::vector<ProbeMethod> methods = all_probe_methods();
+  std::vector<bool> parallax = {false, true};
+  float turn_degrees = 0.0f;   // camera yaw after the probe update
+  uint32_t trace_spp = 1;      // reference: 1 = the pixel centres the rasterizer samples
+  uint32_t bake_spp = 1;       // S x S rays per bake texel
+  int update_repeats = 3;
+  int threads = 0;
+  bool progress = true;                 // "evaluate: i/n ..." lines on stderr
+  std::filesystem::path frames_dir;     // non-empty: write reference.png and one PNG per result there
+};
+
+// Throws InputError for a bad scene, a scene without probes or without mirrors that read one.
+std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue,
+                                                 const EvaluationOptions& options);
+
+}  // namespace specula::profile
