@@ -1,0 +1,548 @@
+// Probes through the forward renderer: no probe work where nothing visible reads a probe, the
+// faces and passes of every update policy against the policy's definition computed here, per-face
+// culling's triangle counts against the scene's own triangles, and the probe's content against the
+// distant environment it shows. Small images and probes: these run on lavapipe with validation.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "envmap/envmap.h"
+#include "gpu/gpu_test_fixture.h"
+#include "render/animation_system.h"
+#include "render/extract.h"
+#include "render/forward_renderer.h"
+#include "render/scene_session.h"
+#include "render_test_support.h"
+#include "scene/animation.h"
+#include "scene/probe.h"
+#include "scene/scene_file.h"
+#include "scene/transform.h"
+
+namespace specula::render {
+namespace {
+
+class ProbeRender : public gpu::testing::GpuTest {};
+
+constexpr uint32_t kWidth = 64, kHeight = 36;
+constexpr int kProbeSize = 32;
+
+// The probe passes of one frame, read from the pass labels the renderer gives them
+// ("probe NAME face F", "probe NAME multiview", "probe NAME paraboloid L").
+struct ProbePasses {
+  std::vector<int> faces;       // face index of each per-face pass, in order
+  std::vector<int> paraboloid;  // layer of each direct paraboloid pass
+  int multiview = 0;
+  int other = 0;                // render passes named after the probe that match none of these
+};
+
+ProbePasses probe_passes(const RenderedFrame& frame, const std::string& probe) {
+  ProbePasses out;
+  const std::string prefix = "probe " + probe + " ";
+  for (const gpu::PassReport& p : frame.passes) {
+    if (p.compute || !p.label.starts_with(prefix)) continue;  // mips and conversion are compute passes
+    const std::string rest = p.label.substr(prefix.size());
+    if (rest.starts_with("face ")) out.faces.push_back(std::stoi(rest.substr(5)));
+    else if (rest.starts_with("paraboloid ")) out.paraboloid.push_back(std::stoi(rest.substr(11)));
+    else if (rest == "multiview") ++out.multiview;
+    else ++out.other;
+  }
+  return out;
+}
+
+// Render passes whose label starts "probe": any probe's work at all.
+int any_probe_render_passes(const RenderedFrame& frame) {
+  return int(std::count_if(frame.passes.begin(), frame.passes.end(),
+                           [](const gpu::PassReport& p) { return !p.compute && p.label.starts_with("probe"); }));
+}
+
+const ProbeReport& report_of(const RenderedFrame& frame, const std::string& probe) {
+  for (const ProbeReport& r : frame.probes)
+    if (r.name == probe) return r;
+  throw std::runtime_error("no report for probe " + probe);
+}
+
+scene::EnvironmentProbe& probe_component(SceneSession& session, std::string_view name) {
+  ecs::World& world = session.scene().world;
+  return world.get_mut<scene::EnvironmentProbe>(scene::find_entity(world, name));
+}
+
+// cornell-mirror with room_probe's policy (and mapping) replaced and its size made small.
+std::unique_ptr<SceneSession> cornell(const gpu::Device& device, gpu::Queue& queue, scene::ProbeUpdatePolicy policy,
+                                      envmap::Mapping mapping = envmap::Mapping::Cube) {
+  auto session = std::make_unique<SceneSession>(device, queue, testing::source_path("scenes/cornell-mirror.json"),
+                                                SceneSessionOptions{.width = kWidth, .height = kHeight});
+  scene::EnvironmentProbe& p = probe_component(*session, "room_probe");
+  p.update = policy;
+  p.mapping = mapping;
+  p.size = kProbeSize;
+  return session;
+}
+
+// Triangles of the draw items a probe can see, counted here from the frame: items whose world
+// bounds come within `far` of the probe along every axis (a cube face clips at a far plane, so
+// the range is a cube), the probe's own readers left out.
+struct InRange {
+  uint64_t triangles = 0;
+  int items = 0, beyond = 0, readers = 0;
+};
+
+InRange triangles_in_range(const FrameData& frame, int probe_index) {
+  const ProbeData& probe = frame.probes[size_t(probe_index)];
+  InRange out;
+  for (const DrawItem& item : frame.draws) {
+    if (item.probe == probe_index) {
+      ++out.readers;
+      continue;
+    }
+    float gap = 0.0f;  // Chebyshev distance from the probe to the nearest point of the bounds
+    for (int a = 0; a < 3; ++a)
+      gap = std::max({gap, item.world_bounds.min[a] - probe.position[a], probe.position[a] - item.world_bounds.max[a]});
+    if (gap > probe.probe.far) {
+      ++out.beyond;
+      continue;
+    }
+    ++out.items;
+    out.triangles += item.geometry().indices.size() / 3;
+  }
+  return out;
+}
+
+int probe_index(const FrameData& frame, const std::string& name) {
+  for (size_t i = 0; i < frame.probes.size(); ++i)
+    if (frame.probes[i].name == name) return int(i);
+  throw std::runtime_error("no probe " + name);
+}
+
+// ---- 1. No more work than the scene needs ---------------------------------------------------
+
+TEST_F(ProbeRender, SceneWithoutProbesRecordsOnlyTheMainPass) {
+  SceneSession session(device, queue, testing::source_path("scenes/gallery.json"), {.width = kWidth, .height = kHeight});
+  for (uint64_t f = 0; f < 2; ++f) {
+    const RenderedFrame frame = session.render(f, {.read_back = false});
+    EXPECT_TRUE(frame.probes.empty());
+    ASSERT_EQ(frame.passes.size(), 1u) << "frame " << f;
+    EXPECT_EQ(frame.passes[0].label, "forward main");
+  }
+}
+
+TEST_F(ProbeRender, ProbeNobodyVisibleReadsIsNotUpdated) {
+  std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame});
+  ForwardRenderer renderer(device, queue);
+  FrameData frame = session->extract(0);
+  const int p = probe_index(frame, "room_probe");
+
+  // Turned 180 degrees about the camera's vertical axis: the mirror sphere is then behind the
+  // camera. Checked here from the mirror's bounds: every corner is behind the near plane.
+  const glm::mat4 facing = frame.camera.view;
+  frame.camera.view = glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(0, 1, 0)) * facing;
+  int readers = 0;
+  for (const DrawItem& item : frame.draws) {
+    if (item.probe != p) continue;
+    ++readers;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1 ? item.world_bounds.max : item.world_bounds.min).x,
+                             (c & 2 ? item.world_bounds.max : item.world_bounds.min).y,
+                             (c & 4 ? item.world_bounds.max : item.world_bounds.min).z);
+      EXPECT_GT((frame.camera.view * glm::vec4(corner, 1.0f)).z, -frame.camera.lens.near) << "corner " << c;
+    }
+  }
+  ASSERT_EQ(readers, 1) << "cornell-mirror's mirror sphere reads room_probe";
+
+  for (int n = 0; n < 2; ++n) {  // every_frame: it would render each frame if it were read
+    const RenderedFrame away = renderer.render(frame, {.read_back = false});
+    const ProbeReport& r = report_of(away, "room_probe");
+    EXPECT_EQ(r.faces_rendered, 0u);
+    EXPECT_EQ(r.passes, 0u);
+    EXPECT_FALSE(r.converted);
+    EXPECT_EQ(r.triangles_submitted, 0u);
+    EXPECT_EQ(r.memory_bytes, 0u) << "no textures are made for a probe nobody reads";
+    EXPECT_EQ(any_probe_render_passes(away), 0);
+    ASSERT_EQ(away.passes.size(), 1u);
+    EXPECT_EQ(away.passes.back().label, "forward main");
+  }
+
+  frame.camera.view = facing;  // turned back: the mirror is in view, the probe is rendered
+  const RenderedFrame back = renderer.render(frame, {.read_back = false});
+  const ProbeReport& r = report_of(back, "room_probe");
+  EXPECT_EQ(r.faces_rendered, 6u);
+  EXPECT_EQ(r.passes, 6u);
+  EXPECT_GT(r.memory_bytes, 0u);
+  std::vector<int> faces = probe_passes(back, "room_probe").faces;
+  std::sort(faces.begin(), faces.end());
+  EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(back.passes.back().label, "forward main");
+}
+
+// ---- 2. Update policies through the renderer ------------------------------------------------
+
+TEST_F(ProbeRender, EveryFrameRendersAllSixFacesEachFrame) {
+  std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame});
+  for (uint64_t f = 0; f < 4; ++f) {
+    const RenderedFrame frame = session->render(f, {.read_back = false});
+    const ProbeReport& r = report_of(frame, "room_probe");
+    EXPECT_EQ(r.faces_rendered, 6u) << "frame " << f;
+    EXPECT_EQ(r.passes, 6u) << "frame " << f;
+    EXPECT_TRUE(r.converted) << "mips are rebuilt after each update";
+    std::vector<int> faces = probe_passes(frame, "room_probe").faces;
+    std::sort(faces.begin(), faces.end());
+    EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5})) << "frame " << f;
+  }
+}
+
+TEST_F(ProbeRender, OnceRendersSixFacesThenNothing) {
+  std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::Once});
+  for (uint64_t f = 0; f < 5; ++f) {
+    const RenderedFrame frame = session->render(f, {.read_back = false});
+    const ProbeReport& r = report_of(frame, "room_probe");
+    const uint32_t expected = f == 0 ? 6u : 0u;  // the box moves every frame; `once` ignores it
+    EXPECT_EQ(r.faces_rendered, expected) << "frame " << f;
+    EXPECT_EQ(r.passes, expected) << "frame " << f;
+    EXPECT_EQ(probe_passes(frame, "room_probe").faces.size(), expected) << "frame " << f;
+    EXPECT_EQ(r.converted, f == 0) << "frame " << f;
+    EXPECT_GT(r.memory_bytes, 0u) << "its textures are kept";
+  }
+}
+
+TEST_F(ProbeRender, TimeSlicedRendersKFacesRoundRobinEachEquallyOften) {
+  for (const int k : {1, 2, 4}) {
+    std::unique_ptr<SceneSession> session =
+        cornell(device, queue, {.kind = scene::ProbeUpdate::TimeSliced, .faces_per_frame = k});
+    // 12 frames: a whole number of round-robin periods for each k (6 / gcd(6, k) frames).
+    constexpr int kFrames = 12;
+    std::array<int, 6> count{};
+    int next = 0;  // the definition: k faces from `next` on, wrapping past face 5
+    for (int f = 0; f < kFrames; ++f) {
+      const RenderedFrame frame = session->render(uint64_t(f), {.read_back = false});
+      const ProbeReport& r = report_of(frame, "room_probe");
+      EXPECT_EQ(r.faces_rendered, uint32_t(k)) << "k " << k << " frame " << f;
+      EXPECT_EQ(r.passes, uint32_t(k)) << "k " << k << " frame " << f;
+      std::vector<int> expected;
+      for (int i = 0; i < k; ++i) expected.push_back((next + i) % 6);
+      next = (next + k) % 6;
+      std::vector<int> faces = probe_passes(frame, "room_probe").faces;
+      std::sort(faces.begin(), faces.end());
+      std::sort(expected.begin(), expected.end());
+      EXPECT_EQ(faces, expected) << "k " << k << " frame " << f;
+      for (int face : faces) ++count[size_t(face)];
+    }
+    for (int face = 0; face < 6; ++face) EXPECT_EQ(count[size_t(face)], kFrames * k / 6) << "k " << k << " face " << face;
+  }
+}
+
+TEST_F(ProbeRender, OnChangeRendersWhenTheBoxMovedAndNotWhenStill) {
+  std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::OnChange});
+  ecs::World& world = session->scene().world;
+  const ecs::Entity box = scene::find_entity(world, "moving_box");
+  const glm::vec3 probe_position = world.get<scene::Transform>(scene::find_entity(world, "room_probe")).translation;
+  const float far = probe_component(*session, "room_probe").far;
+
+  // Repeated frame indices do not advance time, so the box holds still; after the animation is
+  // removed (at the marked step) nothing moves at all.
+  const std::vector<uint64_t> indices = {0, 1, 2, 2, 2, 3, 4, 4, 5, 9, 9, 10, 10, 10, 11};
+  constexpr size_t kStopAt = 12;
+  std::optional<scene::Transform> previous;
+  int updates = 0, still = 0;
+  for (size_t step = 0; step < indices.size(); ++step) {
+    if (step == kStopAt) world.remove<scene::Animation>(box);
+    const RenderedFrame frame = session->render(indices[step], {.read_back = false});
+    const scene::Transform now = world.get<scene::Transform>(box);
+    // The box is the scene's only moving object; it stays within the probe's far range.
+    ASSERT_LE(glm::length(now.translation - probe_position) + now.scale.x, far);
+    const bool moved = !previous || now.translation != previous->translation || now.rotation != previous->rotation;
+    previous = now;
+    const uint32_t expected = moved ? 6u : 0u;
+    const ProbeReport& r = report_of(frame, "room_probe");
+    EXPECT_EQ(r.faces_rendered, expected) << "step " << step << " frame " << indices[step];
+    EXPECT_EQ(r.passes, expected) << "step " << step << " frame " << indices[step];
+    EXPECT_EQ(probe_passes(frame, "room_probe").faces.size(), expected) << "step " << step;
+    updates += moved, still += !moved;
+  }
+  EXPECT_GE(updates, 6);  // the sequence exercises both cases
+  EXPECT_GE(still, 6);
+}
+
+TEST_F(ProbeRender, MultiviewIsOnePassOfSixFaces) {
+  std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame});
+  for (uint64_t f = 0; f < 2; ++f) {
+    const FrameData reference = session->extract(f);  // the same frame the next render extracts
+    const RenderedFrame frame = session->render(f, {.probe_faces = ProbeFaces::Multiview, .read_back = false});
+    const ProbeReport& r = report_of(frame, "room_probe");
+    EXPECT_EQ(r.faces_rendered, 6u);
+    EXPECT_EQ(r.passes, 1u);
+    const ProbePasses passes = probe_passes(frame, "room_probe");
+    EXPECT_EQ(passes.multiview, 1);
+    EXPECT_TRUE(passes.faces.empty());
+    // Multiview culls by range only: every triangle in range goes to all six views.
+    const InRange in_range = triangles_in_range(reference, probe_index(reference, "room_probe"));
+    EXPECT_EQ(r.triangles_in_range, in_range.triangles);
+    EXPECT_EQ(r.triangles_submitted, 6 * in_range.triangles);
+  }
+  // A partial (time-sliced) update cannot be one multiview pass: its faces go one per pass.
+  session = cornell(device, queue, {.kind = scene::ProbeUpdate::TimeSliced, .faces_per_frame = 2});
+  const RenderedFrame sliced = session->render(0, {.probe_faces = ProbeFaces::Multiview, .read_back = false});
+  EXPECT_EQ(report_of(sliced, "room_probe").passes, 2u);
+  EXPECT_EQ(probe_passes(sliced, "room_probe").faces, (std::vector<int>{0, 1}));
+}
+
+TEST_F(ProbeRender, DualParaboloidDirectIsTwoPassesFromCubeIsSixAndAConversion) {
+  std::unique_ptr<SceneSession> session =
+      cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame}, envmap::Mapping::DualParaboloid);
+  for (uint64_t f = 0; f < 2; ++f) {
+    const RenderedFrame frame = session->render(f, {.paraboloid = ParaboloidMethod::Direct, .read_back = false});
+    const ProbeReport& r = report_of(frame, "room_probe");
+    EXPECT_EQ(r.faces_rendered, 2u);
+    EXPECT_EQ(r.passes, 2u);
+    const ProbePasses passes = probe_passes(frame, "room_probe");
+    EXPECT_EQ(passes.paraboloid, (std::vector<int>{0, 1}));
+    EXPECT_TRUE(passes.faces.empty());
+  }
+  session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame}, envmap::Mapping::DualParaboloid);
+  const RenderedFrame frame = session->render(0, {.paraboloid = ParaboloidMethod::FromCube, .read_back = false});
+  const ProbeReport& r = report_of(frame, "room_probe");
+  EXPECT_EQ(r.faces_rendered, 6u);
+  EXPECT_EQ(r.passes, 6u);
+  EXPECT_TRUE(r.converted);
+  EXPECT_TRUE(probe_passes(frame, "room_probe").paraboloid.empty());
+}
+
+// ---- 3. Per-face culling --------------------------------------------------------------------
+
+TEST_F(ProbeRender, PerFaceCullingSubmitsLittleMoreThanTheTrianglesInRange) {
+  SceneSession session(device, queue, testing::source_path("scenes/probe-field.json"), {.width = kWidth, .height = kHeight});
+  probe_component(session, "field_probe").size = kProbeSize;
+  const FrameData reference = session.extract(0);  // the field is static: every frame is this one
+  const InRange in_range = triangles_in_range(reference, probe_index(reference, "field_probe"));
+  ASSERT_GT(in_range.items, 100);
+  ASSERT_GT(in_range.beyond, 0) << "the field has items beyond far, which the probe must not count";
+  ASSERT_EQ(in_range.readers, 1);
+
+  struct Mode {
+    const char* name;
+    RenderOptions options;
+  };
+  const Mode modes[] = {{"culled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = true, .read_back = false}},
+                        {"unculled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = false, .read_back = false}},
+                        {"multiview", {.probe_faces = ProbeFaces::Multiview, .read_back = false}}};
+  for (const Mode& mode : modes) {
+    const RenderedFrame frame = session.render(0, mode.options);
+    const ProbeReport& r = report_of(frame, "field_probe");
+    ASSERT_EQ(r.faces_rendered, 6u) << mode.name;
+    EXPECT_EQ(r.triangles_in_range, in_range.triangles) << mode.name;
+    const double ratio = double(r.triangles_submitted) / double(r.triangles_in_range);
+    std::printf("%s: %llu triangles submitted for %llu in range, ratio %.3f\n", mode.name,
+                (unsigned long long)r.triangles_submitted, (unsigned long long)r.triangles_in_range, ratio);
+    if (mode.options.probe_culling && mode.options.probe_faces == ProbeFaces::PerFace) {
+      EXPECT_LE(ratio, 1.5) << mode.name;
+      // Every item sits in the shell 1-8 m inside far = 10: each triangle is in some face's view.
+      EXPECT_GE(r.triangles_submitted, r.triangles_in_range) << mode.name;
+    } else {
+      EXPECT_EQ(r.triangles_submitted, 6 * r.triangles_in_range) << mode.name;  // the 6.0 baseline, exactly
+    }
+  }
+}
+
+// ---- 4. Probe content -----------------------------------------------------------------------
+
+// A scene built in memory, rendered by its own renderer.
+struct TextScene {
+  scene::LoadedScene scene;
+  AssetCache assets;
+  ForwardRenderer renderer;
+
+  TextScene(const gpu::Device& device, gpu::Queue& queue, const std::string& text)
+      : scene(scene::load_scene_text(text, testing::source_path("tests/render/probe_render.json"))),
+        renderer(device, queue) {}
+  FrameData extract(uint32_t width, uint32_t height) {
+    return extract_frame(scene.world, scene.description, assets, {.width = width, .height = height});
+  }
+};
+
+// A smooth sky written for the test (equirect EXR, radiance in [0.2, 0.8] varying slowly with the
+// direction): band-limited, so the probe's filtered cube and the environment's level-0 lookup
+// must agree; a photograph's sun and edges would differ by sampling alone.
+std::filesystem::path smooth_sky() {
+  const std::filesystem::path path = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "probe-render" / "smooth_sky.exr";
+  std::filesystem::create_directories(path.parent_path());
+  Image sky(256, 128, 4);
+  for (int y = 0; y < sky.height; ++y)
+    for (int x = 0; x < sky.width; ++x) {
+      const glm::vec2 uv((float(x) + 0.5f) / float(sky.width), (float(y) + 0.5f) / float(sky.height));
+      const glm::vec3 d = envmap::inverse(envmap::Mapping::Equirect, 0, uv);
+      float* p = sky.at(x, y);
+      p[0] = 0.5f + 0.3f * d.x;
+      p[1] = 0.5f + 0.2f * d.y + 0.1f * d.x * d.z;
+      p[2] = 0.5f + 0.3f * d.z;
+      p[3] = 1.0f;
+    }
+  save_image(path, sky);
+  return path;
+}
+
+// A mirror sphere (radius 0.6) at the origin under the smooth sky, seen from (0, 0, 2.2);
+// `reflective` is its reflective block; `extra` adds entities (JSON, leading comma).
+std::string mirror_scene(const std::string& reflective, const std::string& extra = "") {
+  const std::string assets = testing::source_path("scenes/assets").string();
+  static const std::string sky = smooth_sky().string();
+  return fmt::format(R"({{
+  "assets": {{"gltf": {{"sphere": "{0}/sphere.gltf", "box": "{0}/box.gltf"}},
+             "images": {{"sky": "{3}"}}}},
+  "entities": [
+    {{"name": "sky", "environment": {{"image": "sky", "mapping": "equirect"}}}},
+    {{"name": "cam", "transform": {{"translation": [0, 0, 2.2]}}, "camera": {{"fov_y_degrees": 40}}}},
+    {{"name": "probe", "probe": {{"mapping": "cube", "size": 32, "near": 0.05, "far": 10, "update": "every_frame"}}}},
+    {{"name": "mirror", "transform": {{"scale": 0.6}}, "mesh": {{"asset": "sphere"}},
+     "material_override": {{"base_color": [1, 1, 1, 1], "metallic": 1, "roughness": 0, "reflective": {1}}}}}
+    {2}
+  ]
+}})", assets, reflective, extra, sky);
+}
+
+// Pixels whose camera ray hits the sphere (a radius just inside the tessellated one, so every
+// pixel counted shows the mirror): the comparison is over the mirror alone, not the shared sky.
+std::vector<bool> sphere_pixels(const FrameData& frame, float radius) {
+  const glm::mat4 inverse = glm::inverse(frame.camera.view_projection());
+  std::vector<bool> mask(size_t(frame.camera.width) * frame.camera.height);
+  for (uint32_t y = 0; y < frame.camera.height; ++y)
+    for (uint32_t x = 0; x < frame.camera.width; ++x) {
+      const glm::vec2 ndc(2.0f * (float(x) + 0.5f) / float(frame.camera.width) - 1.0f,
+                          2.0f * (float(y) + 0.5f) / float(frame.camera.height) - 1.0f);
+      const glm::vec4 far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+      const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - frame.camera.position);
+      const glm::vec3 o = frame.camera.position;  // |o + t d| = radius has a real root
+      const float b = glm::dot(o, d), c = glm::dot(o, o) - radius * radius;
+      mask[size_t(y) * frame.camera.width + x] = b * b - c >= 0.0f;
+    }
+  return mask;
+}
+
+// PSNR of the sRGB bytes over the pixels of `mask`.
+double psnr_over(const RenderedFrame& a, const RenderedFrame& b, const std::vector<bool>& mask) {
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    for (size_t c = 0; c < 3; ++c) {
+      const double d = double(a.rgba[i * 4 + c]) - double(b.rgba[i * 4 + c]);
+      sum += d * d;
+    }
+    n += 3;
+  }
+  const double mse = sum / double(n);
+  return mse == 0.0 ? 200.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+TEST_F(ProbeRender, ProbeOfAnEmptySceneShowsTheEnvironment) {
+  constexpr uint32_t w = 128, h = 128;
+  TextScene probe_read(device, queue, mirror_scene(R"({"reflectivity": 1, "probe": "probe"})"));
+  TextScene direct(device, queue, mirror_scene(R"({"reflectivity": 1})"));
+  // Control: a bright box behind the camera, in the probe's range but outside the camera's view:
+  // only a mirror that really reads the probe shows it.
+  TextScene with_box(device, queue, mirror_scene(R"({"reflectivity": 1, "probe": "probe"})",
+                                                 R"(, {"name": "lamp_box", "transform": {"translation": [0, 0, 4], "scale": 1.5},
+     "mesh": {"asset": "box"}, "material_override": {"base_color": [0, 0, 0, 1], "emissive": [4, 0.2, 0.2]}})"));
+
+  const FrameData frame = probe_read.extract(w, h);
+  const std::vector<bool> mask = sphere_pixels(frame, 0.6f * 0.98f);
+  ASSERT_GT(std::count(mask.begin(), mask.end(), true), 5000);
+  const RenderedFrame from_probe = probe_read.renderer.render(frame);
+  const RenderedFrame from_environment = direct.renderer.render(direct.extract(w, h));
+  const RenderedFrame from_probe_with_box = with_box.renderer.render(with_box.extract(w, h));
+  ASSERT_EQ(report_of(from_probe, "probe").faces_rendered, 6u);
+  EXPECT_EQ(report_of(from_probe, "probe").triangles_in_range, 0u) << "nothing but the mirror, which is left out";
+
+  const double same = psnr_over(from_probe, from_environment, mask);
+  const double control = psnr_over(from_probe_with_box, from_environment, mask);
+  std::printf("mirror via probe vs environment: %.2f dB over %td pixels; with a box behind the camera: %.2f dB\n", same,
+              std::count(mask.begin(), mask.end(), true), control);
+  EXPECT_GE(same, 35.0);
+  EXPECT_LT(control, same - 10.0) << "the mirror must read the probe, not the environment directly";
+}
+
+// ---- The commands ----------------------------------------------------------------------------
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs `specula ARGUMENTS`, stdout and stderr apart (progress goes to stderr, JSON to stdout).
+CommandResult specula_command(const std::string& arguments) {
+  const std::filesystem::path err = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "probe-render-stderr.txt";
+  std::filesystem::create_directories(err.parent_path());
+  const std::string command = fmt::format("{}/specula {} 2>{}", SPECULA_BINARY_DIR, arguments, err.string());
+  CommandResult r;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  FILE* e = std::fopen(err.string().c_str(), "r");
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), e)) r.err.append(buffer.data(), n);
+  std::fclose(e);
+  return r;
+}
+
+const std::string kCornell = testing::source_path("scenes/cornell-mirror.json").string();
+
+TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
+  for (const char* faces : {"per-face", "multiview"}) {
+    const CommandResult r = specula_command(
+        fmt::format("profile {} --frames 2 --json --width 48 --height 27 --probe-faces {} --probe-culling off", kCornell, faces));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["probe_faces"], faces);
+    for (const auto& frame : j["frames"]) {
+      ASSERT_EQ(frame["probes"].size(), 1u);
+      const auto& p = frame["probes"][0];
+      for (const char* key : {"name", "mapping", "size", "faces_rendered", "passes", "triangles_submitted",
+                              "triangles_in_range", "gpu_ms", "memory_bytes"})
+        EXPECT_TRUE(p.contains(key)) << key;
+      EXPECT_EQ(p["name"], "room_probe");
+      EXPECT_EQ(p["mapping"], "cube");
+      EXPECT_EQ(p["faces_rendered"], 6);  // cornell-mirror's probe is every_frame
+      EXPECT_EQ(p["passes"], std::string(faces) == "multiview" ? 1 : 6);
+      // Culling off (and multiview): every triangle in range to each of the six faces.
+      EXPECT_EQ(p["triangles_submitted"].get<uint64_t>(), 6 * p["triangles_in_range"].get<uint64_t>());
+    }
+  }
+  EXPECT_EQ(specula_command(fmt::format("profile {} --probe-faces sideways", kCornell)).exit_code, 2);
+}
+
+TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {
+  const CommandResult r = specula_command(fmt::format("bench-probes {} --frames 2 --size 16 --json", kCornell));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"culled_update_ms", "unculled_update_ms", "multiview_update_ms", "culled_ratio",
+                          "unculled_ratio", "multiview_ratio", "speedup"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_DOUBLE_EQ(j["unculled_ratio"].get<double>(), 6.0);
+  EXPECT_DOUBLE_EQ(j["multiview_ratio"].get<double>(), 6.0);
+  EXPECT_LT(j["culled_ratio"].get<double>(), 6.0);
+  EXPECT_NE(r.err.find("bench-probes"), std::string::npos) << "progress goes to stderr";
+}
+
+TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {
+  const std::string missing = testing::source_path("scenes/missing.json").string();
+  const std::string gallery = testing::source_path("scenes/gallery.json").string();
+  for (const std::string& file : {missing, gallery}) {  // no such file; a scene without probes
+    const CommandResult r = specula_command("bench-probes " + file);
+    EXPECT_EQ(r.exit_code, 2) << file;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace specula::render
