@@ -68,12 +68,22 @@ envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement,
   return bake_probe(tracer, placement, options, BakeRays(tracer, options));
 }
 
-envmap::EnvMap bake_probe(const Tracer& full_tracer, const ProbePlacement& placement, const BakeOptions& options,
+envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
                           const BakeRays& rays) {
+  envmap::EnvMap map;
+  bake_probe_into(tracer, placement, options, rays, map);
+  return map;
+}
+
+void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement, const BakeOptions& options,
+                     const BakeRays& rays, envmap::EnvMap& map) {
   if (!rays.fits(full_tracer, options))
     throw std::invalid_argument("bake_probe: the BakeRays were built for another mapping, size, spp, rotation or environment");
   const Tracer tracer = full_tracer.seen_by_probe(placement.probe);
-  envmap::EnvMap map = envmap::make_envmap(options.mapping, options.size, 3);
+  if (map.mapping != options.mapping || int(map.layers.size()) != rays.layers() || map.width() != rays.width() ||
+      map.height() != rays.height() || map.channels() != 3)
+    map = envmap::make_envmap(options.mapping, options.size, 3);
+  map.world_to_map = glm::transpose(options.world_from_map);  // the map says which way it faces
   const int layers = rays.layers(), w = rays.width(), h = rays.height();
   const uint32_t strata = std::max(options.spp, 1u);
   const glm::vec3 origin = placement.centre;
@@ -113,7 +123,6 @@ envmap::EnvMap bake_probe(const Tracer& full_tracer, const ProbePlacement& place
     });
   });
   progress.finish();
-  return map;
 }
 
 }  // namespace specula::raytrace

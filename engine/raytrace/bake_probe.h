@@ -75,6 +75,10 @@ envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement,
 // With rays built earlier (throws std::invalid_argument when they do not fit the options).
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
                           const BakeRays& rays);
+// Into an existing map (remade only when its mapping, size or channels differ): a probe rebaked
+// every frame writes over last frame's texels instead of faulting in fresh pages each time.
+void bake_probe_into(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
+                     const BakeRays& rays, envmap::EnvMap& map);
 
 // The probe at `index` of frame.probes, with that index (so that its readers are left out).
 ProbePlacement placement_of(const render::FrameData& frame, size_t index);

@@ -4,6 +4,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "raytrace/parallel.h"
 
@@ -14,6 +15,20 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Wall-clock and CPU-time rates of a finished measurement that started at (start, cpu_start).
+void finish(Throughput& out, Clock::time_point start, double cpu_start) {
+  out.seconds = seconds_since(start);
+  out.cpu_seconds = process_cpu_seconds() - cpu_start;
+  out.mrays_per_second = double(out.rays) / out.seconds * 1e-6;
+  out.mrays_per_cpu_second = double(out.rays) / out.cpu_seconds * 1e-6;
+}
+
 // Rays per parallel task: large enough that task overhead vanishes, small enough to balance.
 constexpr size_t kRayGrain = 1024;
 
@@ -23,6 +38,7 @@ Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& or
                                     std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
                                     int threads, double min_seconds) {
   Throughput out;
+  const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
   run_on_threads(threads, [&] {
     do {
@@ -37,8 +53,7 @@ Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& or
       out.rays += directions.size();
     } while (seconds_since(start) < min_seconds);
   });
-  out.seconds = seconds_since(start);
-  out.mrays_per_second = double(out.rays) / out.seconds * 1e-6;
+  finish(out, start, cpu_start);
   return out;
 }
 
@@ -48,13 +63,17 @@ Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement
   const uint64_t per_bake = uint64_t(envmap::layer_count(options.mapping)) * uint64_t(extent.width) *
                             uint64_t(extent.height) * uint64_t(options.spp) * uint64_t(options.spp);
   Throughput out;
+  envmap::EnvMap map;  // rebaked in place with reused rays, as a probe updated every frame is
+  const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
   do {
-    const envmap::EnvMap map = rays ? bake_probe(tracer, placement, options, *rays) : bake_probe(tracer, placement, options);
+    if (rays)
+      bake_probe_into(tracer, placement, options, *rays, map);
+    else
+      map = bake_probe(tracer, placement, options);
     out.rays += per_bake;
   } while (seconds_since(start) < min_seconds);
-  out.seconds = seconds_since(start);
-  out.mrays_per_second = double(out.rays) / out.seconds * 1e-6;
+  finish(out, start, cpu_start);
   return out;
 }
 

@@ -10,7 +10,9 @@ namespace specula::raytrace {
 
 struct Throughput {
   double mrays_per_second = 0;
-  double seconds = 0;     // of all passes
+  double seconds = 0;     // of all passes, wall clock
+  double cpu_seconds = 0; // CPU time the process spent meanwhile, all threads (others' load does not count)
+  double mrays_per_cpu_second = 0;
   uint64_t rays = 0;      // traced in all passes
   uint64_t hits = 0;      // raw only: how many of them hit (a sanity check that the rays do work)
 };
@@ -22,8 +24,9 @@ Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& or
                                     std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
                                     int threads, double min_seconds);
 
-// bake_probe repeated until at least `min_seconds`, with `rays` built once (nullptr: each bake
-// builds its own, as a one-off `specula bake` does). Counts primary rays (texels x spp^2), so the
+// bake_probe repeated until at least `min_seconds`, with `rays` built once and the map baked in
+// place (bake_probe_into), or with `rays` nullptr as a one-off `specula bake` does: rays and map
+// made anew every time. Counts primary rays (texels x spp^2), so the
 // mirror bounces a bake traces count as shading cost.
 Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
                            const BakeRays* rays, double min_seconds);

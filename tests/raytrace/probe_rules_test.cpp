@@ -158,6 +158,11 @@ TEST(RaytraceBake, ReusedBakeRaysGiveTheSameBytesOnOneAndTwoThreads) {
   ASSERT_EQ(a.layers[0].pixels.size(), b.layers[0].pixels.size());
   EXPECT_EQ(std::memcmp(a.layers[0].pixels.data(), b.layers[0].pixels.data(), a.layers[0].pixels.size() * sizeof(float)), 0);
   EXPECT_THROW(bake_probe(tracer.tracer(), at, {.mapping = envmap::Mapping::Cube, .size = 24}, rays), std::invalid_argument);
+
+  // Rebaking in place over another probe position's texels leaves nothing of them behind.
+  envmap::EnvMap reused = bake_probe(tracer.tracer(), {.centre = at.centre + glm::vec3(0.3f, 0.0f, 0.2f)}, two, rays);
+  bake_probe_into(tracer.tracer(), at, two, rays, reused);
+  EXPECT_EQ(std::memcmp(a.layers[0].pixels.data(), reused.layers[0].pixels.data(), a.layers[0].pixels.size() * sizeof(float)), 0);
 }
 
 TEST(RaytraceReflectiveMask, CornellMirrorSphereCoversThePixelsAnAnalyticSphereDoes) {

@@ -27,6 +27,7 @@ struct BenchTraceArgs {
   int size = 128;
   double seconds = 0.5;
   int repeat = 3;
+  std::string only;  // raw, bake or oneshot: that measurement alone (for a profiler)
 };
 
 // The cube the issue compares with the rasterizer: 6 faces of 128^2.
@@ -78,16 +79,27 @@ int run_bench_trace(const BenchTraceArgs& a) {
       };
       rt::BakeOptions options = bake_options;
       options.threads = threads;
-      better(raw[threads - 1], rt::raw_intersect_throughput(tracer.scene(), at.centre, rays.centres(), at.near, at.far,
-                                                             mask, threads, a.seconds));
-      better(bake[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, &rays, a.seconds));
-      better(oneshot[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, nullptr, a.seconds));
+      const auto wanted = [&](const char* kind) { return a.only.empty() || a.only == kind; };
+      if (wanted("raw"))
+        better(raw[threads - 1], rt::raw_intersect_throughput(tracer.scene(), at.centre, rays.centres(), at.near, at.far,
+                                                               mask, threads, a.seconds));
+      if (wanted("bake")) better(bake[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, &rays, a.seconds));
+      if (wanted("oneshot")) better(oneshot[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, nullptr, a.seconds));
     }
+  if (!a.only.empty()) {
+    for (int threads : {1, 2})
+      for (const auto& [kind, t] : {std::pair{"raw", raw}, {"bake", bake}, {"bake_oneshot", oneshot}})
+        if (t[threads - 1].rays > 0) out[fmt::format("{}_mrays_{}t", kind, threads)] = t[threads - 1].mrays_per_second;
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+  }
   for (int threads : {1, 2}) {
     out[fmt::format("raw_mrays_{}t", threads)] = raw[threads - 1].mrays_per_second;
     out[fmt::format("bake_mrays_{}t", threads)] = bake[threads - 1].mrays_per_second;
     out[fmt::format("bake_oneshot_mrays_{}t", threads)] = oneshot[threads - 1].mrays_per_second;
     out[fmt::format("hit_fraction_{}t", threads)] = double(raw[threads - 1].hits) / double(raw[threads - 1].rays);
+    out[fmt::format("raw_mrays_per_cpu_s_{}t", threads)] = raw[threads - 1].mrays_per_cpu_second;
+    out[fmt::format("bake_mrays_per_cpu_s_{}t", threads)] = bake[threads - 1].mrays_per_cpu_second;
   }
   const double raw1 = out["raw_mrays_1t"], raw2 = out["raw_mrays_2t"];
   const double bake1 = out["bake_mrays_1t"], bake2 = out["bake_mrays_2t"];
@@ -99,6 +111,12 @@ int run_bench_trace(const BenchTraceArgs& a) {
   out["raw_scaling_1_to_2t"] = raw2 / raw1;
   out["bake_scaling_1_to_2t"] = bake2 / bake1;
   out["bake_oneshot_scaling_1_to_2t"] = once2 / once1;
+  // Rays per CPU-second do not depend on what else the machine runs: the bake's own cost against
+  // raw, and 2 x (rate per CPU-second at 2 threads / at 1) is the scaling an idle machine would show
+  // (less any memory-bandwidth limit, which only an idle machine measures).
+  out["bake_over_raw_cpu_1t"] = bake[0].mrays_per_cpu_second / raw[0].mrays_per_cpu_second;
+  out["bake_cpu_scaling_1_to_2t"] = 2.0 * bake[1].mrays_per_cpu_second / bake[0].mrays_per_cpu_second;
+  out["raw_cpu_scaling_1_to_2t"] = 2.0 * raw[1].mrays_per_cpu_second / raw[0].mrays_per_cpu_second;
   out["goal_bake_ge_80pct_raw"] = bake1 / raw1 >= 0.8 && bake2 / raw2 >= 0.8;
   out["goal_scaling_ge_1_7"] = bake2 / bake1 >= 1.7;
   double load[3] = {0, 0, 0};
@@ -143,6 +161,8 @@ const specula::cli::SpeculaCommand kBenchTrace([](CLI::App& app, int& exit_code)
   cmd->add_option("--frame", a->frame, "Frame index")->capture_default_str();
   cmd->add_option("--size", a->size, "Cube face size of the measured rays")->check(CLI::Range(4, 4096))->capture_default_str();
   cmd->add_option("--seconds", a->seconds, "Minimum time per measurement")->check(CLI::Range(0.01, 60.0))->capture_default_str();
+  cmd->add_option("--only", a->only, "Run one measurement alone, for a profiler: raw, bake or oneshot")
+      ->check(CLI::IsMember({"raw", "bake", "oneshot"}));
   cmd->add_option("--repeat", a->repeat, "Measurements of each kind; the best counts")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = run_bench_trace(*a); });
 });
