@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "core/image.h"
+#include "envmap/env_map.h"
 #include "envmap/envmap.h"
+#include "envmap/envmap_io.h"
 #include "gpu/gpu_test_fixture.h"
 #include "render/animation_system.h"
 #include "render/extract.h"
@@ -468,6 +470,43 @@ TEST_F(ProbeRender, ProbeOfAnEmptySceneShowsTheEnvironment) {
               std::count(mask.begin(), mask.end(), true), control);
   EXPECT_GE(same, 35.0);
   EXPECT_LT(control, same - 10.0) << "the mirror must read the probe, not the environment directly";
+}
+
+TEST_F(ProbeRender, CubeProbeOfAnEmptySceneEqualsTheEnvironmentAlongEachTexel) {
+  TextScene s(device, queue, mirror_scene(R"({"reflectivity": 1, "probe": "probe"})"));
+  const RenderedFrame frame = s.renderer.render(s.extract(kWidth, kHeight), {.read_back = false});
+  ASSERT_EQ(report_of(frame, "probe").faces_rendered, 6u);
+  const std::optional<envmap::EnvMap> probe = s.renderer.read_probe("probe");
+  ASSERT_TRUE(probe);
+  ASSERT_EQ(probe->mapping, envmap::Mapping::Cube);
+  ASSERT_EQ(probe->layers.size(), 6u);
+  // The reference: the sky file sampled bilinearly on the CPU along each texel centre's direction
+  // (envmap's cube, which the probe's face views must reproduce: a face turned or mirrored would
+  // miss by up to 0.6, this sky's range). Tolerance: the sky texture and the probe are both
+  // RGBA16F, two roundings of at most 2^-12 at radiance < 1 (5e-4 together); the rest is the GPU's
+  // filtering and view arithmetic (7e-4 in all, worst texel, on lavapipe). 1e-3 holds both.
+  const envmap::EnvMap sky = envmap::load_envmap(smooth_sky(), envmap::Mapping::Equirect);
+  constexpr float kTolerance = 1e-3f;
+  float worst = 0.0f;
+  for (int face = 0; face < 6; ++face) {
+    const Image& layer = probe->layers[size_t(face)];
+    ASSERT_EQ(layer.width, kProbeSize);
+    for (int y = 0; y < layer.height; ++y)
+      for (int x = 0; x < layer.width; ++x) {
+        const glm::vec2 uv((float(x) + 0.5f) / float(layer.width), (float(y) + 0.5f) / float(layer.height));
+        const glm::vec4 expected = envmap::sample(sky, envmap::inverse(envmap::Mapping::Cube, face, uv));
+        for (int c = 0; c < 3; ++c) {
+          const float error = std::abs(layer.at(x, y)[c] - expected[c]);
+          worst = std::max(worst, error);
+          if (error > kTolerance) {
+            ADD_FAILURE() << "face " << face << " texel " << x << "," << y << " channel " << c << ": "
+                          << layer.at(x, y)[c] << " against " << expected[c];
+            return;
+          }
+        }
+      }
+  }
+  std::printf("cube probe against the environment: worst texel error %.2e\n", worst);
 }
 
 // ---- The commands ----------------------------------------------------------------------------
