@@ -1,3 +1,4 @@
+#include <atomic>
 #include "gpu/instance.h"
 
 #include <fmt/format.h>
@@ -15,6 +16,8 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
+std::atomic<std::size_t> g_process_validation_messages{0};
+
 VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                 VkDebugUtilsMessageTypeFlagsEXT types,
                                                 const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
@@ -26,6 +29,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagB
   auto* shared = static_cast<detail::InstanceShared*>(user);
   std::string msg = data && data->pMessage ? data->pMessage : "(no message)";
   std::fprintf(stderr, "vulkan validation: %s\n", msg.c_str());
+  g_process_validation_messages.fetch_add(1);
   std::lock_guard lock(shared->messages_mutex);
   shared->messages.push_back(std::move(msg));
   return VK_FALSE;
@@ -105,6 +109,8 @@ std::vector<Adapter> Instance::enumerate_adapters() const {
   }
   return adapters;
 }
+
+std::size_t process_validation_message_count() { return g_process_validation_messages.load(); }
 
 Adapter Instance::request_adapter(const RequestAdapterOptions& options) const {
   std::vector<Adapter> adapters = enumerate_adapters();

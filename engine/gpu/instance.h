@@ -44,4 +44,8 @@ class Instance {
   std::shared_ptr<detail::InstanceShared> shared_;
 };
 
+// Validation messages reported by every Instance of this process so far: the command line exits
+// non-zero when any arrived, so tests that run `specula` with SPECULA_VALIDATION=1 fail on them.
+std::size_t process_validation_message_count();
+
 }  // namespace specula::gpu

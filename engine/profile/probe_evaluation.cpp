@@ -102,11 +102,24 @@ void set_parallax(render::FrameData& frame, bool on) {
     if (d.reflective) d.reflective->box_parallax = on && d.probe >= 0 && frame.probes[size_t(d.probe)].probe.parallax_box;
 }
 
-void save_frame(const std::filesystem::path& path, const render::RenderedFrame& f) {
-  Image image(int(f.width), int(f.height), 3);
-  for (size_t i = 0; i < size_t(f.width) * f.height; ++i)
-    for (int c = 0; c < 3; ++c) image.pixels[i * 3 + size_t(c)] = srgb_to_linear(float(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0f);
-  save_image(path, image, Encoding::Srgb);
+// The frame as rendered, and its error map: |render - reference| in display values, x4, on the
+// mirror pixels (black elsewhere).
+void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& f, const Image& reference,
+                const std::vector<uint8_t>& mask) {
+  Image image(int(f.width), int(f.height), 3), error(int(f.width), int(f.height), 3);
+  for (int y = 0; y < int(f.height); ++y)
+    for (int x = 0; x < int(f.width); ++x) {
+      const size_t i = size_t(y) * f.width + size_t(x);
+      const float* r = reference.at(x, y);
+      const glm::vec3 want = display({r[0], r[1], r[2]});
+      for (int c = 0; c < 3; ++c) {
+        const float got = float(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0f;
+        image.pixels[i * 3 + size_t(c)] = srgb_to_linear(got);
+        error.pixels[i * 3 + size_t(c)] = mask[i] ? std::min(1.0f, 4.0f * std::abs(got - want[c])) : 0.0f;
+      }
+    }
+  save_image(stem.string() + ".png", image, Encoding::Srgb);
+  save_image(stem.string() + "-error.png", error, Encoding::Linear);
 }
 
 }  // namespace
@@ -142,6 +155,8 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   const raytrace::FrameTracer tracer(measured_view);
   const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
   const std::vector<uint8_t> mask = raytrace::reflective_pixel_mask(tracer, o.threads);
+  if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
+    throw InputError(where, fmt::format("frame {}: no mirror is in view (camera turned {} degrees)", o.frame, o.turn_degrees));
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
     save_image(o.frames_dir / "reference.png", raytrace::tone_mapped(reference), Encoding::Srgb);
@@ -189,7 +204,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                            .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())
-          save_frame(o.frames_dir / fmt::format("{}-{}{}.png", method.name, size, parallax ? "-parallax" : ""), f);
+          save_frame(o.frames_dir / fmt::format("{}-{}{}", method.name, size, parallax ? "-parallax" : ""), f, reference, mask);
       }
     }
   return results;

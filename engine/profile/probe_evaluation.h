@@ -49,7 +49,9 @@ struct EvaluationOptions {
   int update_repeats = 3;
   int threads = 0;
   bool progress = true;                 // "evaluate: i/n ..." lines on stderr
-  std::filesystem::path frames_dir;     // non-empty: write reference.png and one PNG per result there
+  // Non-empty: write reference.png there, and per result METHOD-SIZE[-parallax].png and its error
+  // map METHOD-SIZE[-parallax]-error.png (|render - reference| x4 on the mirror pixels).
+  std::filesystem::path frames_dir;
 };
 
 // Throws InputError for a bad scene, a scene without probes or without mirrors that read one.

@@ -21,6 +21,24 @@ void MeshData::add_quad(glm::vec3 corner, glm::vec3 u, glm::vec3 v, glm::vec2 uv
   for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + i);
 }
 
+void MeshData::add_grid(glm::vec3 corner, glm::vec3 u, glm::vec3 v, int cells, glm::vec2 uv_scale) {
+  const uint32_t base = uint32_t(positions.size());
+  const glm::vec3 n = glm::normalize(glm::cross(u, v));
+  const uint32_t row = uint32_t(cells) + 1;
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i) {
+      const float a = float(i) / float(cells), b = float(j) / float(cells);
+      positions.push_back(corner + a * u + b * v);
+      normals.push_back(n);
+      uvs.push_back({a * uv_scale.x, (1.0f - b) * uv_scale.y});  // as add_quad: the +v edge is uv 0
+    }
+  for (uint32_t j = 0; j < uint32_t(cells); ++j)
+    for (uint32_t i = 0; i < uint32_t(cells); ++i) {
+      const uint32_t q = base + j * row + i;
+      for (uint32_t k : {q, q + 1, q + row + 1, q, q + row + 1, q + row}) indices.push_back(k);
+    }
+}
+
 MeshData make_box(glm::vec3 h, glm::vec2 uv) {
   MeshData m;
   const glm::vec3 x{2 * h.x, 0, 0}, y{0, 2 * h.y, 0}, z{0, 0, 2 * h.z};

@@ -20,6 +20,9 @@ struct MeshData {
 
   // A planar quad at `corner` spanned by `u` and `v`, facing cross(u, v); uvs run 0..uv_scale.
   void add_quad(glm::vec3 corner, glm::vec3 u, glm::vec3 v, glm::vec2 uv_scale = {1, 1});
+  // The same quad as `cells` x `cells` smaller quads (the same surface and uvs, more triangles:
+  // for measuring what tessellation does to vertex-warped passes such as dual-paraboloid probes).
+  void add_grid(glm::vec3 corner, glm::vec3 u, glm::vec3 v, int cells, glm::vec2 uv_scale = {1, 1});
 };
 
 MeshData make_box(glm::vec3 half_extent, glm::vec2 uv_scale = {1, 1});

@@ -3,6 +3,7 @@
 //   checker.png    a 64x64 two-tone checker (sRGB), for textured floors and boxes
 //   room.gltf      a 4 x 3 x 4 m closed room, one node per wall, walls facing inwards: red left,
 //                  green right, white elsewhere, a window hole in the back (-z) wall, checker floor
+//   room-fine.gltf the same room with every wall quad split 16 x 16 (dual-paraboloid tessellation)
 //   sphere.gltf    a unit-radius UV sphere
 //   box.gltf       a 1 m cube with the checker on every face
 //   swatches.gltf  64 small boxes on an 8 x 8 grid with 16 materials in turn (many-material scene)
@@ -31,7 +32,8 @@ void write_checker(const std::filesystem::path& file) {
   specula::save_image(file, image, specula::Encoding::Srgb);
 }
 
-void write_room(const std::filesystem::path& file) {
+// cells: each wall quad as cells x cells quads (1: two triangles per quad).
+void write_room(const std::filesystem::path& file, int cells) {
   GltfWriter w;
   const int checker = w.add_texture("checker.png");
   const int white = w.add_material("white wall", {0.75f, 0.75f, 0.75f, 1});
@@ -43,17 +45,23 @@ void write_room(const std::filesystem::path& file) {
     build(m);
     w.add_node(name, w.add_mesh(name, w.add_geometry(m), material));
   };
-  wall("floor", floor_material, [](MeshData& m) { m.add_quad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, {4, 4}); });
-  wall("ceiling", white, [](MeshData& m) { m.add_quad({-2, 3, -2}, {4, 0, 0}, {0, 0, 4}); });
-  wall("left_wall", red, [](MeshData& m) { m.add_quad({-2, 0, -2}, {0, 3, 0}, {0, 0, 4}); });
-  wall("right_wall", green, [](MeshData& m) { m.add_quad({2, 0, -2}, {0, 0, 4}, {0, 3, 0}); });
-  wall("front_wall", white, [](MeshData& m) { m.add_quad({2, 0, 2}, {-4, 0, 0}, {0, 3, 0}); });
+  auto quad = [cells](MeshData& m, glm::vec3 corner, glm::vec3 u, glm::vec3 v, glm::vec2 uv = {1, 1}) {
+    if (cells == 1)
+      m.add_quad(corner, u, v, uv);
+    else
+      m.add_grid(corner, u, v, cells, uv);
+  };
+  wall("floor", floor_material, [&](MeshData& m) { quad(m, {-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, {4, 4}); });
+  wall("ceiling", white, [&](MeshData& m) { quad(m, {-2, 3, -2}, {4, 0, 0}, {0, 0, 4}); });
+  wall("left_wall", red, [&](MeshData& m) { quad(m, {-2, 0, -2}, {0, 3, 0}, {0, 0, 4}); });
+  wall("right_wall", green, [&](MeshData& m) { quad(m, {2, 0, -2}, {0, 0, 4}, {0, 3, 0}); });
+  wall("front_wall", white, [&](MeshData& m) { quad(m, {2, 0, 2}, {-4, 0, 0}, {0, 3, 0}); });
   // The back wall around a window x in [-0.8, 0.8], y in [1.0, 2.2].
-  wall("back_wall", white, [](MeshData& m) {
-    m.add_quad({-2, 0, -2}, {4, 0, 0}, {0, 1, 0});
-    m.add_quad({-2, 2.2f, -2}, {4, 0, 0}, {0, 0.8f, 0});
-    m.add_quad({-2, 1, -2}, {1.2f, 0, 0}, {0, 1.2f, 0});
-    m.add_quad({0.8f, 1, -2}, {1.2f, 0, 0}, {0, 1.2f, 0});
+  wall("back_wall", white, [&](MeshData& m) {
+    quad(m, {-2, 0, -2}, {4, 0, 0}, {0, 1, 0});
+    quad(m, {-2, 2.2f, -2}, {4, 0, 0}, {0, 0.8f, 0});
+    quad(m, {-2, 1, -2}, {1.2f, 0, 0}, {0, 1.2f, 0});
+    quad(m, {0.8f, 1, -2}, {1.2f, 0, 0}, {0, 1.2f, 0});
   });
   w.write(file);
 }
@@ -97,7 +105,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path out = argv[1];
     std::filesystem::create_directories(out);
     write_checker(out / "checker.png");
-    write_room(out / "room.gltf");
+    write_room(out / "room.gltf", 1);
+    write_room(out / "room-fine.gltf", 16);
     write_single(out / "sphere.gltf", "sphere", specula::tools::make_sphere(1.0f, 32, 48), {0.9f, 0.9f, 0.9f, 1}, 0);
     write_single(out / "box.gltf", "box", specula::tools::make_box(glm::vec3(0.5f)), {1, 1, 1, 1}, 1);
     write_swatches(out / "swatches.gltf");

@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "command_registry.h"
+#include "gpu/instance.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/malloc_tuning.h"
@@ -40,6 +41,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
+  }
+  if (const std::size_t n = specula::gpu::process_validation_message_count(); n > 0) {
+    std::fprintf(stderr, "error: %zu Vulkan validation message%s (printed above)\n", n, n == 1 ? "" : "s");
+    return exit_code != 0 ? exit_code : 3;
   }
   return exit_code;
 }

@@ -1,0 +1,105 @@
+// `specula evaluate` end to end on scenes/cornell-mirror.json: the frame error is measured
+// against Embree's reference (specula trace) and the map error against Embree's bake, both
+// independent of the rasterizer. Small images and sizes keep each run to a few seconds.
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "tools/run_specula.h"
+
+namespace {
+
+using specula::testing::run_specula;
+
+struct Result {
+  double psnr_db = 0, map_psnr_db = 0;
+};
+
+// Runs evaluate and returns its results by "method size parallax".
+std::map<std::string, Result> evaluate(const std::string& name, const std::string& args,
+                                       const std::string& scene = "scenes/cornell-mirror.json") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("specula-evaluate-" + name);
+  std::filesystem::remove_all(dir);
+  const auto r = run_specula(fmt::format("evaluate {}/{} -o {} --width 160 --height 90 {}", SPECULA_SOURCE_DIR, scene,
+                                         dir.string(), args));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::map<std::string, Result> out;
+  std::ifstream in(dir / "results.json");
+  if (!in) {
+    ADD_FAILURE() << "no results.json in " << dir;
+    return out;
+  }
+  for (const nlohmann::json& j : nlohmann::json::parse(in))
+    out[fmt::format("{} {} {}", j["mapping"].get<std::string>(), j["size"].get<int>(), j["parallax"].get<bool>() ? "on" : "off")] =
+        {j["psnr_db"].get<double>(), j["map_psnr_db"].get<double>()};
+  EXPECT_TRUE(std::filesystem::exists(dir / "results.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "tradeoff.png"));
+  std::filesystem::remove_all(dir);
+  return out;
+}
+
+TEST(ProbeEvaluate, BoxParallaxRaisesTheCubeProbesPsnr) {
+  const auto r = evaluate("parallax", "--methods cube --sizes 256 --parallax both");
+  ASSERT_EQ(r.size(), 2u);
+  // The mirror sphere sits 0.6-1.4 m from the walls its probe sees: without correction the
+  // reflection of every wall is displaced. Measured 22.3 dB without, 26.1 dB with (320x180).
+  EXPECT_GT(r.at("cube 256 on").psnr_db, r.at("cube 256 off").psnr_db + 1.5);
+}
+
+TEST(ProbeEvaluate, HemisphericalAfterACameraTurnIsWorseThanSpherical) {
+  const auto turned = evaluate("turned", "--methods hemispherical,spherical --sizes 128 --parallax off --turn 25");
+  const auto straight = evaluate("straight", "--methods hemispherical --sizes 128 --parallax off --turn 0");
+  ASSERT_EQ(turned.size(), 2u);
+  // The viewer-at-infinity lookup is wrong for every pixel a camera sees at an angle.
+  EXPECT_LT(turned.at("hemispherical 128 off").psnr_db, turned.at("spherical 128 off").psnr_db - 1.0);
+  // The map itself is rebuilt for the turned view: against a bake in the new eye frame it is as
+  // good as the unturned map against the unturned bake.
+  EXPECT_NEAR(turned.at("hemispherical 128 off").map_psnr_db, straight.at("hemispherical 128 off").map_psnr_db, 1.0);
+}
+
+// The documented bounds (docs/probes.md, "Map error against the bake"): the lowest PSNR each
+// method may reach against the bake on cornell-mirror, at sizes 64 and 128.
+const std::map<std::string, std::pair<double, double>> kMapPsnrBound = {
+    {"cylindrical", {26.5, 30.0}},     {"hemispherical", {25.0, 28.0}}, {"spherical", {25.0, 28.0}},
+    {"cube", {52.0, 55.5}},            {"dual-paraboloid", {27.5, 30.0}}, {"equirect", {27.0, 31.5}},
+    {"octahedral", {25.5, 29.0}},      {"dual-paraboloid-direct", {13.0, 13.0}}};
+
+TEST(ProbeEvaluate, EachMethodsMapErrorStaysWithinItsDocumentedBound) {
+  const auto r = evaluate("bounds", "--sizes 64,128 --parallax off");
+  ASSERT_EQ(r.size(), 2 * kMapPsnrBound.size());
+  for (const auto& [method, bound] : kMapPsnrBound) {
+    EXPECT_GE(r.at(method + " 64 off").map_psnr_db, bound.first) << method;
+    EXPECT_GE(r.at(method + " 128 off").map_psnr_db, bound.second) << method;
+    // Conversion from the cube converges with size; the direct warp is limited by the room's
+    // 18 triangles instead (next test).
+    if (method != "dual-paraboloid-direct") {
+      EXPECT_GT(r.at(method + " 128 off").map_psnr_db, r.at(method + " 64 off").map_psnr_db + 1.0) << method;
+    }
+  }
+}
+
+TEST(ProbeEvaluate, DirectDualParaboloidErrorIsTheMeshTessellation) {
+  // The same room with every wall quad split 16 x 16: the warped straight edges approach the
+  // true curved images of the walls, and the map error falls to that of conversion.
+  const auto coarse = evaluate("dp-coarse", "--methods dual-paraboloid-direct,dual-paraboloid --sizes 128 --parallax off");
+  const auto fine = evaluate("dp-fine", "--methods dual-paraboloid-direct,dual-paraboloid --sizes 128 --parallax off",
+                             "scenes/cornell-mirror-fine.json");
+  const double coarse_direct = coarse.at("dual-paraboloid-direct 128 off").map_psnr_db;
+  const double fine_direct = fine.at("dual-paraboloid-direct 128 off").map_psnr_db;
+  EXPECT_GT(fine_direct, coarse_direct + 10.0);
+  EXPECT_GT(fine_direct, fine.at("dual-paraboloid 128 off").map_psnr_db - 2.0);
+}
+
+TEST(ProbeEvaluate, ASceneWithoutProbesIsAnError) {
+  const auto r = run_specula(fmt::format("evaluate {}/scenes/gallery.json -o /tmp/specula-evaluate-none", SPECULA_SOURCE_DIR));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists("/tmp/specula-evaluate-none/results.json"));
+}
+
+}  // namespace
