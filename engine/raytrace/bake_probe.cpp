@@ -14,7 +14,7 @@
 namespace specula::raytrace {
 namespace {
 
-// Rows per parallel task: a 128-wide row of shaded texels is ~10-50 us of work, so TBB's own
+// Rows per parallel task: a 128-wide row of shaded texels is ~5-50 us of work, so TBB's own
 // splitting (auto_partitioner) balances without overhead; building the rays is cheaper per row
 // and gets bigger tasks.
 constexpr int kBuildRowGrain = 8;

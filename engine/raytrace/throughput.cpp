@@ -66,13 +66,16 @@ Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement
   envmap::EnvMap map;  // rebaked in place with reused rays, as a probe updated every frame is
   const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
-  do {
-    if (rays)
-      bake_probe_into(tracer, placement, options, *rays, map);
-    else
-      map = bake_probe(tracer, placement, options);
-    out.rays += per_bake;
-  } while (seconds_since(start) < min_seconds);
+  // One arena for all passes, as raw has: each bake then runs in it instead of making its own.
+  run_on_threads(options.threads, [&] {
+    do {
+      if (rays)
+        bake_probe_into(tracer, placement, options, *rays, map);
+      else
+        map = bake_probe(tracer, placement, options);
+      out.rays += per_bake;
+    } while (seconds_since(start) < min_seconds);
+  });
   finish(out, start, cpu_start);
   return out;
 }
