@@ -188,10 +188,17 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
 
       const ProbePipelines& pipes = *probe_pipelines;
       if (res.direct) {
-        for (int layer = 0; layer < int(kDualParaboloidProbeFaces); ++layer)
-          if (faces & (1u << layer))
-            pass_for(label + " paraboloid " + std::to_string(layer), pipes.paraboloid, res.map, layer, 0,
-                     {0, layer, 0, 0}, nullptr);
+        for (int layer = 0; layer < int(kDualParaboloidProbeFaces); ++layer) {
+          if (!(faces & (1u << layer))) continue;
+          // Cull against the half's plane z = centre.z (the clip plane of the warp); the other
+          // five planes always pass.
+          Frustum half{};
+          half.planes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+          const float side = layer == 0 ? 1.0f : -1.0f;
+          half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * probe.position.z);
+          pass_for(label + " paraboloid " + std::to_string(layer), pipes.paraboloid, res.map, layer, 0,
+                   {0, layer, 0, 0}, options.probe_culling ? &half : nullptr);
+        }
       } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
         pass_for(label + " multiview", pipes.multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
       } else {
