@@ -53,20 +53,31 @@ std::vector<std::filesystem::path> bake_all(const FrameTracer& tracer, const std
   std::filesystem::create_directories(directory);
   const auto& probes = tracer.frame().probes;
   std::vector<std::filesystem::path> written;
-  // Probes of one mapping and size trace the same directions: build them once (bake_probe.h).
+  // Probes of one mapping and size trace the same directions: build them once (bake_probe.h), and
+  // their sky too when more than one probe reuses it.
+  const auto options_of = [&](const render::ProbeData& probe) {
+    return BakeOptions{.mapping = options.mapping_override.value_or(probe.probe.mapping),
+                       .size = options.size_override > 0 ? options.size_override : probe.probe.size,
+                       .spp = options.spp,
+                       .threads = options.threads,
+                       .progress = options.progress,
+                       .label = "bake " + probe.name};
+  };
+  const std::vector<size_t> mine = probes_of_shard(probes, shard);
   std::vector<BakeRays> shared_rays;
-  for (size_t index : probes_of_shard(probes, shard)) {
-    const render::ProbeData& probe = probes[index];
-    const BakeOptions bake{.mapping = options.mapping_override.value_or(probe.probe.mapping),
-                           .size = options.size_override > 0 ? options.size_override : probe.probe.size,
-                           .spp = options.spp,
-                           .threads = options.threads,
-                           .progress = options.progress,
-                           .label = "bake " + probe.name};
+  for (size_t index : mine) {
+    const BakeOptions bake = options_of(probes[index]);
     auto rays = std::find_if(shared_rays.begin(), shared_rays.end(), [&](const BakeRays& r) { return r.fits(tracer.tracer(), bake); });
-    if (rays == shared_rays.end()) rays = shared_rays.emplace(shared_rays.end(), tracer.tracer(), bake);
+    if (rays == shared_rays.end()) {
+      const auto sharing = std::count_if(mine.begin(), mine.end(), [&](size_t other) {
+        const BakeOptions o = options_of(probes[other]);
+        return o.mapping == bake.mapping && o.size == bake.size;
+      });
+      rays = shared_rays.emplace(shared_rays.end(), tracer.tracer(), bake,
+                                 sharing > 1 ? BakeRays::Sky::Cached : BakeRays::Sky::OnEscape);
+    }
     const envmap::EnvMap map = bake_probe(tracer.tracer(), placement_of(tracer.frame(), index), bake, *rays);
-    const std::filesystem::path file = probe_file(directory, probe.name);
+    const std::filesystem::path file = probe_file(directory, probes[index].name);
     envmap::save_envmap(file, map);
     written.push_back(file);
   }

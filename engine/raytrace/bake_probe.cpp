@@ -21,7 +21,7 @@ constexpr int kBuildRowGrain = 8;
 
 }  // namespace
 
-BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options)
+BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options, Sky sky)
     : mapping_(options.mapping),
       size_(options.size),
       spp_(std::max(options.spp, 1u)),
@@ -34,7 +34,8 @@ BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options)
   height_ = extent.height;
   const size_t texels = size_t(layers_) * size_t(height_) * size_t(width_);
   centres_.resize(texels);
-  if (spp_ == 1) sky_.resize(texels);
+  const bool cache_sky = spp_ == 1 && sky == Sky::Cached;
+  if (cache_sky) sky_.resize(texels);
   run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, layers_ * height_, kBuildRowGrain), [&](const tbb::blocked_range<int>& rows) {
       for (int row = rows.begin(); row < rows.end(); ++row) {
@@ -42,7 +43,7 @@ BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options)
         for (int x = 0; x < width_; ++x) {
           const size_t i = size_t(row) * size_t(width_) + size_t(x);
           centres_[i] = direction(layer, (x + 0.5) / width_, (y + 0.5) / height_);
-          if (spp_ == 1) sky_[i] = (*environment_)(centres_[i]);
+          if (cache_sky) sky_[i] = (*environment_)(centres_[i]);
         }
       }
     });
@@ -56,7 +57,7 @@ glm::vec3 BakeRays::direction(int layer, double u, double v) const {
 
 bool BakeRays::fits(const Tracer& tracer, const BakeOptions& options) const {
   return options.mapping == mapping_ && options.size == size_ && std::max(options.spp, 1u) == spp_ &&
-         options.world_from_map == world_from_map_ && &tracer.environment() == environment_;
+         options.world_from_map == world_from_map_ && (sky_.empty() || &tracer.environment() == environment_);
 }
 
 ProbePlacement placement_of(const render::FrameData& frame, size_t index) {
@@ -65,7 +66,7 @@ ProbePlacement placement_of(const render::FrameData& frame, size_t index) {
 }
 
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options) {
-  return bake_probe(tracer, placement, options, BakeRays(tracer, options));
+  return bake_probe(tracer, placement, options, BakeRays(tracer, options, BakeRays::Sky::OnEscape));
 }
 
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
@@ -103,9 +104,11 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
           const glm::vec3 lower = below ? below[x] : rays.direction(layer, (x + 0.5) / w, (y - 0.5) / h);
           const RayFootprint footprint{.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
           glm::vec3 value;
-          if (strata == 1) {
+          if (strata == 1 && !rays.sky().empty()) {
             value = tracer.radiance(footprint.base, placement.near, placement.far, footprint,
                                     rays.sky()[size_t(row) * size_t(w) + size_t(x)]);
+          } else if (strata == 1) {
+            value = tracer.radiance(footprint.base, placement.near, placement.far, footprint);
           } else {
             glm::vec3 sum(0.0f);
             for (uint32_t j = 0; j < strata; ++j)

@@ -39,13 +39,16 @@ struct ProbePlacement {
 };
 
 // What a bake traces before it meets any geometry: the world direction of every texel centre and,
-// for S = 1, the environment along it. It depends on the mapping, size, spp, world_from_map and
-// the tracer's environment, not on the probe's position or the geometry, so a probe rebaked every
-// frame, or probes sharing mapping and size, build it once (24 bytes per texel for S = 1, 12 else).
+// for S = 1 with `Sky::Cached`, the environment along it. It depends on the mapping, size, spp,
+// world_from_map and the tracer's environment, not on the probe's position or the geometry, so a
+// probe rebaked every frame, or probes sharing mapping and size, build it once (12 bytes per
+// texel, 24 with the sky). The sky is looked up for every texel, hit or not, so it pays only when
+// it is reused: a single bake looks it up where a ray escapes instead (Sky::OnEscape).
 class BakeRays {
  public:
+  enum class Sky { Cached, OnEscape };
   // Built in parallel on options.threads.
-  BakeRays(const Tracer& tracer, const BakeOptions& options);
+  BakeRays(const Tracer& tracer, const BakeOptions& options, Sky sky = Sky::Cached);
 
   // Whether a bake with `options` by `tracer` may use these rays.
   bool fits(const Tracer& tracer, const BakeOptions& options) const;
@@ -55,7 +58,7 @@ class BakeRays {
   int height() const { return height_; }
   // Texel (x, y) of `layer`: index (layer * height + y) * width + x.
   const std::vector<glm::vec3>& centres() const { return centres_; }
-  const std::vector<glm::vec3>& sky() const { return sky_; }  // empty for S > 1
+  const std::vector<glm::vec3>& sky() const { return sky_; }  // empty for S > 1 or Sky::OnEscape
   // World direction of map uv (u, v) in `layer` (what centres() holds at texel centres).
   glm::vec3 direction(int layer, double u, double v) const;
 
