@@ -22,7 +22,6 @@
 #include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
 #include "gpu/gpu_test_fixture.h"
-#include "render/animation_system.h"
 #include "render/extract.h"
 #include "render/forward_renderer.h"
 #include "render/scene_session.h"
@@ -197,9 +196,11 @@ TEST_F(ProbeRender, EveryFrameRendersAllSixFacesEachFrame) {
     EXPECT_EQ(r.faces_rendered, 6u) << "frame " << f;
     EXPECT_EQ(r.passes, 6u) << "frame " << f;
     EXPECT_TRUE(r.converted) << "mips are rebuilt after each update";
-    std::vector<int> faces = probe_passes(frame, "room_probe").faces;
+    const ProbePasses passes = probe_passes(frame, "room_probe");
+    std::vector<int> faces = passes.faces;
     std::sort(faces.begin(), faces.end());
     EXPECT_EQ(faces, (std::vector<int>{0, 1, 2, 3, 4, 5})) << "frame " << f;
+    EXPECT_EQ(passes.multiview + passes.other + int(passes.paraboloid.size()), 0) << "frame " << f;
   }
 }
 
