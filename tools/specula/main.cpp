@@ -1,4 +1,4 @@
-// specula: one command line for every tool of the engine; see docs/commands.md.
+// specula: one command line for every tool of the engine; each subcommand is documented in docs/commands/NAME.md.
 #include <fmt/format.h>
 
 #include <csignal>
