@@ -56,12 +56,14 @@ std::vector<std::filesystem::path> bake_all(const FrameTracer& tracer, const std
   // Probes of one mapping and size trace the same directions: build them once (bake_probe.h), and
   // their sky too when more than one probe reuses it.
   const auto options_of = [&](const render::ProbeData& probe) {
-    return BakeOptions{.mapping = options.mapping_override.value_or(probe.probe.mapping),
+    const envmap::Mapping mapping = options.mapping_override.value_or(probe.probe.mapping);
+    return BakeOptions{.mapping = mapping,
                        .size = options.size_override > 0 ? options.size_override : probe.probe.size,
                        .spp = options.spp,
                        .threads = options.threads,
                        .progress = options.progress,
-                       .label = "bake " + probe.name};
+                       .label = "bake " + probe.name,
+                       .world_from_map = map_frame(tracer.frame(), mapping)};
   };
   const std::vector<size_t> mine = probes_of_shard(probes, shard);
   std::vector<BakeRays> shared_rays;

@@ -83,6 +83,10 @@ envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement,
 void bake_probe_into(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
                      const BakeRays& rays, envmap::EnvMap& map);
 
+// The world_from_map of a bake of `mapping` in `frame`: the camera's world-from-eye rotation for
+// hemispherical maps, which are eye-space maps (envmap::eye_direction), identity for the others.
+glm::mat3 map_frame(const render::FrameData& frame, envmap::Mapping mapping);
+
 // The probe at `index` of frame.probes, with that index (so that its readers are left out).
 ProbePlacement placement_of(const render::FrameData& frame, size_t index);
 

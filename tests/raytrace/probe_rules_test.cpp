@@ -146,6 +146,19 @@ TEST(RaytraceBake, WorldFromMapTurnsEveryTexelDirectionIntoTheWorld) {
   }
 }
 
+TEST(RaytraceBake, HemisphericalMapsAreBakedInTheCamerasEyeFrame) {
+  render::FrameData frame;
+  const glm::vec3 eye(1.0f, 2.0f, 3.0f), target(-2.0f, 0.5f, 0.0f);
+  frame.camera = test::look_at_camera(eye, target, 8, 8);
+  const glm::mat3 r = map_frame(frame, envmap::Mapping::Hemispherical);
+  // The eye looks down its -z and has +y up: in the world, towards the target and upwards.
+  EXPECT_LT(glm::length(r * glm::vec3(0, 0, -1) - glm::normalize(target - eye)), 1e-5f);
+  EXPECT_GT((r * glm::vec3(0, 1, 0)).y, 0.0f);
+  const glm::mat3 rtr = glm::transpose(r) * r;  // a rotation: orthonormal
+  for (int c = 0; c < 3; ++c) EXPECT_LT(glm::length(rtr[c] - glm::mat3(1.0f)[c]), 1e-5f);
+  EXPECT_EQ(map_frame(frame, envmap::Mapping::Cube), glm::mat3(1.0f));
+}
+
 TEST(RaytraceBake, ReusedBakeRaysGiveTheSameBytesOnOneAndTwoThreads) {
   render::FrameData frame = load_frame(kCornell, {});
   const FrameTracer tracer(frame);

@@ -42,12 +42,14 @@ int bake_one(const BakeArgs& a, const rt::FrameTracer& tracer) {
     for (const auto& p : probes) names += (names.empty() ? "" : ", ") + p.name;
     throw specula::InputError(a.scene, fmt::format("no probe named '{}' (probes: {})", a.probe, names.empty() ? "none" : names));
   }
-  const rt::BakeOptions options{.mapping = mapping_option(a.mapping).value_or(it->probe.mapping),
+  const auto mapping = mapping_option(a.mapping).value_or(it->probe.mapping);
+  const rt::BakeOptions options{.mapping = mapping,
                                 .size = a.size > 0 ? a.size : it->probe.size,
                                 .spp = a.spp,
                                 .threads = a.threads,
                                 .progress = true,
-                                .label = "bake " + it->name};
+                                .label = "bake " + it->name,
+                                .world_from_map = rt::map_frame(tracer.frame(), mapping)};
   specula::envmap::save_envmap(a.output, rt::bake_probe(tracer.tracer(), rt::placement_of(tracer.frame(), size_t(it - probes.begin())), options));
   std::printf("%s: probe %s (%s, size %d, %ux%u rays per texel) -> %s\n", a.scene.c_str(), it->name.c_str(),
               std::string(specula::envmap::mapping_name(options.mapping)).c_str(), options.size, a.spp, a.spp, a.output.c_str());
