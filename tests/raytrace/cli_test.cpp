@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <thread>
 
@@ -61,6 +63,29 @@ TEST(RaytraceCli, BadShardAndUnknownProbeAreInputErrors) {
   r = test::run_specula({"bake", scene.string(), "--probe", "nope", "-o", (dir / "p.exr").string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("room_probe"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RaytraceCli, BenchTraceReportsRatesWhoseRatiosAreTheirQuotients) {
+  const auto dir = test::fresh_directory("cli_bench");
+  const auto scene = test::scene_variant("cornell-mirror", dir, false);
+  const auto r = test::run_specula({"bench-trace", scene.string(), "--json", "--size", "8", "--seconds", "0.01", "--repeat", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_EQ(json["rays_per_pass"], 6 * 8 * 8);
+  EXPECT_EQ(json["origin"], "probe room_probe");
+  for (const char* t : {"1t", "2t"}) {
+    const double raw = json[std::string("raw_mrays_") + t], bake = json[std::string("bake_mrays_") + t];
+    EXPECT_GT(raw, 0.0);
+    EXPECT_GT(bake, 0.0);
+    EXPECT_DOUBLE_EQ(double(json[std::string("bake_over_raw_") + t]), bake / raw);
+    // The room is closed but for its window: most of the probe's rays hit it.
+    EXPECT_GT(double(json[std::string("hit_fraction_") + t]), 0.5);
+    EXPECT_LE(double(json[std::string("hit_fraction_") + t]), 1.0);
+  }
+  EXPECT_DOUBLE_EQ(double(json["bake_scaling_1_to_2t"]), double(json["bake_mrays_2t"]) / double(json["bake_mrays_1t"]));
+  EXPECT_EQ(bool(json["goal_scaling_ge_1_7"]), double(json["bake_scaling_1_to_2t"]) >= 1.7);
+  EXPECT_TRUE(json.contains("load_average_1min"));
   std::filesystem::remove_all(dir);
 }
 
