@@ -11,7 +11,7 @@
 // (identity by default: the map frame is the world frame; hemispherical probes live in the
 // camera's eye space, so their bake passes the camera's world-from-eye rotation).
 // A probe does not see the surfaces that read it: draw items with DrawItem::probe == the baked
-// probe are left out (Tracer::seen_by_probe), as the rasterizer's probe pass leaves them out.
+// probe are left out (Tracer::seen_by_probe); the rasterizer's probe pass is to share the rule.
 #include <glm/glm.hpp>
 
 #include <vector>
