@@ -45,11 +45,13 @@ GpuAsset& GpuAssets::prepare(const std::shared_ptr<const scene::ImportedScene>& 
   for (const scene::Mesh& mesh : asset->meshes) {
     auto& per_mesh = g.primitives.emplace_back();
     for (const scene::Primitive& p : mesh.primitives) {
-      per_mesh.push_back({uint32_t(indices.size()), uint32_t(p.indices.size()), int32_t(vertices.size()), build_clusters(p)});
+      const std::vector<uint32_t> ordered = spatially_ordered_indices(p);  // compact clusters (mesh_clusters.h)
+      per_mesh.push_back({uint32_t(indices.size()), uint32_t(p.indices.size()), int32_t(vertices.size()),
+                          build_clusters(p, ordered)});
       for (size_t v = 0; v < p.positions.size(); ++v)
         vertices.push_back({p.positions[v], v < p.normals.size() ? p.normals[v] : glm::vec3(0, 0, 1),
                             v < p.uv0.size() ? p.uv0[v] : glm::vec2(0.0f)});
-      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+      indices.insert(indices.end(), ordered.begin(), ordered.end());
     }
   }
   // Zero-sized buffers are invalid: an asset without triangles still gets one element.

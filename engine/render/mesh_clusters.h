@@ -11,9 +11,10 @@
 
 namespace specula::render {
 
-// 64 triangles: small enough that a cluster rarely straddles many cube faces, large enough that
-// culling a cluster costs far less than rasterizing it (~140 ns per triangle per face here).
-inline constexpr uint32_t kTrianglesPerCluster = 64;
+// 32 triangles: small enough that a cluster rarely straddles several cube faces (a 16 x 16-split
+// wall 1-2 m from its probe: 1.7 x the triangles in range with 64, see docs/probes.md), large
+// enough that culling a cluster costs far less than rasterizing it (~140 ns per triangle per face).
+inline constexpr uint32_t kTrianglesPerCluster = 32;
 
 struct MeshCluster {
   uint32_t first_index = 0;  // relative to the primitive's first index
@@ -21,8 +22,16 @@ struct MeshCluster {
   Aabb bounds;               // object space
 };
 
-// Consecutive runs of `triangles_per_cluster` triangles (the last run may be shorter).
-std::vector<MeshCluster> build_clusters(const scene::Primitive& primitive,
+// The primitive's indices with its triangles reordered along a Morton (Z-order) curve of their
+// centroids, so that consecutive triangles are close in space in every direction: a cluster of a
+// finely split wall is then a compact tile, not a thin strip across the whole wall (row-major
+// grids would otherwise reach every cube face). Each triangle keeps its own vertex order
+// (winding); the order of triangles does not change what an opaque depth-tested pass draws.
+std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitive);
+
+// Consecutive runs of `triangles_per_cluster` triangles of `indices` (the primitive's, or a
+// reordering of them; the last run may be shorter).
+std::vector<MeshCluster> build_clusters(const scene::Primitive& primitive, const std::vector<uint32_t>& indices,
                                         uint32_t triangles_per_cluster = kTrianglesPerCluster);
 
 }  // namespace specula::render
