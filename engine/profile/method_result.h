@@ -13,7 +13,7 @@ struct MethodResult {           // one probe method at one size, evaluated on on
   double psnr_db = 0, rmse = 0;  // frame vs the ray-traced reference, over the reflective pixels
   double map_psnr_db = 0;        // probe map vs its bake
   double update_ms = 0;          // probe update time per frame (GPU timestamps)
-  uint64_t memory_bytes = 0;     // the probe map's texture memory
+  uint64_t memory_bytes = 0;      // the probe's textures: map, the cube it is converted from, depth
 
   friend bool operator==(const MethodResult&, const MethodResult&) = default;
 };

@@ -15,6 +15,7 @@
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
 #include "raytrace/trace_image.h"
+#include "render/probe_schedule.h"
 #include "render/scene_session.h"
 #include "render/shading_model.h"
 
@@ -151,6 +152,15 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   // The ground truth of the measured (turned) view, traced once.
   render::FrameData measured_view = base;
   turn_camera(measured_view, o.turn_degrees);
+  // The probe measured: the first one a mirror in view reads, both when it is updated and when
+  // the (turned) frame is measured.
+  const std::vector<bool> used_updating = render::probes_in_use(base), used_shown = render::probes_in_use(measured_view);
+  size_t probe_index = base.probes.size();
+  for (size_t p = 0; p < base.probes.size() && probe_index == base.probes.size(); ++p)
+    if (used_updating[p] && used_shown[p]) probe_index = p;
+  if (probe_index == base.probes.size())
+    throw InputError(where, fmt::format("frame {}: no probe is read by a mirror in view (camera turned {} degrees)", o.frame,
+                                        o.turn_degrees));
   if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
   const raytrace::FrameTracer tracer(measured_view);
   const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
@@ -161,8 +171,6 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
     std::filesystem::create_directories(o.frames_dir);
     save_image(o.frames_dir / "reference.png", raytrace::tone_mapped(reference), Encoding::Srgb);
   }
-  const size_t probe_index = size_t(std::find_if(base.draws.begin(), base.draws.end(),
-                                                 [](const render::DrawItem& d) { return d.reflective && d.probe >= 0; })->probe);
 
   std::vector<MethodResult> results;
   const size_t total = o.methods.size() * o.sizes.size() * o.parallax.size();
@@ -193,7 +201,9 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
         const render::RenderedFrame f = renderer.render(shown, {.paraboloid = options.paraboloid, .label = where});
         const FrameError e = frame_error(f, reference, mask);
         if (!map_psnr) {
-          const envmap::EnvMap probe_map = *renderer.read_probe(shown.probes[probe_index].name);
+          const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);
+          if (!read) throw std::logic_error("probe '" + shown.probes[probe_index].name + "' was never updated");
+          const envmap::EnvMap& probe_map = *read;
           raytrace::BakeOptions bake{.mapping = method.mapping, .size = size, .spp = o.bake_spp, .threads = o.threads,
                                      .label = where};
           bake.world_from_map = glm::transpose(probe_map.world_to_map);

@@ -5,6 +5,8 @@
 // cube on the GPU; mip chains rebuilt after each update.
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include <algorithm>
+
 #include "render/forward_resources.h"
 #include "render/frustum.h"
 #include "render/probe_conversion.h"
@@ -34,61 +36,80 @@ TextureView attachment_view(const Texture& t, int layer) {
 
 }  // namespace
 
-void ForwardRenderer::Resources::make_probe_pipelines() {
-  if (probe_pipelines) return;
-  auto module = [&](ShaderStage stage, const char* path, std::vector<std::pair<std::string, std::string>> defines) {
-    defines.emplace_back("LINEAR_OUTPUT", "1");
-    return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
+std::string probe_label(const std::string& name) { return "probe '" + name + "'"; }
+
+const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::probe_pipeline(ProbePassKind kind) {
+  if (!probe_pipelines) probe_pipelines.emplace(ProbePipelines{.converter = ProbeConverter(device), .mips = ProbeMipBuilder(device)});
+  ProbePipelines& all = *probe_pipelines;
+  std::optional<ProbePipelines::Pair>& slot = kind == ProbePassKind::Face        ? all.face
+                                              : kind == ProbePassKind::Multiview ? all.multiview
+                                              : all.paraboloid[kind == ProbePassKind::ParaboloidFront ? 0 : 1];
+  if (slot) return *slot;
+  const bool paraboloid = kind == ProbePassKind::ParaboloidFront || kind == ProbePassKind::ParaboloidBack;
+  const uint32_t mask = kind == ProbePassKind::Multiview ? 0x3Fu : 0u;
+  const FrontFace front = kind == ProbePassKind::ParaboloidBack ? FrontFace::Ccw : FrontFace::Cw;
+  const std::string label = kind == ProbePassKind::Face        ? "face"
+                            : kind == ProbePassKind::Multiview ? "multiview"
+                            : paraboloid && kind == ProbePassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
+  std::vector<std::pair<std::string, std::string>> defines = {{"LINEAR_OUTPUT", "1"}};
+  if (paraboloid) defines.emplace_back("PARABOLOID", "1");
+  auto module = [&](ShaderStage stage, const char* path) {
+    return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
   };
   const VertexBufferLayout vertex_layout{.array_stride = sizeof(ForwardVertex),
                                          .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
                                                         {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
                                                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
-  auto make = [&](const std::string& label, bool paraboloid, uint32_t mask) {
-    std::vector<std::pair<std::string, std::string>> defines;
-    if (paraboloid) defines.emplace_back("PARABOLOID", "1");
-    ProbePipelines::Pair pair;
-    pair.lit = device.create_render_pipeline(
-        {.label = "probe lit " + label, .layout = surface_layout,
-         .vertex = {.module = module(ShaderStage::Vertex, "forward/mesh.vert", defines), .buffers = {vertex_layout}},
-         .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/lit.frag", defines),
-                                   .targets = {{.format = kProbeFormat}}},
-         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
-         .multiview_mask = mask});
-    pair.background = device.create_render_pipeline(
-        {.label = "probe background " + label, .layout = background_layout,
-         .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert", defines)},
-         .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag", defines),
-                                   .targets = {{.format = kProbeFormat}}},
-         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
-                                            .depth_compare = CompareFunction::LessEqual},
-         .multiview_mask = mask});
-    return pair;
-  };
-  probe_pipelines = ProbePipelines{make("face", false, 0), make("multiview", false, 0x3F), make("paraboloid", true, 0),
-                                   ProbeConverter(device), ProbeMipBuilder(device)};
+  ProbePipelines::Pair pair;
+  pair.lit = device.create_render_pipeline(
+      {.label = "probe lit " + label, .layout = surface_layout,
+       .vertex = {.module = module(ShaderStage::Vertex, "forward/mesh.vert"), .buffers = {vertex_layout}},
+       .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/lit.frag"), .targets = {{.format = kProbeFormat}}},
+       .primitive = {.front_face = front},
+       .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
+       .multiview_mask = mask});
+  pair.background = device.create_render_pipeline(
+      {.label = "probe background " + label, .layout = background_layout,
+       .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
+       .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag"), .targets = {{.format = kProbeFormat}}},
+       .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
+                                          .depth_compare = CompareFunction::LessEqual},
+       .multiview_mask = mask});
+  return *(slot = std::move(pair));
 }
 
-ProbeResources& ForwardRenderer::Resources::probe_resources(const ProbeData& probe, const RenderOptions& options) {
+ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& encoder, const ProbeData& probe,
+                                                           const RenderOptions& options) {
   const envmap::Mapping mapping = probe.probe.mapping;
   const int size = probe.probe.size;
   const bool direct = mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct;
   auto it = probes.find(probe.name);
   if (it != probes.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
     return it->second;
-  const std::string label = "probe " + probe.name;
+  const std::string label = probe_label(probe.name);
   ProbeResources r;
   r.mapping = mapping;
   r.size = size;
   r.direct = direct;
   if (!direct) r.cube = create_probe_texture(device, envmap::Mapping::Cube, size, label + " cube");
-  r.map = mapping == envmap::Mapping::Cube ? r.cube : create_probe_texture(device, mapping, size, label + " map");
+  // Only the cube is read through its mips (probe_lookup.glsl); the other maps are read at level
+  // 0, so they get one level and no mip rebuild.
+  if (mapping == envmap::Mapping::Cube) {
+    r.map = r.cube;
+  } else {
+    gpu::TextureDescriptor d = probe_texture_descriptor(mapping, size, label + " map");
+    d.mip_level_count = 1;
+    r.map = device.create_texture(d);
+  }
   const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
   const uint32_t layers = direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
   r.depth = device.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
                                    .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
-  r.memory_bytes = probe_texture_bytes(mapping, size) + (r.cube && mapping != envmap::Mapping::Cube
-                                                             ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
+  const envmap::LayerExtent map_extent = envmap::layer_extent(mapping, size);
+  const uint64_t map_bytes = mapping == envmap::Mapping::Cube
+                                 ? probe_texture_bytes(mapping, size)
+                                 : uint64_t(map_extent.width) * uint64_t(map_extent.height) * uint64_t(envmap::layer_count(mapping)) * 8;
+  r.memory_bytes = map_bytes + (r.cube && mapping != envmap::Mapping::Cube ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
                    uint64_t(extent.width) * uint64_t(extent.height) * layers * 4;
   r.frame_buffer = device.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
                                          .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
@@ -103,6 +124,11 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(const ProbeData& pro
                    {1, (cube ? r.map : empty_cube).create_view({.dimension = TextureViewDimension::Cube})},
                    {2, (cube ? empty_layers : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
                    {3, wraps ? probe_wrap_sampler : probe_sampler}}});
+  // A time-sliced probe shows faces it has not rendered yet: they start black, not undefined.
+  const Texture& target = direct ? r.map : r.cube;
+  for (uint32_t layer = 0; layer < layers; ++layer)
+    encoder.begin_render_pass({.label = label + " clear " + std::to_string(layer),
+                               .color_attachments = {{.view = attachment_view(target, int(layer)), .clear_value = {0, 0, 0, 1}}}});
   return probes.insert_or_assign(probe.name, std::move(r)).first->second;
 }
 
@@ -118,8 +144,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     report.mapping = probe.probe.mapping;
     report.size = probe.probe.size;
     if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
-    make_probe_pipelines();
-    ProbeResources& res = probe_resources(probe, options);
+    ProbeResources& res = probe_resources(encoder, probe, options);
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
     const uint32_t faces = plan_probe_update(frame, p, face_count, true, res.schedule);
@@ -134,7 +159,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       report.triangles_in_range += assets.prepare(item.asset).primitives[item.mesh][item.primitive].index_count / 3;
     }
 
-    const std::string label = "probe " + probe.name;
+    const std::string label = probe_label(probe.name);
     if (faces != 0) {
       FrameUniforms u = pack_frame_uniforms(frame, where);
       u.camera_position = glm::vec4(probe.position, 1.0f);
@@ -147,7 +172,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       const BindGroup group = make_frame_group(frame, res.frame_buffer, label + " frame");
 
       // One pass: the items of `list` (culled by `keep`, or split into visible clusters) into `layer`.
-      auto pass_for = [&](const std::string& pass_label, const ProbePipelines::Pair& pipes, const Texture& target,
+      auto pass_for = [&](const std::string& pass_label, ProbePassKind kind, const Texture& target,
                           int layer, uint32_t view_mask, glm::ivec4 view, const Frustum* frustum) {
         std::vector<DrawCommand> list;
         for (uint32_t i : in_range) {
@@ -181,12 +206,12 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
              .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
              .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
              .view_mask = view_mask});
+        const ProbePipelines::Pair& pipes = probe_pipeline(kind);
         record(pass, frame, list, group, {&pipes.lit, nullptr, &pipes.background}, view, stats);
         report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
         ++report.passes;
       };
 
-      const ProbePipelines& pipes = *probe_pipelines;
       if (res.direct) {
         for (int layer = 0; layer < int(kDualParaboloidProbeFaces); ++layer) {
           if (!(faces & (1u << layer))) continue;
@@ -196,16 +221,17 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
           half.planes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
           const float side = layer == 0 ? 1.0f : -1.0f;
           half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * probe.position.z);
-          pass_for(label + " paraboloid " + std::to_string(layer), pipes.paraboloid, res.map, layer, 0,
+          pass_for(label + " paraboloid " + std::to_string(layer),
+                   layer == 0 ? ProbePassKind::ParaboloidFront : ProbePassKind::ParaboloidBack, res.map, layer, 0,
                    {0, layer, 0, 0}, options.probe_culling ? &half : nullptr);
         }
       } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
-        pass_for(label + " multiview", pipes.multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
+        pass_for(label + " multiview", ProbePassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
       } else {
         for (uint32_t f = 0; f < kCubeProbeFaces; ++f) {
           if (!(faces & (1u << f))) continue;
           const Frustum frustum = frustum_from_view_projection(u.view_proj[f]);
-          pass_for(label + " face " + std::to_string(f), pipes.face, res.cube, int(f), 0, {int(f), -1, 0, 0},
+          pass_for(label + " face " + std::to_string(f), ProbePassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
                    options.probe_culling ? &frustum : nullptr);
         }
       }
@@ -220,17 +246,17 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     if (faces == 0 && !turned) continue;
     const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
     if (res.cube && faces != 0) probe_pipelines->mips.build(encoder, res.cube);
-    if (res.cube && res.map != res.cube) {
+    if (res.cube && res.map != res.cube)
       probe_pipelines->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
-      probe_pipelines->mips.build(encoder, res.map);
-    } else if (res.direct) {
-      probe_pipelines->mips.build(encoder, res.map);
-    }
     res.converted_for_view = view_rotation;
     report.converted = true;
     const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
     queue.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
   }
+  // Probes no longer in the scene (despawned, renamed) give their textures back.
+  std::erase_if(probes, [&](const auto& entry) {
+    return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const ProbeData& p) { return p.name == entry.first; });
+  });
   return reports;
 }
 

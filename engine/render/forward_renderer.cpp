@@ -295,11 +295,11 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
   r.queue.submit(commands);
   if (options.read_back) out.rgba = r.queue.read_texture(r.color);
   out.passes = commands.pass_reports();
-  // Each probe's GPU time: its passes name "probe NAME " (render passes) or its textures, which
-  // are labelled so (conversion and mip passes).
+  // Each probe's GPU time: its render passes are labelled probe_label(name) + " ...", and so are
+  // its textures, which the conversion and mip passes name.
   for (ProbeReport& p : out.probes)
     for (const gpu::PassReport& pass : out.passes)
-      if (pass.label.find("probe " + p.name + " ") != std::string::npos && pass.gpu_time_ms > 0) p.gpu_ms += pass.gpu_time_ms;
+      if (pass.label.find(probe_label(p.name) + " ") != std::string::npos && pass.gpu_time_ms > 0) p.gpu_ms += pass.gpu_time_ms;
   return out;
 }
 

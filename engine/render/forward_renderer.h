@@ -58,6 +58,9 @@ struct FrameStats {
   double cpu_record_ms = 0.0;   // recording the pass and finishing the command buffer
 };
 
+// "probe 'NAME'": how the passes and textures of a probe are labelled (pass reports, errors).
+std::string probe_label(const std::string& name);
+
 // What one probe's update did this frame (docs/probes.md).
 struct ProbeReport {
   std::string name;
@@ -69,7 +72,7 @@ struct ProbeReport {
   uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
   uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
   uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
-  double gpu_ms = 0.0;                // GPU time of its passes (render, conversion, mips)
+  double gpu_ms = 0.0;                // GPU time of its passes (clears, render, conversion, mips)
 };
 
 struct RenderedFrame {

@@ -64,9 +64,11 @@ struct ForwardRenderer::Resources {
     struct Pair {
       gpu::RenderPipeline lit, background;
     };
-    Pair face;        // one face per pass
-    Pair multiview;   // six faces in one pass
-    Pair paraboloid;  // direct dual-paraboloid halves
+    // Each kind is compiled on first use. Cube faces and the front paraboloid half are mirror
+    // images of a camera's view (a cube map is left-handed), so their front faces wind clockwise.
+    std::optional<Pair> face;             // one face per pass
+    std::optional<Pair> multiview;        // six faces in one pass
+    std::optional<Pair> paraboloid[2];    // direct dual-paraboloid halves (front, back)
     ProbeConverter converter;
     ProbeMipBuilder mips;
   };
@@ -104,8 +106,11 @@ struct ForwardRenderer::Resources {
   // forward_probes.cpp: records the updates the schedule asks for, before the main pass.
   std::vector<ProbeReport> update_probes(gpu::CommandEncoder& encoder, const FrameData& frame,
                                          const RenderOptions& options, const std::string& where);
-  void make_probe_pipelines();
-  ProbeResources& probe_resources(const ProbeData& probe, const RenderOptions& options);
+  enum class ProbePassKind { Face, Multiview, ParaboloidFront, ParaboloidBack };
+  const ProbePipelines::Pair& probe_pipeline(ProbePassKind kind);
+  // The probe's resources, made (and their render targets cleared through `encoder`) when it is
+  // first used or its mapping, size or method changed.
+  ProbeResources& probe_resources(gpu::CommandEncoder& encoder, const ProbeData& probe, const RenderOptions& options);
 };
 
 }  // namespace specula::render

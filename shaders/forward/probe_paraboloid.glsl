@@ -10,7 +10,12 @@ vec4 paraboloid_clip_position(vec3 world, int layer, out float clip_distance) {
   float len = max(length(d), 1e-6);
   vec3 n = d / len;
   float z = layer == 0 ? n.z : -n.z;
-  vec2 st = n.xy / (1.0 + z);
+  // Divided here, with w = 1: a triangle that crosses the rim is clipped (at z = 0) along the
+  // straight st-space edge to its far vertex, which overshoots the rim, and the texels outside the
+  // disc are unused. Clipping homogeneously (w = 1 + z) instead puts the cut on the rim and
+  // leaves the curved part of the true image uncovered: measured 4-5 dB worse against the bake
+  // (docs/probes.md). The floor keeps a vertex at the back pole finite.
+  vec2 st = n.xy / max(1.0 + z, 1e-4);
   // The other hemisphere is clipped away: z < 0 is behind this paraboloid.
   clip_distance = z;
   float depth = (len - frame.probe_range.x) / (frame.probe_range.y - frame.probe_range.x);

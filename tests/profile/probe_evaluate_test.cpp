@@ -96,6 +96,34 @@ TEST(ProbeEvaluate, DirectDualParaboloidErrorIsTheMeshTessellation) {
   EXPECT_GT(fine_direct, fine.at("dual-paraboloid 128 off").map_psnr_db - 2.0);
 }
 
+// cornell-mirror with every room material double-sided (as most glTF sample models are): a cube
+// face is a mirror image of a camera view, so a probe pass that took the camera's winding would
+// see the walls' back faces and flip their normals away from the lights.
+std::filesystem::path double_sided_cornell() {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "specula-double-sided-cornell";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "assets");
+  const std::filesystem::path src = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes";
+  for (const char* f : {"room.bin", "sphere.gltf", "sphere.bin", "box.gltf", "box.bin", "checker.png"})
+    std::filesystem::copy_file(src / "assets" / f, dir / "assets" / f);
+  nlohmann::json room = nlohmann::json::parse(std::ifstream(src / "assets/room.gltf"));
+  for (auto& m : room["materials"]) m["doubleSided"] = true;
+  std::ofstream(dir / "assets/room.gltf") << room.dump();
+  std::filesystem::copy_file(src / "cornell-mirror.json", dir / "cornell-mirror.json");
+  return dir / "cornell-mirror.json";
+}
+
+TEST(ProbeEvaluate, DoubleSidedWallsAreLitFromTheirFrontInProbePasses) {
+  const std::filesystem::path scene = double_sided_cornell();
+  const auto r = evaluate("double-sided", "--methods cube,dual-paraboloid-direct --sizes 64 --parallax off",
+                          std::filesystem::relative(scene, SPECULA_SOURCE_DIR).string());
+  // The same bounds as the single-sided room: the bake (Embree) lights double-sided walls from
+  // the side the ray arrives on.
+  EXPECT_GE(r.at("cube 64 off").map_psnr_db, kMapPsnrBound.at("cube").first);
+  EXPECT_GE(r.at("dual-paraboloid-direct 64 off").map_psnr_db, kMapPsnrBound.at("dual-paraboloid-direct").first);
+  std::filesystem::remove_all(scene.parent_path());
+}
+
 TEST(ProbeEvaluate, ASceneWithoutProbesIsAnError) {
   const auto r = run_specula(fmt::format("evaluate {}/scenes/gallery.json -o /tmp/specula-evaluate-none", SPECULA_SOURCE_DIR));
   EXPECT_EQ(r.exit_code, 2);

@@ -45,18 +45,20 @@ struct ProbePasses {
   std::vector<int> faces;       // face index of each per-face pass, in order
   std::vector<int> paraboloid;  // layer of each direct paraboloid pass
   int multiview = 0;
+  int clears = 0;               // the one-time clears of a probe's new textures
   int other = 0;                // render passes named after the probe that match none of these
 };
 
 ProbePasses probe_passes(const RenderedFrame& frame, const std::string& probe) {
   ProbePasses out;
-  const std::string prefix = "probe " + probe + " ";
+  const std::string prefix = probe_label(probe) + " ";
   for (const gpu::PassReport& p : frame.passes) {
     if (p.compute || !p.label.starts_with(prefix)) continue;  // mips and conversion are compute passes
     const std::string rest = p.label.substr(prefix.size());
     if (rest.starts_with("face ")) out.faces.push_back(std::stoi(rest.substr(5)));
     else if (rest.starts_with("paraboloid ")) out.paraboloid.push_back(std::stoi(rest.substr(11)));
     else if (rest == "multiview") ++out.multiview;
+    else if (rest.starts_with("clear ")) ++out.clears;
     else ++out.other;
   }
   return out;
@@ -582,6 +584,68 @@ TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
   }
+}
+
+
+// ---- 5. View-dependent maps and partial refreshes --------------------------------------------
+
+namespace more {
+
+// The camera's world-from-eye rotation, computed here from the view matrix.
+glm::mat3 eye_frame(const FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
+
+void turn(FrameData& frame, float degrees) {
+  const glm::vec3 p = frame.camera.position;
+  const glm::mat4 t = glm::translate(glm::mat4(1.0f), p) * glm::rotate(glm::mat4(1.0f), glm::radians(degrees), {0, 1, 0}) *
+                      glm::translate(glm::mat4(1.0f), -p);
+  frame.camera.view = frame.camera.view * glm::inverse(t);
+}
+
+}  // namespace more
+
+TEST_F(ProbeRender, HemisphericalMapIsRebuiltWhenTheCameraTurnsAndOnlyThen) {
+  auto session = cornell(device, queue, {scene::ProbeUpdate::Once, 1}, envmap::Mapping::Hemispherical);
+  FrameData frame = session->extract(0);
+  const RenderedFrame first = session->renderer().render(frame, {.read_back = false});
+  ASSERT_EQ(report_of(first, "room_probe").faces_rendered, 6u);
+  ASSERT_TRUE(report_of(first, "room_probe").converted);
+
+  // A step sideways without turning: the eye frame is the same, nothing is done.
+  frame.camera.view = glm::translate(frame.camera.view, glm::vec3(-0.05f, 0.0f, 0.0f));
+  const RenderedFrame moved = session->renderer().render(frame, {.read_back = false});
+  EXPECT_EQ(report_of(moved, "room_probe").faces_rendered, 0u);
+  EXPECT_FALSE(report_of(moved, "room_probe").converted);
+
+  // A 10 degree turn: the cube stays (policy once), the map is converted again for the new view.
+  more::turn(frame, 10.0f);
+  const RenderedFrame turned = session->renderer().render(frame, {.read_back = false});
+  EXPECT_EQ(report_of(turned, "room_probe").faces_rendered, 0u);
+  EXPECT_TRUE(report_of(turned, "room_probe").converted);
+  const std::optional<envmap::EnvMap> map = session->renderer().read_probe("room_probe");
+  ASSERT_TRUE(map);
+  const glm::mat3 want = glm::transpose(more::eye_frame(frame));  // map (eye) from world
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(map->world_to_map[c][r], want[c][r], 1e-5f) << c << "," << r;
+}
+
+TEST_F(ProbeRender, TimeSlicedProbeStartsBlackAndFiniteBeforeItsFirstFullRefresh) {
+  auto session = cornell(device, queue, {scene::ProbeUpdate::TimeSliced, 1});
+  const RenderedFrame f0 = session->render(0, {.read_back = false});
+  ASSERT_EQ(report_of(f0, "room_probe").faces_rendered, 1u);
+  const std::optional<envmap::EnvMap> map = session->renderer().read_probe("room_probe");
+  ASSERT_TRUE(map);
+  ASSERT_EQ(map->layers.size(), 6u);
+  double rendered = 0.0;
+  for (size_t face = 0; face < 6; ++face)
+    for (float v : map->layers[face].pixels) {
+      ASSERT_TRUE(std::isfinite(v)) << "face " << face;
+      if (face != 0) {
+        EXPECT_EQ(v, 0.0f) << "face " << face << " is not rendered yet: it is cleared to black";
+      } else {
+        rendered += v;
+      }
+    }
+  EXPECT_GT(rendered, 0.0) << "face 0 was rendered";
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ double median(std::vector<double> v) {
 double face_pass_ms(const specula::render::RenderedFrame& frame, const std::string& probe) {
   double ms = 0.0;
   for (const auto& p : frame.passes)
-    if (!p.compute && p.label.starts_with("probe " + probe + " ")) ms += std::max(0.0, p.gpu_time_ms);
+    if (!p.compute && p.label.starts_with(specula::render::probe_label(probe) + " ")) ms += std::max(0.0, p.gpu_time_ms);
   return ms;
 }
 

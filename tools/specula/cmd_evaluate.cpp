@@ -60,12 +60,19 @@ int run_evaluate(const EvaluateArgs& a) {
       }
     }
   }
+  if (o.sizes.empty()) throw specula::InputError("--sizes", "no size given");
+  if (o.methods.empty()) throw specula::InputError("--methods", "no method given");
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;
   o.trace_spp = a.trace_spp;
   o.bake_spp = a.bake_spp;
   o.threads = a.threads;
   const std::filesystem::path out = a.out;
+  // The output directory first, so a bad -o fails before minutes of work, not after.
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out))
+    throw specula::InputError(out.string(), "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
   if (a.frames) o.frames_dir = out / "frames";
 
   specula::gpu::Instance instance;
@@ -73,7 +80,6 @@ int run_evaluate(const EvaluateArgs& a) {
   auto [device, queue] = adapter.request_device({.label = "evaluate"});
   const std::vector<profile::MethodResult> results = profile::evaluate_probe_methods(device, queue, o);
 
-  std::filesystem::create_directories(out);
   profile::write_results_json(out / "results.json", results);
   profile::write_results_csv(out / "results.csv", results);
   profile::plot_tradeoff(out / "tradeoff.png", results,
