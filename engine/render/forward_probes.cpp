@@ -136,7 +136,8 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
                                                                    const RenderOptions& options, const std::string& where) {
   std::vector<ProbeReport> reports;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
-  const std::vector<bool> used = probes_in_use(frame, options.frustum_culling);
+  std::vector<bool> used = probes_in_use(frame, options.frustum_culling);
+  if (options.update_unused_probes) used.assign(used.size(), true);
   for (int p = 0; p < int(frame.probes.size()); ++p) {
     const ProbeData& probe = frame.probes[size_t(p)];
     ProbeReport& report = reports.emplace_back();

@@ -43,6 +43,8 @@ struct RenderOptions {
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
   ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
+  // Benchmarks only: update every probe as its policy says, even one no visible mirror reads.
+  bool update_unused_probes = false;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
   std::string label = "frame";  // names the scene in errors
 };

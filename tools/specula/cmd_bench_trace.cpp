@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 #include <string>
 
 #include "command_registry.h"
+#include "gpu/instance.h"
+#include "render/forward_renderer.h"
 #include "raytrace/bake_all.h"
 #include "raytrace/frame_source.h"
 #include "raytrace/frame_tracer.h"
@@ -35,6 +38,37 @@ constexpr int kCubeFaceSize = 128;
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The same cube rasterized: a 6x128^2 cube probe at the same place, one pass per face with
+// per-face culling, on the default Vulkan device (lavapipe: every CPU thread). The GPU time of
+// its six face passes (timestamps; lavapipe's measure CPU time), best of three updates after a
+// warm-up; the mip rebuild is left out, as the trace makes none.
+double raster_cube_ms(specula::render::FrameData frame, const rt::ProbePlacement& at) {
+  namespace render = specula::render;
+  specula::gpu::Instance instance;
+  const specula::gpu::Adapter adapter = instance.request_adapter();
+  auto [device, queue] = adapter.request_device({.label = "bench-trace raster cube"});
+  frame.probes = {{.name = "bench cube", .position = at.centre}};
+  render::ProbeData& probe = frame.probes.front();
+  probe.probe.mapping = specula::envmap::Mapping::Cube;
+  probe.probe.size = kCubeFaceSize;
+  probe.probe.near = at.near;
+  probe.probe.far = at.far;
+  probe.probe.update = {specula::scene::ProbeUpdate::EveryFrame, 1};
+  for (render::DrawItem& d : frame.draws)  // the readers of the traced probe are left out there too
+    d.probe = d.probe == at.probe ? 0 : -1;
+  render::ForwardRenderer renderer(device, queue);
+  const render::RenderOptions options{.update_unused_probes = true, .read_back = false, .label = "bench-trace"};
+  double best = 1e300;
+  for (int i = 0; i < 4; ++i) {
+    const render::RenderedFrame f = renderer.render(frame, options);
+    double ms = 0.0;
+    for (const auto& pass : f.passes)
+      if (pass.label.starts_with(render::probe_label("bench cube") + " face ")) ms += std::max(0.0, pass.gpu_time_ms);
+    if (i > 0) best = std::min(best, ms);
+  }
+  return best;
 }
 
 int run_bench_trace(const BenchTraceArgs& a) {
@@ -130,8 +164,7 @@ int run_bench_trace(const BenchTraceArgs& a) {
     trace_cube_ms = std::min(trace_cube_ms, ms_since(start));
   }
   out["trace_cube_ms"] = trace_cube_ms;
-  out["raster_cube_ms"] = nullptr;
-  out["raster_cube_note"] = "the forward renderer has no probe (cube) pass yet; the probe issue adds it";
+  out["raster_cube_ms"] = raster_cube_ms(frame, at);
 
   // BVH costs when objects move: the next frame's transforms written in place (top level
   // recommitted), against a rebuild from scratch.
