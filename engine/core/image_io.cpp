@@ -62,6 +62,11 @@ bool is_float_format(const std::filesystem::path& path) {
   return ext == ".exr" || ext == ".hdr";
 }
 
+// OpenEXR's writer stamps the wall-clock time into every header (capDate) unless the spec carries
+// a DateTime. Our outputs are functions of their inputs (bakes and traces are deterministic at any
+// thread count, and shards are compared with whole bakes byte for byte), so the stamp is fixed.
+constexpr const char* kFixedDateTime = "2000:01:01 00:00:00";
+
 void write_one(const std::filesystem::path& temp, const std::filesystem::path& target, const Image& image,
                Encoding encoding) {
   const bool hdr = is_float_format(target);
@@ -70,6 +75,7 @@ void write_one(const std::filesystem::path& temp, const std::filesystem::path& t
   OIIO::ImageSpec spec(image.width, image.height, image.channels,
                        hdr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
   if (hdr) spec.set_format(OIIO::TypeDesc::FLOAT);
+  spec.attribute("DateTime", kFixedDateTime);
   std::vector<float> data = image.pixels;
   if (!hdr && encoding == Encoding::Srgb) {
     const int colour = std::min(image.channels, 3);
@@ -95,7 +101,10 @@ void save_subimages(const std::filesystem::path& path, std::span<const Image> im
     if (!out || !out->supports("multiimage"))
       throw InputError(path.string(), "this format cannot hold several subimages (use .exr)");
     std::vector<OIIO::ImageSpec> specs;
-    for (const Image& im : images) specs.emplace_back(im.width, im.height, im.channels, OIIO::TypeDesc::FLOAT);
+    for (const Image& im : images) {
+      specs.emplace_back(im.width, im.height, im.channels, OIIO::TypeDesc::FLOAT);
+      specs.back().attribute("DateTime", kFixedDateTime);
+    }
     if (!out->open(temp.string(), int(specs.size()), specs.data()))
       throw InputError(path.string(), "cannot write image: " + out->geterror());
     for (size_t i = 0; i < images.size(); ++i) {

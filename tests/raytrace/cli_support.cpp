@@ -61,18 +61,5 @@ std::string file_bytes(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-std::string exr_bytes_without_timestamp(const std::filesystem::path& path) {
-  std::string bytes = file_bytes(path);
-  static const std::string kAttribute("capDate\0string\0", 15);
-  // One per header: multi-part files (cube faces) carry one in each part.
-  for (size_t at = bytes.find(kAttribute); at != std::string::npos; at = bytes.find(kAttribute, at + 1)) {
-    const size_t size_at = at + kAttribute.size();
-    if (size_at + 4 > bytes.size()) break;
-    const uint32_t length = uint32_t(uint8_t(bytes[size_at])) | uint32_t(uint8_t(bytes[size_at + 1])) << 8 |
-                            uint32_t(uint8_t(bytes[size_at + 2])) << 16 | uint32_t(uint8_t(bytes[size_at + 3])) << 24;
-    for (size_t i = size_at + 4; i < std::min(bytes.size(), size_at + 4 + length); ++i) bytes[i] = '#';
-  }
-  return bytes;
-}
 
 }  // namespace specula::raytrace::test

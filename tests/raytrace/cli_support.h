@@ -26,9 +26,5 @@ std::filesystem::path scene_variant(const std::string& name, const std::filesyst
 
 std::string file_bytes(const std::filesystem::path& path);
 
-// An EXR file's bytes with the value of its "capDate" header attribute blanked: OpenImageIO stamps
-// every EXR it writes with the current time (core's save_image sets no DateTime), which is the one
-// thing that differs between runs. Everything else, pixels included, must be equal byte for byte.
-std::string exr_bytes_without_timestamp(const std::filesystem::path& path);
 
 }  // namespace specula::raytrace::test

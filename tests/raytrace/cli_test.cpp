@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <fstream>
 #include <thread>
 
 #include "cli_support.h"
@@ -28,7 +29,7 @@ TEST(RaytraceCli, TraceWritesTheSameBytesOnOneAndTwoThreads) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("trace: 100%"), std::string::npos) << "progress on stderr";
   }
-  EXPECT_EQ(test::exr_bytes_without_timestamp(dir / "1.exr"), test::exr_bytes_without_timestamp(dir / "2.exr"));
+  EXPECT_EQ(test::file_bytes(dir / "1.exr"), test::file_bytes(dir / "2.exr"));
   std::filesystem::remove_all(dir);
 }
 
@@ -45,9 +46,9 @@ TEST(RaytraceCli, ThreeShardsOfBakeAllEqualOneUnshardedBakeByteForByte) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "whole")) {
     ++files;
-    const std::string whole = test::exr_bytes_without_timestamp(entry.path());
+    const std::string whole = test::file_bytes(entry.path());
     EXPECT_FALSE(whole.empty());
-    EXPECT_EQ(whole, test::exr_bytes_without_timestamp(dir / "sharded" / entry.path().filename())) << entry.path().filename();
+    EXPECT_EQ(whole, test::file_bytes(dir / "sharded" / entry.path().filename())) << entry.path().filename();
   }
   EXPECT_EQ(files, 5);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "sharded"), {}), 5);
@@ -89,6 +90,19 @@ TEST(RaytraceCli, BenchTraceReportsRatesWhoseRatiosAreTheirQuotients) {
   std::filesystem::remove_all(dir);
 }
 
+// Whether process `pid` catches SIGINT (bit SIGINT - 1 of SigCgt in /proc/PID/status) within
+// `limit`.
+bool catches_sigint_within(pid_t pid, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < until) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.starts_with("SigCgt:") && (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
 TEST(RaytraceCli, SigintStopsATraceWithoutLeavingAFile) {
   const auto dir = test::fresh_directory("cli_sigint");
   const auto scene = test::scene_variant("cornell-mirror", dir, false);
@@ -102,7 +116,11 @@ TEST(RaytraceCli, SigintStopsATraceWithoutLeavingAFile) {
   argv.push_back(nullptr);
   pid_t pid = 0;
   ASSERT_EQ(::posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Signal only once the child has installed its SIGINT handler (the SigCgt mask of
+  // /proc/PID/status), so a slow start on a loaded machine cannot turn the test into a plain
+  // kill; then give it a moment to be tracing.
+  ASSERT_TRUE(catches_sigint_within(pid, std::chrono::seconds(60)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);

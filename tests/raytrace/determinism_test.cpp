@@ -83,7 +83,7 @@ TEST(RaytraceDeterminism, ThreeShardsWriteTheSameFilesAsOneUnshardedBake) {
   ASSERT_EQ(sharded.size(), 4u);
   ASSERT_EQ(whole.size(), 4u);
   for (const auto& f : whole) {
-    const std::string a = test::exr_bytes_without_timestamp(f), b = test::exr_bytes_without_timestamp(root / "sharded" / f.filename());
+    const std::string a = test::file_bytes(f), b = test::file_bytes(root / "sharded" / f.filename());
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, b) << f.filename();
   }
