@@ -51,7 +51,9 @@ class ProbeConverter {
   // centre uv of layer L, d_map = envmap_inverse(mapping, L, uv), d_world = world_from_map · d_map,
   // radiance = the cube sampled seamlessly along d_world at the LOD rule above; alpha is 1. Texels
   // whose centre lies outside a disc map's disc (envmap::is_disc_map: hemispherical, spherical,
-  // dual-paraboloid) are written (0,0,0,0). Hemispherical probes pass the camera's world-from-eye
+  // dual-paraboloid) are a gutter with alpha 0: the radiance just past the rim (dual-paraboloid:
+  // its formula continued into the other half; the sphere maps: the rim point), so that bilinear
+  // lookups at the rim do not read black. Hemispherical probes pass the camera's world-from-eye
   // rotation (and are converted again when it turns); the others pass identity. Levels 1.. of
   // `target` are left alone: build them with ProbeMipBuilder. Throws gpu::Error naming the
   // texture's label when a texture does not fit (format, layers, size, usage, cube == target).

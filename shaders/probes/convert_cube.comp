@@ -24,14 +24,20 @@ void main() {
   if (texel.x >= size.x || texel.y >= size.y) return;
   const vec2 step = 1.0 / vec2(size);
   const vec2 uv = (vec2(texel.xy) + 0.5) * step;
-  // The disc maps use the texels whose centre is inside the disc (envmap stats' texel_use); the
-  // rest are black with alpha 0, so that alpha says which texels hold radiance.
-  if (is_disc_map(pc.mapping) && dot(uv - 0.5, uv - 0.5) > 0.25) {
-    imageStore(target, texel, vec4(0.0));
-    return;
-  }
   const int layer = texel.z;
   const mat3 world_from_map = mat3(pc.world_from_map[0].xyz, pc.world_from_map[1].xyz, pc.world_from_map[2].xyz);
+  // The disc maps use the texels whose centre is inside the disc (envmap stats' texel_use). The
+  // rest are a gutter with alpha 0 (alpha says which texels are the map's own): a bilinear lookup
+  // at the rim reads them, so they hold what lies just past the rim, not black: for
+  // dual-paraboloid the map's formula continued past r = 1 (into the other half, where the two
+  // halves meet at the equator); for the sphere maps the rim point, which is the back pole.
+  const vec2 from_centre = uv - 0.5;
+  if (is_disc_map(pc.mapping) && dot(from_centre, from_centre) > 0.25) {
+    const vec2 gutter_uv = pc.mapping == ENVMAP_DUAL_PARABOLOID ? uv : 0.5 + from_centre * (0.5 / length(from_centre));
+    const vec3 g = normalize(world_from_map * envmap_inverse(pc.mapping, layer, gutter_uv));
+    imageStore(target, texel, vec4(textureLod(samplerCube(cube, trilinear), g, 0.0).rgb, 0.0));
+    return;
+  }
   const vec3 d = normalize(world_from_map * envmap_inverse(pc.mapping, layer, uv));
 
   // Target texel solid angle: |∂d/∂u × ∂d/∂v|·Δu·Δv by central differences half a texel either side

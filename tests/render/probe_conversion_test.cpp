@@ -310,7 +310,8 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
   struct Comparison {
     ErrorStats analytic, cpu;
     double max_rule_difference = 0;  // GPU against the LOD rule applied on the CPU to the GPU's mips
-    size_t outside_disc = 0, outside_disc_not_black = 0;
+    size_t outside_disc = 0;
+    double max_gutter_error = 0;  // outside a disc: against the function past the rim (gutter)
   };
 
   // The three comparisons for every texel of a converted map (the error model assumes a cube of
@@ -331,9 +332,15 @@ class ProbeConversionTest : public gpu::testing::GpuTest {
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
           const Vec gpu = texel_rgb(gpu_map, layer, x, y);
-          if (outside_disc(mapping, {(x + 0.5) / w, (y + 0.5) / h})) {
+          const glm::dvec2 uv{(x + 0.5) / w, (y + 0.5) / h};
+          if (outside_disc(mapping, uv)) {
             ++result.outside_disc;
-            if (gpu != Vec(0)) ++result.outside_disc_not_black;
+            // The gutter: dual-paraboloid continues its formula past the rim; the sphere maps
+            // repeat the rim point (their back pole).
+            const glm::dvec2 g = mapping == Mapping::DualParaboloid ? uv : 0.5 + (uv - 0.5) * (0.5 / glm::length(uv - 0.5));
+            const glm::dvec3 d = rotation * glm::normalize(envmap::inverse<double>(mapping, layer, g));
+            for (int c = 0; c < 3; ++c)
+              result.max_gutter_error = std::max(result.max_gutter_error, std::abs(gpu[c] - analytic(d)[c]));
             continue;
           }
           const TexelGeometry g = texel_geometry(mapping, layer, x, y, w, h, rotation);
@@ -386,10 +393,11 @@ TEST_P(ProbeConversionToMapping, MatchesTheAnalyticEnvironmentAndTheCpuResample)
     EXPECT_LE(a.rmse(), a.rms_bound());
     EXPECT_LE(r.max_error, r.max_bound);
     EXPECT_LE(r.rmse(), r.rms_bound());
-    // Disc maps use π/4 of their texels; the others are black.
-    EXPECT_EQ(c.outside_disc_not_black, 0u);
+    // Disc maps use π/4 of their texels; the rest is a gutter holding what lies past the rim
+    // (read at level 0: within the bilinear error of the 128² cube, G · 2/128 ≈ 0.03).
     if (envmap::is_disc_map(mapping)) {
       EXPECT_GT(c.outside_disc, 0u);
+      EXPECT_LE(c.max_gutter_error, 0.05) << "gutter texels";
     }
   }
 }
