@@ -1,7 +1,7 @@
 #pragma once
 // An environment probe (DESIGN.md §1.2): a reflection map rendered from the entity's position,
 // with an update policy and optional parallax and influence boxes. Parsed and validated here;
-// the renderer updates them in a later issue.
+// the forward renderer updates them (render/forward_probes.cpp, docs/probes.md).
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -40,7 +40,8 @@ struct EnvironmentProbe {
   float far = 100.0f;                // metres, > near
   ProbeUpdatePolicy update;
   std::optional<Box> parallax_box;   // the walls that box-parallax correction intersects
-  std::optional<Box> influence_box;  // where surfaces use this probe; nullopt: everywhere
+  std::optional<Box> influence_box;  // where surfaces use this probe (kept; not used yet: mirrors
+                                     // name their probe)
 
   friend bool operator==(const EnvironmentProbe&, const EnvironmentProbe&) = default;
 };
