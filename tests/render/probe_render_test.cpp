@@ -3,6 +3,7 @@
 // culling's triangle counts against the scene's own triangles, and the probe's content against the
 // distant environment it shows. Small images and probes: these run on lavapipe with validation.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -521,7 +522,9 @@ struct CommandResult {
 
 // Runs `specula ARGUMENTS`, stdout and stderr apart (progress goes to stderr, JSON to stdout).
 CommandResult specula_command(const std::string& arguments) {
-  const std::filesystem::path err = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "probe-render-stderr.txt";
+  // One file per test process: ctest -j runs several tests of this binary at once.
+  const std::filesystem::path err =
+      std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / fmt::format("probe-render-stderr-{}.txt", ::getpid());
   std::filesystem::create_directories(err.parent_path());
   const std::string command = fmt::format("{}/specula {} 2>{}", SPECULA_BINARY_DIR, arguments, err.string());
   CommandResult r;
@@ -533,6 +536,7 @@ CommandResult specula_command(const std::string& arguments) {
   FILE* e = std::fopen(err.string().c_str(), "r");
   while (size_t n = fread(buffer.data(), 1, buffer.size(), e)) r.err.append(buffer.data(), n);
   std::fclose(e);
+  std::filesystem::remove(err);
   return r;
 }
 
