@@ -17,16 +17,14 @@ EnvMap make_envmap(Mapping mapping, int size, int channels) {
 
 namespace {
 
-struct Tap {
-  int layer;
-  int x;
-  int y;
-};
+using Tap = TexelIndex;
 
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 
+}  // namespace
+
 // Where a bilinear tap (possibly one texel outside the layer) actually reads.
-Tap resolve_tap(const EnvMap& map, Tap tap, bool seamless_cube) {
+TexelIndex resolve_texel(const EnvMap& map, TexelIndex tap, bool seamless_cube) {
   const int w = map.width(), h = map.height();
   const bool inside = tap.x >= 0 && tap.x < w && tap.y >= 0 && tap.y < h;
   if (inside) return tap;
@@ -63,6 +61,8 @@ Tap resolve_tap(const EnvMap& map, Tap tap, bool seamless_cube) {
   }
 }
 
+namespace {
+
 glm::vec4 fetch(const EnvMap& map, Tap tap) {
   const Image& image = map.layers[size_t(tap.layer)];
   const float* p = image.at(tap.x, tap.y);
@@ -76,7 +76,7 @@ glm::vec4 bilinear(const EnvMap& map, const MapCoord& c, bool seamless_cube) {
   const float y = c.uv.y * float(map.height()) - 0.5f;
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const float fx = x - float(x0), fy = y - float(y0);
-  auto at = [&](int dx, int dy) { return fetch(map, resolve_tap(map, {c.layer, x0 + dx, y0 + dy}, seamless_cube)); };
+  auto at = [&](int dx, int dy) { return fetch(map, resolve_texel(map, {c.layer, x0 + dx, y0 + dy}, seamless_cube)); };
   return (at(0, 0) * (1 - fx) + at(1, 0) * fx) * (1 - fy) + (at(0, 1) * (1 - fx) + at(1, 1) * fx) * fy;
 }
 

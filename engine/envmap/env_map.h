@@ -37,6 +37,17 @@ glm::vec4 sample(const EnvMap& map, const glm::vec3& world_direction);
 // clamp-to-edge. Only for cube maps; used to measure the seam error.
 glm::vec4 sample_cube_clamped_faces(const EnvMap& map, const glm::vec3& world_direction);
 
+// A texel that `sample`'s bilinear filter reads: (layer, x, y) possibly one texel outside the
+// layer, resolved with the addressing above (seamless_cube false: clamp each cube face on its own,
+// as sample_cube_clamped_faces does). Exposed so that copies of a map (the tracer's padded
+// environment) reproduce sample's borders exactly.
+struct TexelIndex {
+  int layer = 0;
+  int x = 0;
+  int y = 0;
+};
+TexelIndex resolve_texel(const EnvMap& map, TexelIndex texel, bool seamless_cube = true);
+
 // Nearest texel (the GPU's nearest filter), with the same addressing.
 glm::vec4 sample_nearest(const EnvMap& map, const glm::vec3& world_direction);
 

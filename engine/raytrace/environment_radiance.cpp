@@ -10,44 +10,6 @@
 #include "envmap/envmap_io.h"
 
 namespace specula::raytrace {
-namespace {
-
-int wrap(int i, int n) { return ((i % n) + n) % n; }
-
-struct Tap {
-  int layer, x, y;
-};
-
-// The texel a bilinear tap one texel outside the layer reads: envmap::sample's seamless
-// addressing (engine/envmap/env_map.cpp, resolve_tap; the test compares every border).
-Tap resolve_border(const envmap::EnvMap& map, Tap tap) {
-  const int w = map.width(), h = map.height();
-  switch (map.mapping) {
-    case envmap::Mapping::Equirect:
-    case envmap::Mapping::Cylindrical:
-    case envmap::Mapping::CylindricalAtan: return {tap.layer, wrap(tap.x, w), std::clamp(tap.y, 0, h - 1)};
-    case envmap::Mapping::Octahedral: {
-      int x = tap.x, y = tap.y;
-      if (x < 0 || x >= w) {
-        x = x < 0 ? 0 : w - 1;
-        y = h - 1 - y;
-      }
-      if (y < 0 || y >= h) {
-        y = y < 0 ? 0 : h - 1;
-        x = w - 1 - x;
-      }
-      return {tap.layer, std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1)};
-    }
-    case envmap::Mapping::Cube: {
-      const glm::vec2 uv((float(tap.x) + 0.5f) / float(w), (float(tap.y) + 0.5f) / float(h));
-      const envmap::MapCoord c = envmap::forward(envmap::Mapping::Cube, envmap::inverse(envmap::Mapping::Cube, tap.layer, uv));
-      return {c.layer, std::clamp(int(c.uv.x * float(w)), 0, w - 1), std::clamp(int(c.uv.y * float(h)), 0, h - 1)};
-    }
-    default: return {tap.layer, std::clamp(tap.x, 0, w - 1), std::clamp(tap.y, 0, h - 1)};
-  }
-}
-
-}  // namespace
 
 EnvironmentRadiance::EnvironmentRadiance(const std::optional<render::EnvironmentData>& environment) {
   if (!environment) return;
@@ -74,8 +36,8 @@ void EnvironmentRadiance::pad_layers() {
   for (int layer = 0; layer < int(map.layers.size()); ++layer)
     for (int y = -1; y <= h; ++y)
       for (int x = -1; x <= w; ++x) {
-        const bool inside = x >= 0 && x < w && y >= 0 && y < h;
-        const Tap t = inside ? Tap{layer, x, y} : resolve_border(map, {layer, x, y});
+        // The border texels exactly as envmap::sample reads them.
+        const envmap::TexelIndex t = envmap::resolve_texel(map, {layer, x, y});
         const float* texel = map.layers[size_t(t.layer)].at(t.x, t.y);
         float* out = padded_[size_t(layer)].data() + (size_t(y + 1) * size_t(w + 2) + size_t(x + 1)) * 3;
         // A one-channel map is grey: r in all three (what operator() made of it before).

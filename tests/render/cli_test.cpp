@@ -19,21 +19,8 @@
 namespace specula::render {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run(const std::string& arguments) {
-  const std::string command = fmt::format("{}/specula {} 2>&1", SPECULA_BINARY_DIR, arguments);
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// Both streams, for failure messages.
+std::string both(const testing::CommandResult& r) { return r.out + r.err; }
 
 std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "render";
@@ -46,8 +33,8 @@ const std::string kCornell = testing::source_path("scenes/cornell-mirror.json").
 TEST(RenderCli, CornellMirrorWritesAPng) {
   const auto out = scratch("cornell.png");
   std::filesystem::remove(out);
-  const CommandResult r = run(fmt::format("render {} -o {} --width 64 --height 36", kCornell, out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const testing::CommandResult r = testing::specula_command(fmt::format("render {} -o {} --width 64 --height 36", kCornell, out.string()));
+  ASSERT_EQ(r.exit_code, 0) << both(r);
   const Image image = load_image(out);
   EXPECT_EQ(image.width, 64);
   EXPECT_EQ(image.height, 36);
@@ -60,23 +47,23 @@ TEST(RenderCli, CornellMirrorWritesAPng) {
 
 TEST(RenderCli, FramesWritesNumberedImagesAndTheBoxMoves) {
   const auto out = scratch("anim.png");
-  const CommandResult r = run(fmt::format("render {} -o {} --width 48 --height 27 --frame 3 --frames 2", kCornell, out.string()));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const testing::CommandResult r = testing::specula_command(fmt::format("render {} -o {} --width 48 --height 27 --frame 3 --frames 2", kCornell, out.string()));
+  ASSERT_EQ(r.exit_code, 0) << both(r);
   EXPECT_TRUE(std::filesystem::exists(scratch("anim_0003.png")));
   EXPECT_TRUE(std::filesystem::exists(scratch("anim_0004.png")));
 }
 
 TEST(RenderCli, BadInputExitsTwo) {
-  EXPECT_EQ(run(fmt::format("render {} -o {}", testing::source_path("scenes/missing.json").string(),
+  EXPECT_EQ(testing::specula_command(fmt::format("render {} -o {}", testing::source_path("scenes/missing.json").string(),
                             scratch("x.png").string())).exit_code, 2);
-  EXPECT_EQ(run(fmt::format("render {} -o {} --camera nobody", kCornell, scratch("x.png").string())).exit_code, 2);
-  EXPECT_NE(run(fmt::format("profile {} --sort sideways", kCornell)).exit_code, 0);
+  EXPECT_EQ(testing::specula_command(fmt::format("render {} -o {} --camera nobody", kCornell, scratch("x.png").string())).exit_code, 2);
+  EXPECT_NE(testing::specula_command(fmt::format("profile {} --sort sideways", kCornell)).exit_code, 0);
 }
 
 TEST(RenderCli, ProfileJsonHasTheDocumentedKeys) {
-  const CommandResult r = run(fmt::format("profile {} --frames 2 --sort none --json --width 48 --height 27", kCornell));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(r.output);
+  const testing::CommandResult r = testing::specula_command(fmt::format("profile {} --frames 2 --sort none --json --width 48 --height 27", kCornell));
+  ASSERT_EQ(r.exit_code, 0) << both(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sort"], "none");
   ASSERT_EQ(j["frames"].size(), 2u);
   const auto& f = j["frames"][0];

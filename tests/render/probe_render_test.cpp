@@ -3,7 +3,6 @@
 // culling's triangle counts against the scene's own triangles, and the probe's content against the
 // distant environment it shows. Small images and probes: these run on lavapipe with validation.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -515,36 +514,11 @@ TEST_F(ProbeRender, CubeProbeOfAnEmptySceneEqualsTheEnvironmentAlongEachTexel) {
 
 // ---- The commands ----------------------------------------------------------------------------
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs `specula ARGUMENTS`, stdout and stderr apart (progress goes to stderr, JSON to stdout).
-CommandResult specula_command(const std::string& arguments) {
-  // One file per test process: ctest -j runs several tests of this binary at once.
-  const std::filesystem::path err =
-      std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / fmt::format("probe-render-stderr-{}.txt", ::getpid());
-  std::filesystem::create_directories(err.parent_path());
-  const std::string command = fmt::format("{}/specula {} 2>{}", SPECULA_BINARY_DIR, arguments, err.string());
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  FILE* e = std::fopen(err.string().c_str(), "r");
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), e)) r.err.append(buffer.data(), n);
-  std::fclose(e);
-  std::filesystem::remove(err);
-  return r;
-}
-
 const std::string kCornell = testing::source_path("scenes/cornell-mirror.json").string();
 
 TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
   for (const char* faces : {"per-face", "multiview"}) {
-    const CommandResult r = specula_command(
+    const testing::CommandResult r = testing::specula_command(
         fmt::format("profile {} --frames 2 --json --width 48 --height 27 --probe-faces {} --probe-culling off", kCornell, faces));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -563,11 +537,11 @@ TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
       EXPECT_EQ(p["triangles_submitted"].get<uint64_t>(), 6 * p["triangles_in_range"].get<uint64_t>());
     }
   }
-  EXPECT_EQ(specula_command(fmt::format("profile {} --probe-faces sideways", kCornell)).exit_code, 2);
+  EXPECT_EQ(testing::specula_command(fmt::format("profile {} --probe-faces sideways", kCornell)).exit_code, 2);
 }
 
 TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {
-  const CommandResult r = specula_command(fmt::format("bench-probes {} --frames 2 --size 16 --json", kCornell));
+  const testing::CommandResult r = testing::specula_command(fmt::format("bench-probes {} --frames 2 --size 16 --json", kCornell));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"culled_update_ms", "unculled_update_ms", "multiview_update_ms", "culled_ratio",
@@ -583,7 +557,7 @@ TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {
   const std::string missing = testing::source_path("scenes/missing.json").string();
   const std::string gallery = testing::source_path("scenes/gallery.json").string();
   for (const std::string& file : {missing, gallery}) {  // no such file; a scene without probes
-    const CommandResult r = specula_command("bench-probes " + file);
+    const testing::CommandResult r = testing::specula_command("bench-probes " + file);
     EXPECT_EQ(r.exit_code, 2) << file;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;

@@ -3,6 +3,7 @@
 // the origin, so expected pixels can be computed from first principles.
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "render/frame_data.h"
 
@@ -18,5 +19,12 @@ FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distanc
 DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& asset, const glm::mat4& world, glm::vec3 base);
 
 std::filesystem::path source_path(const std::filesystem::path& relative);
+
+// Runs the built `specula` with `arguments` (a shell command line), stdout and stderr apart.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+CommandResult specula_command(const std::string& arguments);
 
 }  // namespace specula::render::testing
