@@ -174,10 +174,11 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
 
   std::vector<MethodResult> results;
   const size_t total = o.methods.size() * o.sizes.size() * o.parallax.size();
+  // One renderer (its pipelines compile once): a probe whose mapping, size or method changes gets
+  // new textures and a fresh schedule, so each method's first update below is a full one.
+  render::ForwardRenderer renderer(device, queue);
   for (const ProbeMethod& method : o.methods)
     for (int size : o.sizes) {
-      // A fresh renderer per method and size: the update measured is a first, full one.
-      render::ForwardRenderer renderer(device, queue);
       render::RenderOptions options{.read_back = false, .label = where};
       options.paraboloid = method.direct ? render::ParaboloidMethod::Direct : render::ParaboloidMethod::FromCube;
       std::vector<double> update_ms;

@@ -56,10 +56,7 @@ const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resourc
   auto module = [&](ShaderStage stage, const char* path) {
     return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
   };
-  const VertexBufferLayout vertex_layout{.array_stride = sizeof(ForwardVertex),
-                                         .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
-                                                        {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
-                                                        {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+  const VertexBufferLayout vertex_layout = forward_vertex_layout();
   ProbePipelines::Pair pair;
   pair.lit = device.create_render_pipeline(
       {.label = "probe lit " + label, .layout = surface_layout,
@@ -150,18 +147,19 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     const uint32_t face_count = res.direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
     const uint32_t faces = plan_probe_update(frame, p, face_count, true, res.schedule);
 
-    // Items the probe can see at all, and the triangles they hold.
-    std::vector<uint32_t> in_range;
-    for (uint32_t i = 0; i < frame.draws.size(); ++i) {
-      const DrawItem& item = frame.draws[i];
-      if (reads_probe(item, p) || !within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds))
-        continue;
-      in_range.push_back(i);
-      report.triangles_in_range += assets.prepare(item.asset).primitives[item.mesh][item.primitive].index_count / 3;
-    }
-
     const std::string label = probe_label(probe.name);
     if (faces != 0) {
+      // Items the probe can see at all, and the triangles they hold (only when it renders: an
+      // unchanged probe costs no walk over the scene).
+      std::vector<uint32_t> in_range;
+      for (uint32_t i = 0; i < frame.draws.size(); ++i) {
+        const DrawItem& item = frame.draws[i];
+        if (reads_probe(item, p) || !within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds))
+          continue;
+        in_range.push_back(i);
+        report.triangles_in_range += assets.prepare(item.asset).primitives[item.mesh][item.primitive].index_count / 3;
+      }
+
       FrameUniforms u = pack_frame_uniforms(frame, where);
       u.camera_position = glm::vec4(probe.position, 1.0f);
       u.probe_range = {probe.probe.near, probe.probe.far, 0.0f, 0.0f};

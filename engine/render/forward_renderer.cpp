@@ -95,10 +95,7 @@ ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) : r_(std::m
     return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
   };
   const ShaderModule mesh_vs = module(ShaderStage::Vertex, "forward/mesh.vert");
-  const VertexBufferLayout vertex_layout{.array_stride = sizeof(ForwardVertex),
-                                         .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
-                                                        {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
-                                                        {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+  const VertexBufferLayout vertex_layout = forward_vertex_layout();
   auto surface = [&](const char* label, const PipelineLayout& layout, ShaderModule fragment) {
     return device.create_render_pipeline(
         {.label = label, .layout = layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},

@@ -4,6 +4,8 @@
 // forward_probes.cpp updates probes with the same recording code.
 #include <glm/glm.hpp>
 
+#include <cstddef>
+
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -28,6 +30,14 @@ struct ObjectPush {
   glm::mat4 model{1.0f};
   glm::ivec4 view{0};  // x: first view of the pass, y: paraboloid layer
 };
+
+// The vertex buffer layout of ForwardVertex, as shaders/forward/mesh.vert reads it.
+inline gpu::VertexBufferLayout forward_vertex_layout() {
+  return {.array_stride = sizeof(ForwardVertex),
+          .attributes = {{gpu::VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
+                         {gpu::VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
+                         {gpu::VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+}
 
 // The pipelines one pass draws with; reflective null: reflective surfaces are drawn plain (probe
 // passes: one bounce, the probe's own readers left out).

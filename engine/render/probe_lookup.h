@@ -1,6 +1,6 @@
 #pragma once
 // How a reflective surface reads its probe: the std140 block of shaders/forward/probe_lookup.glsl
-// (bind group 2) and the C++ twin of its box-parallax step.
+// (bind group 2). The lookup itself, box parallax included, is in that shader.
 #include <glm/glm.hpp>
 
 #include "render/frame_data.h"
@@ -19,8 +19,5 @@ static_assert(sizeof(ProbeLookupUniforms) == 4 * 16 + 64, "std140: vec4 and mat4
 // map_from_world is the identity except for hemispherical maps, which live in eye space.
 ProbeLookupUniforms pack_probe_lookup(const ProbeData& probe, const glm::mat3& map_from_world);
 
-// Where the ray p + t d (t > 0) leaves the axis-aligned box, for p inside it (box parallax: the
-// lookup direction becomes exit point - probe centre). The shader's box_exit_point.
-glm::vec3 box_exit_point(const glm::vec3& p, const glm::vec3& d, const scene::Box& box);
 
 }  // namespace specula::render

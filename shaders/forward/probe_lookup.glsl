@@ -1,6 +1,6 @@
 // Reflective surfaces read their probe here (bind group 2, render/probe_lookup.h): the probe's
 // mapping through envmap.glsl, optional box-parallax correction, and the distant environment when
-// the surface has no probe. The C++ twin of the parallax step is render/probe_lookup.h.
+// the surface has no probe. Its uniforms are packed by render/probe_lookup.h.
 #ifndef SPECULA_PROBE_LOOKUP_GLSL
 #define SPECULA_PROBE_LOOKUP_GLSL
 layout(set = 2, binding = 0) uniform ProbeLookup {
