@@ -3,6 +3,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "envmap/envmap.h"
@@ -10,6 +13,7 @@
 #include "raytrace/progress.h"
 #include "raytrace/rgb_pixel.h"
 #include "raytrace/sample_hash.h"
+#include "raytrace/texel_tiles.h"
 
 namespace specula::raytrace {
 namespace {
@@ -95,39 +99,59 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
   const glm::vec3 origin = placement.centre;
   const std::vector<glm::vec3>& centres = rays.centres();
   Progress progress(options.label, uint64_t(layers) * uint64_t(h), options.progress);
+  const TexelBands bands(layers, w, h);
   run_on_threads(options.threads, [&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, layers * h), [&](const tbb::blocked_range<int>& rows) {
-      for (int row = rows.begin(); row < rows.end(); ++row) {
-        const int layer = row / h, y = row % h;
-        const glm::vec3* centre = centres.data() + size_t(row) * size_t(w);
-        // The footprint's neighbours are the right and lower texel centres (left and upper on the
-        // last column and row: only the length of the difference matters to the LOD).
-        const glm::vec3* below = h > 1 ? centre + (y + 1 < h ? w : -w) : nullptr;
-        float* out = map.layers[size_t(layer)].at(0, y);
-        for (int x = 0; x < w; ++x) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, bands.count()), [&](const tbb::blocked_range<int>& range) {
+      TriangleCache cache;  // neighbouring texels mostly hit the triangle the last one hit
+      for (int band = range.begin(); band < range.end(); ++band) {
+        const TexelTile rows = bands.rows(band);
+        const int layer = rows.layer;
+        // The footprint of texel (x, y): its centre ray and those of its right and lower
+        // neighbours (left and upper on the last column and row: only the length of the
+        // difference matters to the LOD).
+        const auto footprint_of = [&](int x, int y) {
+          const glm::vec3* centre = centres.data() + rows.index(0, y, w, h);
           const glm::vec3 right = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : rays.direction(layer, (x - 0.5) / w, (y + 0.5) / h);
-          const glm::vec3 lower = below ? below[x] : rays.direction(layer, (x + 0.5) / w, (y - 0.5) / h);
-          const RayFootprint footprint{.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
-          glm::vec3 value;
-          if (strata == 1 && !rays.sky().empty()) {
-            value = tracer.radiance(footprint.base, placement.near, placement.far, footprint,
-                                    rays.sky()[size_t(row) * size_t(w) + size_t(x)]);
-          } else if (strata == 1) {
-            value = tracer.radiance(footprint.base, placement.near, placement.far, footprint);
-          } else {
-            glm::vec3 sum(0.0f);
-            for (uint32_t j = 0; j < strata; ++j)
-              for (uint32_t i = 0; i < strata; ++i) {
-                const Uniform2 jitter = sample_uniform2(uint32_t(layer), uint64_t(y) * uint64_t(w) + uint64_t(x), j * strata + i);
-                const double u = (x + (i + jitter.x) / strata) / w, v = (y + (j + jitter.y) / strata) / h;
-                sum += tracer.radiance({origin, rays.direction(layer, u, v)}, placement.near, placement.far, footprint);
-              }
-            value = sum / float(strata * strata);
+          const glm::vec3 lower = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : rays.direction(layer, (x + 0.5) / w, (y - 0.5) / h);
+          return RayFootprint{.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
+        };
+        if (strata > 1) {
+          for (int y = rows.y0; y < rows.y1; ++y) {
+            float* out = map.layers[size_t(layer)].at(0, y);
+            for (int x = 0; x < w; ++x) {
+              const RayFootprint footprint = footprint_of(x, y);
+              glm::vec3 sum(0.0f);
+              for (uint32_t j = 0; j < strata; ++j)
+                for (uint32_t i = 0; i < strata; ++i) {
+                  const Uniform2 jitter = sample_uniform2(uint32_t(layer), uint64_t(y) * uint64_t(w) + uint64_t(x), j * strata + i);
+                  const double u = (x + (i + jitter.x) / strata) / w, v = (y + (j + jitter.y) / strata) / h;
+                  sum += tracer.radiance({origin, rays.direction(layer, u, v)}, placement.near, placement.far, footprint, 0, &cache);
+                }
+              store_rgb(out + 3 * x, sum / float(strata * strata));
+            }
           }
-          store_rgb(out + 3 * x, value);
+        } else {
+          // One ray per texel, a tile per packet.
+          bands.for_each_tile(band, [&](const TexelTile& tile) {
+            std::optional<Hit> hits[kCoherentRays];
+            intersect_tile(tracer.scene(), origin, centres, tile, w, h, placement.near, placement.far, tracer.ray_mask(), hits);
+            size_t n = 0;
+            for (int y = tile.y0; y < tile.y1; ++y) {
+              float* out = map.layers[size_t(layer)].at(0, y);
+              for (int x = tile.x0; x < tile.x1; ++x, ++n) {
+                const RayFootprint footprint = footprint_of(x, y);
+                const glm::vec3 value =
+                    rays.sky().empty()
+                        ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n], cache)
+                        : tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
+                                                rays.sky()[tile.index(x, y, w, h)], cache);
+                store_rgb(out + 3 * x, value);
+              }
+            }
+          });
         }
+        progress.advance(uint64_t(rows.y1 - rows.y0));
       }
-      progress.advance(uint64_t(rows.size()));
     });
   });
   progress.finish();

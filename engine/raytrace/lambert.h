@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <span>
+#include <vector>
 
 #include "render/frame_data.h"
 
@@ -23,10 +24,23 @@ struct SurfaceSample {
 // surface gives a large finite value instead of infinity.
 inline constexpr float kMinLightDistance = 1e-4f;
 
-// Irradiance-like term E_light * max(n.l, 0) of one light.
-glm::vec3 light_contribution(const render::LightData& light, const glm::vec3& position, const glm::vec3& normal);
+// A light with what every shaded point would otherwise derive again (intensity x colour, the
+// cone's cosines) worked out once.
+struct ShadingLight {
+  scene::LightType type = scene::LightType::Point;
+  glm::vec3 radiant{0.0f};                 // intensity * colour
+  glm::vec3 position{0.0f};                // point, spot
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit, where the light travels (directional, spot)
+  float range = 0.0f;                      // 0: unlimited
+  float cos_outer = 0.0f, cos_inner = 1.0f;
+};
 
-glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const render::LightData> lights,
-                        const glm::vec3& scene_ambient);
+ShadingLight shading_light(const render::LightData& light);
+std::vector<ShadingLight> shading_lights(std::span<const render::LightData> lights);
+
+// Irradiance-like term E_light * max(n.l, 0) of one light.
+glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& position, const glm::vec3& normal);
+
+glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient);
 
 }  // namespace specula::raytrace

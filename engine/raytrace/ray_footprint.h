@@ -28,6 +28,7 @@ struct RayFootprint {
 struct TrianglePlane {
   glm::vec3 p0{0.0f}, e1{0.0f}, e2{0.0f};
   glm::vec3 normal{0.0f};  // cross(e1, e2), not normalised
+  float normal_length = 0.0f;  // |normal|: twice the area
   glm::vec3 g1{0.0f}, g2{0.0f};
   bool degenerate = true;
 };

@@ -4,15 +4,47 @@
 // rasterizer uses are exactly these), the normal transformed by the instance's normal matrix before
 // interpolation and normalised after it, and the base colour texture sampled at the LOD of the
 // ray's footprint (ray_footprint.h, texture_sampler.h).
+//
+// The work is split in two: what every hit on one triangle of one instance shares (its world
+// corners, plane and normals: TriangleSetup) and what each hit adds. Neighbouring rays (a bake's
+// texel tile, a camera row) mostly hit the triangle the previous one hit, so TriangleCache keeps
+// the last few setups and a hit on one of them costs only its own interpolation.
 #include <glm/glm.hpp>
 
-#include <optional>
+#include <array>
+#include <cstdint>
+#include <limits>
 
 #include "raytrace/ray_footprint.h"
 #include "raytrace/texture_cache.h"
 #include "raytrace/trace_scene.h"
 
 namespace specula::raytrace {
+
+// One triangle of one instance in world space.
+struct TriangleSetup {
+  static constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  uint32_t instance = kNone, triangle = kNone;
+  TrianglePlane plane;                    // of the world corners, with the dual basis
+  glm::vec3 front_normal{0.0f};           // unit, the front face's side; zero for a zero-area triangle
+  std::array<glm::vec3, 3> normals{};     // corner normals through the normal matrix, not normalised
+  bool has_normals = false;               // false: the primitive has none (flat: front_normal)
+  std::array<glm::vec2, 3> base_color_uv{};  // the base colour texture's corner uvs, transform applied
+  bool has_base_color_uv = false;            // false: no uv set (the texture reads uv 0)
+};
+
+TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle);
+
+// The last few TriangleSetups, direct-mapped on the triangle index. One per thread (not shared):
+// a bake keeps one per task. Valid for one TraceScene while its instances do not move.
+class TriangleCache {
+ public:
+  const TriangleSetup& get(const TraceScene& scene, uint32_t instance, uint32_t triangle);
+
+ private:
+  static constexpr size_t kEntries = 8;
+  std::array<TriangleSetup, kEntries> entries_{};
+};
 
 struct SurfaceHit {
   glm::vec3 position{0.0f};
@@ -21,22 +53,20 @@ struct SurfaceHit {
   bool front_face = true;
   glm::vec4 base_color{1.0f};  // linear RGBA: factor * base-colour texture
   glm::vec3 emissive{0.0f};
-  TrianglePlane plane;         // for carrying the footprint on through a mirror
 };
 
+// The geometry of a hit on `triangle` (position, normals, facing; base_color and emissive left at
+// their defaults), so that a hit the rasterizer would cull is known before the texture is sampled.
+SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray);
+// Then the material: base colour with its texture at the footprint's LOD, emissive.
+void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,
+                     const InstanceTextures& textures, const Hit& hit, const RayFootprint& footprint);
+// Both steps.
 SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
                             const Ray& ray, const RayFootprint& footprint);
 
-// evaluate_surface in two steps, so that a hit the rasterizer would cull is known before the
-// texture is sampled: the geometry (position, normals, plane, facing; base_color and emissive
-// left at their defaults), then the material (base colour with its texture, emissive).
-SurfaceHit surface_geometry(const TraceInstance& instance, const Hit& hit, const Ray& ray);
-void sample_material(SurfaceHit& surface, const TraceInstance& instance, const InstanceTextures& textures,
-                     const Hit& hit, const RayFootprint& footprint);
-
 // The footprint of the mirror-reflected ray: each footprint ray reflected about the interpolated
 // normal at its own point on the hit triangle's plane. Invalid in, or any ray parallel, gives invalid.
-RayFootprint reflect_footprint(const TraceInstance& instance, const Hit& hit, const SurfaceHit& surface,
-                               const RayFootprint& footprint);
+RayFootprint reflect_footprint(const TriangleSetup& triangle, const SurfaceHit& surface, const RayFootprint& footprint);
 
 }  // namespace specula::raytrace

@@ -21,6 +21,7 @@ const std::array<float, 256>& srgb_byte_table() {
 
 // Vulkan's wrapping of an integer texel coordinate (spec "Wrapping Operation").
 int wrap(int i, int size, scene::Wrap mode) {
+  if (unsigned(i) < unsigned(size)) return i;  // inside the image every mode leaves it alone: most taps
   switch (mode) {
     case scene::Wrap::Repeat: {
       const int m = i % size;

@@ -5,8 +5,12 @@
 
 #include <chrono>
 #include <ctime>
+#include <functional>
+#include <optional>
+#include <stdexcept>
 
 #include "raytrace/parallel.h"
+#include "raytrace/texel_tiles.h"
 
 namespace specula::raytrace {
 namespace {
@@ -32,29 +36,60 @@ void finish(Throughput& out, Clock::time_point start, double cpu_start) {
 // Rays per parallel task: large enough that task overhead vanishes, small enough to balance.
 constexpr size_t kRayGrain = 1024;
 
-}  // namespace
-
-Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& origin,
-                                    std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
-                                    int threads, double min_seconds) {
+// Runs `pass` (which traces every ray once and returns how many hit) on `threads` threads until at
+// least `min_seconds` have passed.
+template <typename Pass>
+Throughput measure_passes(size_t rays_per_pass, int threads, double min_seconds, const Pass& pass) {
   Throughput out;
   const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
   run_on_threads(threads, [&] {
     do {
-      out.hits += tbb::parallel_reduce(
-          tbb::blocked_range<size_t>(0, directions.size(), kRayGrain), uint64_t(0),
-          [&](const tbb::blocked_range<size_t>& r, uint64_t hits) {
-            for (size_t i = r.begin(); i < r.end(); ++i)
-              hits += scene.intersect(origin, directions[i], t_near, t_far, mask).has_value() ? 1 : 0;
-            return hits;
-          },
-          [](uint64_t a, uint64_t b) { return a + b; });
-      out.rays += directions.size();
+      out.hits += pass();
+      out.rays += rays_per_pass;
     } while (seconds_since(start) < min_seconds);
   });
   finish(out, start, cpu_start);
   return out;
+}
+
+}  // namespace
+
+Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& origin,
+                                    std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
+                                    int threads, double min_seconds) {
+  return measure_passes(directions.size(), threads, min_seconds, [&] {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, directions.size(), kRayGrain), uint64_t(0),
+        [&](const tbb::blocked_range<size_t>& r, uint64_t hits) {
+          for (size_t i = r.begin(); i < r.end(); ++i)
+            hits += scene.intersect(origin, directions[i], t_near, t_far, mask).has_value() ? 1 : 0;
+          return hits;
+        },
+        std::plus<uint64_t>());
+  });
+}
+
+Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& origin,
+                                   std::span<const glm::vec3> directions, int layers, int width, int height,
+                                   float t_near, float t_far, uint32_t mask, int threads, double min_seconds) {
+  if (directions.size() != size_t(layers) * size_t(width) * size_t(height))
+    throw std::invalid_argument("raw_coherent_throughput: directions do not match the layers x width x height");
+  const TexelBands bands(layers, width, height);
+  return measure_passes(directions.size(), threads, min_seconds, [&] {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, bands.count()), uint64_t(0),
+        [&](const tbb::blocked_range<int>& range, uint64_t hits) {
+          for (int band = range.begin(); band < range.end(); ++band)
+            bands.for_each_tile(band, [&](const TexelTile& tile) {
+              std::optional<Hit> h[kCoherentRays];
+              const size_t n = intersect_tile(scene, origin, directions, tile, width, height, t_near, t_far, mask, h);
+              for (size_t i = 0; i < n; ++i) hits += h[i].has_value() ? 1 : 0;
+            });
+          return hits;
+        },
+        std::plus<uint64_t>());
+  });
 }
 
 Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options,
@@ -62,22 +97,15 @@ Throughput bake_throughput(const Tracer& tracer, const ProbePlacement& placement
   const envmap::LayerExtent extent = envmap::layer_extent(options.mapping, options.size);
   const uint64_t per_bake = uint64_t(envmap::layer_count(options.mapping)) * uint64_t(extent.width) *
                             uint64_t(extent.height) * uint64_t(options.spp) * uint64_t(options.spp);
-  Throughput out;
   envmap::EnvMap map;  // rebaked in place with reused rays, as a probe updated every frame is
-  const double cpu_start = process_cpu_seconds();
-  const auto start = Clock::now();
   // One arena for all passes, as raw has: each bake then runs in it instead of making its own.
-  run_on_threads(options.threads, [&] {
-    do {
-      if (rays)
-        bake_probe_into(tracer, placement, options, *rays, map);
-      else
-        map = bake_probe(tracer, placement, options);
-      out.rays += per_bake;
-    } while (seconds_since(start) < min_seconds);
+  return measure_passes(per_bake, options.threads, min_seconds, [&] {
+    if (rays)
+      bake_probe_into(tracer, placement, options, *rays, map);
+    else
+      map = bake_probe(tracer, placement, options);
+    return uint64_t(0);
   });
-  finish(out, start, cpu_start);
-  return out;
 }
 
 }  // namespace specula::raytrace

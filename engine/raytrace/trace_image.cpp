@@ -25,6 +25,7 @@ Image trace_image(const FrameTracer& frame_tracer, const TraceImageOptions& opti
   Progress progress("trace", uint64_t(height), options.progress);
   run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+      TriangleCache cache;  // neighbouring pixels mostly hit the triangle the last one hit
       for (int y = rows.begin(); y < rows.end(); ++y) {
         for (int x = 0; x < width; ++x) {
           const RayFootprint footprint = rays.quad_footprint(x, y);
@@ -33,7 +34,7 @@ Image trace_image(const FrameTracer& frame_tracer, const TraceImageOptions& opti
             Uniform2 jitter;  // the centre for spp 1
             if (spp > 1) jitter = sample_uniform2(0, uint64_t(y) * uint64_t(width) + uint64_t(x), s);
             const CameraRay r = rays.through(double(x) + jitter.x, double(y) + jitter.y);
-            sum += tracer.radiance(r.ray, 0.0f, r.t_far, footprint);
+            sum += tracer.radiance(r.ray, 0.0f, r.t_far, footprint, 0, &cache);
           }
           store_rgb(image.at(x, y), sum / float(spp));
         }

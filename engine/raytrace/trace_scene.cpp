@@ -2,9 +2,11 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 namespace specula::raytrace {
 namespace {
@@ -23,6 +25,54 @@ void set_transform(RTCGeometry instance, const glm::mat4& world) {
 }
 
 constexpr int kMaskedProbes = 31;  // bits 1..31; bit 0 is everything else
+
+// The widest packet Embree traces natively here. Wider calls than that are split by Embree itself,
+// so asking for more buys nothing.
+int native_packet_width(RTCDevice device) {
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
+  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED)) return 4;
+  return 1;
+}
+
+// One packet of N rays (RTCRayHitN, rtcIntersectN) from `origin` along directions[0, count).
+template <int N, typename RayHitN, typename IntersectN>
+void intersect_packet(RTCScene scene, IntersectN intersect, const glm::vec3& origin, const glm::vec3* directions,
+                      size_t count, float t_near, float t_far, uint32_t mask, std::optional<Hit>* hits) {
+  RayHitN rh;
+  alignas(64) int valid[N];
+  for (size_t i = 0; i < size_t(N); ++i) {
+    const bool active = i < count;
+    valid[i] = active ? -1 : 0;
+    const glm::vec3 d = active ? directions[i] : glm::vec3(0.0f, 0.0f, 1.0f);
+    rh.ray.org_x[i] = origin.x;
+    rh.ray.org_y[i] = origin.y;
+    rh.ray.org_z[i] = origin.z;
+    rh.ray.dir_x[i] = d.x;
+    rh.ray.dir_y[i] = d.y;
+    rh.ray.dir_z[i] = d.z;
+    rh.ray.tnear[i] = t_near;
+    rh.ray.tfar[i] = t_far;
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = mask;
+    rh.ray.id[i] = uint32_t(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring texels: packet traversal pays
+  intersect(valid, scene, &context, &rh);
+  for (size_t i = 0; i < count; ++i) {
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      hits[i].reset();
+    } else {
+      hits[i] = Hit{.instance = rh.hit.instID[0][i], .triangle = rh.hit.primID[i], .u = rh.hit.u[i],
+                    .v = rh.hit.v[i], .t = rh.ray.tfar[i]};
+    }
+  }
+}
 
 }  // namespace
 
@@ -43,6 +93,7 @@ TraceInstance make_trace_instance(const render::DrawItem& draw) {
 }
 
 TraceScene::TraceScene(const render::FrameData& frame, const TraceSceneOptions& options) : options_(options) {
+  packet_width_ = native_packet_width(device_.get());
   build(frame);
 }
 
@@ -166,6 +217,30 @@ std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec
   rtcIntersect1(top_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return Hit{.instance = rh.hit.instID[0], .triangle = rh.hit.primID, .u = rh.hit.u, .v = rh.hit.v, .t = rh.ray.tfar};
+}
+
+void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near,
+                                    float t_far, uint32_t mask, std::span<std::optional<Hit>> hits) const {
+  if (directions.size() > kCoherentRays || hits.size() < directions.size())
+    throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays, or fewer hits than rays");
+  const glm::vec3* d = directions.data();
+  std::optional<Hit>* out = hits.data();
+  size_t left = directions.size();
+  switch (packet_width_) {
+    case 16:
+      intersect_packet<16, RTCRayHit16>(top_, rtcIntersect16, origin, d, left, t_near, t_far, mask, out);
+      return;
+    case 8:
+      for (; left > 0; d += 8, out += 8, left -= std::min<size_t>(left, 8))
+        intersect_packet<8, RTCRayHit8>(top_, rtcIntersect8, origin, d, std::min<size_t>(left, 8), t_near, t_far, mask, out);
+      return;
+    case 4:
+      for (; left > 0; d += 4, out += 4, left -= std::min<size_t>(left, 4))
+        intersect_packet<4, RTCRayHit4>(top_, rtcIntersect4, origin, d, std::min<size_t>(left, 4), t_near, t_far, mask, out);
+      return;
+    default:
+      for (size_t i = 0; i < left; ++i) out[i] = intersect(origin, d[i], t_near, t_far, mask);
+  }
 }
 
 }  // namespace specula::raytrace

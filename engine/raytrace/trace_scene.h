@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <tuple>
 #include <vector>
 
@@ -51,6 +52,9 @@ uint32_t instance_mask(int probe);
 // The ray mask that hides the instances reading `probe` (-1: hides nothing).
 uint32_t ray_mask_without(int probe);
 
+// The most rays TraceScene::intersect_coherent takes at once: Embree's widest packet.
+inline constexpr size_t kCoherentRays = 16;
+
 struct UpdateCost {
   double milliseconds = 0;
   uint32_t moved_instances = 0;
@@ -74,6 +78,13 @@ class TraceScene {
   // mask shares a bit with `mask`; direction need not be unit.
   std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near, float t_far,
                                uint32_t mask = kMaskAll) const;
+  // The closest hits of up to kCoherentRays rays that share `origin` and point in nearby
+  // directions (a tile of a probe's texels), traced together as one Embree packet
+  // (rtcIntersect16, 8 or 4, the widest the CPU runs natively; one by one where none is):
+  // the rays then walk the BVH together and share its node loads. hits[i] answers directions[i];
+  // the same hits as intersect() gives one ray at a time.
+  void intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near, float t_far,
+                          uint32_t mask, std::span<std::optional<Hit>> hits) const;
 
   const TraceInstance& instance(uint32_t index) const { return instances_[index]; }
   size_t instance_count() const { return instances_.size(); }
@@ -88,6 +99,7 @@ class TraceScene {
   RTCScene bottom_level(const render::DrawItem& draw);
 
   EmbreeDevice device_;
+  int packet_width_ = 1;  // widest native Embree packet on this CPU (16, 8, 4), 1 for none
   TraceSceneOptions options_;
   RTCScene top_ = nullptr;
   std::map<PrimitiveKey, RTCScene> bottom_levels_;

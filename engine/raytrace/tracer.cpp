@@ -30,7 +30,7 @@ Tracer::Tracer(const TraceScene& scene, const TextureCache& textures, const Envi
     : scene_(scene),
       textures_(textures),
       environment_(environment),
-      lights_(lights),
+      lights_(std::make_shared<const std::vector<ShadingLight>>(shading_lights(lights))),
       projectors_(projectors),
       scene_ambient_(scene_ambient),
       settings_(settings) {}
@@ -42,29 +42,59 @@ Tracer Tracer::seen_by_probe(int probe) const {
   return out;
 }
 
-glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth) const {
-  return trace(ray, t_near, t_far, footprint, depth, [&] { return environment_(ray.direction); });
+glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
+                           TriangleCache* cache) const {
+  const std::optional<Hit> first = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
+  const auto escaped = [&] { return environment_(ray.direction); };
+  if (cache) return shade(ray, first_visible(ray, t_near, t_far, footprint, first, cache, nullptr), footprint, depth, cache, escaped);
+  TriangleSetup scratch;  // only here: zeroing one costs as much as a cached hit's geometry
+  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, nullptr, &scratch), footprint, depth, nullptr, escaped);
 }
 
-glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                           const glm::vec3& sky) const {
-  return trace(ray, t_near, t_far, footprint, 0, [&] { return sky; });
+glm::vec3 Tracer::radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                                 const std::optional<Hit>& first, TriangleCache& cache) const {
+  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, &cache, nullptr), footprint, 0, &cache,
+               [&] { return environment_(ray.direction); });
+}
+
+glm::vec3 Tracer::radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                                 const std::optional<Hit>& first, const glm::vec3& sky, TriangleCache& cache) const {
+  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, &cache, nullptr), footprint, 0, &cache,
+               [&] { return sky; });
 }
 
 std::optional<VisibleHit> Tracer::visible_hit(const Ray& ray, float t_near, float t_far,
                                               const RayFootprint& footprint) const {
+  TriangleSetup scratch;
+  const auto found = first_visible(ray, t_near, t_far, footprint,
+                                   scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_), nullptr, &scratch);
+  if (!found) return std::nullopt;
+  return found->visible;
+}
+
+std::optional<Tracer::Found> Tracer::first_visible(const Ray& ray, float t_near, float t_far,
+                                                   const RayFootprint& footprint, std::optional<Hit> hit,
+                                                   TriangleCache* cache, TriangleSetup* scratch) const {
   for (int skipped = 0; skipped < kMaxPassThrough; ++skipped) {
-    const auto hit = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
+    if (skipped > 0) hit = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
     if (!hit) return std::nullopt;
     const TraceInstance& instance = scene_.instance(hit->instance);
     const scene::Material& material = instance.draw.material;
     // Culling and hiding are decided before the texture is sampled: a skipped hit costs no texels.
     const bool hidden = hidden_probe_ >= 0 && instance.draw.probe == hidden_probe_;
     if (!hidden) {
-      VisibleHit out{*hit, surface_geometry(instance, *hit, ray)};
-      if (out.surface.front_face || material.double_sided) {
-        sample_material(out.surface, instance, textures_.of(hit->instance), *hit, footprint);
-        const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && out.surface.base_color.a < material.alpha_cutoff;
+      const TriangleSetup* triangle = nullptr;
+      if (cache) {
+        triangle = &cache->get(scene_, hit->instance, hit->triangle);
+      } else {
+        *scratch = triangle_setup(instance, hit->instance, hit->triangle);
+        triangle = scratch;
+      }
+      Found out{{*hit, surface_geometry(*triangle, *hit, ray)}, triangle};
+      SurfaceHit& surface = out.visible.surface;
+      if (surface.front_face || material.double_sided) {
+        sample_material(surface, *triangle, material, textures_.of(hit->instance), *hit, footprint);
+        const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && surface.base_color.a < material.alpha_cutoff;
         if (!cut_out) return out;
       }
     }
@@ -76,15 +106,14 @@ std::optional<VisibleHit> Tracer::visible_hit(const Ray& ray, float t_near, floa
 // `escaped()` is the environment along ray.direction: a ray that shows the sky shows it in this
 // very direction (skipping a face changes t_near only).
 template <typename Escaped>
-glm::vec3 Tracer::trace(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
-                        const Escaped& escaped) const {
-  const std::optional<VisibleHit> visible = visible_hit(ray, t_near, t_far, footprint);
-  if (!visible) return escaped();
-  const SurfaceHit& surface = visible->surface;
-  const TraceInstance& instance = scene_.instance(visible->hit.instance);
+glm::vec3 Tracer::shade(const Ray& ray, const std::optional<Found>& found, const RayFootprint& footprint, int depth,
+                        TriangleCache* cache, const Escaped& escaped) const {
+  if (!found) return escaped();
+  const SurfaceHit& surface = found->visible.surface;
+  const TraceInstance& instance = scene_.instance(found->visible.hit.instance);
   glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
                                     .base_color = glm::vec3(surface.base_color), .emissive = surface.emissive},
-                                   lights_, scene_ambient_);
+                                   *lights_, scene_ambient_);
   if (!projectors_.empty()) {
     glm::vec3 projected(0.0f);
     for (const render::ProjectorLight& p : projectors_)
@@ -95,12 +124,12 @@ glm::vec3 Tracer::trace(const Ray& ray, float t_near, float t_far, const RayFoot
   const Ray mirrored{.origin = offset_origin(surface.position, surface.front_face ? surface.geometric_normal
                                                                                   : -surface.geometric_normal),
                      .direction = glm::normalize(glm::reflect(ray.direction, surface.shading_normal))};
-  const glm::vec3 reflection =
-      depth >= settings_.max_depth
-          ? environment_(mirrored.direction)
-          : radiance(mirrored, 0.0f, std::numeric_limits<float>::infinity(),
-                     reflect_footprint(instance, visible->hit, surface, footprint), depth + 1);
-  return glm::mix(shaded, reflection, instance.draw.reflective->reflectivity);
+  const float reflectivity = instance.draw.reflective->reflectivity;
+  if (depth >= settings_.max_depth) return glm::mix(shaded, environment_(mirrored.direction), reflectivity);
+  // The bounce may evict found->triangle from the cache: everything read from it is taken first.
+  const RayFootprint reflected = reflect_footprint(*found->triangle, surface, footprint);
+  return glm::mix(shaded, radiance(mirrored, 0.0f, std::numeric_limits<float>::infinity(), reflected, depth + 1, cache),
+                  reflectivity);
 }
 
 }  // namespace specula::raytrace

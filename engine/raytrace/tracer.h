@@ -7,9 +7,12 @@
 // (glTF back-face culling) and alpha-mask texels below the cutoff. Blend is drawn as opaque.
 #include <glm/glm.hpp>
 
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "raytrace/environment_radiance.h"
+#include "raytrace/lambert.h"
 #include "raytrace/ray_footprint.h"
 #include "raytrace/surface_hit.h"
 #include "raytrace/texture_cache.h"
@@ -42,11 +45,19 @@ class Tracer {
 
   // Linear radiance arriving at ray.origin from ray.direction (unit); hits outside
   // [t_near, t_far] are ignored (beyond t_far the environment shows, as behind a far plane).
-  glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth = 0) const;
-  // The same, with the environment along ray.direction already known (a bake caches it per texel):
+  // `cache`, when given, keeps the triangles hit for the next call: callers tracing neighbouring
+  // rays on one thread pass one (surface_hit.h); the result is the same without it.
+  glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth = 0,
+                     TriangleCache* cache = nullptr) const;
+  // The same for a ray whose first intersection is already known: `first` is what
+  // scene().intersect(ray.origin, ray.direction, t_near, t_far, ray_mask()) gives (a bake traces
+  // its texels in packets, TraceScene::intersect_coherent).
+  glm::vec3 radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                           const std::optional<Hit>& first, TriangleCache& cache) const;
+  // ... and with the environment along ray.direction already known (a bake caches it per texel):
   // a ray that escapes, at once or past culled faces, returns `sky` instead of looking it up.
-  glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                     const glm::vec3& sky) const;
+  glm::vec3 radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                           const std::optional<Hit>& first, const glm::vec3& sky, TriangleCache& cache) const;
 
   // The first hit the rasterizer would draw (culled back faces and alpha cut-outs passed through);
   // nullopt when the ray escapes.
@@ -66,16 +77,25 @@ class Tracer {
   const TraceScene& scene_;
   const TextureCache& textures_;
   const EnvironmentRadiance& environment_;
-  std::span<const render::LightData> lights_;
+  std::shared_ptr<const std::vector<ShadingLight>> lights_;  // shared by the copies seen_by_probe makes
   std::span<const render::ProjectorLight> projectors_;  // textured lights (projector_math.h), exact per hit
   glm::vec3 scene_ambient_{0.0f};
   TraceSettings settings_;
   int hidden_probe_ = -1;          // seen_by_probe: draw items reading it are passed through
   uint32_t ray_mask_ = kMaskAll;   // ... and most of them never reported (trace_scene.h)
 
+  // A visible hit with the setup of its triangle (in the cache, or in the caller's scratch).
+  struct Found {
+    VisibleHit visible;
+    const TriangleSetup* triangle = nullptr;
+  };
+  // The first surface the rasterizer would draw, starting from the ray's first intersection `hit`;
+  // its triangle's setup comes from `cache`, or is made in `scratch` where there is no cache.
+  std::optional<Found> first_visible(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                                     std::optional<Hit> hit, TriangleCache* cache, TriangleSetup* scratch) const;
   template <typename Escaped>
-  glm::vec3 trace(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
-                  const Escaped& escaped) const;
+  glm::vec3 shade(const Ray& ray, const std::optional<Found>& found, const RayFootprint& footprint, int depth,
+                  TriangleCache* cache, const Escaped& escaped) const;
 };
 
 }  // namespace specula::raytrace

@@ -80,6 +80,9 @@ TEST(RaytraceCli, BenchTraceReportsRatesWhoseRatiosAreTheirQuotients) {
     EXPECT_GT(raw, 0.0);
     EXPECT_GT(bake, 0.0);
     EXPECT_DOUBLE_EQ(double(json[std::string("bake_over_raw_") + t]), bake / raw);
+    const double packet = json[std::string("raw_packet_mrays_") + t];
+    EXPECT_GT(packet, 0.0);
+    EXPECT_DOUBLE_EQ(double(json[std::string("bake_over_raw_packet_") + t]), bake / packet);
     // The room is closed but for its window: most of the probe's rays hit it.
     EXPECT_GT(double(json[std::string("hit_fraction_") + t]), 0.5);
     EXPECT_LE(double(json[std::string("hit_fraction_") + t]), 1.0);

@@ -31,12 +31,18 @@ size_t probe_index(const render::FrameData& frame, const std::string& name) {
   return size_t(it - frame.probes.begin());
 }
 
-float max_difference(const envmap::EnvMap& a, const envmap::EnvMap& b) {
-  float worst = 0.0f;
+// Texels of two maps whose radiance differs by more than `tolerance` in any channel, as indices
+// into BakeRays::centres.
+std::vector<size_t> differing_texels(const envmap::EnvMap& a, const envmap::EnvMap& b, float tolerance) {
+  std::vector<size_t> out;
   for (size_t l = 0; l < a.layers.size(); ++l)
-    for (size_t i = 0; i < a.layers[l].pixels.size(); ++i)
-      worst = std::max(worst, std::abs(a.layers[l].pixels[i] - b.layers[l].pixels[i]));
-  return worst;
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x) {
+        const glm::vec3 p = glm::make_vec3(a.layers[l].at(x, y)), q = glm::make_vec3(b.layers[l].at(x, y));
+        if (glm::any(glm::greaterThan(glm::abs(p - q), glm::vec3(tolerance))))
+          out.push_back((l * size_t(a.height()) + size_t(y)) * size_t(a.width()) + size_t(x));
+      }
+  return out;
 }
 
 // Fraction of texels whose radiance differs by more than 1% of the larger value.
@@ -69,7 +75,17 @@ TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
   ASSERT_EQ(at.probe, int(room));
   const envmap::EnvMap baked = bake_probe(with_sphere.tracer(), at, options);
   const envmap::EnvMap reference = bake_probe(no_sphere.tracer(), {.centre = at.centre, .near = at.near, .far = at.far}, options);
-  EXPECT_LT(max_difference(baked, reference), 1e-5f) << "the bake sees the room as if the sphere were not there";
+  // The bake sees the room as if the sphere were not there: the same texels, except where a ray
+  // meets two objects at once (a tie either scene may break its own way), and those are few.
+  const BakeRays rays(no_sphere.tracer(), options, BakeRays::Sky::OnEscape);
+  const auto same_room = [&](const envmap::EnvMap& bake, const char* what) {
+    const std::vector<size_t> differing = differing_texels(bake, reference, 1e-5f);
+    EXPECT_LE(differing.size(), rays.centres().size() / 200) << what;
+    for (size_t texel : differing)
+      EXPECT_TRUE(test::between_objects(no_sphere.scene(), at.centre, rays.centres()[texel], at.near, at.far))
+          << what << ": texel " << texel << " differs and its ray hits one object only";
+  };
+  same_room(baked, "the double-sided sphere, left out");
 
   // Without the rule every direction would hit the sphere's inside.
   const envmap::EnvMap inside = bake_probe(with_sphere.tracer(), {.centre = at.centre, .near = at.near, .far = at.far}, options);
@@ -78,7 +94,7 @@ TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
   // The scene as shipped (single-sided sphere, culled from inside): the same room.
   const render::FrameData shipped = load_frame(kCornell, {});
   const FrameTracer shipped_tracer(shipped);
-  EXPECT_LT(max_difference(bake_probe(shipped_tracer.tracer(), placement_of(shipped, room), options), reference), 1e-5f);
+  same_room(bake_probe(shipped_tracer.tracer(), placement_of(shipped, room), options), "the shipped sphere");
 }
 
 TEST(RaytraceBake, ProbesFromTheThirtySecondOnAreLeftOutWithoutARayMaskBitToo) {

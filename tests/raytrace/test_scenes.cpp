@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+
 #include "envmap/envmap.h"
 
 namespace specula::raytrace::test {
@@ -78,6 +80,17 @@ envmap::EnvMap gradient_envmap(int size) {
       p[2] = 0.5f + 0.5f * d.z;
     }
   return map;
+}
+
+bool between_objects(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far) {
+  const auto hit = scene.intersect(origin, d, t_near, t_far);
+  const glm::vec3 side = glm::normalize(glm::cross(d, std::abs(d.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  const glm::vec3 up = glm::cross(d, side);
+  for (const glm::vec3& turn : {side, -side, up, -up}) {
+    const auto near_hit = scene.intersect(origin, glm::normalize(d + 1e-3f * turn), t_near, t_far);
+    if (near_hit.has_value() != hit.has_value() || (hit && near_hit->instance != hit->instance)) return true;
+  }
+  return false;
 }
 
 }  // namespace specula::raytrace::test

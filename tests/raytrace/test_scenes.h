@@ -7,6 +7,7 @@
 
 #include "envmap/env_map.h"
 #include "render/frame_data.h"
+#include "raytrace/trace_scene.h"
 #include "render/procedural_mesh.h"
 
 namespace specula::raytrace::test {
@@ -30,5 +31,11 @@ envmap::EnvMap uniform_envmap(envmap::Mapping mapping, int size, const glm::vec3
 // An equirect map with smooth, direction-dependent radiance (r, g, b) = 0.5 + 0.5 * direction of the
 // texel centre, so lookups in different directions give different answers.
 envmap::EnvMap gradient_envmap(int size);
+
+// Whether the ray from `origin` along `d` passes where two objects meet (a box's edge on the
+// floor, a silhouette): rays turned 1 mrad off it, well inside a texel, do not all hit one instance.
+// Both surfaces there lie at the same distance, and which one Embree reports depends on the BVH's
+// order and the packet width: two traces that may disagree there both are right.
+bool between_objects(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far);
 
 }  // namespace specula::raytrace::test
