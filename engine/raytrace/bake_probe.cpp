@@ -106,15 +106,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
       for (int band = range.begin(); band < range.end(); ++band) {
         const TexelTile rows = bands.rows(band);
         const int layer = rows.layer;
-        // The footprint of texel (x, y): its centre ray and those of its right and lower
-        // neighbours (left and upper on the last column and row: only the length of the
-        // difference matters to the LOD).
-        const auto footprint_of = [&](int x, int y) {
-          const glm::vec3* centre = centres.data() + rows.index(0, y, w, h);
-          const glm::vec3 right = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : rays.direction(layer, (x - 0.5) / w, (y + 0.5) / h);
-          const glm::vec3 lower = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : rays.direction(layer, (x + 0.5) / w, (y - 0.5) / h);
-          return RayFootprint{.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
-        };
+        const auto footprint_of = [&](int x, int y) { return rays.footprint(origin, layer, x, y); };
         if (strata > 1) {
           for (int y = rows.y0; y < rows.y1; ++y) {
             float* out = map.layers[size_t(layer)].at(0, y);

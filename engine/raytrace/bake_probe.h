@@ -18,6 +18,7 @@
 
 #include "envmap/env_map.h"
 #include "raytrace/frame_tracer.h"
+#include "raytrace/ray_footprint.h"
 
 namespace specula::raytrace {
 
@@ -61,6 +62,10 @@ class BakeRays {
   const std::vector<glm::vec3>& sky() const { return sky_; }  // empty for S > 1 or Sky::OnEscape
   // World direction of map uv (u, v) in `layer` (what centres() holds at texel centres).
   glm::vec3 direction(int layer, double u, double v) const;
+  // The footprint of texel (x, y) of `layer` seen from `origin`: its centre ray and those of its
+  // right and lower neighbours' centres (left and upper on the last column and row: only the length
+  // of the difference matters to the LOD; half a texel past the edge for a map one texel wide).
+  RayFootprint footprint(const glm::vec3& origin, int layer, int x, int y) const;  // inline below: per texel
 
  private:
   envmap::Mapping mapping_;
@@ -72,6 +77,14 @@ class BakeRays {
   std::vector<glm::vec3> centres_;
   std::vector<glm::vec3> sky_;
 };
+
+inline RayFootprint BakeRays::footprint(const glm::vec3& origin, int layer, int x, int y) const {
+  const int w = width_, h = height_;
+  const glm::vec3* centre = centres_.data() + (size_t(layer) * size_t(h) + size_t(y)) * size_t(w);
+  const glm::vec3 right = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : direction(layer, (x - 0.5) / w, (y + 0.5) / h);
+  const glm::vec3 lower = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : direction(layer, (x + 0.5) / w, (y - 0.5) / h);
+  return {.base = {origin, centre[x]}, .dx = {origin, right}, .dy = {origin, lower}, .valid = true};
+}
 
 // Linear RGB radiance, 3 channels per layer.
 envmap::EnvMap bake_probe(const Tracer& tracer, const ProbePlacement& placement, const BakeOptions& options);

@@ -9,12 +9,14 @@ std::vector<render::ProjectorLight> projector_lights(const render::FrameData& fr
 }
 }  // namespace
 
-FrameTracer::FrameTracer(const render::FrameData& frame, const TraceSettings& settings)
-    : FrameTracer(frame, EnvironmentRadiance(frame.environment), settings) {}
+FrameTracer::FrameTracer(const render::FrameData& frame, const TraceSettings& settings,
+                         const TraceSceneOptions& scene_options)
+    : FrameTracer(frame, EnvironmentRadiance(frame.environment), settings, scene_options) {}
 
-FrameTracer::FrameTracer(const render::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings)
+FrameTracer::FrameTracer(const render::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings,
+                         const TraceSceneOptions& scene_options)
     : frame_(frame),
-      scene_(frame_),
+      scene_(frame_, scene_options),
       textures_(scene_),
       environment_(std::move(environment)),
       projectors_(projector_lights(frame_)),

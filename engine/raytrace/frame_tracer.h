@@ -16,9 +16,11 @@ namespace specula::raytrace {
 class FrameTracer {
  public:
   // Loads frame.environment's image (InputError when unreadable).
-  FrameTracer(const render::FrameData& frame, const TraceSettings& settings = {});
+  FrameTracer(const render::FrameData& frame, const TraceSettings& settings = {},
+              const TraceSceneOptions& scene_options = {});
   // With an environment already in memory (tests), ignoring frame.environment.
-  FrameTracer(const render::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings = {});
+  FrameTracer(const render::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings = {},
+              const TraceSceneOptions& scene_options = {});
 
   const Tracer& tracer() const { return tracer_; }
   const TraceScene& scene() const { return scene_; }

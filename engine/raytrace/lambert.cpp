@@ -13,6 +13,7 @@ ShadingLight shading_light(const render::LightData& data) {
           .position = data.position,
           .direction = data.direction,
           .range = light.range.value_or(0.0f),
+          .inverse_range = light.range.value_or(0.0f) > 0.0f ? 1.0f / *light.range : 0.0f,
           .cos_outer = std::cos(glm::radians(light.outer_cone_degrees)),
           .cos_inner = std::cos(glm::radians(light.inner_cone_degrees))};
 }
@@ -31,7 +32,7 @@ glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& positio
   const float inverse = 1.0f / distance;  // one division for both n.l and the inverse square
   const float n_dot_l = glm::dot(normal, to_light) * inverse;
   if (!(n_dot_l > 0.0f)) return glm::vec3(0.0f);
-  float falloff = render::range_window(distance, light.range) * (inverse * inverse);
+  float falloff = (light.range > 0.0f ? render::range_window_ratio(distance * light.inverse_range) : 1.0f) * (inverse * inverse);
   if (light.type == scene::LightType::Spot)
     falloff *= render::spot_factor(glm::dot(-to_light * inverse, light.direction), light.cos_outer, light.cos_inner);
   return light.radiant * (falloff * n_dot_l);

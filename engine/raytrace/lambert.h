@@ -32,6 +32,7 @@ struct ShadingLight {
   glm::vec3 position{0.0f};                // point, spot
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit, where the light travels (directional, spot)
   float range = 0.0f;                      // 0: unlimited
+  float inverse_range = 0.0f;              // 1 / range (0 for unlimited): a multiply per point, not a divide
   float cos_outer = 0.0f, cos_inner = 1.0f;
 };
 

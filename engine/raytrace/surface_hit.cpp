@@ -75,7 +75,9 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
 }
 
 const TriangleSetup& TriangleCache::get(const TraceScene& scene, uint32_t instance, uint32_t triangle) {
-  TriangleSetup& entry = entries_[(triangle ^ (instance * 0x9E3779B1u)) % kEntries];
+  // Fibonacci hashing: the top bits of the product, so that instance and triangle both spread.
+  const uint32_t hash = (triangle ^ (instance * 0x85EBCA6Bu)) * 0x9E3779B1u;
+  TriangleSetup& entry = entries_[hash >> (32 - kEntryBits)];
   if (entry.instance != instance || entry.triangle != triangle)
     entry = triangle_setup(scene.instance(instance), instance, triangle);
   return entry;
@@ -100,14 +102,6 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
   // COLOR_0 and the emissive texture are not part of the shading model (shaders/forward/lit.frag
   // reads neither); reading them here would break parity.
   s.emissive = m.emissive_factor;
-}
-
-SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
-                            const Ray& ray, const RayFootprint& footprint) {
-  const TriangleSetup t = triangle_setup(instance, hit.instance, hit.triangle);
-  SurfaceHit s = surface_geometry(t, hit, ray);
-  sample_material(s, t, instance.draw.material, textures, hit, footprint);
-  return s;
 }
 
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {

@@ -35,14 +35,15 @@ struct TriangleSetup {
 
 TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle);
 
-// The last few TriangleSetups, direct-mapped on the triangle index. One per thread (not shared):
-// a bake keeps one per task. Valid for one TraceScene while its instances do not move.
+// The last few TriangleSetups, direct-mapped on a hash of (instance, triangle). One per thread (not
+// shared): a bake keeps one per task. Valid for one TraceScene while its instances do not move.
 class TriangleCache {
  public:
   const TriangleSetup& get(const TraceScene& scene, uint32_t instance, uint32_t triangle);
 
  private:
-  static constexpr size_t kEntries = 8;
+  static constexpr int kEntryBits = 3;
+  static constexpr size_t kEntries = size_t(1) << kEntryBits;
   std::array<TriangleSetup, kEntries> entries_{};
 };
 
@@ -61,9 +62,6 @@ SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const
 // Then the material: base colour with its texture at the footprint's LOD, emissive.
 void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,
                      const InstanceTextures& textures, const Hit& hit, const RayFootprint& footprint);
-// Both steps.
-SurfaceHit evaluate_surface(const TraceInstance& instance, const InstanceTextures& textures, const Hit& hit,
-                            const Ray& ray, const RayFootprint& footprint);
 
 // The footprint of the mirror-reflected ray: each footprint ray reflected about the interpolated
 // normal at its own point on the hit triangle's plane. Invalid in, or any ray parallel, gives invalid.

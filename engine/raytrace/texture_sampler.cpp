@@ -94,9 +94,11 @@ LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sam
 
 float texture_lod(const LinearTexture& texture, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
   const glm::vec2 size(float(texture.levels[0].width), float(texture.levels[0].height));
-  const float rho = std::max(glm::length(duv_dx * size), glm::length(duv_dy * size));
-  if (!(rho > 0.0f)) return -std::numeric_limits<float>::infinity();
-  return std::log2(rho);
+  // log2(max(|a|, |b|)) as 0.5 log2(max(|a|^2, |b|^2)): the same lambda without two square roots.
+  const glm::vec2 a = duv_dx * size, b = duv_dy * size;
+  const float rho2 = std::max(glm::dot(a, a), glm::dot(b, b));
+  if (!(rho2 > 0.0f)) return -std::numeric_limits<float>::infinity();
+  return 0.5f * std::log2(rho2);
 }
 
 glm::vec4 sample_texture(const LinearTexture& texture, const glm::vec2& uv, float lod) {

@@ -26,8 +26,8 @@ void set_transform(RTCGeometry instance, const glm::mat4& world) {
 
 constexpr int kMaskedProbes = 31;  // bits 1..31; bit 0 is everything else
 
-// The widest packet Embree traces natively here. Wider calls than that are split by Embree itself,
-// so asking for more buys nothing.
+// The widest packet Embree traces natively here (16, 8 or 4; 1: no packets, e.g. an Embree built
+// without them). Wider calls than that are split by Embree itself, so asking for more buys nothing.
 int native_packet_width(RTCDevice device) {
   if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
   if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
@@ -35,41 +35,48 @@ int native_packet_width(RTCDevice device) {
   return 1;
 }
 
-// One packet of N rays (RTCRayHitN, rtcIntersectN) from `origin` along directions[0, count).
+// Embree's hit record (single ray or lane i of a packet) as a Hit.
+Hit to_hit(unsigned instance, unsigned triangle, float u, float v, float t) {
+  return Hit{.instance = instance, .triangle = triangle, .u = u, .v = v, .t = t};
+}
+
+// Rays from `origin` along directions[0, count) in packets of N (RTCRayHitN, rtcIntersectN), the
+// last one partial (its idle lanes masked off by `valid`).
 template <int N, typename RayHitN, typename IntersectN>
-void intersect_packet(RTCScene scene, IntersectN intersect, const glm::vec3& origin, const glm::vec3* directions,
-                      size_t count, float t_near, float t_far, uint32_t mask, std::optional<Hit>* hits) {
-  RayHitN rh;
-  alignas(64) int valid[N];
-  for (size_t i = 0; i < size_t(N); ++i) {
-    const bool active = i < count;
-    valid[i] = active ? -1 : 0;
-    const glm::vec3 d = active ? directions[i] : glm::vec3(0.0f, 0.0f, 1.0f);
-    rh.ray.org_x[i] = origin.x;
-    rh.ray.org_y[i] = origin.y;
-    rh.ray.org_z[i] = origin.z;
-    rh.ray.dir_x[i] = d.x;
-    rh.ray.dir_y[i] = d.y;
-    rh.ray.dir_z[i] = d.z;
-    rh.ray.tnear[i] = t_near;
-    rh.ray.tfar[i] = t_far;
-    rh.ray.time[i] = 0.0f;
-    rh.ray.mask[i] = mask;
-    rh.ray.id[i] = uint32_t(i);
-    rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring texels: packet traversal pays
-  intersect(valid, scene, &context, &rh);
-  for (size_t i = 0; i < count; ++i) {
-    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
-      hits[i].reset();
-    } else {
-      hits[i] = Hit{.instance = rh.hit.instID[0][i], .triangle = rh.hit.primID[i], .u = rh.hit.u[i],
-                    .v = rh.hit.v[i], .t = rh.ray.tfar[i]};
+void intersect_packets(RTCScene scene, IntersectN intersect, const glm::vec3& origin, const glm::vec3* directions,
+                       size_t count, float t_near, float t_far, uint32_t mask, std::optional<Hit>* hits) {
+  for (size_t first = 0; first < count; first += size_t(N)) {
+    const size_t lanes = std::min(count - first, size_t(N));
+    RayHitN rh;
+    alignas(64) int valid[N];
+    for (size_t i = 0; i < size_t(N); ++i) {
+      const bool active = i < lanes;
+      valid[i] = active ? -1 : 0;
+      const glm::vec3 d = active ? directions[first + i] : glm::vec3(0.0f, 0.0f, 1.0f);
+      rh.ray.org_x[i] = origin.x;
+      rh.ray.org_y[i] = origin.y;
+      rh.ray.org_z[i] = origin.z;
+      rh.ray.dir_x[i] = d.x;
+      rh.ray.dir_y[i] = d.y;
+      rh.ray.dir_z[i] = d.z;
+      rh.ray.tnear[i] = t_near;
+      rh.ray.tfar[i] = t_far;
+      rh.ray.time[i] = 0.0f;
+      rh.ray.mask[i] = mask;
+      rh.ray.id[i] = uint32_t(i);
+      rh.ray.flags[i] = 0;
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring texels: packet traversal pays
+    intersect(valid, scene, &context, &rh);
+    for (size_t i = 0; i < lanes; ++i) {
+      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+        hits[first + i].reset();
+      else
+        hits[first + i] = to_hit(rh.hit.instID[0][i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]);
     }
   }
 }
@@ -93,7 +100,8 @@ TraceInstance make_trace_instance(const render::DrawItem& draw) {
 }
 
 TraceScene::TraceScene(const render::FrameData& frame, const TraceSceneOptions& options) : options_(options) {
-  packet_width_ = native_packet_width(device_.get());
+  const int widest = std::min(native_packet_width(device_.get()), options.max_packet_width);
+  packet_width_ = widest >= 16 ? 16 : widest >= 8 ? 8 : widest >= 4 ? 4 : 1;
   build(frame);
 }
 
@@ -216,7 +224,7 @@ std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(top_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  return Hit{.instance = rh.hit.instID[0], .triangle = rh.hit.primID, .u = rh.hit.u, .v = rh.hit.v, .t = rh.ray.tfar};
+  return to_hit(rh.hit.instID[0], rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar);
 }
 
 void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near,
@@ -225,21 +233,16 @@ void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm
     throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays, or fewer hits than rays");
   const glm::vec3* d = directions.data();
   std::optional<Hit>* out = hits.data();
-  size_t left = directions.size();
+  const size_t n = directions.size();
   switch (packet_width_) {
     case 16:
-      intersect_packet<16, RTCRayHit16>(top_, rtcIntersect16, origin, d, left, t_near, t_far, mask, out);
-      return;
+      return intersect_packets<16, RTCRayHit16>(top_, rtcIntersect16, origin, d, n, t_near, t_far, mask, out);
     case 8:
-      for (; left > 0; d += 8, out += 8, left -= std::min<size_t>(left, 8))
-        intersect_packet<8, RTCRayHit8>(top_, rtcIntersect8, origin, d, std::min<size_t>(left, 8), t_near, t_far, mask, out);
-      return;
+      return intersect_packets<8, RTCRayHit8>(top_, rtcIntersect8, origin, d, n, t_near, t_far, mask, out);
     case 4:
-      for (; left > 0; d += 4, out += 4, left -= std::min<size_t>(left, 4))
-        intersect_packet<4, RTCRayHit4>(top_, rtcIntersect4, origin, d, std::min<size_t>(left, 4), t_near, t_far, mask, out);
-      return;
+      return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, origin, d, n, t_near, t_far, mask, out);
     default:
-      for (size_t i = 0; i < left; ++i) out[i] = intersect(origin, d[i], t_near, t_far, mask);
+      for (size_t i = 0; i < n; ++i) out[i] = intersect(origin, d[i], t_near, t_far, mask);
   }
 }
 

@@ -26,6 +26,9 @@ struct TraceSceneOptions {
   // Top-level BVH for scenes whose objects move every frame: RTC_SCENE_FLAG_DYNAMIC with
   // RTC_BUILD_QUALITY_LOW commits faster and traces a little slower.
   bool dynamic = false;
+  // The widest packet intersect_coherent may use (16, 8, 4; 1: one ray at a time), below what the
+  // CPU runs natively. Tests force each width; everything else leaves the default.
+  int max_packet_width = 16;
 };
 
 // A DrawItem as the tracer shades it, with the matrices derived once.
@@ -81,8 +84,9 @@ class TraceScene {
   // The closest hits of up to kCoherentRays rays that share `origin` and point in nearby
   // directions (a tile of a probe's texels), traced together as one Embree packet
   // (rtcIntersect16, 8 or 4, the widest the CPU runs natively; one by one where none is):
-  // the rays then walk the BVH together and share its node loads. hits[i] answers directions[i];
-  // the same hits as intersect() gives one ray at a time.
+  // the rays then walk the BVH together and share its node loads. hits[i] answers directions[i]:
+  // the hit intersect() gives that ray alone, to float rounding, except where a ray meets two
+  // surfaces at one distance (a box's edge on the floor), a tie a packet may break the other way.
   void intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near, float t_far,
                           uint32_t mask, std::span<std::optional<Hit>> hits) const;
 
@@ -99,7 +103,7 @@ class TraceScene {
   RTCScene bottom_level(const render::DrawItem& draw);
 
   EmbreeDevice device_;
-  int packet_width_ = 1;  // widest native Embree packet on this CPU (16, 8, 4), 1 for none
+  int packet_width_ = 1;  // the packet intersect_coherent uses: native width, at most max_packet_width
   TraceSceneOptions options_;
   RTCScene top_ = nullptr;
   std::map<PrimitiveKey, RTCScene> bottom_levels_;

@@ -42,42 +42,52 @@ Tracer Tracer::seen_by_probe(int probe) const {
   return out;
 }
 
+// Always inlined: it is a per-texel wrapper, and a call layer here cost the bake 2-4%.
+template <typename Escaped>
+[[gnu::always_inline]] inline glm::vec3 Tracer::trace_from(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                             const std::optional<Hit>& first, int depth, TriangleCache* cache, const Escaped& escaped) const {
+  VisibleHit visible;
+  if (cache) {
+    const TriangleSetup* triangle = first_visible(ray, t_near, t_far, footprint, first, cache, nullptr, visible);
+    return shade(ray, visible, triangle, footprint, depth, cache, escaped);
+  }
+  TriangleSetup scratch;  // only here: zeroing one costs as much as a cached hit's geometry
+  const TriangleSetup* triangle = first_visible(ray, t_near, t_far, footprint, first, nullptr, &scratch, visible);
+  return shade(ray, visible, triangle, footprint, depth, nullptr, escaped);
+}
+
 glm::vec3 Tracer::radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth,
                            TriangleCache* cache) const {
-  const std::optional<Hit> first = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
-  const auto escaped = [&] { return environment_(ray.direction); };
-  if (cache) return shade(ray, first_visible(ray, t_near, t_far, footprint, first, cache, nullptr), footprint, depth, cache, escaped);
-  TriangleSetup scratch;  // only here: zeroing one costs as much as a cached hit's geometry
-  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, nullptr, &scratch), footprint, depth, nullptr, escaped);
+  return trace_from(ray, t_near, t_far, footprint, scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_),
+                    depth, cache, [&] { return environment_(ray.direction); });
 }
 
 glm::vec3 Tracer::radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
                                  const std::optional<Hit>& first, TriangleCache& cache) const {
-  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, &cache, nullptr), footprint, 0, &cache,
-               [&] { return environment_(ray.direction); });
+  return trace_from(ray, t_near, t_far, footprint, first, 0, &cache, [&] { return environment_(ray.direction); });
 }
 
 glm::vec3 Tracer::radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
                                  const std::optional<Hit>& first, const glm::vec3& sky, TriangleCache& cache) const {
-  return shade(ray, first_visible(ray, t_near, t_far, footprint, first, &cache, nullptr), footprint, 0, &cache,
-               [&] { return sky; });
+  return trace_from(ray, t_near, t_far, footprint, first, 0, &cache, [&] { return sky; });
 }
 
 std::optional<VisibleHit> Tracer::visible_hit(const Ray& ray, float t_near, float t_far,
                                               const RayFootprint& footprint) const {
   TriangleSetup scratch;
-  const auto found = first_visible(ray, t_near, t_far, footprint,
-                                   scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_), nullptr, &scratch);
-  if (!found) return std::nullopt;
-  return found->visible;
+  VisibleHit visible;
+  if (!first_visible(ray, t_near, t_far, footprint, scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_),
+                     nullptr, &scratch, visible))
+    return std::nullopt;
+  return visible;
 }
 
-std::optional<Tracer::Found> Tracer::first_visible(const Ray& ray, float t_near, float t_far,
-                                                   const RayFootprint& footprint, std::optional<Hit> hit,
-                                                   TriangleCache* cache, TriangleSetup* scratch) const {
+const TriangleSetup* Tracer::first_visible(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                                           std::optional<Hit> hit, TriangleCache* cache, TriangleSetup* scratch,
+                                           VisibleHit& out) const {
   for (int skipped = 0; skipped < kMaxPassThrough; ++skipped) {
     if (skipped > 0) hit = scene_.intersect(ray.origin, ray.direction, t_near, t_far, ray_mask_);
-    if (!hit) return std::nullopt;
+    if (!hit) return nullptr;
     const TraceInstance& instance = scene_.instance(hit->instance);
     const scene::Material& material = instance.draw.material;
     // Culling and hiding are decided before the texture is sampled: a skipped hit costs no texels.
@@ -90,27 +100,28 @@ std::optional<Tracer::Found> Tracer::first_visible(const Ray& ray, float t_near,
         *scratch = triangle_setup(instance, hit->instance, hit->triangle);
         triangle = scratch;
       }
-      Found out{{*hit, surface_geometry(*triangle, *hit, ray)}, triangle};
-      SurfaceHit& surface = out.visible.surface;
+      out.hit = *hit;
+      out.surface = surface_geometry(*triangle, *hit, ray);
+      SurfaceHit& surface = out.surface;
       if (surface.front_face || material.double_sided) {
         sample_material(surface, *triangle, material, textures_.of(hit->instance), *hit, footprint);
         const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && surface.base_color.a < material.alpha_cutoff;
-        if (!cut_out) return out;
+        if (!cut_out) return triangle;
       }
     }
     t_near = past(hit->t);
   }
-  return std::nullopt;
+  return nullptr;
 }
 
 // `escaped()` is the environment along ray.direction: a ray that shows the sky shows it in this
 // very direction (skipping a face changes t_near only).
 template <typename Escaped>
-glm::vec3 Tracer::shade(const Ray& ray, const std::optional<Found>& found, const RayFootprint& footprint, int depth,
-                        TriangleCache* cache, const Escaped& escaped) const {
-  if (!found) return escaped();
-  const SurfaceHit& surface = found->visible.surface;
-  const TraceInstance& instance = scene_.instance(found->visible.hit.instance);
+glm::vec3 Tracer::shade(const Ray& ray, const VisibleHit& visible, const TriangleSetup* triangle,
+                        const RayFootprint& footprint, int depth, TriangleCache* cache, const Escaped& escaped) const {
+  if (!triangle) return escaped();
+  const SurfaceHit& surface = visible.surface;
+  const TraceInstance& instance = scene_.instance(visible.hit.instance);
   glm::vec3 shaded = shade_lambert({.position = surface.position, .normal = surface.shading_normal,
                                     .base_color = glm::vec3(surface.base_color), .emissive = surface.emissive},
                                    *lights_, scene_ambient_);
@@ -126,8 +137,8 @@ glm::vec3 Tracer::shade(const Ray& ray, const std::optional<Found>& found, const
                      .direction = glm::normalize(glm::reflect(ray.direction, surface.shading_normal))};
   const float reflectivity = instance.draw.reflective->reflectivity;
   if (depth >= settings_.max_depth) return glm::mix(shaded, environment_(mirrored.direction), reflectivity);
-  // The bounce may evict found->triangle from the cache: everything read from it is taken first.
-  const RayFootprint reflected = reflect_footprint(*found->triangle, surface, footprint);
+  // The bounce may evict `triangle` from the cache: everything read from it is taken first.
+  const RayFootprint reflected = reflect_footprint(*triangle, surface, footprint);
   return glm::mix(shaded, radiance(mirrored, 0.0f, std::numeric_limits<float>::infinity(), reflected, depth + 1, cache),
                   reflectivity);
 }

@@ -84,18 +84,21 @@ class Tracer {
   int hidden_probe_ = -1;          // seen_by_probe: draw items reading it are passed through
   uint32_t ray_mask_ = kMaskAll;   // ... and most of them never reported (trace_scene.h)
 
-  // A visible hit with the setup of its triangle (in the cache, or in the caller's scratch).
-  struct Found {
-    VisibleHit visible;
-    const TriangleSetup* triangle = nullptr;
-  };
-  // The first surface the rasterizer would draw, starting from the ray's first intersection `hit`;
-  // its triangle's setup comes from `cache`, or is made in `scratch` where there is no cache.
-  std::optional<Found> first_visible(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                                     std::optional<Hit> hit, TriangleCache* cache, TriangleSetup* scratch) const;
+  // The first surface the rasterizer would draw, starting from the ray's first intersection `hit`,
+  // written to `out`; returns its triangle's setup (from `cache`, or made in `scratch` where there
+  // is no cache), or nullptr when the ray escapes. `out` is the caller's so that nothing is copied
+  // per ray (an empty std::optional of it returned instead was zeroed whole every time).
+  const TriangleSetup* first_visible(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                                     std::optional<Hit> hit, TriangleCache* cache, TriangleSetup* scratch,
+                                     VisibleHit& out) const;
+  // Shades the first visible surface from the ray's first intersection `first`, or `escaped()`.
   template <typename Escaped>
-  glm::vec3 shade(const Ray& ray, const std::optional<Found>& found, const RayFootprint& footprint, int depth,
-                  TriangleCache* cache, const Escaped& escaped) const;
+  glm::vec3 trace_from(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
+                       const std::optional<Hit>& first, int depth, TriangleCache* cache, const Escaped& escaped) const;
+  // Shades `visible` on `triangle`, or returns escaped() when triangle is nullptr.
+  template <typename Escaped>
+  glm::vec3 shade(const Ray& ray, const VisibleHit& visible, const TriangleSetup* triangle, const RayFootprint& footprint,
+                  int depth, TriangleCache* cache, const Escaped& escaped) const;
 };
 
 }  // namespace specula::raytrace

@@ -18,11 +18,15 @@ namespace specula::render {
 
 inline constexpr float kAmbient = 0.08f;
 
-inline float range_window(float distance, float range) {
-  if (range <= 0.0f) return 1.0f;
-  const float r = distance / range;
+// The window at r = distance / range.
+inline float range_window_ratio(float r) {
   const float w = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
   return w * w;
+}
+
+inline float range_window(float distance, float range) {
+  if (range <= 0.0f) return 1.0f;
+  return range_window_ratio(distance / range);
 }
 
 inline float spot_factor(float cos_angle, float cos_outer, float cos_inner) {

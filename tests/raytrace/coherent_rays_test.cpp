@@ -36,41 +36,45 @@ Probe first_probe(const std::filesystem::path& scene) {
   return p;
 }
 
+// Every packet width the CPU may run (a machine without AVX-512 uses 8, one without AVX 4).
+constexpr int kPacketWidths[] = {16, 8, 4, 1};
+
 TEST(RaytraceCoherentRays, PacketsFindTheHitsOfSingleRays) {
-  for (const auto& scene : {kCornell, kGallery}) {
-    const Probe probe = first_probe(scene);
-    const FrameTracer tracer(probe.frame);
-    const uint32_t mask = tracer.tracer().seen_by_probe(probe.at.probe).ray_mask();
-    const BakeRays rays(tracer.tracer(), {.mapping = envmap::Mapping::Cube, .size = 32}, BakeRays::Sky::OnEscape);
-    const std::vector<glm::vec3>& d = rays.centres();
-    size_t hits = 0, ties = 0;
-    // Packets of every length from 1 to kCoherentRays, in turn, over all texels in order.
-    for (size_t start = 0, length = 1; start < d.size(); start += length, length = length % kCoherentRays + 1) {
-      const size_t n = std::min(length, d.size() - start);
-      std::optional<Hit> packet[kCoherentRays];
-      tracer.scene().intersect_coherent(probe.at.centre, std::span(d.data() + start, n), probe.at.near, probe.at.far, mask,
-                                        std::span(packet, n));
-      for (size_t i = 0; i < n; ++i) {
-        const std::optional<Hit> single = tracer.scene().intersect(probe.at.centre, d[start + i], probe.at.near, probe.at.far, mask);
-        ASSERT_EQ(packet[i].has_value(), single.has_value()) << scene << " ray " << start + i;
-        if (!single) continue;
-        ++hits;
-        EXPECT_NEAR(packet[i]->t, single->t, 1e-5f * single->t) << scene << " ray " << start + i;
-        if (packet[i]->instance != single->instance || packet[i]->triangle != single->triangle) {
-          // The same distance on another triangle: only where two surfaces meet.
-          EXPECT_TRUE(test::between_objects(tracer.scene(), probe.at.centre, d[start + i], probe.at.near, probe.at.far) ||
-                      packet[i]->instance == single->instance)
-              << scene << " ray " << start + i;
-          ++ties;
-          continue;
+  for (const auto& scene : {kCornell, kGallery})
+    for (int width : kPacketWidths) {
+      const Probe probe = first_probe(scene);
+      const FrameTracer tracer(probe.frame, {}, {.max_packet_width = width});
+      const Tracer seen = tracer.tracer().seen_by_probe(probe.at.probe);
+      const uint32_t mask = seen.ray_mask();
+      const BakeRays rays(tracer.tracer(), {.mapping = envmap::Mapping::Cube, .size = 32}, BakeRays::Sky::OnEscape);
+      const std::vector<glm::vec3>& d = rays.centres();
+      size_t hits = 0, ties = 0;
+      // Packets of every length from 1 to kCoherentRays, in turn, over all texels in order.
+      for (size_t start = 0, length = 1; start < d.size(); start += length, length = length % kCoherentRays + 1) {
+        const size_t n = std::min(length, d.size() - start);
+        std::optional<Hit> packet[kCoherentRays];
+        tracer.scene().intersect_coherent(probe.at.centre, std::span(d.data() + start, n), probe.at.near, probe.at.far,
+                                          mask, std::span(packet, n));
+        for (size_t i = 0; i < n; ++i) {
+          const std::optional<Hit> single = tracer.scene().intersect(probe.at.centre, d[start + i], probe.at.near, probe.at.far, mask);
+          ASSERT_EQ(packet[i].has_value(), single.has_value()) << scene << " width " << width << " ray " << start + i;
+          if (!single) continue;
+          ++hits;
+          EXPECT_NEAR(packet[i]->t, single->t, 1e-5f * single->t) << scene << " width " << width << " ray " << start + i;
+          if (packet[i]->instance != single->instance) {
+            // The same distance on another object: only where two objects meet.
+            EXPECT_TRUE(test::between_objects(seen, probe.at.centre, d[start + i], probe.at.near, probe.at.far))
+                << scene << " width " << width << " ray " << start + i;
+            ++ties;
+          } else if (packet[i]->triangle == single->triangle) {
+            EXPECT_NEAR(packet[i]->u, single->u, 1e-4f);
+            EXPECT_NEAR(packet[i]->v, single->v, 1e-4f);
+          }
         }
-        EXPECT_NEAR(packet[i]->u, single->u, 1e-4f);
-        EXPECT_NEAR(packet[i]->v, single->v, 1e-4f);
       }
+      EXPECT_GT(hits, d.size() / 50) << scene << ": the rays must hit something to compare";
+      EXPECT_LE(ties, d.size() / 200) << scene << " width " << width;
     }
-    EXPECT_GT(hits, d.size() / 50) << scene << ": the rays must hit something to compare";
-    EXPECT_LE(ties, d.size() / 200) << scene;
-  }
 }
 
 TEST(RaytraceCoherentRays, MoreRaysThanAPacketAreRefused) {
@@ -90,40 +94,51 @@ envmap::EnvMap bake_one_ray_at_a_time(const Tracer& full, const ProbePlacement& 
   for (int l = 0; l < rays.layers(); ++l)
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const auto centre = [&](int cx, int cy) { return rays.centres()[(size_t(l) * size_t(h) + size_t(cy)) * size_t(w) + size_t(cx)]; };
-        const RayFootprint footprint{.base = {at.centre, centre(x, y)},
-                                     .dx = {at.centre, centre(x + 1 < w ? x + 1 : x - 1, y)},
-                                     .dy = {at.centre, centre(x, y + 1 < h ? y + 1 : y - 1)},
-                                     .valid = true};
+        const RayFootprint footprint = rays.footprint(at.centre, l, x, y);
         const glm::vec3 c = tracer.radiance(footprint.base, at.near, at.far, footprint);
         std::copy_n(glm::value_ptr(c), 3, map.layers[size_t(l)].at(x, y));
       }
   return map;
 }
 
+// Texels of `fast` that differ from `slow` by more than float rounding; each must be a ray that
+// meets two objects (a tie), and they must be few.
+void expect_same_but_ties(const envmap::EnvMap& fast, const envmap::EnvMap& slow, const Tracer& seen,
+                          const BakeRays& rays, const ProbePlacement& at, const std::string& what) {
+  size_t differing = 0, texel = 0;
+  for (size_t l = 0; l < fast.layers.size(); ++l)
+    for (int y = 0; y < fast.height(); ++y)
+      for (int x = 0; x < fast.width(); ++x, ++texel) {
+        const glm::vec3 a = glm::make_vec3(fast.layers[l].at(x, y)), b = glm::make_vec3(slow.layers[l].at(x, y));
+        if (glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(1e-4f) * (1.0f + glm::abs(b))))) continue;
+        ++differing;
+        EXPECT_TRUE(test::between_objects(seen, at.centre, rays.centres()[texel], at.near, at.far))
+            << what << " texel " << x << "," << y << " layer " << l << ": " << a.x << " against " << b.x;
+      }
+  EXPECT_LE(differing, texel / 200) << what;
+}
+
 TEST(RaytraceCoherentRays, TheBakeEqualsTracingEachTexelAlone) {
   for (const auto& scene : {kCornell, kGallery})
-    for (const auto mapping : {envmap::Mapping::Cube, envmap::Mapping::Octahedral, envmap::Mapping::Equirect}) {
-      const Probe probe = first_probe(scene);
-      const FrameTracer tracer(probe.frame);
-      // 30 is not a multiple of the 4 x 4 tile: the last tiles of a row and of a layer are partial.
-      const BakeOptions options{.mapping = mapping, .size = 30};
-      const envmap::EnvMap fast = bake_probe(tracer.tracer(), probe.at, options);
-      const envmap::EnvMap slow = bake_one_ray_at_a_time(tracer.tracer(), probe.at, options);
-      const BakeRays rays(tracer.tracer(), options, BakeRays::Sky::OnEscape);
-      size_t differing = 0, texels = 0;
-      for (size_t l = 0; l < fast.layers.size(); ++l)
-        for (int y = 0; y < fast.height(); ++y)
-          for (int x = 0; x < fast.width(); ++x, ++texels) {
-            const glm::vec3 a = glm::make_vec3(fast.layers[l].at(x, y)), b = glm::make_vec3(slow.layers[l].at(x, y));
-            if (glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(1e-4f) * (1.0f + glm::abs(b))))) continue;
-            ++differing;
-            EXPECT_TRUE(test::between_objects(tracer.scene(), probe.at.centre, rays.centres()[texels], probe.at.near, probe.at.far))
-                << scene << " mapping " << int(mapping) << " texel " << x << "," << y << " layer " << l << ": " << a.x
-                << " against " << b.x;
-          }
-      EXPECT_LE(differing, texels / 200) << scene << " mapping " << int(mapping);
-    }
+    for (int width : {16, 4})
+      for (const auto mapping : {envmap::Mapping::Cube, envmap::Mapping::Octahedral, envmap::Mapping::Equirect}) {
+        const Probe probe = first_probe(scene);
+        const FrameTracer tracer(probe.frame, {}, {.max_packet_width = width});
+        const Tracer seen = tracer.tracer().seen_by_probe(probe.at.probe);
+        // 30 is not a multiple of the 4 x 4 tile: the last tiles of a row and of a layer are partial.
+        const BakeOptions options{.mapping = mapping, .size = 30};
+        const envmap::EnvMap slow = bake_one_ray_at_a_time(tracer.tracer(), probe.at, options);
+        const BakeRays rays(tracer.tracer(), options, BakeRays::Sky::OnEscape);
+        const std::string what = scene.filename().string() + " width " + std::to_string(width) + " mapping " +
+                                 std::to_string(int(mapping));
+        // As `specula bake` bakes (the sky looked up where a ray escapes) and as a probe rebaked
+        // every frame does (the sky along every texel cached in its BakeRays).
+        expect_same_but_ties(bake_probe(tracer.tracer(), probe.at, options), slow, seen, rays, probe.at, what);
+        const BakeRays cached(tracer.tracer(), options, BakeRays::Sky::Cached);
+        ASSERT_FALSE(cached.sky().empty());
+        expect_same_but_ties(bake_probe(tracer.tracer(), probe.at, options, cached), slow, seen, rays, probe.at,
+                             what + " sky cached");
+      }
 }
 
 }  // namespace

@@ -53,9 +53,12 @@ TEST(RaytraceDeterminism, TraceGivesTheSameBytesOnOneAndTwoThreads) {
 TEST(RaytraceDeterminism, BakeGivesTheSameBytesOnOneAndTwoThreads) {
   const FrameTracer tracer(busy_frame(), EnvironmentRadiance(test::gradient_envmap(32), 1.0f));
   const ProbePlacement at{.centre = {0.5f, 0.5f, 1.5f}};
-  const envmap::EnvMap one = bake_probe(tracer.tracer(), at, {.mapping = envmap::Mapping::Cube, .size = 12, .spp = 2, .threads = 1});
-  const envmap::EnvMap two = bake_probe(tracer.tracer(), at, {.mapping = envmap::Mapping::Cube, .size = 12, .spp = 2, .threads = 2});
-  for (size_t l = 0; l < one.layers.size(); ++l) EXPECT_TRUE(same_pixels(one.layers[l], two.layers[l])) << "layer " << l;
+  // spp 1 traces 4 x 4 tiles as packets (14 leaves partial tiles), spp 2 one ray at a time.
+  for (uint32_t spp : {1u, 2u}) {
+    const envmap::EnvMap one = bake_probe(tracer.tracer(), at, {.mapping = envmap::Mapping::Cube, .size = 14, .spp = spp, .threads = 1});
+    const envmap::EnvMap two = bake_probe(tracer.tracer(), at, {.mapping = envmap::Mapping::Cube, .size = 14, .spp = spp, .threads = 2});
+    for (size_t l = 0; l < one.layers.size(); ++l) EXPECT_TRUE(same_pixels(one.layers[l], two.layers[l])) << "spp " << spp << " layer " << l;
+  }
 }
 
 TEST(RaytraceDeterminism, EveryProbeIsInExactlyOneShard) {
@@ -75,17 +78,20 @@ TEST(RaytraceDeterminism, ThreeShardsWriteTheSameFilesAsOneUnshardedBake) {
   const FrameTracer tracer(busy_frame(), EnvironmentRadiance(test::gradient_envmap(32), 1.0f));
   const auto root = std::filesystem::temp_directory_path() / ("raytrace_shards_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
-  const BakeAllOptions options{.spp = 2, .threads = 2};
-  std::vector<std::filesystem::path> sharded;
-  for (int i = 0; i < 3; ++i)
-    for (const auto& f : bake_all(tracer, root / "sharded", {i, 3}, options)) sharded.push_back(f);
-  const auto whole = bake_all(tracer, root / "whole", {0, 1}, {.spp = 2, .threads = 1});
-  ASSERT_EQ(sharded.size(), 4u);
-  ASSERT_EQ(whole.size(), 4u);
-  for (const auto& f : whole) {
-    const std::string a = test::file_bytes(f), b = test::file_bytes(root / "sharded" / f.filename());
-    EXPECT_FALSE(a.empty());
-    EXPECT_EQ(a, b) << f.filename();
+  for (uint32_t spp : {1u, 2u}) {  // packets and one ray at a time
+    const auto dir = root / ("spp" + std::to_string(spp));
+    const BakeAllOptions options{.spp = spp, .threads = 2};
+    std::vector<std::filesystem::path> sharded;
+    for (int i = 0; i < 3; ++i)
+      for (const auto& f : bake_all(tracer, dir / "sharded", {i, 3}, options)) sharded.push_back(f);
+    const auto whole = bake_all(tracer, dir / "whole", {0, 1}, {.spp = spp, .threads = 1});
+    ASSERT_EQ(sharded.size(), 4u);
+    ASSERT_EQ(whole.size(), 4u);
+    for (const auto& f : whole) {
+      const std::string a = test::file_bytes(f), b = test::file_bytes(dir / "sharded" / f.filename());
+      EXPECT_FALSE(a.empty());
+      EXPECT_EQ(a, b) << "spp " << spp << " " << f.filename();
+    }
   }
   std::filesystem::remove_all(root);
 }

@@ -82,7 +82,7 @@ TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
     const std::vector<size_t> differing = differing_texels(bake, reference, 1e-5f);
     EXPECT_LE(differing.size(), rays.centres().size() / 200) << what;
     for (size_t texel : differing)
-      EXPECT_TRUE(test::between_objects(no_sphere.scene(), at.centre, rays.centres()[texel], at.near, at.far))
+      EXPECT_TRUE(test::between_objects(no_sphere.tracer(), at.centre, rays.centres()[texel], at.near, at.far))
           << what << ": texel " << texel << " differs and its ray hits one object only";
   };
   same_room(baked, "the double-sided sphere, left out");

@@ -82,14 +82,17 @@ envmap::EnvMap gradient_envmap(int size) {
   return map;
 }
 
-bool between_objects(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far) {
-  const auto hit = scene.intersect(origin, d, t_near, t_far);
+bool between_objects(const Tracer& tracer, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far) {
+  const auto seen = [&](const glm::vec3& direction) -> std::optional<uint32_t> {
+    const auto visible = tracer.visible_hit({origin, direction}, t_near, t_far, {});
+    if (!visible) return std::nullopt;
+    return visible->hit.instance;
+  };
+  const std::optional<uint32_t> centre = seen(d);
   const glm::vec3 side = glm::normalize(glm::cross(d, std::abs(d.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
   const glm::vec3 up = glm::cross(d, side);
-  for (const glm::vec3& turn : {side, -side, up, -up}) {
-    const auto near_hit = scene.intersect(origin, glm::normalize(d + 1e-3f * turn), t_near, t_far);
-    if (near_hit.has_value() != hit.has_value() || (hit && near_hit->instance != hit->instance)) return true;
-  }
+  for (const glm::vec3& turn : {side, -side, up, -up})
+    if (seen(glm::normalize(d + 1e-3f * turn)) != centre) return true;
   return false;
 }
 

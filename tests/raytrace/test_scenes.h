@@ -7,7 +7,7 @@
 
 #include "envmap/env_map.h"
 #include "render/frame_data.h"
-#include "raytrace/trace_scene.h"
+#include "raytrace/tracer.h"
 #include "render/procedural_mesh.h"
 
 namespace specula::raytrace::test {
@@ -33,9 +33,10 @@ envmap::EnvMap uniform_envmap(envmap::Mapping mapping, int size, const glm::vec3
 envmap::EnvMap gradient_envmap(int size);
 
 // Whether the ray from `origin` along `d` passes where two objects meet (a box's edge on the
-// floor, a silhouette): rays turned 1 mrad off it, well inside a texel, do not all hit one instance.
+// floor, a silhouette), as `tracer` sees them (its ray mask and hidden probe readers, culled faces
+// passed through): rays turned 1 mrad off it, well inside a texel, do not all see one instance.
 // Both surfaces there lie at the same distance, and which one Embree reports depends on the BVH's
-// order and the packet width: two traces that may disagree there both are right.
-bool between_objects(const TraceScene& scene, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far);
+// order and the packet width: two traces that disagree there are both right.
+bool between_objects(const Tracer& tracer, const glm::vec3& origin, const glm::vec3& d, float t_near, float t_far);
 
 }  // namespace specula::raytrace::test
