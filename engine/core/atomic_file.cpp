@@ -3,10 +3,13 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <mutex>
 #include <set>
 #include <string>
 #include <system_error>
+
+#include "core/error.h"
 
 namespace specula {
 namespace {
@@ -43,6 +46,15 @@ void write_atomically(const std::filesystem::path& path,
     forget();
     throw;
   }
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  write_atomically(path, [&](const std::filesystem::path& temp) {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw InputError(path.string(), "cannot write the file");
+  });
 }
 
 void remove_pending_temporary_files() noexcept {

@@ -3,6 +3,7 @@
 // interrupted or failed write never leaves a half-written file under the real name.
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace specula {
 
@@ -10,6 +11,9 @@ namespace specula {
 // On any exception the temporary file is removed and the exception propagates.
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& temp_path)>& write);
+
+// write_atomically of a whole text file; InputError naming `path` when it cannot be written.
+void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 // Temporary files of writes in progress; a SIGINT handler may remove them before exiting.
 void remove_pending_temporary_files() noexcept;

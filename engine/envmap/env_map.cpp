@@ -17,8 +17,6 @@ EnvMap make_envmap(Mapping mapping, int size, int channels) {
 
 namespace {
 
-using Tap = TexelIndex;
-
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 
 }  // namespace
@@ -63,7 +61,7 @@ TexelIndex resolve_texel(const EnvMap& map, TexelIndex tap, bool seamless_cube) 
 
 namespace {
 
-glm::vec4 fetch(const EnvMap& map, Tap tap) {
+glm::vec4 fetch(const EnvMap& map, TexelIndex tap) {
   const Image& image = map.layers[size_t(tap.layer)];
   const float* p = image.at(tap.x, tap.y);
   glm::vec4 v(0.0f);

@@ -54,7 +54,11 @@ bool is_disc_map(Mapping mapping) {
          mapping == Mapping::DualParaboloid;
 }
 
-static bool is_panorama(Mapping mapping) {
+bool uv_in_use(Mapping mapping, const glm::dvec2& uv) {
+  return !is_disc_map(mapping) || glm::dot(uv - 0.5, uv - 0.5) <= 0.25;
+}
+
+bool is_panorama(Mapping mapping) {
   return mapping == Mapping::Equirect || mapping == Mapping::Cylindrical ||
          mapping == Mapping::CylindricalAtan;
 }

@@ -7,6 +7,8 @@
 //   * uv (0,0) is the top-left corner of the image (row 0 is the top row), uv (1,1) the bottom right;
 //   * "up" in the picture is +y wherever a mapping has an up (equirect, cylindrical, disc maps);
 //   * cube faces follow the Vulkan/OpenGL face selection table (layers +x,-x,+y,-y,+z,-z).
+#include <glm/glm.hpp>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -46,6 +48,13 @@ int layer_count(Mapping mapping);
 
 // The disc maps use only the texels whose centre lies in the inscribed disc (π/4 of them).
 bool is_disc_map(Mapping mapping);
+// Whether the point `uv` of a layer is on the part the mapping uses: the inscribed disc
+// (|uv - 0.5| <= 0.5) of disc maps, everywhere in the others. A texel is used when its centre is.
+bool uv_in_use(Mapping mapping, const glm::dvec2& uv);
+
+// The panoramas (equirect, cylindrical, cylindrical-atan): 2N × N, wrapping around in u, so a
+// sampler repeats them in u where the others clamp.
+bool is_panorama(Mapping mapping);
 
 // Layer size for a `--size N` request: equirect and cylindrical are 2N × N (square texels at the
 // equator), every other layer is N × N.

@@ -26,8 +26,6 @@ double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
-bool inside_disc(const glm::dvec2& uv) { return glm::dot(uv - 0.5, uv - 0.5) <= 0.25; }
-
 // σ_max/σ_min of the 3×2 Jacobian [du dv], from its 2×2 Gram matrix.
 double anisotropy(const glm::dvec3& du, const glm::dvec3& dv) {
   const double a = glm::dot(du, du), b = glm::dot(du, dv), c = glm::dot(dv, dv);
@@ -90,7 +88,6 @@ struct RowResult {
 // One pass over the texels; `everything` false computes only the solid-angle ratio.
 MappingStats compute_texel_statistics(Mapping mapping, int size, bool everything) {
   const LayerExtent e = layer_extent(mapping, size);
-  const bool disc = is_disc_map(mapping);
   const int layers = layer_count(mapping);
   const double texel_area = 1.0 / (double(e.width) * e.height);
   std::vector<RowResult> rows(size_t(layers) * e.height);
@@ -100,7 +97,7 @@ MappingStats compute_texel_statistics(Mapping mapping, int size, bool everything
       RowResult& row = rows[size_t(layer) * e.height + j];
       for (int i = 0; i < e.width; ++i) {
         const glm::dvec2 centre((i + 0.5) / e.width, (j + 0.5) / e.height);
-        if (disc && !inside_disc(centre)) continue;
+        if (!uv_in_use(mapping, centre)) continue;
         ++row.used;
         if (everything) {
           // Round trip in float, as the engine runs it.
@@ -112,10 +109,10 @@ MappingStats compute_texel_statistics(Mapping mapping, int size, bool everything
 
         const double omega = texel_solid_angle(mapping, layer, i, j, e);
         row.solid_angle += omega;
-        const bool whole = !disc || (inside_disc({double(i) / e.width, double(j) / e.height}) &&
-                                     inside_disc({double(i + 1) / e.width, double(j) / e.height}) &&
-                                     inside_disc({double(i) / e.width, double(j + 1) / e.height}) &&
-                                     inside_disc({double(i + 1) / e.width, double(j + 1) / e.height}));
+        const bool whole = uv_in_use(mapping, {double(i) / e.width, double(j) / e.height}) &&
+                           uv_in_use(mapping, {double(i + 1) / e.width, double(j) / e.height}) &&
+                           uv_in_use(mapping, {double(i) / e.width, double(j + 1) / e.height}) &&
+                           uv_in_use(mapping, {double(i + 1) / e.width, double(j + 1) / e.height});
         if (!whole) continue;
         const double density = omega / texel_area;
         row.min_density = std::min(row.min_density, density);

@@ -192,6 +192,8 @@ void CommandEncoder::write_timestamp(const QuerySet& query_set, uint32_t index) 
   state_->query_sets_used.push_back(query_set.state());
 }
 
+size_t CommandEncoder::passes_recorded() const { return state_->reports.size(); }
+
 CommandBuffer CommandEncoder::finish() {
   state_->check_recording("finish");
   // Make all writes visible to the host, so map_read after completion sees them.

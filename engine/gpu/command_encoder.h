@@ -115,6 +115,10 @@ class CommandEncoder {
   void copy_texture_to_buffer(const ImageCopyTexture& src, const ImageCopyBuffer& dst, Extent3d copy_size);
   void write_timestamp(const QuerySet& query_set, uint32_t index);
 
+  // Passes begun so far: the index the next pass will have in CommandBuffer::pass_reports(), so
+  // that a caller can tell which reports belong to the work it recorded.
+  size_t passes_recorded() const;
+
   CommandBuffer finish();
 
  private:

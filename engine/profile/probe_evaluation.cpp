@@ -24,10 +24,17 @@ namespace {
 
 double psnr_of(double mse) { return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY; }
 
-// Display value (tone map, sRGB curve) of a linear radiance, as the rasterizer writes it.
-glm::vec3 display(const glm::vec3& linear) {
-  const glm::vec3 t = render::tone_map(linear);
-  return {linear_to_srgb(t.r), linear_to_srgb(t.g), linear_to_srgb(t.b)};
+// The traced reference in display values (tone map, sRGB curve), as the rasterizer writes its
+// pixels: made once, every rendered frame is compared with it.
+Image display_image(const Image& linear) {
+  Image out = raytrace::tone_mapped(linear);
+  for (float& v : out.pixels) v = linear_to_srgb(v);
+  return out;
+}
+
+// The display value of a rendered frame's channel c at pixel i (8-bit sRGB bytes).
+float rendered(const render::RenderedFrame& f, size_t i, int c) {
+  return float(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0f;
 }
 
 struct FrameError {
@@ -35,23 +42,19 @@ struct FrameError {
   size_t pixels = 0;
 };
 
-// Squared error per channel over the mirror pixels: the render (sRGB bytes) against the traced
-// reference (linear radiance).
-FrameError frame_error(const render::RenderedFrame& f, const Image& reference, const std::vector<uint8_t>& mask) {
+// Squared error per channel over the mirror pixels: the render against the reference, both in
+// display values.
+FrameError frame_error(const render::RenderedFrame& f, const Image& reference_display, const std::vector<uint8_t>& mask) {
   FrameError e;
   double sum = 0.0;
-  for (uint32_t y = 0; y < f.height; ++y)
-    for (uint32_t x = 0; x < f.width; ++x) {
-      const size_t i = size_t(y) * f.width + x;
-      if (!mask[i]) continue;
-      const float* r = reference.at(int(x), int(y));
-      const glm::vec3 want = display({r[0], r[1], r[2]});
-      for (int c = 0; c < 3; ++c) {
-        const double got = double(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0;
-        sum += (got - want[c]) * (got - want[c]);
-      }
-      ++e.pixels;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(rendered(f, i, c)) - double(reference_display.pixels[i * 3 + size_t(c)]);
+      sum += d * d;
     }
+    ++e.pixels;
+  }
   e.mse = e.pixels ? sum / double(3 * e.pixels) : 0.0;
   return e;
 }
@@ -65,10 +68,7 @@ double map_mse(const envmap::EnvMap& probe, const envmap::EnvMap& bake) {
     const Image& b = bake.layers[l];
     for (int y = 0; y < a.height; ++y)
       for (int x = 0; x < a.width; ++x) {
-        if (envmap::is_disc_map(probe.mapping)) {
-          const glm::vec2 st = {2.0f * (x + 0.5f) / float(a.width) - 1.0f, 2.0f * (y + 0.5f) / float(a.height) - 1.0f};
-          if (glm::dot(st, st) > 1.0f) continue;
-        }
+        if (!envmap::uv_in_use(probe.mapping, {(x + 0.5) / a.width, (y + 0.5) / a.height})) continue;
         const float* pa = a.at(x, y);
         const float* pb = b.at(x, y);
         const glm::vec3 da = render::tone_map({pa[0], pa[1], pa[2]});
@@ -105,21 +105,15 @@ void set_parallax(render::FrameData& frame, bool on) {
 
 // The frame as rendered, and its error map: |render - reference| in display values, x4, on the
 // mirror pixels (black elsewhere).
-void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& f, const Image& reference,
+void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& f, const Image& reference_display,
                 const std::vector<uint8_t>& mask) {
-  Image image(int(f.width), int(f.height), 3), error(int(f.width), int(f.height), 3);
-  for (int y = 0; y < int(f.height); ++y)
-    for (int x = 0; x < int(f.width); ++x) {
-      const size_t i = size_t(y) * f.width + size_t(x);
-      const float* r = reference.at(x, y);
-      const glm::vec3 want = display({r[0], r[1], r[2]});
-      for (int c = 0; c < 3; ++c) {
-        const float got = float(std::to_integer<uint8_t>(f.rgba[i * 4 + size_t(c)])) / 255.0f;
-        image.pixels[i * 3 + size_t(c)] = srgb_to_linear(got);
-        error.pixels[i * 3 + size_t(c)] = mask[i] ? std::min(1.0f, 4.0f * std::abs(got - want[c])) : 0.0f;
-      }
-    }
-  save_image(stem.string() + ".png", image, Encoding::Srgb);
+  Image error(int(f.width), int(f.height), 3);
+  for (size_t i = 0; i < mask.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      error.pixels[i * 3 + size_t(c)] =
+          mask[i] ? std::min(1.0f, 4.0f * std::abs(rendered(f, i, c) - reference_display.pixels[i * 3 + size_t(c)])) : 0.0f;
+  // The bytes as rendered (already sRGB), as `specula render` saves them.
+  save_image(stem.string() + ".png", image_from_rgba8(f.rgba.data(), int(f.width), int(f.height)), Encoding::Linear);
   save_image(stem.string() + "-error.png", error, Encoding::Linear);
 }
 
@@ -164,12 +158,13 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
   const raytrace::FrameTracer tracer(measured_view);
   const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
+  const Image reference_display = display_image(reference);
   const std::vector<uint8_t> mask = raytrace::reflective_pixel_mask(tracer, o.threads);
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
     throw InputError(where, fmt::format("frame {}: no mirror is in view (camera turned {} degrees)", o.frame, o.turn_degrees));
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
-    save_image(o.frames_dir / "reference.png", raytrace::tone_mapped(reference), Encoding::Srgb);
+    save_image(o.frames_dir / "reference.png", reference_display, Encoding::Linear);
   }
 
   std::vector<MethodResult> results;
@@ -177,6 +172,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   // One renderer (its pipelines compile once): a probe whose mapping, size or method changes gets
   // new textures and a fresh schedule, so each method's first update below is a full one.
   render::ForwardRenderer renderer(device, queue);
+  std::vector<envmap::EnvMap> bakes;  // the ground truth of each mapping, size and frame baked so far
   for (const ProbeMethod& method : o.methods)
     for (int size : o.sizes) {
       render::RenderOptions options{.read_back = false, .label = where};
@@ -200,7 +196,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                        parallax ? " parallax" : "");
         set_parallax(shown, parallax);
         const render::RenderedFrame f = renderer.render(shown, {.paraboloid = options.paraboloid, .label = where});
-        const FrameError e = frame_error(f, reference, mask);
+        const FrameError e = frame_error(f, reference_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);
           if (!read) throw std::logic_error("probe '" + shown.probes[probe_index].name + "' was never updated");
@@ -208,14 +204,20 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
           raytrace::BakeOptions bake{.mapping = method.mapping, .size = size, .spp = o.bake_spp, .threads = o.threads,
                                      .label = where};
           bake.world_from_map = glm::transpose(probe_map.world_to_map);
-          const envmap::EnvMap baked = raytrace::bake_probe(tracer.tracer(), raytrace::placement_of(shown, probe_index), bake);
-          map_psnr = psnr_of(map_mse(probe_map, baked));
+          // Methods that share a mapping (dual-paraboloid from the cube and direct) share its bake.
+          auto baked = std::find_if(bakes.begin(), bakes.end(), [&](const envmap::EnvMap& b) {
+            return b.mapping == bake.mapping && b.world_to_map == probe_map.world_to_map &&
+                   b.width() == envmap::layer_extent(bake.mapping, size).width;
+          });
+          if (baked == bakes.end())
+            baked = bakes.insert(bakes.end(), raytrace::bake_probe(tracer.tracer(), raytrace::placement_of(shown, probe_index), bake));
+          map_psnr = psnr_of(map_mse(probe_map, *baked));
         }
         results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_of(e.mse),
                            .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())
-          save_frame(o.frames_dir / fmt::format("{}-{}{}", method.name, size, parallax ? "-parallax" : ""), f, reference, mask);
+          save_frame(o.frames_dir / fmt::format("{}-{}{}", method.name, size, parallax ? "-parallax" : ""), f, reference_display, mask);
       }
     }
   return results;

@@ -4,10 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 
 #include "core/atomic_file.h"
-#include "core/error.h"
 #include "profile/pareto.h"
 
 namespace specula::profile {
@@ -17,15 +15,6 @@ std::vector<bool> pareto_flags(const std::vector<MethodResult>& results) {
   std::vector<bool> flags(results.size(), false);
   for (size_t i : pareto_front(results)) flags[i] = true;
   return flags;
-}
-
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError(path.string(), "cannot write the results file");
-  });
 }
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -50,7 +39,7 @@ void write_results_json(const std::filesystem::path& path, const std::vector<Met
                     {"update_ms", number(r.update_ms)}, {"memory_bytes", r.memory_bytes},
                     {"pareto", bool(pareto[i])}});
   }
-  write_text(path, rows.dump(2) + "\n");
+  write_text_atomically(path, rows.dump(2) + "\n");
 }
 
 void write_results_csv(const std::filesystem::path& path, const std::vector<MethodResult>& results) {
@@ -65,7 +54,7 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Meth
                         csv_number(r.rmse), csv_number(r.map_psnr_db), csv_number(r.update_ms), r.memory_bytes,
                         bool(pareto[i]));
   }
-  write_text(path, text);
+  write_text_atomically(path, text);
 }
 
 }  // namespace specula::profile

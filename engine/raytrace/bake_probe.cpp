@@ -106,12 +106,11 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
       for (int band = range.begin(); band < range.end(); ++band) {
         const TexelTile rows = bands.rows(band);
         const int layer = rows.layer;
-        const auto footprint_of = [&](int x, int y) { return rays.footprint(origin, layer, x, y); };
         if (strata > 1) {
           for (int y = rows.y0; y < rows.y1; ++y) {
             float* out = map.layers[size_t(layer)].at(0, y);
             for (int x = 0; x < w; ++x) {
-              const RayFootprint footprint = footprint_of(x, y);
+              const RayFootprint footprint = rays.footprint(origin, layer, x, y);
               glm::vec3 sum(0.0f);
               for (uint32_t j = 0; j < strata; ++j)
                 for (uint32_t i = 0; i < strata; ++i) {
@@ -131,7 +130,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             for (int y = tile.y0; y < tile.y1; ++y) {
               float* out = map.layers[size_t(layer)].at(0, y);
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
-                const RayFootprint footprint = footprint_of(x, y);
+                const RayFootprint footprint = rays.footprint(origin, layer, x, y);
                 const glm::vec3 value =
                     rays.sky().empty()
                         ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n], cache)

@@ -14,7 +14,7 @@ struct Throughput {
   double cpu_seconds = 0; // CPU time the process spent meanwhile, all threads (others' load does not count)
   double mrays_per_cpu_second = 0;
   uint64_t rays = 0;      // traced in all passes
-  uint64_t hits = 0;      // raw only: how many of them hit (a sanity check that the rays do work)
+  uint64_t hits = 0;      // raw and raw packets only: how many of them hit (a sanity check that the rays do work)
 };
 
 // rtcIntersect1 of the rays from `origin` along `directions` (the bake's texel centres,

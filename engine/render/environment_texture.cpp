@@ -41,8 +41,7 @@ EnvironmentTexture load_environment_texture(const Device& device, Queue& queue, 
   Image image = load_image(path);
   // Grey images: replicate the one channel (handled in upload); 2-channel images are not colour.
   if (image.channels == 2) throw InputError(path.string(), "an environment image needs 1, 3 or 4 channels");
-  const bool wraps = mapping == envmap::Mapping::Equirect || mapping == envmap::Mapping::Cylindrical ||
-                     mapping == envmap::Mapping::CylindricalAtan;
+  const bool wraps = envmap::is_panorama(mapping);
   return upload(device, queue, image, "environment " + path.filename().string(), wraps);
 }
 

@@ -22,8 +22,6 @@ using namespace specula::gpu;
 
 constexpr TextureFormat kDepthFormat = TextureFormat::Depth32Float;
 
-bool reads_probe(const DrawItem& item, int probe) { return item.probe == probe; }
-
 // The camera's rotation world <- eye: hemispherical maps are made in eye space.
 glm::mat3 world_from_eye(const FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
 
@@ -50,7 +48,7 @@ const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resourc
   const FrontFace front = kind == ProbePassKind::ParaboloidBack ? FrontFace::Ccw : FrontFace::Cw;
   const std::string label = kind == ProbePassKind::Face        ? "face"
                             : kind == ProbePassKind::Multiview ? "multiview"
-                            : paraboloid && kind == ProbePassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
+                            : kind == ProbePassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
   std::vector<std::pair<std::string, std::string>> defines = {{"LINEAR_OUTPUT", "1"}};
   if (paraboloid) defines.emplace_back("PARABOLOID", "1");
   auto module = [&](ShaderStage stage, const char* path) {
@@ -113,8 +111,7 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& enco
   r.lookup_buffer = device.create_buffer({.label = label + " lookup", .size = sizeof(ProbeLookupUniforms),
                                           .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
   const bool cube = mapping == envmap::Mapping::Cube;
-  const bool wraps = mapping == envmap::Mapping::Equirect || mapping == envmap::Mapping::Cylindrical ||
-                     mapping == envmap::Mapping::CylindricalAtan;
+  const bool wraps = envmap::is_panorama(mapping);
   r.lookup_group = device.create_bind_group(
       {.label = label + " lookup", .layout = probe_layout,
        .entries = {{0, BufferBinding{r.lookup_buffer}},
@@ -138,6 +135,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
   for (int p = 0; p < int(frame.probes.size()); ++p) {
     const ProbeData& probe = frame.probes[size_t(p)];
     ProbeReport& report = reports.emplace_back();
+    report.first_pass = encoder.passes_recorded();  // its passes are the ones recorded from here on
     report.name = probe.name;
     report.mapping = probe.probe.mapping;
     report.size = probe.probe.size;
@@ -150,14 +148,30 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     const std::string label = probe_label(probe.name);
     if (faces != 0) {
       // Items the probe can see at all, and the triangles they hold (only when it renders: an
-      // unchanged probe costs no walk over the scene).
-      std::vector<uint32_t> in_range;
+      // unchanged probe costs no walk over the scene). What every face pass needs of an item is
+      // found once here: its sort key (the distance is to the probe, whatever the face), its
+      // primitive and its clusters' world boxes.
+      struct InRange {
+        uint32_t item;
+        uint64_t key;
+        const GpuPrimitive* primitive;
+        size_t first_box;  // its clusters' boxes in cluster_boxes (none when it has one cluster)
+      };
+      std::vector<InRange> in_range;
+      std::vector<Aabb> cluster_boxes;
+      const bool cull_clusters = options.probe_culling;
       for (uint32_t i = 0; i < frame.draws.size(); ++i) {
         const DrawItem& item = frame.draws[i];
-        if (reads_probe(item, p) || !within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds))
-          continue;
-        in_range.push_back(i);
-        report.triangles_in_range += assets.prepare(item.asset).primitives[item.mesh][item.primitive].index_count / 3;
+        if (!probe_sees(frame, p, face_count, item)) continue;
+        const GpuPrimitive& prim = assets.prepare(item.asset).primitives[item.mesh][item.primitive];
+        const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+        const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque), .pipeline = uint32_t(ForwardPipeline::Lit),
+                                              .material = materials.get(item, assets).id,
+                                              .depth = glm::distance(centre, probe.position)});
+        in_range.push_back({i, key, &prim, cluster_boxes.size()});
+        if (cull_clusters && prim.clusters.size() > 1)
+          for (const MeshCluster& c : prim.clusters) cluster_boxes.push_back(transform_aabb(item.world, c.bounds));
+        report.triangles_in_range += prim.index_count / 3;
       }
 
       FrameUniforms u = pack_frame_uniforms(frame, where);
@@ -170,29 +184,27 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       queue.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
       const BindGroup group = make_frame_group(frame, res.frame_buffer, label + " frame");
 
-      // One pass: the items of `list` (culled by `keep`, or split into visible clusters) into `layer`.
+      // One pass into `layer`: the items in range, culled against `frustum` (none: all of them),
+      // each split into its runs of visible clusters.
       auto pass_for = [&](const std::string& pass_label, ProbePassKind kind, const Texture& target,
                           int layer, uint32_t view_mask, glm::ivec4 view, const Frustum* frustum) {
         std::vector<DrawCommand> list;
-        for (uint32_t i : in_range) {
-          const DrawItem& item = frame.draws[i];
-          if (frustum && !intersects(*frustum, item.world_bounds)) continue;
-          const GpuMaterial& material = materials.get(item, assets);
-          const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
-          const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque), .pipeline = uint32_t(ForwardPipeline::Lit),
-                                                .material = material.id, .depth = glm::distance(centre, probe.position)});
-          const GpuPrimitive& prim = assets.prepare(item.asset).primitives[item.mesh][item.primitive];
-          if (!frustum || !options.probe_culling || prim.clusters.size() <= 1) {
-            list.push_back({key, i});
+        for (const InRange& candidate : in_range) {
+          const uint32_t i = candidate.item;
+          if (frustum && !intersects(*frustum, frame.draws[i].world_bounds)) continue;
+          const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
+          if (!frustum || !cull_clusters || clusters.size() <= 1) {
+            list.push_back({candidate.key, i});
             continue;
           }
           // Cluster culling: runs of visible clusters become one draw each.
-          for (const MeshCluster& c : prim.clusters) {
-            if (!intersects(*frustum, transform_aabb(item.world, c.bounds))) continue;
+          for (size_t k = 0; k < clusters.size(); ++k) {
+            const MeshCluster& c = clusters[k];
+            if (!intersects(*frustum, cluster_boxes[candidate.first_box + k])) continue;
             if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
               list.back().index_count += c.index_count;
             else
-              list.push_back({key, i, c.first_index, c.index_count});
+              list.push_back({candidate.key, i, c.first_index, c.index_count});
           }
         }
         if (frame.environment)
@@ -252,6 +264,8 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
     queue.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
   }
+  for (size_t i = 0; i < reports.size(); ++i)
+    reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();
   // Probes no longer in the scene (despawned, renamed) give their textures back.
   std::erase_if(probes, [&](const auto& entry) {
     return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const ProbeData& p) { return p.name == entry.first; });

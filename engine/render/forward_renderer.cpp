@@ -292,11 +292,14 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
   r.queue.submit(commands);
   if (options.read_back) out.rgba = r.queue.read_texture(r.color);
   out.passes = commands.pass_reports();
-  // Each probe's GPU time: its render passes are labelled probe_label(name) + " ...", and so are
-  // its textures, which the conversion and mip passes name.
+  // Each probe's GPU time: the passes recorded while it was updated.
   for (ProbeReport& p : out.probes)
-    for (const gpu::PassReport& pass : out.passes)
-      if (pass.label.find(probe_label(p.name) + " ") != std::string::npos && pass.gpu_time_ms > 0) p.gpu_ms += pass.gpu_time_ms;
+    for (size_t i = p.first_pass; i < p.pass_end; ++i) {
+      const gpu::PassReport& pass = out.passes[i];
+      if (pass.gpu_time_ms <= 0) continue;
+      p.gpu_ms += pass.gpu_time_ms;
+      if (!pass.compute) p.render_gpu_ms += pass.gpu_time_ms;
+    }
   return out;
 }
 

@@ -76,6 +76,8 @@ struct ProbeReport {
                                       // (counted on frames that render faces; 0 otherwise)
   uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
   double gpu_ms = 0.0;                // GPU time of its passes (clears, render, conversion, mips)
+  double render_gpu_ms = 0.0;         // ... of its render passes alone (faces, and a new texture's clears)
+  size_t first_pass = 0, pass_end = 0;  // its passes: RenderedFrame::passes[first_pass, pass_end)
 };
 
 struct RenderedFrame {

@@ -32,11 +32,9 @@ struct VisibleItems {
 };
 
 VisibleItems visible_items(const FrameData& frame, int probe_index, uint32_t face_count, uint64_t seen_tick) {
-  const ProbeData& probe = frame.probes[size_t(probe_index)];
   VisibleItems out;
   for (const DrawItem& item : frame.draws) {
-    if (item.probe == probe_index) continue;  // the probe's own mirror: not in its view
-    if (!within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds)) continue;
+    if (!probe_sees(frame, probe_index, face_count, item)) continue;
     out.changed = out.changed || item.changed_tick > seen_tick;
     out.hash += item_key(item);
   }
@@ -53,6 +51,11 @@ uint32_t time_slice(uint32_t face_count, int faces_per_frame, ProbeUpdateState& 
 }
 
 }  // namespace
+
+bool probe_sees(const FrameData& frame, int probe_index, uint32_t face_count, const DrawItem& item) {
+  const ProbeData& probe = frame.probes[size_t(probe_index)];
+  return item.probe != probe_index && within_probe_range(probe.position, probe.probe.far, face_count, item.world_bounds);
+}
 
 bool within_probe_range(const glm::vec3& position, float far, uint32_t face_count, const Aabb& box) {
   // Offset from the probe to the nearest point of the box (zero on axes where it straddles).

@@ -74,4 +74,9 @@ std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling = t
 // of a probe at `position` rendered with `face_count` faces (see plan_probe_update).
 bool within_probe_range(const glm::vec3& position, float far, uint32_t face_count, const Aabb& box);
 
+// The one rule for what a probe renders: probe `probe_index` of `frame` sees `item` when the item
+// does not read it (a probe's own mirror is not in its view) and is within its range. The probe
+// passes draw these items; on_change watches exactly these for changes.
+bool probe_sees(const FrameData& frame, int probe_index, uint32_t face_count, const DrawItem& item);
+
 }  // namespace specula::render

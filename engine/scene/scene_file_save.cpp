@@ -5,7 +5,6 @@
 
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
@@ -168,12 +167,7 @@ std::string scene_to_json(const ecs::World& world, const SceneDescription& descr
 
 void save_scene(const ecs::World& world, const SceneDescription& description, const std::filesystem::path& path) {
   const std::string text = scene_to_json(world, description, path);
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temp.string()));
-  });
+  write_text_atomically(path, text);
 }
 
 }  // namespace specula::scene

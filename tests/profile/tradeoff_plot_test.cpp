@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -73,17 +74,37 @@ TEST(ProfileTradeoffPlot, TitleCannotRunCommands) {
   EXPECT_NE(testing::read_text(dir / "tradeoff.svg").find("it's `touch " + marker.string() + "` $(touch"), std::string::npos);
 }
 
-// The message of plot_tradeoff's InputError with `dir` as the whole PATH; empty when none.
-std::string error_with_path(const std::filesystem::path& dir, const std::filesystem::path& output) {
-  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
-  ::setenv("PATH", dir.c_str(), 1);
-  std::string message;
-  try {
-    plot_tradeoff(output, testing::sample_results(), "t");
-  } catch (const InputError& e) {
-    message = e.what();
+// Restores an environment variable when it goes out of scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* v = std::getenv(name)) saved_ = v;
+    ::setenv(name, value.c_str(), 1);
   }
-  ::setenv("PATH", saved.c_str(), 1);
+  ~ScopedEnv() {
+    if (saved_) ::setenv(name_, saved_->c_str(), 1);
+    else ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> saved_;
+};
+
+// The message of plot_tradeoff's InputError with `dir` as the whole PATH; empty when none. Its
+// temporary files go to a scratch TMPDIR, which must be empty again afterwards.
+std::string error_with_path(const std::filesystem::path& dir, const std::filesystem::path& output) {
+  const auto tmp = testing::scratch_dir(output.parent_path().filename().string() + "-tmp");
+  std::string message;
+  {
+    const ScopedEnv path("PATH", dir.string()), tmpdir("TMPDIR", tmp.string());
+    try {
+      plot_tradeoff(output, testing::sample_results(), "t");
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(tmp), {}), 0) << "a temporary directory was left";
   return message;
 }
 

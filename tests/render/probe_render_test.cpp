@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -198,6 +199,11 @@ TEST_F(ProbeRender, EveryFrameRendersAllSixFacesEachFrame) {
     EXPECT_EQ(r.faces_rendered, 6u) << "frame " << f;
     EXPECT_EQ(r.passes, 6u) << "frame " << f;
     EXPECT_TRUE(r.converted) << "mips are rebuilt after each update";
+    // ... by compute passes among the probe's own: one per level below the top, down to 1x1.
+    int downsamples = 0;
+    for (size_t i = r.first_pass; i < r.pass_end; ++i)
+      downsamples += frame.passes[i].compute && frame.passes[i].label.starts_with("downsample probe 'room_probe' cube") ? 1 : 0;
+    EXPECT_EQ(downsamples, std::bit_width(unsigned(r.size)) - 1) << "frame " << f;
     const ProbePasses passes = probe_passes(frame, "room_probe");
     std::vector<int> faces = passes.faces;
     std::sort(faces.begin(), faces.end());

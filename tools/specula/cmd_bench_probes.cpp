@@ -46,15 +46,6 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-// GPU time of the probe's render passes ("probe NAME ..."): the faces themselves. The mip and
-// conversion passes that follow are the same work in every mode, so they are left out.
-double face_pass_ms(const specula::render::RenderedFrame& frame, const std::string& probe) {
-  double ms = 0.0;
-  for (const auto& p : frame.passes)
-    if (!p.compute && p.label.starts_with(specula::render::probe_label(probe) + " ")) ms += std::max(0.0, p.gpu_time_ms);
-  return ms;
-}
-
 int run_bench_probes(const BenchProbesArgs& args) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
@@ -114,7 +105,9 @@ int run_bench_probes(const BenchProbesArgs& args) {
       m.submitted = it->triangles_submitted;
       m.in_range = it->triangles_in_range;
       if (round == 0) continue;
-      m.gpu_ms.push_back(face_pass_ms(frame, probe));
+      // The faces themselves: the mip and conversion passes that follow are the same work in every
+      // mode, so they are left out.
+      m.gpu_ms.push_back(it->render_gpu_ms);
       m.wall_ms.push_back(wall);
     }
   }

@@ -63,10 +63,8 @@ double raster_cube_ms(specula::render::FrameData frame, const rt::ProbePlacement
   double best = 1e300;
   for (int i = 0; i < 4; ++i) {
     const render::RenderedFrame f = renderer.render(frame, options);
-    double ms = 0.0;
-    for (const auto& pass : f.passes)
-      if (pass.label.starts_with(render::probe_label("bench cube") + " face ")) ms += std::max(0.0, pass.gpu_time_ms);
-    if (i > 0) best = std::min(best, ms);
+    // Its face passes (frame 0 also clears the new textures: left out as a warm-up).
+    if (i > 0) best = std::min(best, f.probes.front().render_gpu_ms);
   }
   return best;
 }
