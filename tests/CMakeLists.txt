@@ -19,7 +19,7 @@ function(specula_test name)
                ENVIRONMENT "SPECULA_VALIDATION=1;SPECULA_SHADER_DIR=${SPECULA_SHADER_DIR}")
 endfunction()
 
-foreach(module core gpu envmap ecs scene raytrace render atlas compress profile tools)
+foreach(module core gpu envmap ecs scene frame raytrace render atlas compress profile tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

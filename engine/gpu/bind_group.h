@@ -7,9 +7,9 @@
 #include <variant>
 #include <vector>
 
-#include "gpu/handle.h"
 #include "gpu/buffer.h"
 #include "gpu/format.h"
+#include "gpu/handle.h"
 #include "gpu/sampler.h"
 #include "gpu/texture.h"
 #include "gpu/types.h"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "gpu/handle.h"
 #include "gpu/bind_group.h"
 #include "gpu/format.h"
+#include "gpu/handle.h"
 #include "gpu/shader_module.h"
 #include "gpu/types.h"
 

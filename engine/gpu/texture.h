@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "gpu/handle.h"
 #include "gpu/format.h"
+#include "gpu/handle.h"
 #include "gpu/types.h"
 
 namespace specula::gpu {

@@ -11,13 +11,14 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "envmap/envmap.h"
+#include "frame/probe_schedule.h"
+#include "frame/scene_frames.h"
+#include "frame/shading_model.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
 #include "raytrace/trace_image.h"
-#include "render/probe_schedule.h"
-#include "render/scene_session.h"
-#include "render/shading_model.h"
+#include "render/forward_renderer.h"
 
 namespace specula::profile {
 namespace {
@@ -71,8 +72,8 @@ double map_mse(const envmap::EnvMap& probe, const envmap::EnvMap& bake) {
         if (!envmap::uv_in_use(probe.mapping, {(x + 0.5) / a.width, (y + 0.5) / a.height})) continue;
         const float* pa = a.at(x, y);
         const float* pb = b.at(x, y);
-        const glm::vec3 da = render::tone_map({pa[0], pa[1], pa[2]});
-        const glm::vec3 db = render::tone_map({pb[0], pb[1], pb[2]});
+        const glm::vec3 da = frame::tone_map({pa[0], pa[1], pa[2]});
+        const glm::vec3 db = frame::tone_map({pb[0], pb[1], pb[2]});
         for (int c = 0; c < 3; ++c) sum += double(da[c] - db[c]) * double(da[c] - db[c]);
         ++n;
       }
@@ -80,7 +81,7 @@ double map_mse(const envmap::EnvMap& probe, const envmap::EnvMap& bake) {
   return n ? sum / double(3 * n) : 0.0;
 }
 
-void turn_camera(render::FrameData& frame, float degrees) {
+void turn_camera(frame::FrameData& frame, float degrees) {
   if (degrees == 0.0f) return;
   // Yaw about world up through the camera: view' = view * (T(p) R T(-p))^-1.
   const glm::vec3 p = frame.camera.position;
@@ -89,8 +90,8 @@ void turn_camera(render::FrameData& frame, float degrees) {
   frame.camera.view = frame.camera.view * glm::inverse(turn);
 }
 
-render::FrameData with_method(render::FrameData frame, const ProbeMethod& m, int size, scene::ProbeUpdate policy) {
-  for (render::ProbeData& p : frame.probes) {
+frame::FrameData with_method(frame::FrameData frame, const ProbeMethod& m, int size, scene::ProbeUpdate policy) {
+  for (frame::ProbeData& p : frame.probes) {
     p.probe.mapping = m.mapping;
     p.probe.size = size;
     p.probe.update = {policy, 1};
@@ -98,8 +99,8 @@ render::FrameData with_method(render::FrameData frame, const ProbeMethod& m, int
   return frame;
 }
 
-void set_parallax(render::FrameData& frame, bool on) {
-  for (render::DrawItem& d : frame.draws)
+void set_parallax(frame::FrameData& frame, bool on) {
+  for (frame::DrawItem& d : frame.draws)
     if (d.reflective) d.reflective->box_parallax = on && d.probe >= 0 && frame.probes[size_t(d.probe)].probe.parallax_box;
 }
 
@@ -137,18 +138,17 @@ ProbeMethod parse_probe_method(const std::string& name) {
 
 std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o) {
   const std::string where = o.scene.string();
-  render::SceneSession session(device, queue, o.scene, {.width = o.width, .height = o.height});
-  const render::FrameData base = session.extract(o.frame);
+  const frame::FrameData base = frame::load_frame(o.scene, {.frame = o.frame, .width = o.width, .height = o.height});
   if (base.probes.empty()) throw InputError(where, "the scene has no probes to evaluate");
-  if (std::none_of(base.draws.begin(), base.draws.end(), [](const render::DrawItem& d) { return d.reflective && d.probe >= 0; }))
+  if (std::none_of(base.draws.begin(), base.draws.end(), [](const frame::DrawItem& d) { return d.reflective && d.probe >= 0; }))
     throw InputError(where, "no reflective surface reads a probe");
 
   // The ground truth of the measured (turned) view, traced once.
-  render::FrameData measured_view = base;
+  frame::FrameData measured_view = base;
   turn_camera(measured_view, o.turn_degrees);
   // The probe measured: the first one a mirror in view reads, both when it is updated and when
   // the (turned) frame is measured.
-  const std::vector<bool> used_updating = render::probes_in_use(base), used_shown = render::probes_in_use(measured_view);
+  const std::vector<bool> used_updating = frame::probes_in_use(base), used_shown = frame::probes_in_use(measured_view);
   size_t probe_index = base.probes.size();
   for (size_t p = 0; p < base.probes.size() && probe_index == base.probes.size(); ++p)
     if (used_updating[p] && used_shown[p]) probe_index = p;
@@ -179,7 +179,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
       options.paraboloid = method.direct ? render::ParaboloidMethod::Direct : render::ParaboloidMethod::FromCube;
       std::vector<double> update_ms;
       uint64_t memory = 0;
-      const render::FrameData updating = with_method(base, method, size, scene::ProbeUpdate::EveryFrame);
+      const frame::FrameData updating = with_method(base, method, size, scene::ProbeUpdate::EveryFrame);
       for (int r = 0; r < std::max(1, o.update_repeats); ++r) {
         const render::RenderedFrame f = renderer.render(updating, options);
         update_ms.push_back(f.probes[probe_index].gpu_ms);
@@ -188,7 +188,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
       std::sort(update_ms.begin(), update_ms.end());
 
       // The measured frames: the probe stays as updated (policy once), the camera turned.
-      render::FrameData shown = with_method(measured_view, method, size, scene::ProbeUpdate::Once);
+      frame::FrameData shown = with_method(measured_view, method, size, scene::ProbeUpdate::Once);
       std::optional<double> map_psnr;
       for (bool parallax : o.parallax) {
         if (o.progress)

@@ -1,6 +1,6 @@
 specula_module(raytrace
   SOURCES embree_device.cpp trace_scene.cpp texture_sampler.cpp texture_cache.cpp ray_footprint.cpp lambert.cpp
           environment_radiance.cpp surface_hit.cpp tracer.cpp camera_rays.cpp trace_image.cpp
-          bake_probe.cpp bake_all.cpp progress.cpp frame_source.cpp frame_tracer.cpp throughput.cpp
+          bake_probe.cpp bake_all.cpp progress.cpp frame_tracer.cpp throughput.cpp
           reflective_mask.cpp
-  DEPS specula_render specula_envmap specula_scene specula_core embree TBB::tbb glm::glm fmt::fmt)
+  DEPS specula_frame specula_envmap specula_scene specula_core embree TBB::tbb glm::glm fmt::fmt)

@@ -32,7 +32,7 @@ Shard parse_shard(std::string_view text) {
   return shard;
 }
 
-std::vector<size_t> probes_of_shard(const std::vector<render::ProbeData>& probes, const Shard& shard) {
+std::vector<size_t> probes_of_shard(const std::vector<frame::ProbeData>& probes, const Shard& shard) {
   std::vector<size_t> order(probes.size());
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return probes[a].name < probes[b].name; });
@@ -55,7 +55,7 @@ std::vector<std::filesystem::path> bake_all(const FrameTracer& tracer, const std
   std::vector<std::filesystem::path> written;
   // Probes of one mapping and size trace the same directions: build them once (bake_probe.h), and
   // their sky too when more than one probe reuses it.
-  const auto options_of = [&](const render::ProbeData& probe) {
+  const auto options_of = [&](const frame::ProbeData& probe) {
     const envmap::Mapping mapping = options.mapping_override.value_or(probe.probe.mapping);
     return BakeOptions{.mapping = mapping,
                        .size = options.size_override > 0 ? options.size_override : probe.probe.size,

@@ -22,7 +22,7 @@ struct Shard {
 Shard parse_shard(std::string_view text);
 
 // Indices into probes, in name order, of the probes shard `shard` bakes.
-std::vector<size_t> probes_of_shard(const std::vector<render::ProbeData>& probes, const Shard& shard);
+std::vector<size_t> probes_of_shard(const std::vector<frame::ProbeData>& probes, const Shard& shard);
 
 // The file a probe bakes to: its name with every character outside [A-Za-z0-9._-] replaced by '_'.
 std::filesystem::path probe_file(const std::filesystem::path& directory, const std::string& probe_name);

@@ -64,13 +64,13 @@ bool BakeRays::fits(const Tracer& tracer, const BakeOptions& options) const {
          options.world_from_map == world_from_map_ && (sky_.empty() || &tracer.environment() == environment_);
 }
 
-glm::mat3 map_frame(const render::FrameData& frame, envmap::Mapping mapping) {
+glm::mat3 map_frame(const frame::FrameData& frame, envmap::Mapping mapping) {
   // The view's rotation takes world to eye; its transpose (a rotation's inverse) takes eye to world.
   return mapping == envmap::Mapping::Hemispherical ? glm::transpose(glm::mat3(frame.camera.view)) : glm::mat3(1.0f);
 }
 
-ProbePlacement placement_of(const render::FrameData& frame, size_t index) {
-  const render::ProbeData& probe = frame.probes.at(index);
+ProbePlacement placement_of(const frame::FrameData& frame, size_t index) {
+  const frame::ProbeData& probe = frame.probes.at(index);
   return {.centre = probe.position, .near = probe.probe.near, .far = probe.probe.far, .probe = int(index)};
 }
 

@@ -98,9 +98,9 @@ void bake_probe_into(const Tracer& tracer, const ProbePlacement& placement, cons
 
 // The world_from_map of a bake of `mapping` in `frame`: the camera's world-from-eye rotation for
 // hemispherical maps, which are eye-space maps (envmap::eye_direction), identity for the others.
-glm::mat3 map_frame(const render::FrameData& frame, envmap::Mapping mapping);
+glm::mat3 map_frame(const frame::FrameData& frame, envmap::Mapping mapping);
 
 // The probe at `index` of frame.probes, with that index (so that its readers are left out).
-ProbePlacement placement_of(const render::FrameData& frame, size_t index);
+ProbePlacement placement_of(const frame::FrameData& frame, size_t index);
 
 }  // namespace specula::raytrace

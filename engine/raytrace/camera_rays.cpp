@@ -2,7 +2,7 @@
 
 namespace specula::raytrace {
 
-CameraRays::CameraRays(const render::CameraData& camera)
+CameraRays::CameraRays(const frame::CameraData& camera)
     : clip_to_world_(glm::inverse(glm::dmat4(camera.projection()) * glm::dmat4(camera.view))),
       width_(double(camera.width)),
       height_(double(camera.height)) {}

@@ -6,8 +6,8 @@
 // the depth range the rasterizer keeps. Pixel x's centre is px = x + 0.5.
 #include <glm/glm.hpp>
 
+#include "frame/frame_data.h"
 #include "raytrace/ray_footprint.h"
-#include "render/frame_data.h"
 
 namespace specula::raytrace {
 
@@ -18,7 +18,7 @@ struct CameraRay {
 
 class CameraRays {
  public:
-  explicit CameraRays(const render::CameraData& camera);
+  explicit CameraRays(const frame::CameraData& camera);
 
   CameraRay through(double px, double py) const;
   // The rays through the centres of the 2x2 quad that holds pixel (x, y): the rasterizer's coarse

@@ -11,7 +11,7 @@
 
 namespace specula::raytrace {
 
-EnvironmentRadiance::EnvironmentRadiance(const std::optional<render::EnvironmentData>& environment) {
+EnvironmentRadiance::EnvironmentRadiance(const std::optional<frame::EnvironmentData>& environment) {
   if (!environment) return;
   envmap::EnvMap map = envmap::load_envmap(environment->image_path, environment->mapping);
   // The scene gives world-from-map; sampling needs map-from-world, its inverse (a rotation).

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "envmap/env_map.h"
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 namespace specula::raytrace {
 
@@ -21,7 +21,7 @@ class EnvironmentRadiance {
  public:
   EnvironmentRadiance() = default;  // black
   // Loads the image (InputError naming it when it cannot be read).
-  explicit EnvironmentRadiance(const std::optional<render::EnvironmentData>& environment);
+  explicit EnvironmentRadiance(const std::optional<frame::EnvironmentData>& environment);
   // An environment already in memory: world_to_map is taken from the map.
   EnvironmentRadiance(envmap::EnvMap map, float intensity);
 

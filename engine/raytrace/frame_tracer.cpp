@@ -2,18 +2,18 @@
 
 namespace specula::raytrace {
 namespace {
-std::vector<render::ProjectorLight> projector_lights(const render::FrameData& frame) {
-  std::vector<render::ProjectorLight> out;
-  for (const render::ProjectorData& p : frame.projectors) out.push_back(render::make_projector_light(p.projector));
+std::vector<frame::ProjectorLight> projector_lights(const frame::FrameData& frame) {
+  std::vector<frame::ProjectorLight> out;
+  for (const frame::ProjectorData& p : frame.projectors) out.push_back(frame::make_projector_light(p.projector));
   return out;
 }
 }  // namespace
 
-FrameTracer::FrameTracer(const render::FrameData& frame, const TraceSettings& settings,
+FrameTracer::FrameTracer(const frame::FrameData& frame, const TraceSettings& settings,
                          const TraceSceneOptions& scene_options)
     : FrameTracer(frame, EnvironmentRadiance(frame.environment), settings, scene_options) {}
 
-FrameTracer::FrameTracer(const render::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings,
+FrameTracer::FrameTracer(const frame::FrameData& frame, EnvironmentRadiance environment, const TraceSettings& settings,
                          const TraceSceneOptions& scene_options)
     : frame_(frame),
       scene_(frame_, scene_options),

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 namespace specula::raytrace {
 
@@ -36,8 +36,8 @@ struct ShadingLight {
   float cos_outer = 0.0f, cos_inner = 1.0f;
 };
 
-ShadingLight shading_light(const render::LightData& light);
-std::vector<ShadingLight> shading_lights(std::span<const render::LightData> lights);
+ShadingLight shading_light(const frame::LightData& light);
+std::vector<ShadingLight> shading_lights(std::span<const frame::LightData> lights);
 
 // Irradiance-like term E_light * max(n.l, 0) of one light.
 glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& position, const glm::vec3& normal);

@@ -11,7 +11,7 @@
 namespace specula::raytrace {
 
 std::vector<uint8_t> reflective_pixel_mask(const FrameTracer& frame_tracer, int threads) {
-  const render::CameraData& camera = frame_tracer.frame().camera;
+  const frame::CameraData& camera = frame_tracer.frame().camera;
   if (camera.width == 0 || camera.height == 0) throw std::invalid_argument("reflective_pixel_mask: the camera has no image size");
   const int width = int(camera.width), height = int(camera.height);
   const CameraRays rays(camera);

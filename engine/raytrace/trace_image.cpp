@@ -5,17 +5,17 @@
 
 #include <stdexcept>
 
+#include "frame/shading_model.h"
 #include "raytrace/camera_rays.h"
 #include "raytrace/parallel.h"
 #include "raytrace/progress.h"
 #include "raytrace/rgb_pixel.h"
 #include "raytrace/sample_hash.h"
-#include "render/shading_model.h"
 
 namespace specula::raytrace {
 
 Image trace_image(const FrameTracer& frame_tracer, const TraceImageOptions& options) {
-  const render::CameraData& camera = frame_tracer.frame().camera;
+  const frame::CameraData& camera = frame_tracer.frame().camera;
   if (camera.width == 0 || camera.height == 0) throw std::invalid_argument("trace_image: the camera has no image size");
   const int width = int(camera.width), height = int(camera.height);
   const uint32_t spp = std::max(options.spp, 1u);
@@ -51,7 +51,7 @@ Image tone_mapped(const Image& linear) {
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x) {
       float* p = out.at(x, y);
-      store_rgb(p, render::tone_map(load_rgb(p)));
+      store_rgb(p, frame::tone_map(load_rgb(p)));
     }
   return out;
 }

@@ -15,7 +15,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool same_primitive(const render::DrawItem& a, const render::DrawItem& b) {
+bool same_primitive(const frame::DrawItem& a, const frame::DrawItem& b) {
   return a.asset == b.asset && a.mesh == b.mesh && a.primitive == b.primitive;
 }
 
@@ -87,19 +87,20 @@ uint32_t instance_mask(int probe) { return probe >= 0 && probe < kMaskedProbes ?
 
 uint32_t ray_mask_without(int probe) { return probe >= 0 && probe < kMaskedProbes ? ~(2u << probe) : kMaskAll; }
 
-TraceInstance make_trace_instance(const render::DrawItem& draw) {
+TraceInstance make_trace_instance(const frame::DrawItem& draw) {
   TraceInstance out;
   out.draw = draw;
   const glm::mat3 linear(draw.world);
   const float det = glm::determinant(linear);
   // A singular matrix (scale 0) flattens the object: its normals are meaningless, keep them finite.
   out.normal_matrix = std::abs(det) > std::numeric_limits<float>::min() ? glm::transpose(glm::inverse(linear)) : glm::mat3(1.0f);
-  out.front_face_sign = det < 0.0f ? -1.0f : 1.0f;
+  out.culling = frame::face_culling(draw);
+  out.front_face_sign = out.culling.mirrored ? -1.0f : 1.0f;
   out.traced = draw.asset != nullptr && draw.geometry().triangle_count() > 0;
   return out;
 }
 
-TraceScene::TraceScene(const render::FrameData& frame, const TraceSceneOptions& options) : options_(options) {
+TraceScene::TraceScene(const frame::FrameData& frame, const TraceSceneOptions& options) : options_(options) {
   const int widest = std::min(native_packet_width(device_.get()), options.max_packet_width);
   packet_width_ = widest >= 16 ? 16 : widest >= 8 ? 8 : widest >= 4 ? 4 : 1;
   build(frame);
@@ -119,7 +120,7 @@ void TraceScene::release() {
   triangle_count_ = 0;
 }
 
-RTCScene TraceScene::bottom_level(const render::DrawItem& draw) {
+RTCScene TraceScene::bottom_level(const frame::DrawItem& draw) {
   const PrimitiveKey key{draw.asset.get(), draw.mesh, draw.primitive};
   if (auto it = bottom_levels_.find(key); it != bottom_levels_.end()) return it->second;
   const scene::Primitive& p = draw.geometry();
@@ -142,7 +143,7 @@ RTCScene TraceScene::bottom_level(const render::DrawItem& draw) {
   return scene;
 }
 
-void TraceScene::build(const render::FrameData& frame) {
+void TraceScene::build(const frame::FrameData& frame) {
   RTCDevice device = device_.get();
   top_ = rtcNewScene(device);
   if (options_.dynamic) {
@@ -167,14 +168,14 @@ void TraceScene::build(const render::FrameData& frame) {
   check_embree(device, "building the top-level BVH");
 }
 
-UpdateCost TraceScene::rebuild(const render::FrameData& frame) {
+UpdateCost TraceScene::rebuild(const frame::FrameData& frame) {
   const auto start = std::chrono::steady_clock::now();
   release();
   build(frame);
   return {.milliseconds = milliseconds_since(start), .moved_instances = uint32_t(instances_.size()), .rebuilt = true};
 }
 
-UpdateCost TraceScene::update(const render::FrameData& frame) {
+UpdateCost TraceScene::update(const frame::FrameData& frame) {
   bool same_layout = frame.draws.size() == instances_.size();
   for (size_t i = 0; same_layout && i < instances_.size(); ++i)
     same_layout = same_primitive(frame.draws[i], instances_[i].draw);

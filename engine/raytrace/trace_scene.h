@@ -17,8 +17,9 @@
 #include <tuple>
 #include <vector>
 
+#include "frame/face_culling.h"
+#include "frame/frame_data.h"
 #include "raytrace/embree_device.h"
-#include "render/frame_data.h"
 
 namespace specula::raytrace {
 
@@ -33,9 +34,10 @@ struct TraceSceneOptions {
 
 // A DrawItem as the tracer shades it, with the matrices derived once.
 struct TraceInstance {
-  render::DrawItem draw;
+  frame::DrawItem draw;
   glm::mat3 normal_matrix{1.0f};  // inverse transpose of the world matrix's upper 3x3
-  float front_face_sign = 1.0f;   // -1 when det(world) < 0: glTF then makes clockwise triangles front faces
+  frame::FaceCulling culling;      // which faces the rasterizer draws (frame/face_culling.h)
+  float front_face_sign = 1.0f;   // -1 when culling.mirrored: clockwise triangles are then front faces
   bool traced = false;            // false for primitives without triangles (no Embree instance)
 };
 
@@ -66,16 +68,16 @@ struct UpdateCost {
 
 class TraceScene {
  public:
-  explicit TraceScene(const render::FrameData& frame, const TraceSceneOptions& options = {});
+  explicit TraceScene(const frame::FrameData& frame, const TraceSceneOptions& options = {});
   ~TraceScene();
   TraceScene(const TraceScene&) = delete;
   TraceScene& operator=(const TraceScene&) = delete;
 
   // Moves the instances to `frame`'s world matrices. The frame must draw the same primitives in the
   // same order (the same entities, animated); otherwise this rebuilds and says so.
-  UpdateCost update(const render::FrameData& frame);
+  UpdateCost update(const frame::FrameData& frame);
   // Throws everything away and builds `frame` from scratch (bottom-level BVHs included).
-  UpdateCost rebuild(const render::FrameData& frame);
+  UpdateCost rebuild(const frame::FrameData& frame);
 
   // Closest hit along origin + t * direction for t in [t_near, t_far] among the instances whose
   // mask shares a bit with `mask`; direction need not be unit.
@@ -98,9 +100,9 @@ class TraceScene {
 
  private:
   using PrimitiveKey = std::tuple<const scene::ImportedScene*, uint32_t, uint32_t>;
-  void build(const render::FrameData& frame);
+  void build(const frame::FrameData& frame);
   void release();
-  RTCScene bottom_level(const render::DrawItem& draw);
+  RTCScene bottom_level(const frame::DrawItem& draw);
 
   EmbreeDevice device_;
   int packet_width_ = 1;  // the packet intersect_coherent uses: native width, at most max_packet_width
@@ -113,6 +115,6 @@ class TraceScene {
 };
 
 // The matrices of TraceInstance for a world matrix.
-TraceInstance make_trace_instance(const render::DrawItem& draw);
+TraceInstance make_trace_instance(const frame::DrawItem& draw);
 
 }  // namespace specula::raytrace

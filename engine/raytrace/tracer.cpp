@@ -25,8 +25,8 @@ float past(float t) { return std::nextafter(t, std::numeric_limits<float>::infin
 }  // namespace
 
 Tracer::Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
-               std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
-               std::span<const render::ProjectorLight> projectors)
+               std::span<const frame::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
+               std::span<const frame::ProjectorLight> projectors)
     : scene_(scene),
       textures_(textures),
       environment_(environment),
@@ -103,7 +103,7 @@ const TriangleSetup* Tracer::first_visible(const Ray& ray, float t_near, float t
       out.hit = *hit;
       out.surface = surface_geometry(*triangle, *hit, ray);
       SurfaceHit& surface = out.surface;
-      if (surface.front_face || material.double_sided) {
+      if (surface.front_face || !instance.culling.cull_back) {
         sample_material(surface, *triangle, material, textures_.of(hit->instance), *hit, footprint);
         const bool cut_out = material.alpha_mode == scene::AlphaMode::Mask && surface.base_color.a < material.alpha_cutoff;
         if (!cut_out) return triangle;
@@ -127,8 +127,8 @@ glm::vec3 Tracer::shade(const Ray& ray, const VisibleHit& visible, const Triangl
                                    *lights_, scene_ambient_);
   if (!projectors_.empty()) {
     glm::vec3 projected(0.0f);
-    for (const render::ProjectorLight& p : projectors_)
-      projected += render::projector_contribution(p, surface.position, surface.shading_normal);
+    for (const frame::ProjectorLight& p : projectors_)
+      projected += frame::projector_contribution(p, surface.position, surface.shading_normal);
     shaded += glm::vec3(surface.base_color) * projected;
   }
   if (!instance.draw.reflective || instance.draw.reflective->reflectivity <= 0.0f) return shaded;

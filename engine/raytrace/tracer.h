@@ -11,13 +11,13 @@
 #include <span>
 #include <vector>
 
+#include "frame/projector_math.h"
 #include "raytrace/environment_radiance.h"
 #include "raytrace/lambert.h"
 #include "raytrace/ray_footprint.h"
 #include "raytrace/surface_hit.h"
 #include "raytrace/texture_cache.h"
 #include "raytrace/trace_scene.h"
-#include "render/projector_math.h"
 
 namespace specula::raytrace {
 
@@ -40,8 +40,8 @@ struct VisibleHit {
 class Tracer {
  public:
   Tracer(const TraceScene& scene, const TextureCache& textures, const EnvironmentRadiance& environment,
-         std::span<const render::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
-         std::span<const render::ProjectorLight> projectors = {});
+         std::span<const frame::LightData> lights, const glm::vec3& scene_ambient, const TraceSettings& settings,
+         std::span<const frame::ProjectorLight> projectors = {});
 
   // Linear radiance arriving at ray.origin from ray.direction (unit); hits outside
   // [t_near, t_far] are ignored (beyond t_far the environment shows, as behind a far plane).
@@ -78,7 +78,7 @@ class Tracer {
   const TextureCache& textures_;
   const EnvironmentRadiance& environment_;
   std::shared_ptr<const std::vector<ShadingLight>> lights_;  // shared by the copies seen_by_probe makes
-  std::span<const render::ProjectorLight> projectors_;  // textured lights (projector_math.h), exact per hit
+  std::span<const frame::ProjectorLight> projectors_;  // textured lights (projector_math.h), exact per hit
   glm::vec3 scene_ambient_{0.0f};
   TraceSettings settings_;
   int hidden_probe_ = -1;          // seen_by_probe: draw items reading it are passed through

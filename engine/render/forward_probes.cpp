@@ -7,13 +7,13 @@
 
 #include <algorithm>
 
+#include "frame/frustum.h"
+#include "frame/probe_views.h"
 #include "render/forward_resources.h"
-#include "render/frustum.h"
 #include "render/probe_conversion.h"
 #include "render/probe_lookup.h"
 #include "render/probe_mips.h"
 #include "render/probe_readback.h"
-#include "render/probe_views.h"
 
 namespace specula::render {
 namespace {
@@ -23,7 +23,7 @@ using namespace specula::gpu;
 constexpr TextureFormat kDepthFormat = TextureFormat::Depth32Float;
 
 // The camera's rotation world <- eye: hemispherical maps are made in eye space.
-glm::mat3 world_from_eye(const FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
+glm::mat3 world_from_eye(const frame::FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
 
 // A single level, single (or multiview: every) layer view of a probe texture for a pass.
 TextureView attachment_view(const Texture& t, int layer) {
@@ -36,7 +36,7 @@ TextureView attachment_view(const Texture& t, int layer) {
 
 std::string probe_label(const std::string& name) { return "probe '" + name + "'"; }
 
-const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::probe_pipeline(ProbePassKind kind) {
+ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::probe_pipeline(ProbePassKind kind) {
   if (!probe_pipelines) probe_pipelines.emplace(ProbePipelines{.converter = ProbeConverter(device), .mips = ProbeMipBuilder(device)});
   ProbePipelines& all = *probe_pipelines;
   std::optional<ProbePipelines::Pair>& slot = kind == ProbePassKind::Face        ? all.face
@@ -55,14 +55,20 @@ const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resourc
     return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
   };
   const VertexBufferLayout vertex_layout = forward_vertex_layout();
-  ProbePipelines::Pair pair;
-  pair.lit = device.create_render_pipeline(
-      {.label = "probe lit " + label, .layout = surface_layout,
-       .vertex = {.module = module(ShaderStage::Vertex, "forward/mesh.vert"), .buffers = {vertex_layout}},
-       .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/lit.frag"), .targets = {{.format = kProbeFormat}}},
-       .primitive = {.front_face = front},
-       .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
-       .multiview_mask = mask});
+  const ShaderModule vertex = module(ShaderStage::Vertex, "forward/mesh.vert");
+  const ShaderModule fragment = module(ShaderStage::Fragment, "forward/lit.frag");
+  ProbePipelines::Pair pair{
+      .lit = SurfacePipelines(
+          [this, label, vertex, fragment, vertex_layout, mask](const PrimitiveState& primitive) {
+            return device.create_render_pipeline(
+                {.label = "probe lit " + label, .layout = surface_layout,
+                 .vertex = {.module = vertex, .buffers = {vertex_layout}},
+                 .fragment = FragmentState{.module = fragment, .targets = {{.format = kProbeFormat}}},
+                 .primitive = primitive,
+                 .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
+                 .multiview_mask = mask});
+          },
+          front)};
   pair.background = device.create_render_pipeline(
       {.label = "probe background " + label, .layout = background_layout,
        .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
@@ -73,7 +79,7 @@ const ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resourc
   return *(slot = std::move(pair));
 }
 
-ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& encoder, const ProbeData& probe,
+ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& encoder, const frame::ProbeData& probe,
                                                            const RenderOptions& options) {
   const envmap::Mapping mapping = probe.probe.mapping;
   const int size = probe.probe.size;
@@ -97,7 +103,7 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& enco
     r.map = device.create_texture(d);
   }
   const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
-  const uint32_t layers = direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
+  const uint32_t layers = direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
   r.depth = device.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
                                    .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
   const envmap::LayerExtent map_extent = envmap::layer_extent(mapping, size);
@@ -126,14 +132,14 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& enco
   return probes.insert_or_assign(probe.name, std::move(r)).first->second;
 }
 
-std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncoder& encoder, const FrameData& frame,
+std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncoder& encoder, const frame::FrameData& frame,
                                                                    const RenderOptions& options, const std::string& where) {
   std::vector<ProbeReport> reports;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
-  std::vector<bool> used = probes_in_use(frame, options.frustum_culling);
+  std::vector<bool> used = frame::probes_in_use(frame, options.frustum_culling);
   if (options.update_unused_probes) used.assign(used.size(), true);
   for (int p = 0; p < int(frame.probes.size()); ++p) {
-    const ProbeData& probe = frame.probes[size_t(p)];
+    const frame::ProbeData& probe = frame.probes[size_t(p)];
     ProbeReport& report = reports.emplace_back();
     report.first_pass = encoder.passes_recorded();  // its passes are the ones recorded from here on
     report.name = probe.name;
@@ -142,8 +148,8 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
     ProbeResources& res = probe_resources(encoder, probe, options);
     report.memory_bytes = res.memory_bytes;
-    const uint32_t face_count = res.direct ? kDualParaboloidProbeFaces : kCubeProbeFaces;
-    const uint32_t faces = plan_probe_update(frame, p, face_count, true, res.schedule);
+    const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
+    const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
 
     const std::string label = probe_label(probe.name);
     if (faces != 0) {
@@ -154,31 +160,34 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       struct InRange {
         uint32_t item;
         uint64_t key;
+        frame::FaceCulling culling;
         const GpuPrimitive* primitive;
         size_t first_box;  // its clusters' boxes in cluster_boxes (none when it has one cluster)
       };
       std::vector<InRange> in_range;
-      std::vector<Aabb> cluster_boxes;
+      std::vector<frame::Aabb> cluster_boxes;
       const bool cull_clusters = options.probe_culling;
       for (uint32_t i = 0; i < frame.draws.size(); ++i) {
-        const DrawItem& item = frame.draws[i];
-        if (!probe_sees(frame, p, face_count, item)) continue;
+        const frame::DrawItem& item = frame.draws[i];
+        if (!frame::probe_sees(frame, p, face_count, item)) continue;
         const GpuPrimitive& prim = assets.prepare(item.asset).primitives[item.mesh][item.primitive];
         const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
-        const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque), .pipeline = uint32_t(ForwardPipeline::Lit),
+        const frame::FaceCulling culling = frame::face_culling(item);
+        const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
+                                              .pipeline = pipeline_key(ForwardPipeline::Lit, culling.index()),
                                               .material = materials.get(item, assets).id,
                                               .depth = glm::distance(centre, probe.position)});
-        in_range.push_back({i, key, &prim, cluster_boxes.size()});
+        in_range.push_back({i, key, culling, &prim, cluster_boxes.size()});
         if (cull_clusters && prim.clusters.size() > 1)
-          for (const MeshCluster& c : prim.clusters) cluster_boxes.push_back(transform_aabb(item.world, c.bounds));
+          for (const MeshCluster& c : prim.clusters) cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
         report.triangles_in_range += prim.index_count / 3;
       }
 
       FrameUniforms u = pack_frame_uniforms(frame, where);
       u.camera_position = glm::vec4(probe.position, 1.0f);
       u.probe_range = {probe.probe.near, probe.probe.far, 0.0f, 0.0f};
-      for (uint32_t f = 0; f < kCubeProbeFaces; ++f) {
-        u.view_proj[f] = cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
+      for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
+        u.view_proj[f] = frame::cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
         u.inverse_view_proj[f] = glm::inverse(u.view_proj[f]);
       }
       queue.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
@@ -187,11 +196,13 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       // One pass into `layer`: the items in range, culled against `frustum` (none: all of them),
       // each split into its runs of visible clusters.
       auto pass_for = [&](const std::string& pass_label, ProbePassKind kind, const Texture& target,
-                          int layer, uint32_t view_mask, glm::ivec4 view, const Frustum* frustum) {
+                          int layer, uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
+        ProbePipelines::Pair& pipes = probe_pipeline(kind);
         std::vector<DrawCommand> list;
         for (const InRange& candidate : in_range) {
           const uint32_t i = candidate.item;
-          if (frustum && !intersects(*frustum, frame.draws[i].world_bounds)) continue;
+          if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
+          pipes.lit.prepare(candidate.culling);
           const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
           if (!frustum || !cull_clusters || clusters.size() <= 1) {
             list.push_back({candidate.key, i});
@@ -200,7 +211,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
           // Cluster culling: runs of visible clusters become one draw each.
           for (size_t k = 0; k < clusters.size(); ++k) {
             const MeshCluster& c = clusters[k];
-            if (!intersects(*frustum, cluster_boxes[candidate.first_box + k])) continue;
+            if (!frame::intersects(*frustum, cluster_boxes[candidate.first_box + k])) continue;
             if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
               list.back().index_count += c.index_count;
             else
@@ -208,7 +219,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
           }
         }
         if (frame.environment)
-          list.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background), .pipeline = uint32_t(ForwardPipeline::Background)}),
+          list.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background), .pipeline = pipeline_key(ForwardPipeline::Background)}),
                           DrawCommand::kBackgroundItem});
         sort_draw_list(list, options.sort);
         FrameStats stats;
@@ -217,18 +228,17 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
              .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
              .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
              .view_mask = view_mask});
-        const ProbePipelines::Pair& pipes = probe_pipeline(kind);
         record(pass, frame, list, group, {&pipes.lit, nullptr, &pipes.background}, view, stats);
         report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
         ++report.passes;
       };
 
       if (res.direct) {
-        for (int layer = 0; layer < int(kDualParaboloidProbeFaces); ++layer) {
+        for (int layer = 0; layer < int(frame::kDualParaboloidProbeFaces); ++layer) {
           if (!(faces & (1u << layer))) continue;
           // Cull against the half's plane z = centre.z (the clip plane of the warp); the other
           // five planes always pass.
-          Frustum half{};
+          frame::Frustum half{};
           half.planes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
           const float side = layer == 0 ? 1.0f : -1.0f;
           half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * probe.position.z);
@@ -239,9 +249,9 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
         pass_for(label + " multiview", ProbePassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
       } else {
-        for (uint32_t f = 0; f < kCubeProbeFaces; ++f) {
+        for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
           if (!(faces & (1u << f))) continue;
-          const Frustum frustum = frustum_from_view_projection(u.view_proj[f]);
+          const frame::Frustum frustum = frame::frustum_from_view_projection(u.view_proj[f]);
           pass_for(label + " face " + std::to_string(f), ProbePassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
                    options.probe_culling ? &frustum : nullptr);
         }
@@ -268,7 +278,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();
   // Probes no longer in the scene (despawned, renamed) give their textures back.
   std::erase_if(probes, [&](const auto& entry) {
-    return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const ProbeData& p) { return p.name == entry.first; });
+    return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const frame::ProbeData& p) { return p.name == entry.first; });
   });
   return reports;
 }

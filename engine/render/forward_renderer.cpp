@@ -5,10 +5,10 @@
 #include <chrono>
 #include <filesystem>
 
+#include "frame/frustum.h"
+#include "frame/projector_math.h"
 #include "render/forward_resources.h"
-#include "render/frustum.h"
 #include "render/probe_lookup.h"
-#include "render/projector_math.h"
 
 namespace specula::render {
 namespace {
@@ -96,15 +96,20 @@ ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue) : r_(std::m
   };
   const ShaderModule mesh_vs = module(ShaderStage::Vertex, "forward/mesh.vert");
   const VertexBufferLayout vertex_layout = forward_vertex_layout();
-  auto surface = [&](const char* label, const PipelineLayout& layout, ShaderModule fragment) {
-    return device.create_render_pipeline(
-        {.label = label, .layout = layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},
-         .fragment = FragmentState{.module = std::move(fragment), .targets = {{.format = kColorFormat}}},
-         .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less}});
+  auto surface = [&](std::string label, const PipelineLayout& layout, ShaderModule fragment) {
+    return SurfacePipelines(
+        [&device = r.device, label, layout, mesh_vs, vertex_layout, fragment](const PrimitiveState& primitive) {
+          return device.create_render_pipeline(
+              {.label = label, .layout = layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},
+               .fragment = FragmentState{.module = fragment, .targets = {{.format = kColorFormat}}},
+               .primitive = primitive,
+               .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less}});
+        },
+        FrontFace::Ccw);
   };
-  r.lit = surface("forward lit", r.surface_layout, module(ShaderStage::Fragment, "forward/lit.frag"));
-  r.reflective = surface("forward reflective", r.reflective_layout,
-                         module(ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}));
+  r.lit.emplace(surface("forward lit", r.surface_layout, module(ShaderStage::Fragment, "forward/lit.frag")));
+  r.reflective.emplace(surface("forward reflective", r.reflective_layout,
+                               module(ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}})));
   r.background = device.create_render_pipeline(
       {.label = "forward background", .layout = r.background_layout,
        .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
@@ -121,7 +126,7 @@ void ForwardRenderer::Resources::prepare_targets(uint32_t width, uint32_t height
                                  .usage = TextureUsage::RenderAttachment});
 }
 
-const EnvironmentTexture& ForwardRenderer::Resources::environment_texture(const FrameData& frame) {
+const EnvironmentTexture& ForwardRenderer::Resources::environment_texture(const frame::FrameData& frame) {
   if (!frame.environment) return no_environment;
   const std::pair<std::string, int> key{frame.environment->image_path.string(), int(frame.environment->mapping)};
   auto it = environments.find(key);
@@ -131,7 +136,7 @@ const EnvironmentTexture& ForwardRenderer::Resources::environment_texture(const 
   return it->second;
 }
 
-BindGroup ForwardRenderer::Resources::make_frame_group(const FrameData& frame, const Buffer& uniforms, const std::string& label) {
+BindGroup ForwardRenderer::Resources::make_frame_group(const frame::FrameData& frame, const Buffer& uniforms, const std::string& label) {
   const EnvironmentTexture& env = environment_texture(frame);
   std::vector<BindGroupEntry> entries = {{0, BufferBinding{uniforms}}, {1, env.view}, {2, env.sampler}};
   for (uint32_t i = 0; i < kMaxProjectors; ++i)
@@ -141,13 +146,13 @@ BindGroup ForwardRenderer::Resources::make_frame_group(const FrameData& frame, c
   return device.create_bind_group({.label = label, .layout = frame_layout, .entries = std::move(entries)});
 }
 
-void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, const std::string& where) {
+void ForwardRenderer::Resources::prepare_frame_group(const frame::FrameData& frame, const std::string& where) {
   const FrameUniforms u = pack_frame_uniforms(frame, where);
   queue.write_buffer(frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
   std::optional<std::pair<std::string, int>> env_key;
   if (frame.environment) env_key = std::pair{frame.environment->image_path.string(), int(frame.environment->mapping)};
   std::vector<std::string> projector_keys;
-  for (const ProjectorData& p : frame.projectors) projector_keys.push_back(p.projector.texture_path.string());
+  for (const frame::ProjectorData& p : frame.projectors) projector_keys.push_back(p.projector.texture_path.string());
   if (frame_group && env_key == bound_environment && projector_keys == bound_projectors) return;
   frame_group = make_frame_group(frame, frame_buffer, "forward frame");
   bound_environment = env_key;
@@ -157,7 +162,7 @@ void ForwardRenderer::Resources::prepare_frame_group(const FrameData& frame, con
 const TextureView& ForwardRenderer::Resources::projector_texture(const std::filesystem::path& path) {
   auto it = projector_textures.find(path.string());
   if (it != projector_textures.end()) return it->second;
-  const ProjectorTexture image = load_projector_texture(path);
+  const frame::ProjectorTexture image = frame::load_projector_texture(path);
   std::vector<uint16_t> halfs(image.texels.size() * 4);
   for (size_t i = 0; i < image.texels.size(); ++i)
     for (int c = 0; c < 4; ++c) halfs[i * 4 + c] = glm::packHalf1x16(image.texels[i][c]);
@@ -170,41 +175,44 @@ const TextureView& ForwardRenderer::Resources::projector_texture(const std::file
   return projector_textures.emplace(path.string(), t.create_view()).first->second;
 }
 
-const BindGroup& ForwardRenderer::Resources::lookup_group_of(const FrameData& frame, const DrawItem& item) {
+const BindGroup& ForwardRenderer::Resources::lookup_group_of(const frame::FrameData& frame, const frame::DrawItem& item) {
   if (item.probe < 0) return environment_lookup_group;
   const auto it = probes.find(frame.probes[size_t(item.probe)].name);
   return it == probes.end() ? environment_lookup_group : it->second.lookup_group;
 }
 
 // Queue: culls each item against the camera frustum and gives each survivor a key.
-void ForwardRenderer::Resources::queue_draws(const FrameData& frame, const RenderOptions& options, FrameStats& stats) {
-  const Frustum frustum = frustum_from_view_projection(frame.camera.view_projection());
+void ForwardRenderer::Resources::queue_draws(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats) {
+  const frame::Frustum frustum = frame::frustum_from_view_projection(frame.camera.view_projection());
   const glm::mat4& view = frame.camera.view;
   commands.clear();
   for (uint32_t i = 0; i < frame.draws.size(); ++i) {
-    const DrawItem& item = frame.draws[i];
-    if (options.frustum_culling && !intersects(frustum, item.world_bounds)) {
+    const frame::DrawItem& item = frame.draws[i];
+    if (options.frustum_culling && !frame::intersects(frustum, item.world_bounds)) {
       ++stats.culled;
       continue;
     }
     assets.prepare(item.asset);
     const GpuMaterial& material = materials.get(item, assets);
     const bool mirror = item.reflective && item.reflective->reflectivity > 0.0f;
+    const frame::FaceCulling culling = frame::face_culling(item);
+    (mirror ? *reflective : *lit).prepare(culling);
     const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
     const float view_depth = -(view * glm::vec4(centre, 1.0f)).z;
     commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                         .pipeline = uint32_t(mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit),
+                                         .pipeline = pipeline_key(mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit,
+                                                                  culling.index()),
                                          .material = material.id, .depth = view_depth}),
                         i});
   }
   if (frame.environment)
     commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background),
-                                         .pipeline = uint32_t(ForwardPipeline::Background)}),
+                                         .pipeline = pipeline_key(ForwardPipeline::Background)}),
                         DrawCommand::kBackgroundItem});
 }
 
 // Render: walks the list and sets only the state that differs from the previous draw's.
-void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame, const std::vector<DrawCommand>& list,
+void ForwardRenderer::Resources::record(RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
                                         const BindGroup& group, const PassPipelines& pipelines, glm::ivec4 view,
                                         FrameStats& stats) {
   pass.set_bind_group(0, group);
@@ -214,10 +222,12 @@ void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame
   const GpuAsset* current_asset = nullptr;
   for (const DrawCommand& c : list) {
     const SortKeyFields key = decode_sort_key(c.key);
-    const RenderPipeline* p = key.pipeline == uint32_t(ForwardPipeline::Background) ? pipelines.background
-                              : key.pipeline == uint32_t(ForwardPipeline::Reflective) && pipelines.reflective
-                                  ? pipelines.reflective
-                                  : pipelines.lit;
+    const auto kind = ForwardPipeline(key.pipeline / frame::kFaceCullingVariants);
+    const uint32_t variant = key.pipeline % frame::kFaceCullingVariants;
+    const bool reads_probe = kind == ForwardPipeline::Reflective && pipelines.reflective;
+    const RenderPipeline* p = kind == ForwardPipeline::Background ? pipelines.background
+                              : reads_probe                        ? &pipelines.reflective->prepared(variant)
+                                                                   : &pipelines.lit->prepared(variant);
     if (p != current_pipeline) {
       pass.set_pipeline(*p);
       current_pipeline = p;
@@ -227,13 +237,13 @@ void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame
       pass.draw(3);
       continue;
     }
-    const DrawItem& item = frame.draws[c.item];
+    const frame::DrawItem& item = frame.draws[c.item];
     const GpuMaterial& material = materials.get(item, assets);
     if (material.bind_group.state().get() != current_material) {
       pass.set_bind_group(1, material.bind_group);
       current_material = material.bind_group.state().get();
     }
-    if (p == pipelines.reflective) {
+    if (reads_probe) {
       const BindGroup& lookup = lookup_group_of(frame, item);
       if (lookup.state().get() != current_lookup) {
         pass.set_bind_group(2, lookup);
@@ -256,7 +266,7 @@ void ForwardRenderer::Resources::record(RenderPass& pass, const FrameData& frame
   }
 }
 
-RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOptions& options) {
+RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const RenderOptions& options) {
   Resources& r = *r_;
   RenderedFrame out;
   out.width = frame.camera.width;
@@ -284,7 +294,7 @@ RenderedFrame ForwardRenderer::render(const FrameData& frame, const RenderOption
         {.label = "forward main",
          .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
-    r.record(pass, frame, r.commands, r.frame_group, {&r.lit, &r.reflective, &r.background}, glm::ivec4(0), out.stats);
+    r.record(pass, frame, r.commands, r.frame_group, {&*r.lit, &*r.reflective, &r.background}, glm::ivec4(0), out.stats);
   }
   CommandBuffer commands = encoder.finish();
   out.stats.cpu_record_ms = ms_since(start);

@@ -18,11 +18,12 @@
 #include <vector>
 
 #include "envmap/env_map.h"
+#include "frame/face_culling.h"
+#include "frame/frame_data.h"
 #include "gpu/device.h"
 #include "gpu/pass_counters.h"
 #include "gpu/queue.h"
 #include "render/draw_list.h"
-#include "render/frame_data.h"
 
 namespace specula::render {
 
@@ -88,8 +89,13 @@ struct RenderedFrame {
   FrameStats stats;
 };
 
-// Sort-key pipeline ids (the 8-bit field of sort_key.h), in the order they are drawn.
+// The kinds of forward pipeline, in the order they are drawn.
 enum class ForwardPipeline : uint32_t { Lit = 0, Reflective = 1, Background = 2 };
+// The sort-key pipeline id (the 8-bit field of sort_key.h) of a kind in one of its face-culling
+// variants (frame/face_culling.h), so draws group by kind first.
+inline uint32_t pipeline_key(ForwardPipeline kind, uint32_t variant = 0) {
+  return uint32_t(kind) * frame::kFaceCullingVariants + variant;
+}
 // Sort-key passes: surfaces first, then the background behind them.
 enum class ForwardPass : uint32_t { Opaque = 0, Background = 1 };
 
@@ -100,7 +106,7 @@ class ForwardRenderer {
   ForwardRenderer(const ForwardRenderer&) = delete;
   ForwardRenderer& operator=(const ForwardRenderer&) = delete;
 
-  RenderedFrame render(const FrameData& frame, const RenderOptions& options = {});
+  RenderedFrame render(const frame::FrameData& frame, const RenderOptions& options = {});
   // Level 0 of what surfaces read for probe `name` (linear RGB; for hemispherical maps
   // world_to_map is the eye frame it was last converted for); nullopt when it was never updated.
   // Blocking: a read-back.

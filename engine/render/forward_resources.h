@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "frame/probe_schedule.h"
 #include "gpu/command_encoder.h"
 #include "gpu/render_pass.h"
 #include "render/environment_texture.h"
@@ -21,7 +22,7 @@
 #include "render/material_cache.h"
 #include "render/probe_conversion.h"
 #include "render/probe_mips.h"
-#include "render/probe_schedule.h"
+#include "render/surface_pipelines.h"
 
 namespace specula::render {
 
@@ -42,8 +43,8 @@ inline gpu::VertexBufferLayout forward_vertex_layout() {
 // The pipelines one pass draws with; reflective null: reflective surfaces are drawn plain (probe
 // passes: one bounce, the probe's own readers left out).
 struct PassPipelines {
-  const gpu::RenderPipeline* lit = nullptr;
-  const gpu::RenderPipeline* reflective = nullptr;
+  const SurfacePipelines* lit = nullptr;
+  const SurfacePipelines* reflective = nullptr;
   const gpu::RenderPipeline* background = nullptr;
 };
 
@@ -58,7 +59,7 @@ struct ProbeResources {
   gpu::Buffer frame_buffer; // the probe passes' views
   gpu::Buffer lookup_buffer;
   gpu::BindGroup lookup_group;
-  ProbeUpdateState schedule;
+  frame::ProbeUpdateState schedule;
   std::optional<glm::mat3> converted_for_view;  // hemispherical: camera rotation of the last conversion
   uint64_t memory_bytes = 0;
 };
@@ -68,11 +69,13 @@ struct ForwardRenderer::Resources {
   gpu::Queue& queue;
   gpu::BindGroupLayout frame_layout, material_layout, probe_layout;
   gpu::PipelineLayout surface_layout, reflective_layout, background_layout;
-  gpu::RenderPipeline lit, reflective, background;
+  std::optional<SurfacePipelines> lit, reflective;
+  gpu::RenderPipeline background;
   // Probe passes (linear RGBA16F targets), made on the first probe update only.
   struct ProbePipelines {
     struct Pair {
-      gpu::RenderPipeline lit, background;
+      SurfacePipelines lit;
+      gpu::RenderPipeline background;
     };
     // Each kind is compiled on first use. Cube faces and the front paraboloid half are mirror
     // images of a camera's view (a cube map is left-handed), so their front faces wind clockwise.
@@ -101,26 +104,26 @@ struct ForwardRenderer::Resources {
 
   Resources(const gpu::Device& d, gpu::Queue& q);
   const gpu::TextureView& projector_texture(const std::filesystem::path& path);
-  const EnvironmentTexture& environment_texture(const FrameData& frame);
+  const EnvironmentTexture& environment_texture(const frame::FrameData& frame);
   // Frame group entries 1..7 (environment and projectors) for the frame, with `uniforms` at 0.
-  gpu::BindGroup make_frame_group(const FrameData& frame, const gpu::Buffer& uniforms, const std::string& label);
+  gpu::BindGroup make_frame_group(const frame::FrameData& frame, const gpu::Buffer& uniforms, const std::string& label);
 
   void prepare_targets(uint32_t width, uint32_t height);
-  void prepare_frame_group(const FrameData& frame, const std::string& where);
-  void queue_draws(const FrameData& frame, const RenderOptions& options, FrameStats& stats);
+  void prepare_frame_group(const frame::FrameData& frame, const std::string& where);
+  void queue_draws(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats);
   // Walks `list` binding only what changed; counts draws and triangles into stats.
-  void record(gpu::RenderPass& pass, const FrameData& frame, const std::vector<DrawCommand>& list,
+  void record(gpu::RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
               const gpu::BindGroup& group, const PassPipelines& pipelines, glm::ivec4 view, FrameStats& stats);
-  const gpu::BindGroup& lookup_group_of(const FrameData& frame, const DrawItem& item);
+  const gpu::BindGroup& lookup_group_of(const frame::FrameData& frame, const frame::DrawItem& item);
 
   // forward_probes.cpp: records the updates the schedule asks for, before the main pass.
-  std::vector<ProbeReport> update_probes(gpu::CommandEncoder& encoder, const FrameData& frame,
+  std::vector<ProbeReport> update_probes(gpu::CommandEncoder& encoder, const frame::FrameData& frame,
                                          const RenderOptions& options, const std::string& where);
   enum class ProbePassKind { Face, Multiview, ParaboloidFront, ParaboloidBack };
-  const ProbePipelines::Pair& probe_pipeline(ProbePassKind kind);
+  ProbePipelines::Pair& probe_pipeline(ProbePassKind kind);
   // The probe's resources, made (and their render targets cleared through `encoder`) when it is
   // first used or its mapping, size or method changed.
-  ProbeResources& probe_resources(gpu::CommandEncoder& encoder, const ProbeData& probe, const RenderOptions& options);
+  ProbeResources& probe_resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, const RenderOptions& options);
 };
 
 }  // namespace specula::render

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "core/error.h"
-#include "render/projector_math.h"
-#include "render/shading_model.h"
+#include "frame/projector_math.h"
+#include "frame/shading_model.h"
 
 namespace specula::render {
 
-FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& where) {
+FrameUniforms pack_frame_uniforms(const frame::FrameData& frame, const std::string& where) {
   if (frame.lights.size() > kMaxLights)
     throw InputError(where, std::to_string(frame.lights.size()) + " lights; the forward renderer takes at most " +
                                 std::to_string(kMaxLights));
@@ -21,14 +21,14 @@ FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& whe
   u.inverse_view_proj[0] = glm::inverse(u.view_proj[0]);
   u.camera_position = glm::vec4(frame.camera.position, 1.0f);
   u.view_forward = glm::vec4(-glm::vec3(glm::inverse(frame.camera.view)[2]), 0.0f);
-  u.ambient = glm::vec4(glm::vec3(kAmbient) + frame.ambient, 0.0f);
+  u.ambient = glm::vec4(glm::vec3(frame::kAmbient) + frame.ambient, 0.0f);
   if (frame.environment) {
     u.map_from_world = glm::mat4_cast(glm::conjugate(glm::normalize(frame.environment->rotation)));
     u.environment = {frame.environment->intensity, 1.0f, float(int(frame.environment->mapping)), 0.0f};
   }
   u.light_count.x = int(frame.lights.size());
   for (size_t i = 0; i < frame.lights.size(); ++i) {
-    const LightData& l = frame.lights[i];
+    const frame::LightData& l = frame.lights[i];
     LightUniform& o = u.lights[i];
     const float type = l.light.type == scene::LightType::Directional ? 0.0f : l.light.type == scene::LightType::Point ? 1.0f : 2.0f;
     o.position_type = glm::vec4(l.position, type);
@@ -40,8 +40,8 @@ FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& whe
   for (size_t i = 0; i < frame.projectors.size(); ++i) {
     const scene::Projector& p = frame.projectors[i].projector;
     ProjectorUniform& o = u.projectors[i];
-    const glm::mat4 view = projector_view(p);
-    o.texture_matrix = projector_texture_matrix(p);
+    const glm::mat4 view = frame::projector_view(p);
+    o.texture_matrix = frame::projector_texture_matrix(p);
     o.depth_row = -glm::vec4(view[0][2], view[1][2], view[2][2], view[3][2]);
     o.position_kind = glm::vec4(p.position, p.projection == scene::ProjectionKind::Orthographic ? 1.0f : 0.0f);
     o.direction_mode = glm::vec4(glm::normalize(p.direction), float(int(p.anti_projection)));

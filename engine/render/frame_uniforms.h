@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 namespace specula::render {
 
@@ -68,7 +68,7 @@ struct MaterialUniforms {
 
 // Throws InputError (naming `where`) when the frame has more than kMaxLights lights or more
 // than kMaxProjectors projectors.
-FrameUniforms pack_frame_uniforms(const FrameData& frame, const std::string& where);
+FrameUniforms pack_frame_uniforms(const frame::FrameData& frame, const std::string& where);
 MaterialUniforms pack_material_uniforms(const scene::Material& material, const std::optional<scene::Reflective>& reflective,
                                         bool has_texture);
 

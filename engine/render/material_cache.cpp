@@ -11,7 +11,7 @@ using namespace specula::gpu;
 MaterialCache::MaterialCache(const Device& device, Queue& queue, BindGroupLayout layout)
     : device_(device), queue_(queue), layout_(std::move(layout)) {}
 
-const GpuMaterial& MaterialCache::get(const DrawItem& item, GpuAssets& assets) {
+const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& assets) {
   const scene::Material& m = item.material;
   const bool textured = m.base_color_texture.present();
   const MaterialUniforms u = pack_material_uniforms(m, item.reflective, textured);

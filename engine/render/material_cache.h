@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "frame/frame_data.h"
 #include "gpu/device.h"
-#include "render/frame_data.h"
 #include "render/gpu_assets.h"
 
 namespace specula::render {
@@ -23,7 +23,7 @@ class MaterialCache {
  public:
   MaterialCache(const gpu::Device& device, gpu::Queue& queue, gpu::BindGroupLayout layout);
 
-  const GpuMaterial& get(const DrawItem& item, GpuAssets& assets);
+  const GpuMaterial& get(const frame::DrawItem& item, GpuAssets& assets);
   std::size_t size() const { return materials_.size(); }
 
  private:

@@ -25,7 +25,7 @@ std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitiv
   const size_t triangles = in.size() / 3;
   if (triangles < 2) return in;
   std::vector<glm::vec3> centroids(triangles);
-  Aabb box{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  frame::Aabb box{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
   for (size_t t = 0; t < triangles; ++t) {
     centroids[t] = (primitive.positions[in[3 * t]] + primitive.positions[in[3 * t + 1]] + primitive.positions[in[3 * t + 2]]) / 3.0f;
     box.min = glm::min(box.min, centroids[t]);

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 #include "scene/mesh.h"
 
 namespace specula::render {
@@ -19,7 +19,7 @@ inline constexpr uint32_t kTrianglesPerCluster = 32;
 struct MeshCluster {
   uint32_t first_index = 0;  // relative to the primitive's first index
   uint32_t index_count = 0;  // 3 per triangle
-  Aabb bounds;               // object space
+  frame::Aabb bounds;               // object space
 };
 
 // The primitive's indices with its triangles reordered along a Morton (Z-order) curve of their

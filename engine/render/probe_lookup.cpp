@@ -2,7 +2,7 @@
 
 namespace specula::render {
 
-ProbeLookupUniforms pack_probe_lookup(const ProbeData& probe, const glm::mat3& map_from_world) {
+ProbeLookupUniforms pack_probe_lookup(const frame::ProbeData& probe, const glm::mat3& map_from_world) {
   ProbeLookupUniforms u;
   u.centre = glm::vec4(probe.position, 1.0f);
   if (probe.probe.parallax_box) {

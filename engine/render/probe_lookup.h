@@ -3,7 +3,7 @@
 // (bind group 2). The lookup itself, box parallax included, is in that shader.
 #include <glm/glm.hpp>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 namespace specula::render {
 
@@ -17,7 +17,7 @@ struct ProbeLookupUniforms {
 static_assert(sizeof(ProbeLookupUniforms) == 4 * 16 + 64, "std140: vec4 and mat4 members only");
 
 // map_from_world is the identity except for hemispherical maps, which live in eye space.
-ProbeLookupUniforms pack_probe_lookup(const ProbeData& probe, const glm::mat3& map_from_world);
+ProbeLookupUniforms pack_probe_lookup(const frame::ProbeData& probe, const glm::mat3& map_from_world);
 
 
 }  // namespace specula::render

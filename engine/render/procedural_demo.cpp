@@ -5,9 +5,9 @@
 #include <array>
 #include <cmath>
 
+#include "frame/procedural_mesh.h"
 #include "gpu/render_pass.h"
 #include "render/mip_chain.h"
-#include "render/procedural_mesh.h"
 
 namespace specula::render {
 namespace {
@@ -64,9 +64,9 @@ struct GpuMesh {
   uint32_t index_count = 0;
 };
 
-GpuMesh upload(const Device& device, Queue& queue, const MeshData& mesh, const char* label) {
+GpuMesh upload(const Device& device, Queue& queue, const frame::MeshData& mesh, const char* label) {
   GpuMesh g;
-  g.vertices = device.create_buffer({.label = std::string(label) + " vertices", .size = mesh.vertices.size() * sizeof(MeshVertex),
+  g.vertices = device.create_buffer({.label = std::string(label) + " vertices", .size = mesh.vertices.size() * sizeof(frame::MeshVertex),
                                      .usage = BufferUsage::Vertex | BufferUsage::CopyDst});
   g.indices = device.create_buffer({.label = std::string(label) + " indices", .size = mesh.indices.size() * 4,
                                     .usage = BufferUsage::Index | BufferUsage::CopyDst});
@@ -112,8 +112,8 @@ ProceduralDemo::~ProceduralDemo() = default;
 
 ProceduralDemo::ProceduralDemo(const Device& device, Queue& queue, const DemoOptions& options) {
   // --- resources ---
-  const GpuMesh cube = upload(device, queue, make_cube(), "cube");
-  const GpuMesh sphere = upload(device, queue, make_uv_sphere(options.sphere_rings, 2 * options.sphere_rings), "sphere");
+  const GpuMesh cube = upload(device, queue, frame::make_cube(), "cube");
+  const GpuMesh sphere = upload(device, queue, frame::make_uv_sphere(options.sphere_rings, 2 * options.sphere_rings), "sphere");
   const std::vector<MipLevel> mips = build_srgb_mip_chain(checker_texture());
   Texture checker = device.create_texture({.label = "checker", .size = {mips[0].width, mips[0].height},
                                            .mip_level_count = uint32_t(mips.size()), .format = TextureFormat::RGBA8UnormSrgb,
@@ -153,10 +153,10 @@ ProceduralDemo::ProceduralDemo(const Device& device, Queue& queue, const DemoOpt
     return device.create_shader_module({.source = {.stage = stage, .path = path}});
   };
   const ShaderModule mesh_vs = module(ShaderStage::Vertex, "demo/mesh.vert");
-  const VertexBufferLayout vertex_layout{.array_stride = sizeof(MeshVertex),
-                                         .attributes = {{VertexFormat::Float32x3, offsetof(MeshVertex, position), 0},
-                                                        {VertexFormat::Float32x3, offsetof(MeshVertex, normal), 1},
-                                                        {VertexFormat::Float32x2, offsetof(MeshVertex, uv), 2}}};
+  const VertexBufferLayout vertex_layout{.array_stride = sizeof(frame::MeshVertex),
+                                         .attributes = {{VertexFormat::Float32x3, offsetof(frame::MeshVertex, position), 0},
+                                                        {VertexFormat::Float32x3, offsetof(frame::MeshVertex, normal), 1},
+                                                        {VertexFormat::Float32x2, offsetof(frame::MeshVertex, uv), 2}}};
   auto pipeline = [&](const char* label, const PipelineLayout& layout, const char* fragment, uint32_t view_mask) {
     return device.create_render_pipeline({
         .label = label, .layout = layout, .vertex = {.module = mesh_vs, .buffers = {vertex_layout}},

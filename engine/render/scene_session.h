@@ -1,26 +1,20 @@
 #pragma once
-// A scene file being rendered frame after frame: the loaded world, the asset cache and the
-// forward renderer, and the frame clock. `specula render`, `specula profile` and the tests use it.
+// A scene file rendered frame after frame: its frames (frame/scene_frames.h, the same frames the
+// tracer reads) drawn by one forward renderer. `specula render`, `specula profile` and the tests
+// use it.
 //
 //   render::SceneSession session(device, queue, "scenes/cornell-mirror.json", {.width = 320, .height = 180});
-//   render::RenderedFrame f = session.render(12);   // animation at frame_time(12)
+//   render::RenderedFrame f = session.render(12);   // animation at frame::frame_time(12)
 #include <cstdint>
 #include <filesystem>
 #include <string>
 
+#include "frame/scene_frames.h"
 #include "gpu/device.h"
 #include "gpu/queue.h"
-#include "render/asset_cache.h"
-#include "render/extract.h"
 #include "render/forward_renderer.h"
-#include "scene/scene_file.h"
 
 namespace specula::render {
-
-// Frame N shows the scene at N / kFramesPerSecond seconds: frames are deterministic, never tied
-// to the wall clock.
-inline constexpr double kFramesPerSecond = 30.0;
-inline float frame_time(uint64_t frame_index) { return float(double(frame_index) / kFramesPerSecond); }
 
 struct SceneSessionOptions {
   uint32_t width = 640, height = 360;
@@ -34,16 +28,15 @@ class SceneSession {
                SceneSessionOptions options);
 
   // Animates the world to the frame's time and extracts it.
-  FrameData extract(uint64_t frame_index);
+  frame::FrameData extract(uint64_t frame_index);
   RenderedFrame render(uint64_t frame_index, RenderOptions options = {});
 
-  scene::LoadedScene& scene() { return scene_; }
+  scene::LoadedScene& scene() { return frames_.scene(); }
   ForwardRenderer& renderer() { return renderer_; }
 
  private:
-  scene::LoadedScene scene_;
+  frame::SceneFrames frames_;
   SceneSessionOptions options_;
-  AssetCache assets_;
   ForwardRenderer renderer_;
 };
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "ecs/world.h"
 #include "ecs/test_components.h"
+#include "ecs/world.h"
 
 namespace specula::ecs {
 namespace {

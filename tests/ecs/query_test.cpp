@@ -3,8 +3,8 @@
 #include <set>
 
 #include "ecs/commands.h"
-#include "ecs/world.h"
 #include "ecs/test_components.h"
+#include "ecs/world.h"
 
 namespace specula::ecs {
 namespace {

@@ -4,8 +4,8 @@
 #include <map>
 #include <random>
 
-#include "ecs/world.h"
 #include "ecs/test_components.h"
+#include "ecs/world.h"
 
 namespace specula::ecs {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "envmap/envmap.h"
 #include "core/error.h"
+#include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
 #include "envmap/reference_pattern.h"
 #include "envmap/resample.h"

@@ -17,8 +17,8 @@ const std::array<std::array<float, 4>, 6> kFaceColors = {{
     {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 0, 1}, {0, 1, 1, 1}, {1, 0, 1, 1}}};
 
 const char* kFaceVertex = R"(#version 460
-#include "common/multiview.glsl"
 #include "common/fullscreen.glsl"
+#include "common/multiview.glsl"
 layout(location = 0) out vec2 v_uv;
 layout(location = 1) out flat int v_view;
 void main() {

@@ -19,7 +19,7 @@ void expect_every_texel(const envmap::EnvMap& map, const glm::vec3& expected, fl
 
 TEST(RaytraceBake, UniformEnvironmentBakesToItsRadianceInEveryMapping) {
   const glm::vec3 sky(0.7f, 1.5f, 3.0f);
-  const FrameTracer tracer(render::FrameData{}, EnvironmentRadiance(test::uniform_envmap(envmap::Mapping::Equirect, 8, sky), 1.0f));
+  const FrameTracer tracer(frame::FrameData{}, EnvironmentRadiance(test::uniform_envmap(envmap::Mapping::Equirect, 8, sky), 1.0f));
   for (envmap::Mapping m : envmap::kRobustMappings)
     for (uint32_t spp : {1u, 2u}) {
       const envmap::EnvMap map = bake_probe(tracer.tracer(), {}, {.mapping = m, .size = 8, .spp = spp});
@@ -29,10 +29,10 @@ TEST(RaytraceBake, UniformEnvironmentBakesToItsRadianceInEveryMapping) {
     }
 }
 
-render::FrameData sphere_room(bool double_sided) {
-  render::FrameData frame;
+frame::FrameData sphere_room(bool double_sided) {
+  frame::FrameData frame;
   const glm::vec3 glow(0.2f, 0.6f, 1.1f);
-  frame.draws.push_back(test::draw_of(test::asset_from_mesh(render::make_uv_sphere(12, 24)),
+  frame.draws.push_back(test::draw_of(test::asset_from_mesh(frame::make_uv_sphere(12, 24)),
                                       glm::scale(glm::mat4(1.0f), glm::vec3(5.0f)), glm::vec3(0.0f), glow));
   frame.draws[0].material.double_sided = double_sided;
   return frame;

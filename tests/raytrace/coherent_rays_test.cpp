@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "envmap/envmap.h"
+#include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"
-#include "raytrace/frame_source.h"
 #include "raytrace/frame_tracer.h"
 #include "test_scenes.h"
 
@@ -22,12 +22,12 @@ const std::filesystem::path kCornell = std::filesystem::path(SPECULA_SOURCE_DIR)
 const std::filesystem::path kGallery = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes" / "gallery.json";
 
 struct Probe {
-  render::FrameData frame;
+  frame::FrameData frame;
   ProbePlacement at;
 };
 
 Probe first_probe(const std::filesystem::path& scene) {
-  Probe p{load_frame(scene, {}), {}};
+  Probe p{frame::load_frame(scene, {}), {}};
   if (p.frame.probes.empty()) {
     p.at = {.centre = p.frame.camera.position, .near = p.frame.camera.lens.near, .far = p.frame.camera.lens.far};
   } else {

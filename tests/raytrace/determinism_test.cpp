@@ -5,28 +5,28 @@
 
 #include <cstring>
 
+#include "cli_support.h"
 #include "raytrace/bake_all.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/trace_image.h"
-#include "cli_support.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
 namespace {
 
-render::FrameData busy_frame() {
-  render::FrameData frame;
+frame::FrameData busy_frame() {
+  frame::FrameData frame;
   frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(4.0f)), glm::mat4(1.0f), {0.7f, 0.6f, 0.5f}));
-  frame.draws.push_back(test::draw_of(test::asset_from_mesh(render::make_uv_sphere(16, 32)),
+  frame.draws.push_back(test::draw_of(test::asset_from_mesh(frame::make_uv_sphere(16, 32)),
                                       glm::translate(glm::mat4(1.0f), {0, 1, 0}), {0.2f, 0.2f, 0.2f}));
   frame.draws[1].reflective = scene::Reflective{.reflectivity = 0.8f};
-  render::LightData sun;
+  frame::LightData sun;
   sun.light.type = scene::LightType::Directional;
   sun.direction = glm::normalize(glm::vec3(0.3f, -1, 0.2f));
   frame.lights.push_back(sun);
   frame.camera = test::look_at_camera({0, 2, 4}, {0, 1, 0}, 40, 30);
   for (const char* name : {"d", "a", "c", "b"}) {
-    render::ProbeData probe;
+    frame::ProbeData probe;
     probe.name = name;
     probe.position = {float(name[0] - 'a') - 1.5f, 0.5f, 1.0f};
     probe.probe.mapping = name[0] == 'b' ? envmap::Mapping::Octahedral : envmap::Mapping::Cube;

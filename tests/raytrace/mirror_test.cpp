@@ -12,7 +12,7 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 TEST(RaytraceMirror, PlaneMirrorShowsTheEnvironmentInTheReflectedDirection) {
-  render::FrameData frame;
+  frame::FrameData frame;
   frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(50.0f)), glm::mat4(1.0f), {0.3f, 0.3f, 0.3f}));
   frame.draws[0].reflective = scene::Reflective{.reflectivity = 1.0f};
   const envmap::EnvMap sky = test::gradient_envmap(64);
@@ -33,7 +33,7 @@ TEST(RaytraceMirror, RecursionLimitCutsTheSeriesBetweenTwoHalfMirrors) {
   // Two facing half mirrors (reflectivity 0.5, black base, emissive e) and a ray bouncing along
   // their common normal: L = 0.5 e + 0.5 L' per bounce and the black sky after the last one, so
   // L = e (1 - 0.5^(D+1)) with D mirror bounces traced.
-  render::FrameData frame;
+  frame::FrameData frame;
   auto quad = test::asset_from_mesh(test::make_quad(10.0f));
   const glm::vec3 e(0.8f, 0.4f, 0.2f);
   frame.draws.push_back(test::draw_of(quad, glm::mat4(1.0f), glm::vec3(0.0f), e));

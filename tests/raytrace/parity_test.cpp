@@ -9,6 +9,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_support.h"
 
 namespace specula::raytrace::test {
@@ -106,6 +108,65 @@ TEST(RaytraceParity, TexturedGltfScene) {
   EXPECT_GE(c.psnr_db, kMinPsnrDb);
   EXPECT_GT(c.interior_pixels, 1000);
   EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+}
+
+// glTF's face culling (frame/face_culling.h) in both renderers: the bundled room's walls are
+// single-sided and face inward, so from outside the near walls are culled and the far walls' insides
+// show through; a mirrored instance (negative determinant) reverses which winding faces front; a
+// double-sided copy of the room shows its walls from behind, lit with the normal reversed. Without
+// culling in the rasterizer, the outside view differs by 17 dB.
+std::filesystem::path room_scene(const std::filesystem::path& dir, const std::string& name, const std::string& camera,
+                                 const std::string& room_scale, bool double_sided) {
+  const std::filesystem::path assets = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes/assets";
+  std::filesystem::path room = assets / "room.gltf";
+  if (double_sided) {  // a copy of the room asset beside the scene, every material double-sided
+    nlohmann::json gltf = nlohmann::json::parse(std::ifstream(room));
+    for (auto& material : gltf["materials"]) material["doubleSided"] = true;
+    for (const char* file : {"room.bin", "checker.png"})
+      std::filesystem::copy_file(assets / file, dir / file, std::filesystem::copy_options::overwrite_existing);
+    room = dir / "room-double-sided.gltf";
+    std::ofstream(room) << gltf.dump();
+  }
+  const auto scene = dir / (name + ".json");
+  std::ofstream(scene) << R"({
+  "version": 1,
+  "assets": {"gltf": {"room": ")" << room.string() << R"(", "box": ")" << (assets / "box.gltf").string() << R"("}},
+  "settings": {"ambient": [0.05, 0.05, 0.05], "camera": "camera"},
+  "entities": [
+    {"name": "room", "transform": {"scale": )" << room_scale << R"(}, "mesh": {"asset": "room"}},
+    {"name": "mirrored_box", "transform": {"translation": [0.7, 0.4, 0.2], "rotation": [0, 0.38268343, 0, 0.9238795],
+                                           "scale": [-0.4, 0.4, 0.4]}, "mesh": {"asset": "box"}},
+    {"name": "camera", "transform": )" << camera << R"(, "camera": {"fov_y_degrees": 60, "near": 0.05, "far": 50}},
+    {"name": "inside_lamp", "transform": {"translation": [0.3, 2.5, 0.4]}, "light": {"type": "point", "intensity": 4, "range": 8}},
+    {"name": "outside_lamp", "transform": {"translation": [2, 4, 7]}, "light": {"type": "point", "intensity": 30, "range": 20}}
+  ]
+})";
+  return scene;
+}
+
+constexpr const char* kOutside = R"({"translation": [1.5, 2.2, 6.5], "rotation": [-0.08, 0.1, 0, 0.9917]})";
+constexpr const char* kInside = R"({"translation": [0.2, 1.4, 1.7], "rotation": [-0.08, 0.05, 0, 0.9955]})";
+
+void expect_parity(const std::filesystem::path& scene, const std::filesystem::path& dir) {
+  const Comparison c = compare_renders(scene, dir, 0);
+  EXPECT_GE(c.psnr_db, kMinPsnrDb);
+  EXPECT_GT(c.interior_pixels, 240 * 136 / 3);
+  EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+}
+
+TEST(RaytraceParity, ClosedRoomSeenFromOutsideCullsItsNearWalls) {
+  const auto dir = fresh_directory("parity_room_outside");
+  expect_parity(room_scene(dir, "outside", kOutside, "1", false), dir);
+}
+
+TEST(RaytraceParity, MirroredClosedRoomSeenFromInsideKeepsItsWalls) {
+  const auto dir = fresh_directory("parity_room_inside");
+  expect_parity(room_scene(dir, "inside", kInside, "[-1, 1, 1]", false), dir);
+}
+
+TEST(RaytraceParity, DoubleSidedClosedRoomSeenFromOutsideShowsItsWalls) {
+  const auto dir = fresh_directory("parity_room_double_sided");
+  expect_parity(room_scene(dir, "outside", kOutside, "1", true), dir);
 }
 
 }  // namespace

@@ -12,9 +12,9 @@
 
 #include "envmap/envmap.h"
 #include "envmap/mapping.h"
+#include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/camera_rays.h"
-#include "raytrace/frame_source.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
 #include "raytrace/sample_hash.h"
@@ -25,7 +25,7 @@ namespace {
 
 const std::filesystem::path kCornell = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes" / "cornell-mirror.json";
 
-size_t probe_index(const render::FrameData& frame, const std::string& name) {
+size_t probe_index(const frame::FrameData& frame, const std::string& name) {
   const auto it = std::find_if(frame.probes.begin(), frame.probes.end(), [&](const auto& p) { return p.name == name; });
   EXPECT_NE(it, frame.probes.end()) << name;
   return size_t(it - frame.probes.begin());
@@ -58,16 +58,16 @@ double fraction_differing(const envmap::EnvMap& a, const envmap::EnvMap& b) {
 }
 
 TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
-  render::FrameData frame = load_frame(kCornell, {});
+  frame::FrameData frame = frame::load_frame(kCornell, {});
   const size_t room = probe_index(frame, "room_probe");
   // The mirror sphere is centred on its probe. Made double-sided, its inside would fill the whole
   // bake; the rule must leave it out all the same.
   int readers = 0;
-  for (render::DrawItem& d : frame.draws)
+  for (frame::DrawItem& d : frame.draws)
     if (d.probe == int(room)) d.material.double_sided = true, ++readers;
   ASSERT_GT(readers, 0);
-  render::FrameData without = frame;
-  std::erase_if(without.draws, [&](const render::DrawItem& d) { return d.probe == int(room); });
+  frame::FrameData without = frame;
+  std::erase_if(without.draws, [&](const frame::DrawItem& d) { return d.probe == int(room); });
 
   const BakeOptions options{.mapping = envmap::Mapping::Cube, .size = 16};
   const FrameTracer with_sphere(frame), no_sphere(without);
@@ -92,7 +92,7 @@ TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
   EXPECT_GT(fraction_differing(inside, reference), 0.9);
 
   // The scene as shipped (single-sided sphere, culled from inside): the same room.
-  const render::FrameData shipped = load_frame(kCornell, {});
+  const frame::FrameData shipped = frame::load_frame(kCornell, {});
   const FrameTracer shipped_tracer(shipped);
   same_room(bake_probe(shipped_tracer.tracer(), placement_of(shipped, room), options), "the shipped sphere");
 }
@@ -101,9 +101,9 @@ TEST(RaytraceBake, ProbesFromTheThirtySecondOnAreLeftOutWithoutARayMaskBitToo) {
   // Probes 0..30 get their own Embree mask bit; later ones rely on the per-hit test alone.
   const glm::vec3 sky(0.3f, 0.4f, 0.5f);
   for (int probe : {3, 40}) {
-    render::FrameData frame;
+    frame::FrameData frame;
     frame.probes.resize(41);
-    frame.draws.push_back(test::draw_of(test::asset_from_mesh(render::make_uv_sphere(12, 24)), glm::mat4(1.0f),
+    frame.draws.push_back(test::draw_of(test::asset_from_mesh(frame::make_uv_sphere(12, 24)), glm::mat4(1.0f),
                                         glm::vec3(0.0f), glm::vec3(5.0f)));
     frame.draws[0].material.double_sided = true;
     frame.draws[0].probe = probe;
@@ -124,8 +124,8 @@ TEST(RaytraceBake, WorldFromMapTurnsEveryTexelDirectionIntoTheWorld) {
   // or the sky in that direction.
   const glm::vec3 centre(6.0f, 0.5f, -1.0f), glow(2.0f, 1.0f, 0.5f);
   const float radius = 2.0f;
-  render::FrameData frame;
-  frame.draws.push_back(test::draw_of(test::asset_from_mesh(render::make_uv_sphere(24, 48)),
+  frame::FrameData frame;
+  frame.draws.push_back(test::draw_of(test::asset_from_mesh(frame::make_uv_sphere(24, 48)),
                                       glm::scale(glm::translate(glm::mat4(1.0f), centre), glm::vec3(radius)), glm::vec3(0.0f), glow));
   const envmap::EnvMap sky = test::gradient_envmap(64);
   const FrameTracer tracer(frame, EnvironmentRadiance(sky, 1.0f));
@@ -163,7 +163,7 @@ TEST(RaytraceBake, WorldFromMapTurnsEveryTexelDirectionIntoTheWorld) {
 }
 
 TEST(RaytraceBake, HemisphericalMapsAreBakedInTheCamerasEyeFrame) {
-  render::FrameData frame;
+  frame::FrameData frame;
   const glm::vec3 eye(1.0f, 2.0f, 3.0f), target(-2.0f, 0.5f, 0.0f);
   frame.camera = test::look_at_camera(eye, target, 8, 8);
   const glm::mat3 r = map_frame(frame, envmap::Mapping::Hemispherical);
@@ -176,7 +176,7 @@ TEST(RaytraceBake, HemisphericalMapsAreBakedInTheCamerasEyeFrame) {
 }
 
 TEST(RaytraceBake, ReusedBakeRaysGiveTheSameBytesOnOneAndTwoThreads) {
-  render::FrameData frame = load_frame(kCornell, {});
+  frame::FrameData frame = frame::load_frame(kCornell, {});
   const FrameTracer tracer(frame);
   const ProbePlacement at = placement_of(frame, probe_index(frame, "room_probe"));
   const BakeOptions one{.mapping = envmap::Mapping::Octahedral, .size = 24, .threads = 1};
@@ -195,14 +195,14 @@ TEST(RaytraceBake, ReusedBakeRaysGiveTheSameBytesOnOneAndTwoThreads) {
 }
 
 TEST(RaytraceReflectiveMask, CornellMirrorSphereCoversThePixelsAnAnalyticSphereDoes) {
-  const render::FrameData frame = load_frame(kCornell, {.width = 160, .height = 90});
+  const frame::FrameData frame = frame::load_frame(kCornell, {.width = 160, .height = 90});
   const FrameTracer tracer(frame);
   const std::vector<uint8_t> mask = reflective_pixel_mask(tracer);
   ASSERT_EQ(mask.size(), size_t(160 * 90));
 
   // The one reflective item: a uv sphere. Its tessellation lies between the sphere through its
   // vertices and the sphere touching its nearest face plane.
-  const auto mirror = std::find_if(frame.draws.begin(), frame.draws.end(), [](const render::DrawItem& d) {
+  const auto mirror = std::find_if(frame.draws.begin(), frame.draws.end(), [](const frame::DrawItem& d) {
     return d.reflective && d.reflective->reflectivity > 0.0f;
   });
   ASSERT_NE(mirror, frame.draws.end());
@@ -240,8 +240,8 @@ TEST(RaytraceReflectiveMask, CornellMirrorSphereCoversThePixelsAnAnalyticSphereD
   EXPECT_GE(masked, inner_count);
 
   // Made diffuse, nothing is masked.
-  render::FrameData diffuse = frame;
-  for (render::DrawItem& d : diffuse.draws) d.reflective.reset();
+  frame::FrameData diffuse = frame;
+  for (frame::DrawItem& d : diffuse.draws) d.reflective.reset();
   const std::vector<uint8_t> none = reflective_pixel_mask(FrameTracer(diffuse));
   EXPECT_EQ(std::count(none.begin(), none.end(), uint8_t(1)), 0);
 }

@@ -11,14 +11,14 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// One asset for every frame: frames of one scene share their imported assets (render::AssetCache).
+// One asset for every frame: frames of one scene share their imported assets (frame::AssetCache).
 const std::shared_ptr<scene::ImportedScene>& quad_asset() {
   static const auto asset = test::asset_from_mesh(test::make_quad(1.0f));
   return asset;
 }
 
-render::FrameData two_quads(float offset) {
-  render::FrameData frame;
+frame::FrameData two_quads(float offset) {
+  frame::FrameData frame;
   const auto& quad = quad_asset();
   frame.draws.push_back(test::draw_of(quad, glm::translate(glm::mat4(1.0f), {offset, 0, 0}), {1, 1, 1}));
   frame.draws.push_back(test::draw_of(quad, glm::translate(glm::mat4(1.0f), {0, 0, 10}), {1, 1, 1}));
@@ -52,8 +52,8 @@ TEST(RaytraceSceneUpdate, MovingAnInstanceUpdatesInPlaceAndRaysSeeTheNewPosition
 
 TEST(RaytraceSceneUpdate, DrawingSomethingElseRebuilds) {
   TraceScene scene(two_quads(0.0f));
-  render::FrameData more = two_quads(0.0f);
-  more.draws.push_back(test::draw_of(test::asset_from_mesh(render::make_cube()), glm::mat4(1.0f), {1, 1, 1}));
+  frame::FrameData more = two_quads(0.0f);
+  more.draws.push_back(test::draw_of(test::asset_from_mesh(frame::make_cube()), glm::mat4(1.0f), {1, 1, 1}));
   const UpdateCost cost = scene.update(more);
   EXPECT_TRUE(cost.rebuilt);
   EXPECT_EQ(scene.distinct_primitive_count(), 2u);

@@ -8,10 +8,10 @@
 
 namespace specula::raytrace::test {
 
-std::shared_ptr<scene::ImportedScene> asset_from_mesh(const render::MeshData& mesh) {
+std::shared_ptr<scene::ImportedScene> asset_from_mesh(const frame::MeshData& mesh) {
   auto asset = std::make_shared<scene::ImportedScene>();
   scene::Primitive p;
-  for (const render::MeshVertex& v : mesh.vertices) {
+  for (const frame::MeshVertex& v : mesh.vertices) {
     p.positions.push_back(v.position);
     p.normals.push_back(v.normal);
     p.uv0.push_back(v.uv);
@@ -23,8 +23,8 @@ std::shared_ptr<scene::ImportedScene> asset_from_mesh(const render::MeshData& me
   return asset;
 }
 
-render::MeshData make_quad(float half) {
-  render::MeshData q;
+frame::MeshData make_quad(float half) {
+  frame::MeshData q;
   const glm::vec3 n(0, 1, 0);
   q.vertices = {{{-half, 0, -half}, n, {0, 0}}, {{half, 0, -half}, n, {1, 0}},
                 {{half, 0, half}, n, {1, 1}},   {{-half, 0, half}, n, {0, 1}}};
@@ -32,9 +32,9 @@ render::MeshData make_quad(float half) {
   return q;
 }
 
-render::DrawItem draw_of(std::shared_ptr<const scene::ImportedScene> asset, const glm::mat4& world,
+frame::DrawItem draw_of(std::shared_ptr<const scene::ImportedScene> asset, const glm::mat4& world,
                          const glm::vec3& base_color, const glm::vec3& emissive) {
-  render::DrawItem d;
+  frame::DrawItem d;
   d.asset = std::move(asset);
   d.world = world;
   d.material.base_color_factor = glm::vec4(base_color, 1.0f);
@@ -42,9 +42,9 @@ render::DrawItem draw_of(std::shared_ptr<const scene::ImportedScene> asset, cons
   return d;
 }
 
-render::CameraData look_at_camera(const glm::vec3& eye, const glm::vec3& target, uint32_t width, uint32_t height,
+frame::CameraData look_at_camera(const glm::vec3& eye, const glm::vec3& target, uint32_t width, uint32_t height,
                                   float fov_y_degrees) {
-  render::CameraData c;
+  frame::CameraData c;
   c.position = eye;
   c.view = glm::lookAtRH(eye, target, glm::vec3(0, 1, 0));
   c.lens.fov_y_degrees = fov_y_degrees;

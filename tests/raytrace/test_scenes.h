@@ -6,24 +6,24 @@
 #include <memory>
 
 #include "envmap/env_map.h"
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
+#include "frame/procedural_mesh.h"
 #include "raytrace/tracer.h"
-#include "render/procedural_mesh.h"
 
 namespace specula::raytrace::test {
 
 // An asset with one mesh of one primitive; optionally a base-colour texture (RGBA8 sRGB with the
 // given mip chain, repeat wrap, linear filters).
-std::shared_ptr<scene::ImportedScene> asset_from_mesh(const render::MeshData& mesh);
+std::shared_ptr<scene::ImportedScene> asset_from_mesh(const frame::MeshData& mesh);
 
 // A quad in the xz plane from -half to +half, facing +y, uvs 0..1 (u along +x, v along +z).
-render::MeshData make_quad(float half);
+frame::MeshData make_quad(float half);
 
-render::DrawItem draw_of(std::shared_ptr<const scene::ImportedScene> asset, const glm::mat4& world,
+frame::DrawItem draw_of(std::shared_ptr<const scene::ImportedScene> asset, const glm::mat4& world,
                          const glm::vec3& base_color, const glm::vec3& emissive = glm::vec3(0.0f));
 
 // A camera at `eye` looking at `target`, +y up, 60 degree vertical field of view.
-render::CameraData look_at_camera(const glm::vec3& eye, const glm::vec3& target, uint32_t width, uint32_t height,
+frame::CameraData look_at_camera(const glm::vec3& eye, const glm::vec3& target, uint32_t width, uint32_t height,
                                   float fov_y_degrees = 60.0f);
 
 // An environment map whose radiance is `radiance` in every direction.

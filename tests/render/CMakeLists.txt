@@ -15,9 +15,6 @@ specula_test(render_benchmark SOURCES sort_benchmark.cpp render_test_support.cpp
 # The generator of scenes/assets (a tool, built with the tests that check its output).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tools/scene_generator ${PROJECT_BINARY_DIR}/tools/scene_generator)
 
-# Projector math (names ProjectorMath*): texture matrix, uv of known points, anti-projection modes.
-specula_test(test_projector_math SOURCES projector_math_test.cpp DEPS specula_render)
-
 # Each further test binary of tests/render (probes, conversion, ...) is declared in its own
 # NAME.cmake next to its sources.
 file(GLOB render_test_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)

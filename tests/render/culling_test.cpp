@@ -4,28 +4,28 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "frame/frustum.h"
 #include "gpu/gpu_test_fixture.h"
 #include "render/forward_renderer.h"
-#include "render/frustum.h"
 #include "render_test_support.h"
 
 namespace specula::render {
 namespace {
 
 TEST(RenderFrustum, BoxesInsideOutsideAndStraddling) {
-  const FrameData f = testing::frame_looking_at_origin(64, 64, 5.0f, 60.0f);
-  const Frustum frustum = frustum_from_view_projection(f.camera.view_projection());
-  EXPECT_TRUE(intersects(frustum, {{-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f}}));   // at the centre
-  EXPECT_FALSE(intersects(frustum, {{-0.1f, -0.1f, 6.0f}, {0.1f, 0.1f, 7.0f}}));    // behind the camera
-  EXPECT_FALSE(intersects(frustum, {{20.0f, -0.1f, -0.1f}, {21.0f, 0.1f, 0.1f}}));  // far right
-  EXPECT_FALSE(intersects(frustum, {{-0.1f, -0.1f, -200.0f}, {0.1f, 0.1f, -150.0f}}));  // beyond far
-  EXPECT_TRUE(intersects(frustum, {{2.5f, -0.1f, -0.1f}, {4.0f, 0.1f, 0.1f}}));     // straddles the right plane
+  const frame::FrameData f = testing::frame_looking_at_origin(64, 64, 5.0f, 60.0f);
+  const frame::Frustum frustum = frame::frustum_from_view_projection(f.camera.view_projection());
+  EXPECT_TRUE(frame::intersects(frustum, {{-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f}}));   // at the centre
+  EXPECT_FALSE(frame::intersects(frustum, {{-0.1f, -0.1f, 6.0f}, {0.1f, 0.1f, 7.0f}}));    // behind the camera
+  EXPECT_FALSE(frame::intersects(frustum, {{20.0f, -0.1f, -0.1f}, {21.0f, 0.1f, 0.1f}}));  // far right
+  EXPECT_FALSE(frame::intersects(frustum, {{-0.1f, -0.1f, -200.0f}, {0.1f, 0.1f, -150.0f}}));  // beyond far
+  EXPECT_TRUE(frame::intersects(frustum, {{2.5f, -0.1f, -0.1f}, {4.0f, 0.1f, 0.1f}}));     // straddles the right plane
 }
 
 class RenderCulling : public gpu::testing::GpuTest {};
 
 TEST_F(RenderCulling, DropsObjectsOutOfViewByCounter) {
-  FrameData frame = testing::frame_looking_at_origin(32, 32, 3.0f, 60.0f);
+  frame::FrameData frame = testing::frame_looking_at_origin(32, 32, 3.0f, 60.0f);
   const auto quad = testing::quad_asset();
   frame.draws.push_back(testing::quad_item(quad, glm::mat4(1.0f), {1, 1, 1}));                                // visible
   frame.draws.push_back(testing::quad_item(quad, glm::translate(glm::mat4(1.0f), {0, 0, 10}), {1, 0, 0}));  // behind

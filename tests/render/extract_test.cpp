@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "render/animation_system.h"
-#include "render/extract.h"
+#include "frame/animation_system.h"
+#include "frame/extract.h"
 #include "render_test_support.h"
 #include "scene/scene_file.h"
 
@@ -35,8 +35,8 @@ scene::LoadedScene small_scene() {
 
 TEST(RenderExtract, CountsDrawsPerNodeAndWholeScene) {
   scene::LoadedScene s = small_scene();
-  AssetCache assets;
-  const FrameData f = extract_frame(s.world, s.description, assets, {.width = 200, .height = 100});
+  frame::AssetCache assets;
+  const frame::FrameData f = frame::extract_frame(s.world, s.description, assets, {.width = 200, .height = 100});
   // box: 1 primitive; room: 6 walls; the floor node alone: 1.
   ASSERT_EQ(f.draws.size(), 8u);
   EXPECT_EQ(assets.size(), 2u);  // room imported once for two entities
@@ -48,8 +48,8 @@ TEST(RenderExtract, CountsDrawsPerNodeAndWholeScene) {
 
 TEST(RenderExtract, WorldTransformsGoThroughTheParentChain) {
   scene::LoadedScene s = small_scene();
-  AssetCache assets;
-  const FrameData f = extract_frame(s.world, s.description, assets, {});
+  frame::AssetCache assets;
+  const frame::FrameData f = frame::extract_frame(s.world, s.description, assets, {});
   // a (1,0,0) * b (0,2,0) turned 90 degrees about +y * c (0,0,3): +z becomes +x, so (4, 2, 0).
   const glm::vec3 origin = glm::vec3(f.draws[0].world[3]);
   EXPECT_NEAR(origin.x, 4.0f, 1e-5f);
@@ -69,23 +69,23 @@ TEST(RenderExtract, WorldTransformsGoThroughTheParentChain) {
 
 TEST(RenderExtract, AnimationIsAppliedBeforeExtract) {
   scene::LoadedScene s = small_scene();
-  EXPECT_EQ(apply_animation(s.world, 1.0f), 1u);
+  EXPECT_EQ(frame::apply_animation(s.world, 1.0f), 1u);
   const auto& t = s.world.get<scene::Transform>(scene::find_entity(s.world, "mover"));
   EXPECT_NEAR(t.translation.x, 2.0f, 1e-6f);
-  apply_animation(s.world, 10.0f);  // held at the last key (no loop)
+  frame::apply_animation(s.world, 10.0f);  // held at the last key (no loop)
   EXPECT_NEAR(s.world.get<scene::Transform>(scene::find_entity(s.world, "mover")).translation.x, 4.0f, 1e-6f);
 }
 
 TEST(RenderExtract, LoopingAnimationWraps) {
   scene::Animation a{.keyframes = {{0.0f, {0, 0, 0}}, {2.0f, {4, 0, 0}}}, .loop = true};
-  EXPECT_NEAR(sample_animation(a, 3.0f).translation.x, 2.0f, 1e-5f);
-  EXPECT_NEAR(sample_animation(a, 0.5f).translation.x, 1.0f, 1e-5f);
+  EXPECT_NEAR(frame::sample_animation(a, 3.0f).translation.x, 2.0f, 1e-5f);
+  EXPECT_NEAR(frame::sample_animation(a, 0.5f).translation.x, 1.0f, 1e-5f);
 }
 
 TEST(RenderExtract, UnknownCameraIsAnInputError) {
   scene::LoadedScene s = small_scene();
-  AssetCache assets;
-  EXPECT_THROW(extract_frame(s.world, s.description, assets, {.camera = "nope"}), InputError);
+  frame::AssetCache assets;
+  EXPECT_THROW(frame::extract_frame(s.world, s.description, assets, {.camera = "nope"}), InputError);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ glm::dvec3 pixel_on_plane(uint32_t i, uint32_t j) {
 
 class RenderLambert : public gpu::testing::GpuTest {
  protected:
-  void expect_pixels(const FrameData& frame, const std::function<glm::dvec3(glm::dvec3)>& expected_radiance) {
+  void expect_pixels(const frame::FrameData& frame, const std::function<glm::dvec3(glm::dvec3)>& expected_radiance) {
     ForwardRenderer renderer(device, queue);
     const RenderedFrame image = renderer.render(frame);
     ASSERT_EQ(image.rgba.size(), size_t(kSize) * kSize * 4);
@@ -61,10 +61,10 @@ class RenderLambert : public gpu::testing::GpuTest {
 };
 
 TEST_F(RenderLambert, DirectionalLightMatchesFormula) {
-  FrameData frame = testing::frame_looking_at_origin(kSize, kSize, kDistance, kFov);
+  frame::FrameData frame = testing::frame_looking_at_origin(kSize, kSize, kDistance, kFov);
   frame.draws.push_back(testing::quad_item(testing::quad_asset(), glm::mat4(1.0f), kBase));
   const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, -0.4f, -1.0f));
-  LightData sun;
+  frame::LightData sun;
   sun.light = {.type = scene::LightType::Directional, .color = {1.0f, 0.9f, 0.8f}, .intensity = 2.0f};
   sun.direction = travel;
   frame.lights.push_back(sun);
@@ -77,14 +77,14 @@ TEST_F(RenderLambert, DirectionalLightMatchesFormula) {
 }
 
 TEST_F(RenderLambert, PointAndSpotLightsMatchFormula) {
-  FrameData frame = testing::frame_looking_at_origin(kSize, kSize, kDistance, kFov);
+  frame::FrameData frame = testing::frame_looking_at_origin(kSize, kSize, kDistance, kFov);
   frame.draws.push_back(testing::quad_item(testing::quad_asset(), glm::mat4(1.0f), kBase));
   const glm::dvec3 point_at{0.5, 0.3, 1.0}, spot_at{-0.6, 0.2, 1.5};
   const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, -0.1, -1.0));
-  LightData point;
+  frame::LightData point;
   point.light = {.type = scene::LightType::Point, .color = {1.0f, 1.0f, 0.9f}, .intensity = 3.0f, .range = 2.5f};
   point.position = point_at;
-  LightData spot;
+  frame::LightData spot;
   spot.light = {.type = scene::LightType::Spot, .color = {0.7f, 0.8f, 1.0f}, .intensity = 4.0f,
                 .inner_cone_degrees = 10.0f, .outer_cone_degrees = 35.0f};
   spot.position = spot_at;

@@ -22,8 +22,8 @@
 #include "envmap/env_map.h"
 #include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
+#include "frame/extract.h"
 #include "gpu/gpu_test_fixture.h"
-#include "render/extract.h"
 #include "render/forward_renderer.h"
 #include "render/scene_session.h"
 #include "render_test_support.h"
@@ -102,10 +102,10 @@ struct InRange {
   int items = 0, beyond = 0, readers = 0;
 };
 
-InRange triangles_in_range(const FrameData& frame, int probe_index) {
-  const ProbeData& probe = frame.probes[size_t(probe_index)];
+InRange triangles_in_range(const frame::FrameData& frame, int probe_index) {
+  const frame::ProbeData& probe = frame.probes[size_t(probe_index)];
   InRange out;
-  for (const DrawItem& item : frame.draws) {
+  for (const frame::DrawItem& item : frame.draws) {
     if (item.probe == probe_index) {
       ++out.readers;
       continue;
@@ -123,7 +123,7 @@ InRange triangles_in_range(const FrameData& frame, int probe_index) {
   return out;
 }
 
-int probe_index(const FrameData& frame, const std::string& name) {
+int probe_index(const frame::FrameData& frame, const std::string& name) {
   for (size_t i = 0; i < frame.probes.size(); ++i)
     if (frame.probes[i].name == name) return int(i);
   throw std::runtime_error("no probe " + name);
@@ -144,7 +144,7 @@ TEST_F(ProbeRender, SceneWithoutProbesRecordsOnlyTheMainPass) {
 TEST_F(ProbeRender, ProbeNobodyVisibleReadsIsNotUpdated) {
   std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame});
   ForwardRenderer renderer(device, queue);
-  FrameData frame = session->extract(0);
+  frame::FrameData frame = session->extract(0);
   const int p = probe_index(frame, "room_probe");
 
   // Turned 180 degrees about the camera's vertical axis: the mirror sphere is then behind the
@@ -152,7 +152,7 @@ TEST_F(ProbeRender, ProbeNobodyVisibleReadsIsNotUpdated) {
   const glm::mat4 facing = frame.camera.view;
   frame.camera.view = glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(0, 1, 0)) * facing;
   int readers = 0;
-  for (const DrawItem& item : frame.draws) {
+  for (const frame::DrawItem& item : frame.draws) {
     if (item.probe != p) continue;
     ++readers;
     for (int c = 0; c < 8; ++c) {
@@ -287,7 +287,7 @@ TEST_F(ProbeRender, OnChangeRendersWhenTheBoxMovedAndNotWhenStill) {
 TEST_F(ProbeRender, MultiviewIsOnePassOfSixFaces) {
   std::unique_ptr<SceneSession> session = cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame});
   for (uint64_t f = 0; f < 2; ++f) {
-    const FrameData reference = session->extract(f);  // the same frame the next render extracts
+    const frame::FrameData reference = session->extract(f);  // the same frame the next render extracts
     const RenderedFrame frame = session->render(f, {.probe_faces = ProbeFaces::Multiview, .read_back = false});
     const ProbeReport& r = report_of(frame, "room_probe");
     EXPECT_EQ(r.faces_rendered, 6u);
@@ -333,7 +333,7 @@ TEST_F(ProbeRender, DualParaboloidDirectIsTwoPassesFromCubeIsSixAndAConversion) 
 TEST_F(ProbeRender, PerFaceCullingSubmitsLittleMoreThanTheTrianglesInRange) {
   SceneSession session(device, queue, testing::source_path("scenes/probe-field.json"), {.width = kWidth, .height = kHeight});
   probe_component(session, "field_probe").size = kProbeSize;
-  const FrameData reference = session.extract(0);  // the field is static: every frame is this one
+  const frame::FrameData reference = session.extract(0);  // the field is static: every frame is this one
   const InRange in_range = triangles_in_range(reference, probe_index(reference, "field_probe"));
   ASSERT_GT(in_range.items, 100);
   ASSERT_GT(in_range.beyond, 0) << "the field has items beyond far, which the probe must not count";
@@ -369,14 +369,14 @@ TEST_F(ProbeRender, PerFaceCullingSubmitsLittleMoreThanTheTrianglesInRange) {
 // A scene built in memory, rendered by its own renderer.
 struct TextScene {
   scene::LoadedScene scene;
-  AssetCache assets;
+  frame::AssetCache assets;
   ForwardRenderer renderer;
 
   TextScene(const gpu::Device& device, gpu::Queue& queue, const std::string& text)
       : scene(scene::load_scene_text(text, testing::source_path("tests/render/probe_render.json"))),
         renderer(device, queue) {}
-  FrameData extract(uint32_t width, uint32_t height) {
-    return extract_frame(scene.world, scene.description, assets, {.width = width, .height = height});
+  frame::FrameData extract(uint32_t width, uint32_t height) {
+    return frame::extract_frame(scene.world, scene.description, assets, {.width = width, .height = height});
   }
 };
 
@@ -422,7 +422,7 @@ std::string mirror_scene(const std::string& reflective, const std::string& extra
 
 // Pixels whose camera ray hits the sphere (a radius just inside the tessellated one, so every
 // pixel counted shows the mirror): the comparison is over the mirror alone, not the shared sky.
-std::vector<bool> sphere_pixels(const FrameData& frame, float radius) {
+std::vector<bool> sphere_pixels(const frame::FrameData& frame, float radius) {
   const glm::mat4 inverse = glm::inverse(frame.camera.view_projection());
   std::vector<bool> mask(size_t(frame.camera.width) * frame.camera.height);
   for (uint32_t y = 0; y < frame.camera.height; ++y)
@@ -464,7 +464,7 @@ TEST_F(ProbeRender, ProbeOfAnEmptySceneShowsTheEnvironment) {
                                                  R"(, {"name": "lamp_box", "transform": {"translation": [0, 0, 4], "scale": 1.5},
      "mesh": {"asset": "box"}, "material_override": {"base_color": [0, 0, 0, 1], "emissive": [4, 0.2, 0.2]}})"));
 
-  const FrameData frame = probe_read.extract(w, h);
+  const frame::FrameData frame = probe_read.extract(w, h);
   const std::vector<bool> mask = sphere_pixels(frame, 0.6f * 0.98f);
   ASSERT_GT(std::count(mask.begin(), mask.end(), true), 5000);
   const RenderedFrame from_probe = probe_read.renderer.render(frame);
@@ -576,9 +576,9 @@ TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {
 namespace more {
 
 // The camera's world-from-eye rotation, computed here from the view matrix.
-glm::mat3 eye_frame(const FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
+glm::mat3 eye_frame(const frame::FrameData& frame) { return glm::mat3(glm::inverse(frame.camera.view)); }
 
-void turn(FrameData& frame, float degrees) {
+void turn(frame::FrameData& frame, float degrees) {
   const glm::vec3 p = frame.camera.position;
   const glm::mat4 t = glm::translate(glm::mat4(1.0f), p) * glm::rotate(glm::mat4(1.0f), glm::radians(degrees), {0, 1, 0}) *
                       glm::translate(glm::mat4(1.0f), -p);
@@ -589,7 +589,7 @@ void turn(FrameData& frame, float degrees) {
 
 TEST_F(ProbeRender, HemisphericalMapIsRebuiltWhenTheCameraTurnsAndOnlyThen) {
   auto session = cornell(device, queue, {scene::ProbeUpdate::Once, 1}, envmap::Mapping::Hemispherical);
-  FrameData frame = session->extract(0);
+  frame::FrameData frame = session->extract(0);
   const RenderedFrame first = session->renderer().render(frame, {.read_back = false});
   ASSERT_EQ(report_of(first, "room_probe").faces_rendered, 6u);
   ASSERT_TRUE(report_of(first, "room_probe").converted);

@@ -8,7 +8,7 @@
 #include <array>
 #include <cstdio>
 
-#include "render/frustum.h"
+#include "frame/frustum.h"
 
 namespace specula::render::testing {
 
@@ -29,8 +29,8 @@ std::shared_ptr<const scene::ImportedScene> quad_asset() {
   return s;
 }
 
-FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distance, float fov_y_degrees) {
-  FrameData f;
+frame::FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distance, float fov_y_degrees) {
+  frame::FrameData f;
   f.camera.position = {0, 0, distance};
   f.camera.view = glm::lookAt(f.camera.position, glm::vec3(0), glm::vec3(0, 1, 0));
   f.camera.lens.fov_y_degrees = fov_y_degrees;
@@ -42,13 +42,13 @@ FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distanc
   return f;
 }
 
-DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& asset, const glm::mat4& world, glm::vec3 base) {
-  DrawItem d;
+frame::DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& asset, const glm::mat4& world, glm::vec3 base) {
+  frame::DrawItem d;
   d.asset = asset;
   d.world = world;
   d.material.base_color_factor = glm::vec4(base, 1.0f);
   d.material.double_sided = true;
-  d.world_bounds = transform_aabb(world, bounds_of(asset->meshes[0].primitives[0].positions));
+  d.world_bounds = frame::transform_aabb(world, frame::bounds_of(asset->meshes[0].primitives[0].positions));
   return d;
 }
 

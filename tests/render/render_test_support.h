@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 namespace specula::render::testing {
 
@@ -13,10 +13,10 @@ namespace specula::render::testing {
 std::shared_ptr<const scene::ImportedScene> quad_asset();
 
 // Camera at (0, 0, distance) looking down -z, +y up.
-FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distance, float fov_y_degrees);
+frame::FrameData frame_looking_at_origin(uint32_t width, uint32_t height, float distance, float fov_y_degrees);
 
 // The quad placed by `world` with base colour `base` (linear).
-DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& asset, const glm::mat4& world, glm::vec3 base);
+frame::DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& asset, const glm::mat4& world, glm::vec3 base);
 
 std::filesystem::path source_path(const std::filesystem::path& relative);
 

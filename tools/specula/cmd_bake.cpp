@@ -11,8 +11,8 @@
 #include "command_registry.h"
 #include "core/error.h"
 #include "envmap/envmap_io.h"
+#include "frame/scene_frames.h"
 #include "raytrace/bake_all.h"
-#include "raytrace/frame_source.h"
 #include "raytrace/frame_tracer.h"
 
 namespace {
@@ -67,7 +67,7 @@ int run_bake(const BakeArgs& a) {
     throw specula::InputError("--shard", e.what());
   }
   const auto mapping = mapping_option(a.mapping);
-  const specula::render::FrameData frame = rt::load_frame(a.scene, {.frame = a.frame});
+  const specula::frame::FrameData frame = specula::frame::load_frame(a.scene, {.frame = a.frame});
   const rt::FrameTracer tracer(frame, {.max_depth = a.max_depth});
   if (!a.all) return bake_one(a, tracer);
   const auto start = std::chrono::steady_clock::now();

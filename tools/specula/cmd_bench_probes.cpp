@@ -12,8 +12,8 @@
 
 #include "command_registry.h"
 #include "core/error.h"
+#include "frame/probe_schedule.h"
 #include "gpu/instance.h"
-#include "render/probe_schedule.h"
 #include "render/scene_session.h"
 #include "scene/probe.h"
 #include "scene/scene_file.h"
@@ -65,8 +65,8 @@ int run_bench_probes(const BenchProbesArgs& args) {
   // The probe: named, or the first one a visible mirror reads (the renderer updates no other).
   std::string probe = args.probe;
   {
-    const specula::render::FrameData frame = session.extract(0);
-    const auto used = specula::render::probes_in_use(frame);
+    const specula::frame::FrameData frame = session.extract(0);
+    const auto used = specula::frame::probes_in_use(frame);
     bool found = false;
     for (size_t i = 0; i < frame.probes.size() && !found; ++i)
       if (probe.empty() ? bool(used[i]) : frame.probes[i].name == probe) {

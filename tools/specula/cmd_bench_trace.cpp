@@ -12,12 +12,12 @@
 #include <string>
 
 #include "command_registry.h"
+#include "frame/scene_frames.h"
 #include "gpu/instance.h"
-#include "render/forward_renderer.h"
 #include "raytrace/bake_all.h"
-#include "raytrace/frame_source.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/throughput.h"
+#include "render/forward_renderer.h"
 
 namespace {
 
@@ -44,19 +44,19 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 // per-face culling, on the default Vulkan device (lavapipe: every CPU thread). The GPU time of
 // its six face passes (timestamps; lavapipe's measure CPU time), best of three updates after a
 // warm-up; the mip rebuild is left out, as the trace makes none.
-double raster_cube_ms(specula::render::FrameData frame, const rt::ProbePlacement& at) {
+double raster_cube_ms(specula::frame::FrameData frame, const rt::ProbePlacement& at) {
   namespace render = specula::render;
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "bench-trace raster cube"});
   frame.probes = {{.name = "bench cube", .position = at.centre}};
-  render::ProbeData& probe = frame.probes.front();
+  specula::frame::ProbeData& probe = frame.probes.front();
   probe.probe.mapping = specula::envmap::Mapping::Cube;
   probe.probe.size = kCubeFaceSize;
   probe.probe.near = at.near;
   probe.probe.far = at.far;
   probe.probe.update = {specula::scene::ProbeUpdate::EveryFrame, 1};
-  for (render::DrawItem& d : frame.draws)  // the readers of the traced probe are left out there too
+  for (specula::frame::DrawItem& d : frame.draws)  // the readers of the traced probe are left out there too
     d.probe = d.probe == at.probe ? 0 : -1;
   render::ForwardRenderer renderer(device, queue);
   const render::RenderOptions options{.update_unused_probes = true, .read_back = false, .label = "bench-trace"};
@@ -70,8 +70,8 @@ double raster_cube_ms(specula::render::FrameData frame, const rt::ProbePlacement
 }
 
 int run_bench_trace(const BenchTraceArgs& a) {
-  rt::SceneFrames frames(a.scene);
-  const specula::render::FrameData frame = frames.frame({.frame = a.frame});
+  specula::frame::SceneFrames frames(a.scene);
+  const specula::frame::FrameData frame = frames.frame({.frame = a.frame});
   auto start = std::chrono::steady_clock::now();
   const rt::FrameTracer tracer(frame);
   const double build_ms = ms_since(start);  // BVHs, textures and environment
@@ -174,7 +174,7 @@ int run_bench_trace(const BenchTraceArgs& a) {
   // BVH costs when objects move: the next frame's transforms written in place (top level
   // recommitted), against a rebuild from scratch.
   rt::TraceScene moving(frame);
-  const specula::render::FrameData next = frames.frame({.frame = a.frame + 1});
+  const specula::frame::FrameData next = frames.frame({.frame = a.frame + 1});
   const rt::UpdateCost update = moving.update(next);
   out["update_ms"] = update.milliseconds;
   out["update_rebuilt"] = update.rebuilt;

@@ -76,7 +76,7 @@ int run_profile(const ProfileArgs& args) {
     nlohmann::json probes = nlohmann::json::array();
     for (const auto& p : frame.probes) probes.push_back(probe_json(p));
     const auto& s = frame.stats;
-    frames.push_back({{"frame", f}, {"time_seconds", specula::render::frame_time(f)},
+    frames.push_back({{"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
                       {"draw_items", s.draw_items}, {"culled", s.culled}, {"draws", s.drawn}, {"triangles", s.triangles},
                       {"materials", s.materials}, {"cpu_prepare_ms", s.cpu_prepare_ms}, {"cpu_queue_ms", s.cpu_queue_ms},
                       {"cpu_record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms}, {"passes", passes},

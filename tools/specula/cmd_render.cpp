@@ -40,7 +40,7 @@ int run_render(const RenderArgs& args) {
     specula::save_image(out, specula::image_from_rgba8(frame.rgba.data(), int(frame.width), int(frame.height)),
                         specula::Encoding::Linear);
     fmt::print("{}: frame {} ({:.3f} s), {} draws, {} culled, {} triangles\n", out.string(), f,
-               specula::render::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
+               specula::frame::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
   }
   return 0;
 }

@@ -10,7 +10,7 @@
 
 #include "command_registry.h"
 #include "core/image.h"
-#include "raytrace/frame_source.h"
+#include "frame/scene_frames.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/trace_image.h"
 
@@ -31,8 +31,8 @@ bool is_linear_format(const std::filesystem::path& path) {
 
 int run_trace(const TraceArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  const specula::render::FrameData frame =
-      specula::raytrace::load_frame(a.scene, {.frame = a.frame, .width = a.width, .height = a.height});
+  const specula::frame::FrameData frame =
+      specula::frame::load_frame(a.scene, {.frame = a.frame, .width = a.width, .height = a.height});
   const specula::raytrace::FrameTracer tracer(frame, {.max_depth = a.max_depth});
   const specula::Image image = specula::raytrace::trace_image(tracer, {.spp = a.spp, .threads = a.threads, .progress = true});
   if (is_linear_format(a.output))

@@ -6,10 +6,10 @@
 #include <exception>
 
 #include "command_registry.h"
-#include "gpu/instance.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/malloc_tuning.h"
+#include "gpu/instance.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace specula::render {
+namespace specula::frame {
 
 inline constexpr float kAmbient = 0.08f;
 
@@ -40,4 +40,4 @@ inline glm::vec3 tone_map(glm::vec3 c) {
   return c / (1.0f + l);
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -5,11 +5,11 @@
 // (depth 0..1 from near to far, NDC y down the rows).
 #include <glm/glm.hpp>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 // World -> clip for cube face `face` (0..5: +x, -x, +y, -y, +z, -z) of a probe at `centre`.
 glm::mat4 cube_face_view_projection(const glm::vec3& centre, uint32_t face, float near, float far);
 
-}  // namespace specula::render
+}  // namespace specula::frame

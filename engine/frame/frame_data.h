@@ -1,5 +1,5 @@
 #pragma once
-// One frame, extracted from the ECS world (render/extract.h) into plain data: no pointers back
+// One frame, extracted from the ECS world (frame/extract.h) into plain data: no pointers back
 // into the world. The rasterizer (render/forward_renderer.h) and the ray tracer (engine/raytrace)
 // both read this, so they see exactly the same scene.
 #include <glm/glm.hpp>
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "envmap/mapping.h"
 #include "scene/camera.h"
 #include "scene/gltf_scene.h"
 #include "scene/light.h"
@@ -19,9 +20,8 @@
 #include "scene/material_override.h"
 #include "scene/probe.h"
 #include "scene/projector.h"
-#include "envmap/mapping.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 struct Aabb {
   glm::vec3 min{0.0f};
@@ -99,4 +99,4 @@ struct FrameData {
   glm::vec3 ambient{0.0f};
 };
 
-}  // namespace specula::render
+}  // namespace specula::frame

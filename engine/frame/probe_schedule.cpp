@@ -1,11 +1,11 @@
-#include "render/probe_schedule.h"
+#include "frame/probe_schedule.h"
 
 #include <algorithm>
 #include <cassert>
 
-#include "render/frustum.h"
+#include "frame/frustum.h"
 
-namespace specula::render {
+namespace specula::frame {
 namespace {
 
 uint32_t all_faces(uint32_t face_count) { return (1u << face_count) - 1u; }
@@ -111,4 +111,4 @@ std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling) {
   return used;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

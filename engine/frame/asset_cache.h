@@ -7,10 +7,10 @@
 #include <memory>
 #include <vector>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 #include "scene/gltf_scene.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 class AssetCache {
  public:
@@ -29,4 +29,4 @@ class AssetCache {
   std::map<const scene::ImportedScene*, const Entry*> by_asset_;
 };
 
-}  // namespace specula::render
+}  // namespace specula::frame

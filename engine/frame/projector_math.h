@@ -22,7 +22,7 @@
 
 #include "scene/projector.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 inline constexpr float kProjectorEpsilon = 1e-4f;
 
@@ -75,4 +75,4 @@ ProjectorLight make_projector_light(const scene::Projector& p);  // loads p.text
 // projector (no distance falloff: intensity is the irradiance of a white texel at normal incidence).
 glm::vec3 projector_contribution(const ProjectorLight& light, const glm::vec3& position, const glm::vec3& normal);
 
-}  // namespace specula::render
+}  // namespace specula::frame

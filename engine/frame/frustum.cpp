@@ -1,9 +1,9 @@
-#include "render/frustum.h"
+#include "frame/frustum.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace specula::render {
+namespace specula::frame {
 
 Frustum frustum_from_view_projection(const glm::mat4& m) {
   // Rows of the matrix (glm is column-major: m[column][row]).
@@ -43,4 +43,4 @@ Aabb bounds_of(std::span<const glm::vec3> points) {
   return out;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

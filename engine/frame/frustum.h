@@ -6,9 +6,9 @@
 #include <array>
 #include <span>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 struct Frustum {
   // Plane i keeps the points p with dot(planes[i].xyz, p) + planes[i].w >= 0: left, right,
@@ -28,4 +28,4 @@ Aabb transform_aabb(const glm::mat4& m, const Aabb& box);
 // The tight box of the points; an empty span gives a box at the origin.
 Aabb bounds_of(std::span<const glm::vec3> points);
 
-}  // namespace specula::render
+}  // namespace specula::frame

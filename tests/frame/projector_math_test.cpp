@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "render/projector_math.h"
+#include "frame/projector_math.h"
 
-namespace specula::render {
+namespace specula::frame {
 namespace {
 
 // At the origin looking down -z, 90 degrees vertical, aspect 2, near 1, far 10.
@@ -105,4 +105,4 @@ TEST(ProjectorMath, GrazingReceiverStretchesTheImage) {
 }
 
 }  // namespace
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -2,19 +2,19 @@
 // Extract: the ECS world and the scene description -> one FrameData of plain values (Bevy's
 // extract step, kept short). Nothing in the result points back into the world.
 //
-//   render::AssetCache assets;
-//   render::apply_animation(scene.world, t);        // animated Transforms first
-//   render::FrameData frame = render::extract_frame(scene.world, scene.description, assets,
+//   frame::AssetCache assets;
+//   frame::apply_animation(scene.world, t);        // animated Transforms first
+//   frame::FrameData frame = frame::extract_frame(scene.world, scene.description, assets,
 //                                                   {.time_seconds = t, .width = 640, .height = 360});
 #include <cstdint>
 #include <string>
 
 #include "ecs/world.h"
-#include "render/asset_cache.h"
-#include "render/frame_data.h"
+#include "frame/asset_cache.h"
+#include "frame/frame_data.h"
 #include "scene/scene_file.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 struct ExtractOptions {
   uint64_t frame_index = 0;
@@ -34,4 +34,4 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
 // The asset's material `index` (scene::kNoMaterial: the glTF default) with `override` applied.
 scene::Material resolve_material(const scene::ImportedScene& asset, int index, const scene::MaterialOverride* override);
 
-}  // namespace specula::render
+}  // namespace specula::frame

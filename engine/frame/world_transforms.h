@@ -8,7 +8,7 @@
 
 #include "ecs/world.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 struct WorldTransform {
   glm::mat4 world{1.0f};
@@ -22,4 +22,4 @@ glm::mat4 local_matrix(const glm::vec3& translation, const glm::quat& rotation, 
 // the identity).
 std::unordered_map<ecs::Entity, WorldTransform> world_transforms(const ecs::World& world);
 
-}  // namespace specula::render
+}  // namespace specula::frame

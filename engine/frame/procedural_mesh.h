@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace specula::render {
+namespace specula::frame {
 
 struct MeshVertex {
   glm::vec3 position;
@@ -24,4 +24,4 @@ MeshData make_cube();
 // Unit sphere with `rings` latitude bands and `segments` longitude segments (both >= 3).
 MeshData make_uv_sphere(uint32_t rings, uint32_t segments);
 
-}  // namespace specula::render
+}  // namespace specula::frame

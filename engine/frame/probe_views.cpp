@@ -1,10 +1,10 @@
-#include "render/probe_views.h"
+#include "frame/probe_views.h"
 
 #include <cmath>
 
 #include "envmap/envmap.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 glm::mat4 cube_face_view_projection(const glm::vec3& centre, uint32_t face, float near, float far) {
   // The face's axis c and the directions a, b along which s and t grow, taken from the mapping
@@ -28,4 +28,4 @@ glm::mat4 cube_face_view_projection(const glm::vec3& centre, uint32_t face, floa
   return m;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -1,4 +1,4 @@
-#include "render/projector_math.h"
+#include "frame/projector_math.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/image.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 glm::mat4 projector_view(const scene::Projector& p) {
   return glm::lookAtRH(p.position, p.position + glm::normalize(p.direction), p.up);
@@ -126,4 +126,4 @@ glm::vec3 projector_contribution(const ProjectorLight& light, const glm::vec3& p
   return texel * (light.projector.intensity * s.weight * n_dot_l);
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

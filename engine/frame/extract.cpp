@@ -1,13 +1,13 @@
-#include "render/extract.h"
+#include "frame/extract.h"
 
 #include <functional>
 
 #include "core/error.h"
-#include "render/frustum.h"
-#include "render/world_transforms.h"
+#include "frame/frustum.h"
+#include "frame/world_transforms.h"
 #include "scene/components.h"
 
-namespace specula::render {
+namespace specula::frame {
 namespace {
 
 std::string scene_name(const scene::SceneDescription& description) {
@@ -144,4 +144,4 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
   return frame;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

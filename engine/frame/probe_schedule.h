@@ -12,9 +12,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 // Faces of a cube-based probe (envmap cube order) and of a directly rendered dual-paraboloid one.
 inline constexpr uint32_t kCubeProbeFaces = 6;
@@ -65,7 +65,7 @@ uint32_t plan_probe_update(const FrameData& frame, int probe_index, uint32_t fac
                            ProbeUpdateState& state);
 
 // For each probe of frame.probes: whether a reflective draw (reflective && reflectivity > 0)
-// that reads it survives culling against the camera frustum (render/frustum.h: the same
+// that reads it survives culling against the camera frustum (frame/frustum.h: the same
 // conservative box test the forward renderer uses). With frustum_culling false (the renderer's
 // RenderOptions::frustum_culling off) every read probe counts, since every draw is then drawn.
 std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling = true);
@@ -79,4 +79,4 @@ bool within_probe_range(const glm::vec3& position, float far, uint32_t face_coun
 // passes draw these items; on_change watches exactly these for changes.
 bool probe_sees(const FrameData& frame, int probe_index, uint32_t face_count, const DrawItem& item);
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -1,11 +1,11 @@
-#include "render/asset_cache.h"
+#include "frame/asset_cache.h"
 
 #include <stdexcept>
 
-#include "render/frustum.h"
+#include "frame/frustum.h"
 #include "scene/gltf_import.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 std::shared_ptr<const scene::ImportedScene> AssetCache::gltf(const std::filesystem::path& path) {
   const std::filesystem::path key = path.lexically_normal();
@@ -28,4 +28,4 @@ const std::vector<std::vector<Aabb>>& AssetCache::primitive_bounds(const scene::
   return it->second->bounds;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -1,8 +1,8 @@
-#include "render/frame_data.h"
+#include "frame/frame_data.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace specula::render {
+namespace specula::frame {
 
 glm::mat4 CameraData::projection() const {
   glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(lens.fov_y_degrees), aspect, lens.near, lens.far);
@@ -10,4 +10,4 @@ glm::mat4 CameraData::projection() const {
   return p;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

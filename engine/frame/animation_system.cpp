@@ -1,4 +1,4 @@
-#include "render/animation_system.h"
+#include "frame/animation_system.h"
 
 #include <cassert>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "scene/transform.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 AnimationSample sample_animation(const scene::Animation& animation, float time_seconds) {
   const auto& keys = animation.keyframes;
@@ -28,7 +28,7 @@ AnimationSample sample_animation(const scene::Animation& animation, float time_s
 
 std::size_t apply_animation(ecs::World& world, float time_seconds) {
   // Read first and write only what moves: a Transform stamped changed makes on_change probes
-  // re-render (render/probe_schedule.h), so a finished or paused track must not stamp it.
+  // re-render (frame/probe_schedule.h), so a finished or paused track must not stamp it.
   std::vector<std::pair<ecs::Entity, AnimationSample>> moved;
   std::size_t animated = 0;
   world.each<const scene::Animation, const scene::Transform>(
@@ -46,4 +46,4 @@ std::size_t apply_animation(ecs::World& world, float time_seconds) {
   return animated;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

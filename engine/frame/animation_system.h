@@ -7,7 +7,7 @@
 #include "ecs/world.h"
 #include "scene/animation.h"
 
-namespace specula::render {
+namespace specula::frame {
 
 struct AnimationSample {
   glm::vec3 translation{0.0f};
@@ -24,4 +24,4 @@ AnimationSample sample_animation(const scene::Animation& animation, float time_s
 // entities have an animation.
 std::size_t apply_animation(ecs::World& world, float time_seconds);
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -1,10 +1,10 @@
-#include "render/procedural_mesh.h"
+#include "frame/procedural_mesh.h"
 
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace specula::render {
+namespace specula::frame {
 
 MeshData make_cube() {
   MeshData m;
@@ -48,4 +48,4 @@ MeshData make_uv_sphere(uint32_t rings, uint32_t segments) {
   return m;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -1,4 +1,4 @@
-#include "render/world_transforms.h"
+#include "frame/world_transforms.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -7,7 +7,7 @@
 
 #include "scene/transform.h"
 
-namespace specula::render {
+namespace specula::frame {
 namespace {
 
 using Cache = std::unordered_map<ecs::Entity, WorldTransform>;
@@ -39,4 +39,4 @@ std::unordered_map<ecs::Entity, WorldTransform> world_transforms(const ecs::Worl
   return cache;
 }
 
-}  // namespace specula::render
+}  // namespace specula::frame

@@ -10,31 +10,22 @@
 #include <numeric>
 #include <optional>
 
-#include "render/animation_system.h"
-#include "render/extract.h"
-#include "render/probe_schedule.h"
-#include "render/scene_session.h"
+#include "frame/probe_schedule.h"
+#include "frame/scene_frames.h"
 #include "scene/scene_file.h"
 
-namespace specula::render {
+namespace specula::frame {
 namespace {
 
 const std::filesystem::path kSource = SPECULA_SOURCE_DIR;
 
-// render::SceneSession::extract without the GPU: animate, extract, close the tick.
+// The frames of a scene made in the test, as the renderer sees them, without a GPU.
 struct Frames {
-  scene::LoadedScene scene;
-  AssetCache assets;
+  SceneFrames frames;
 
-  FrameData extract(uint64_t frame_index) {
-    const float t = frame_time(frame_index);
-    apply_animation(scene.world, t);
-    FrameData f = extract_frame(scene.world, scene.description, assets,
-                                {.frame_index = frame_index, .time_seconds = t, .width = 160, .height = 90});
-    scene.world.advance_tick();
-    return f;
-  }
-  uint64_t entity(std::string_view name) const { return scene::find_entity(scene.world, name).to_bits(); }
+  FrameData extract(uint64_t frame_index) { return frames.frame({.frame = frame_index, .width = 160, .height = 90}); }
+  scene::LoadedScene& scene() { return frames.scene(); }
+  uint64_t entity(std::string_view name) const { return scene::find_entity(frames.scene().world, name).to_bits(); }
 };
 
 constexpr float kFar = 4.0f;
@@ -56,7 +47,7 @@ Frames probe_scene(const std::string& update, const std::string& extra,
   ]
 }})",
                                        assets, update, kFar, probe_extra, mirror_extra, extra);
-  return {scene::load_scene_text(text, kSource / "tests/render/probe_schedule.json"), {}};
+  return {SceneFrames(scene::load_scene_text(text, kSource / "tests/render/probe_schedule.json"))};
 }
 
 // A unit box (scale 0.5) animated along x between the given keyframes (time, x).
@@ -259,7 +250,7 @@ TEST(ProbeSchedule, OnChangeRendersWhenAVisibleEntityIsDespawned) {
   ProbeUpdateState state;
   EXPECT_EQ(faces(plan_probe_update(frames.extract(0), 0, 6, true, state)), 6u);
   EXPECT_EQ(plan_probe_update(frames.extract(1), 0, 6, true, state), 0u);
-  ASSERT_TRUE(frames.scene.world.despawn(scene::find_entity(frames.scene.world, "still_box")));
+  ASSERT_TRUE(frames.scene().world.despawn(scene::find_entity(frames.scene().world, "still_box")));
   EXPECT_EQ(faces(plan_probe_update(frames.extract(2), 0, 6, true, state)), 6u);
   EXPECT_EQ(plan_probe_update(frames.extract(3), 0, 6, true, state), 0u);
 }
@@ -280,8 +271,8 @@ TEST(ProbeSchedule, OnChangeUnusedProbeCatchesUpWhenUsedAgain) {
 TEST(ProbeSchedule, CornellMirrorOnChangeFollowsTheMovingBox) {
   // The bundled scene with its probe switched to on_change: the looping box always moves and is
   // within far (20 m), so every frame re-renders; its mirror (which reads the probe) is ignored.
-  Frames frames{scene::load_scene(kSource / "scenes/cornell-mirror.json"), {}};
-  auto& probe = frames.scene.world.get_mut<scene::EnvironmentProbe>(scene::find_entity(frames.scene.world, "room_probe"));
+  Frames frames{SceneFrames(kSource / "scenes/cornell-mirror.json")};
+  auto& probe = frames.scene().world.get_mut<scene::EnvironmentProbe>(scene::find_entity(frames.scene().world, "room_probe"));
   probe.update = {.kind = scene::ProbeUpdate::OnChange};
   std::vector<FrameData> kept;
   const std::vector<uint32_t> got = run_on_change(frames, 30, &kept);
@@ -291,7 +282,7 @@ TEST(ProbeSchedule, CornellMirrorOnChangeFollowsTheMovingBox) {
 }
 
 TEST(ProbeSchedule, CornellMirrorProbeIsInUse) {
-  Frames frames{scene::load_scene(kSource / "scenes/cornell-mirror.json"), {}};
+  Frames frames{SceneFrames(kSource / "scenes/cornell-mirror.json")};
   const FrameData f = frames.extract(0);
   ASSERT_EQ(f.probes.size(), 1u);
   EXPECT_EQ(probes_in_use(f), std::vector<bool>{true});
@@ -341,4 +332,4 @@ TEST(ProbeSchedule, CubeRangeReachesTheCornersTheSphereDoesNot) {
 }
 
 }  // namespace
-}  // namespace specula::render
+}  // namespace specula::frame

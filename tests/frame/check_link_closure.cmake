@@ -1,0 +1,17 @@
+# cmake -DCLOSURE_FILE=F -DFORBIDDEN="a;b" -P check_link_closure.cmake: fails when the link
+# closure written to F (one library per line) names a forbidden library (a regular expression).
+file(STRINGS "${CLOSURE_FILE}" closure)
+set(found "")
+foreach(lib ${closure})
+  foreach(pattern ${FORBIDDEN})
+    if(lib MATCHES "${pattern}")
+      list(APPEND found ${lib})
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH closure count)
+if(found)
+  list(JOIN found ", " found_text)
+  message(FATAL_ERROR "${CLOSURE_FILE}: links ${found_text}")
+endif()
+message(STATUS "${CLOSURE_FILE}: ${count} libraries, none of them forbidden")
