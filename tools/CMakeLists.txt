@@ -3,10 +3,12 @@
 file(GLOB SPECULA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specula/cmd_*.cpp)
 add_executable(specula specula/main.cpp specula/command_registry.cpp ${SPECULA_COMMAND_SOURCES})
 target_link_libraries(specula PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json specula_warnings)
-foreach(module core gpu envmap ecs scene raytrace render atlas compress profile)
+foreach(module core gpu envmap ecs scene frame raytrace render atlas compress profile)
   if(TARGET specula_${module})
     target_link_libraries(specula PRIVATE specula_${module})
   endif()
 endforeach()
-target_compile_definitions(specula PRIVATE SPECULA_SHADER_DIR_DEFAULT="${SPECULA_SHADER_DIR}")
+# Bundled scenes (`specula demo`, bench-malloc) are read from the source tree, as shaders are.
+target_compile_definitions(specula PRIVATE SPECULA_SHADER_DIR_DEFAULT="${SPECULA_SHADER_DIR}"
+                                           SPECULA_SCENE_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/scenes")
 set_target_properties(specula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -49,7 +49,7 @@ case "$mode" in
   demo)
     mkdir -p out
     "build/$preset/specula" render scenes/cornell-mirror.json -o out/demo.png
-    echo "setup: wrote out/demo.png (scenes/cornell-mirror.json; 'build/$preset/specula demo' renders the procedural scene)"
+    echo "setup: wrote out/demo.png (scenes/cornell-mirror.json; 'build/$preset/specula demo' renders scenes/demo.json)"
     ;;
   test)
     ctest --preset "$preset" -j2

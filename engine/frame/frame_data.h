@@ -85,7 +85,7 @@ struct ProjectorData {
 struct FrameData {
   uint64_t frame_index = 0;
   // The world's change tick at extraction: every change stamped so far has a tick <= this one.
-  // A probe updated at this frame has seen all of them (on_change, render/probe_schedule.h).
+  // A probe updated at this frame has seen all of them (on_change, frame/probe_schedule.h).
   uint64_t change_tick = 0;
   float time_seconds = 0.0f;
   CameraData camera;

@@ -1,5 +1,5 @@
 #pragma once
-// The shading model of render/shading_model.h evaluated at one surface point, for the CPU:
+// The shading model of frame/shading_model.h evaluated at one surface point, for the CPU:
 //   radiance = emissive + base * (kAmbient + ambient + sum over lights of max(n.l, 0) * E_light)
 // (ambient: the scene's settings.ambient, FrameData::ambient)
 // with E_light as that header defines it (directional lux; point and spot candela / d^2 with the

@@ -20,7 +20,7 @@ struct TraceImageOptions {
 Image trace_image(const FrameTracer& tracer, const TraceImageOptions& options = {});
 
 // Display encoding of a traced image, as the rasterizer's output: Reinhard on luminance
-// (render/shading_model.h tone_map) per pixel; the sRGB curve is applied when saving to 8 bits.
+// (frame/shading_model.h tone_map) per pixel; the sRGB curve is applied when saving to 8 bits.
 Image tone_mapped(const Image& linear);
 
 }  // namespace specula::raytrace

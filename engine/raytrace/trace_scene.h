@@ -1,5 +1,5 @@
 #pragma once
-// The Embree scene of one extracted frame (render/frame_data.h): one triangle geometry (its own
+// The Embree scene of one extracted frame (frame/frame_data.h): one triangle geometry (its own
 // bottom-level BVH) per distinct glTF primitive, and one instance of it per DrawItem carrying the
 // item's world matrix. Instance i of the top-level scene is draws[i], so a hit names its DrawItem.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The forward renderer: draws one FrameData (render/extract.h) with a depth and colour pass.
+// The forward renderer: draws one FrameData (frame/extract.h) with a depth and colour pass.
 //
 //   render::ForwardRenderer renderer(device, queue);
 //   render::RenderedFrame image = renderer.render(frame, {.sort = render::SortMode::State});

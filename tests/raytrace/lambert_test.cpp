@@ -1,4 +1,4 @@
-// The shading model on a plane, against its formula evaluated by hand (render/shading_model.h).
+// The shading model on a plane, against its formula evaluated by hand (frame/shading_model.h).
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>

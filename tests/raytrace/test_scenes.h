@@ -1,6 +1,6 @@
 #pragma once
 // Scenes built in code for the ray tracer's tests (FrameData by hand, geometry from
-// render/procedural_mesh.h), so that every expected value is analytic.
+// frame/procedural_mesh.h), so that every expected value is analytic.
 #include <glm/glm.hpp>
 
 #include <memory>

@@ -17,7 +17,7 @@ std::filesystem::path temp_path(const char* name) {
 
 TEST(DemoCliTest, WritesAnImageOfTheRequestedSize) {
   const auto out = temp_path("demo.png");
-  const auto run = run_specula("demo --width 160 --height 90 --env-size 32 -o " + out.string());
+  const auto run = run_specula("demo --width 160 --height 90 --env-size 16 -o " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
   auto in = OIIO::ImageInput::open(out.string());
   ASSERT_TRUE(in);

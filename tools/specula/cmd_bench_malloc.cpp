@@ -1,5 +1,6 @@
 // specula bench-malloc: measures what the in-program malloc tuning (core/malloc_tuning.h) buys.
-// It runs the same steady-state frame loop (the procedural demo, resources created once) in
+// It runs the same steady-state frame loop (a scene file, scenes/demo.json by default: its probe
+// and the camera view every frame; resources created once) in
 // child processes of this one binary, alternating three configurations in one run:
 //   defaults  SPECULA_MALLOC_TUNING=0                         glibc's defaults
 //   tuned     (nothing set)                                   what every user gets
@@ -21,25 +22,27 @@
 
 #include "command_registry.h"
 #include "gpu/instance.h"
-#include "render/procedural_demo.h"
+#include "render/scene_session.h"
 
 extern char** environ;
 
 namespace {
 
+const std::string kDefaultScene = std::string(SPECULA_SCENE_DIR_DEFAULT) + "/demo.json";
 constexpr const char* kTunables =
     "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824:glibc.malloc.arena_max=1";
 
 // Child: render `frames` frames after one warm-up frame; print JSON with ms per frame.
-int run_frames(uint32_t frames, uint32_t width, uint32_t height, uint32_t rings) {
+int run_frames(uint32_t frames, uint32_t width, uint32_t height, const std::string& scene) {
   specula::gpu::Instance instance;
   auto [device, queue] = instance.request_adapter().request_device({.label = "bench"});
-  specula::render::ProceduralDemo demo(device, queue, {.width = width, .height = height, .sphere_rings = rings});
-  demo.render(0.0f);  // warm-up: pipeline caches, first-touch of every allocation
+  specula::render::SceneSession session(device, queue, scene, {.width = width, .height = height});
+  const specula::render::RenderOptions options{.probe_faces = specula::render::ProbeFaces::Multiview, .read_back = false};
+  session.render(0, options);  // warm-up: pipeline caches, first-touch of every allocation
   rusage before{};
   getrusage(RUSAGE_SELF, &before);
   const auto start = std::chrono::steady_clock::now();
-  for (uint32_t i = 0; i < frames; ++i) demo.render(0.1f * float(i));
+  for (uint32_t i = 0; i < frames; ++i) session.render(1 + i, options);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   rusage after{};
   getrusage(RUSAGE_SELF, &after);
@@ -96,9 +99,9 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-int run_bench(uint32_t repeats, uint32_t frames, uint32_t width, uint32_t height, uint32_t rings, bool json) {
+int run_bench(uint32_t repeats, uint32_t frames, uint32_t width, uint32_t height, const std::string& scene, bool json) {
   const std::vector<std::string> args = {"bench-frames", "--frames", std::to_string(frames), "--width", std::to_string(width),
-                                         "--height", std::to_string(height), "--sphere-rings", std::to_string(rings)};
+                                         "--height", std::to_string(height), "--scene", scene};
   const std::vector<std::pair<std::string, std::vector<std::string>>> configs = {
       {"defaults", {"SPECULA_MALLOC_TUNING=0"}}, {"tuned", {}}, {"tunables", {"SPECULA_MALLOC_TUNING=0", kTunables}}};
   std::map<std::string, std::vector<double>> ms, faults;
@@ -111,7 +114,7 @@ int run_bench(uint32_t repeats, uint32_t frames, uint32_t width, uint32_t height
                  c.ms_per_frame, c.faults_per_frame);
     }
   nlohmann::json result = {{"frames_per_run", frames}, {"runs_per_config", repeats}, {"width", width}, {"height", height},
-                           {"sphere_rings", rings}};
+                           {"scene", scene}};
   for (const auto& [name, env] : configs) {
     result[name + "_ms_per_frame"] = median(ms[name]);
     result[name + "_minor_faults_per_frame"] = median(faults[name]);
@@ -133,27 +136,27 @@ int run_bench(uint32_t repeats, uint32_t frames, uint32_t width, uint32_t height
 const specula::cli::SpeculaCommand kBenchFrames([](CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("bench-frames", "Render steady-state demo frames and print ms per frame (used by bench-malloc)");
   auto frames = std::make_shared<uint32_t>(20), width = std::make_shared<uint32_t>(960), height = std::make_shared<uint32_t>(540);
-  auto rings = std::make_shared<uint32_t>(48);
+  auto scene = std::make_shared<std::string>(kDefaultScene);
   cmd->add_option("--frames", *frames)->check(CLI::Range(1u, 100000u));
-  cmd->add_option("--sphere-rings", *rings)->check(CLI::Range(3u, 2048u));
+  cmd->add_option("--scene", *scene);
   cmd->add_option("--width", *width)->check(CLI::Range(16u, 8192u));
   cmd->add_option("--height", *height)->check(CLI::Range(16u, 8192u));
-  cmd->callback([=, &exit_code] { exit_code = run_frames(*frames, *width, *height, *rings); });
+  cmd->callback([=, &exit_code] { exit_code = run_frames(*frames, *width, *height, *scene); });
 });
 
 const specula::cli::SpeculaCommand kBenchMalloc([](CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("bench-malloc", "Compare frame time with glibc malloc defaults, the in-program tuning and GLIBC_TUNABLES");
   auto repeats = std::make_shared<uint32_t>(3), frames = std::make_shared<uint32_t>(20);
   auto width = std::make_shared<uint32_t>(960), height = std::make_shared<uint32_t>(540);
-  auto rings = std::make_shared<uint32_t>(160);  // ~100k-triangle spheres, drawn in 7 views
+  auto scene = std::make_shared<std::string>(kDefaultScene);
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--runs", *repeats, "Runs per configuration (median is reported)")->check(CLI::Range(1u, 100u))->capture_default_str();
   cmd->add_option("--frames", *frames, "Frames per run")->check(CLI::Range(1u, 100000u))->capture_default_str();
   cmd->add_option("--width", *width)->check(CLI::Range(16u, 8192u))->capture_default_str();
   cmd->add_option("--height", *height)->check(CLI::Range(16u, 8192u))->capture_default_str();
-  cmd->add_option("--sphere-rings", *rings, "Sphere tessellation (load on the rasterizer)")->check(CLI::Range(3u, 2048u))->capture_default_str();
+  cmd->add_option("--scene", *scene, "Scene file rendered (its probes every frame, as the scene says)")->capture_default_str();
   cmd->add_flag("--json", *json, "Print JSON");
-  cmd->callback([=, &exit_code] { exit_code = run_bench(*repeats, *frames, *width, *height, *rings, *json); });
+  cmd->callback([=, &exit_code] { exit_code = run_bench(*repeats, *frames, *width, *height, *scene, *json); });
 });
 
 }  // namespace
