@@ -43,6 +43,8 @@ struct DrawItem {
   uint64_t changed_tick = 0;       // last tick its Transform (or an ancestor's) changed
 
   const scene::Primitive& geometry() const { return asset->meshes[mesh].primitives[primitive]; }
+  // Drawn as a mirror (the reflective pipeline, a probe's or the environment's reflection).
+  bool is_mirror() const { return reflective && reflective->reflectivity > 0.0f; }
 };
 
 struct CameraData {

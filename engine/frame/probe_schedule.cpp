@@ -103,7 +103,7 @@ std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling) {
   std::vector<bool> used(frame.probes.size(), false);
   const Frustum frustum = frustum_from_view_projection(frame.camera.view_projection());
   for (const DrawItem& item : frame.draws) {
-    if (!item.reflective || item.reflective->reflectivity <= 0.0f) continue;
+    if (!item.is_mirror()) continue;
     if (item.probe < 0 || size_t(item.probe) >= frame.probes.size()) continue;  // reads the environment
     if (frustum_culling && !intersects(frustum, item.world_bounds)) continue;
     used[size_t(item.probe)] = true;

@@ -25,8 +25,7 @@ std::vector<uint8_t> reflective_pixel_mask(const FrameTracer& frame_tracer, int 
           // The footprint only matters to alpha-masked textures, as in trace_image.
           const auto visible = tracer.visible_hit(r.ray, 0.0f, r.t_far, rays.quad_footprint(x, y));
           if (!visible) continue;
-          const auto& reflective = tracer.scene().instance(visible->hit.instance).draw.reflective;
-          mask[size_t(y) * size_t(width) + size_t(x)] = reflective && reflective->reflectivity > 0.0f ? 1 : 0;
+          mask[size_t(y) * size_t(width) + size_t(x)] = tracer.scene().instance(visible->hit.instance).draw.is_mirror() ? 1 : 0;
         }
     });
   });

@@ -136,8 +136,6 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
                                                                    const RenderOptions& options, const std::string& where) {
   std::vector<ProbeReport> reports;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
-  std::vector<bool> used = frame::probes_in_use(frame, options.frustum_culling);
-  if (options.update_unused_probes) used.assign(used.size(), true);
   for (int p = 0; p < int(frame.probes.size()); ++p) {
     const frame::ProbeData& probe = frame.probes[size_t(p)];
     ProbeReport& report = reports.emplace_back();
@@ -145,7 +143,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     report.name = probe.name;
     report.mapping = probe.probe.mapping;
     report.size = probe.probe.size;
-    if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
+    if (!probes_used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
     ProbeResources& res = probe_resources(encoder, probe, options);
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
@@ -170,14 +168,13 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
       for (uint32_t i = 0; i < frame.draws.size(); ++i) {
         const frame::DrawItem& item = frame.draws[i];
         if (!frame::probe_sees(frame, p, face_count, item)) continue;
-        const GpuPrimitive& prim = assets.prepare(item.asset).primitives[item.mesh][item.primitive];
+        const PreparedDraw& d = prepared[i];
+        const GpuPrimitive& prim = *d.primitive;
         const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
-        const frame::FaceCulling culling = frame::face_culling(item);
         const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                              .pipeline = pipeline_key(ForwardPipeline::Lit, culling.index()),
-                                              .material = materials.get(item, assets).id,
-                                              .depth = glm::distance(centre, probe.position)});
-        in_range.push_back({i, key, culling, &prim, cluster_boxes.size()});
+                                              .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index()),
+                                              .material = d.material_id, .depth = glm::distance(centre, probe.position)});
+        in_range.push_back({i, key, d.culling, &prim, cluster_boxes.size()});
         if (cull_clusters && prim.clusters.size() > 1)
           for (const MeshCluster& c : prim.clusters) cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
         report.triangles_in_range += prim.index_count / 3;
@@ -202,10 +199,12 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
         for (const InRange& candidate : in_range) {
           const uint32_t i = candidate.item;
           if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
-          pipes.lit.prepare(candidate.culling);
+          // Reflective items are drawn plain (one bounce; the probe's own readers are left out).
+          const RenderPipeline* pipeline = &pipes.lit.prepare(candidate.culling);
+          const PreparedDraw* draw = &prepared[i];
           const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
           if (!frustum || !cull_clusters || clusters.size() <= 1) {
-            list.push_back({candidate.key, i});
+            list.push_back({.key = candidate.key, .item = i, .pipeline = pipeline, .draw = draw});
             continue;
           }
           // Cluster culling: runs of visible clusters become one draw each.
@@ -215,12 +214,14 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
             if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
               list.back().index_count += c.index_count;
             else
-              list.push_back({candidate.key, i, c.first_index, c.index_count});
+              list.push_back({.key = candidate.key, .item = i, .first_index = c.first_index, .index_count = c.index_count,
+                              .pipeline = pipeline, .draw = draw});
           }
         }
         if (frame.environment)
-          list.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background), .pipeline = pipeline_key(ForwardPipeline::Background)}),
-                          DrawCommand::kBackgroundItem});
+          list.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Background),
+                                                  .pipeline = pipeline_key(ForwardPipeline::Background)}),
+                          .item = DrawCommand::kBackgroundItem, .pipeline = &pipes.background});
         sort_draw_list(list, options.sort);
         FrameStats stats;
         RenderPass pass = encoder.begin_render_pass(
@@ -228,7 +229,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
              .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
              .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
              .view_mask = view_mask});
-        record(pass, frame, list, group, {&pipes.lit, nullptr, &pipes.background}, view, stats);
+        record(pass, frame, list, group, view, stats);
         report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
         ++report.passes;
       };

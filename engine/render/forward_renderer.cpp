@@ -181,86 +181,102 @@ const BindGroup& ForwardRenderer::Resources::lookup_group_of(const frame::FrameD
   return it == probes.end() ? environment_lookup_group : it->second.lookup_group;
 }
 
-// Queue: culls each item against the camera frustum and gives each survivor a key.
-void ForwardRenderer::Resources::queue_draws(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats) {
+// Prepare: everything any item of the frame draws with, made now if it is new (buffers, textures
+// with their mips, clusters, material bind groups, the pipeline variants of the camera's pass),
+// and resolved into one PreparedDraw per item.
+void ForwardRenderer::Resources::prepare(const frame::FrameData& frame, const RenderOptions& options) {
+  prepare_targets(frame.camera.width, frame.camera.height);
+  prepare_frame_group(frame, options.label);
+  prepared.resize(frame.draws.size());
+  for (size_t i = 0; i < frame.draws.size(); ++i) {
+    const frame::DrawItem& item = frame.draws[i];
+    const GpuAsset& asset = assets.prepare(item.asset);
+    const GpuMaterial& material = materials.get(item, assets);
+    PreparedDraw& d = prepared[i];
+    d = {.vertices = &asset.vertices, .indices = &asset.indices, .primitive = &asset.primitives[item.mesh][item.primitive],
+         .material = &material.bind_group, .material_id = material.id, .lookup = &environment_lookup_group,
+         .culling = frame::face_culling(item), .mirror = item.is_mirror()};
+    (d.mirror ? *reflective : *lit).prepare(d.culling);
+  }
+}
+
+// Queue: culls each item against the camera frustum once; survivors get a sort key and their
+// resolved pipeline; the list is sorted. The mirrors that survive say which probes are in use.
+void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats) {
   const frame::Frustum frustum = frame::frustum_from_view_projection(frame.camera.view_projection());
   const glm::mat4& view = frame.camera.view;
   commands.clear();
+  probes_used.assign(frame.probes.size(), options.update_unused_probes);
   for (uint32_t i = 0; i < frame.draws.size(); ++i) {
     const frame::DrawItem& item = frame.draws[i];
     if (options.frustum_culling && !frame::intersects(frustum, item.world_bounds)) {
       ++stats.culled;
       continue;
     }
-    assets.prepare(item.asset);
-    const GpuMaterial& material = materials.get(item, assets);
-    const bool mirror = item.reflective && item.reflective->reflectivity > 0.0f;
-    const frame::FaceCulling culling = frame::face_culling(item);
-    (mirror ? *reflective : *lit).prepare(culling);
+    const PreparedDraw& d = prepared[i];
+    if (d.mirror && item.probe >= 0 && size_t(item.probe) < probes_used.size()) probes_used[size_t(item.probe)] = true;
     const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
     const float view_depth = -(view * glm::vec4(centre, 1.0f)).z;
-    commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                         .pipeline = pipeline_key(mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit,
-                                                                  culling.index()),
-                                         .material = material.id, .depth = view_depth}),
-                        i});
+    const ForwardPipeline kind = d.mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit;
+    commands.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
+                                                .pipeline = pipeline_key(kind, d.culling.index()),
+                                                .material = d.material_id, .depth = view_depth}),
+                        .item = i,
+                        .pipeline = &(d.mirror ? *reflective : *lit).prepared(d.culling.index()),
+                        .draw = &d, .reads_probe = d.mirror});
   }
   if (frame.environment)
-    commands.push_back({encode_sort_key({.pass = uint32_t(ForwardPass::Background),
-                                         .pipeline = pipeline_key(ForwardPipeline::Background)}),
-                        DrawCommand::kBackgroundItem});
+    commands.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Background),
+                                                .pipeline = pipeline_key(ForwardPipeline::Background)}),
+                        .item = DrawCommand::kBackgroundItem, .pipeline = &background});
+  sort_draw_list(commands, options.sort);
+  stats.materials = uint32_t(materials.size());
 }
 
-// Render: walks the list and sets only the state that differs from the previous draw's.
+// Mirrors read the lookup group of their probe as the probes stage left it (made with the probe's
+// textures on its first use); the environment's for a probe that does not exist.
+void ForwardRenderer::Resources::resolve_lookups(const frame::FrameData& frame) {
+  for (size_t i = 0; i < frame.draws.size(); ++i)
+    if (prepared[i].mirror) prepared[i].lookup = &lookup_group_of(frame, frame.draws[i]);
+}
+
+// Record: walks a queued list and sets only the state that differs from the previous draw's.
+// Everything it binds was resolved by prepare and queue.
 void ForwardRenderer::Resources::record(RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
-                                        const BindGroup& group, const PassPipelines& pipelines, glm::ivec4 view,
-                                        FrameStats& stats) {
+                                        const BindGroup& group, glm::ivec4 view, FrameStats& stats) {
   pass.set_bind_group(0, group);
   const RenderPipeline* current_pipeline = nullptr;
-  const BindGroup::State* current_material = nullptr;
-  const BindGroup::State* current_lookup = nullptr;
-  const GpuAsset* current_asset = nullptr;
+  const BindGroup* current_material = nullptr;
+  const BindGroup* current_lookup = nullptr;
+  const Buffer* current_vertices = nullptr;
   for (const DrawCommand& c : list) {
-    const SortKeyFields key = decode_sort_key(c.key);
-    const auto kind = ForwardPipeline(key.pipeline / frame::kFaceCullingVariants);
-    const uint32_t variant = key.pipeline % frame::kFaceCullingVariants;
-    const bool reads_probe = kind == ForwardPipeline::Reflective && pipelines.reflective;
-    const RenderPipeline* p = kind == ForwardPipeline::Background ? pipelines.background
-                              : reads_probe                        ? &pipelines.reflective->prepared(variant)
-                                                                   : &pipelines.lit->prepared(variant);
-    if (p != current_pipeline) {
-      pass.set_pipeline(*p);
-      current_pipeline = p;
+    if (c.pipeline != current_pipeline) {
+      pass.set_pipeline(*c.pipeline);
+      current_pipeline = c.pipeline;
     }
-    if (c.item == DrawCommand::kBackgroundItem) {
+    if (!c.draw) {  // the background: a full-screen triangle
       pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{glm::mat4(1.0f), view});
       pass.draw(3);
       continue;
     }
-    const frame::DrawItem& item = frame.draws[c.item];
-    const GpuMaterial& material = materials.get(item, assets);
-    if (material.bind_group.state().get() != current_material) {
-      pass.set_bind_group(1, material.bind_group);
-      current_material = material.bind_group.state().get();
+    const PreparedDraw& d = *c.draw;
+    if (d.material != current_material) {
+      pass.set_bind_group(1, *d.material);
+      current_material = d.material;
     }
-    if (reads_probe) {
-      const BindGroup& lookup = lookup_group_of(frame, item);
-      if (lookup.state().get() != current_lookup) {
-        pass.set_bind_group(2, lookup);
-        current_lookup = lookup.state().get();
-      }
+    if (c.reads_probe && d.lookup != current_lookup) {
+      pass.set_bind_group(2, *d.lookup);
+      current_lookup = d.lookup;
     }
-    const GpuAsset& asset = assets.prepare(item.asset);
-    if (&asset != current_asset) {
-      pass.set_vertex_buffer(0, asset.vertices);
-      pass.set_index_buffer(asset.indices, IndexFormat::Uint32);
-      current_asset = &asset;
+    if (d.vertices != current_vertices) {
+      pass.set_vertex_buffer(0, *d.vertices);
+      pass.set_index_buffer(*d.indices, IndexFormat::Uint32);
+      current_vertices = d.vertices;
     }
-    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{item.world, view});
-    const GpuPrimitive& prim = asset.primitives[item.mesh][item.primitive];
-    const uint32_t count = c.index_count ? c.index_count : prim.index_count;
+    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{frame.draws[c.item].world, view});
+    const uint32_t count = c.index_count ? c.index_count : d.primitive->index_count;
     if (count == 0) continue;
-    pass.draw_indexed(count, 1, prim.first_index + c.first_index, prim.base_vertex);
+    pass.draw_indexed(count, 1, d.primitive->first_index + c.first_index, d.primitive->base_vertex);
     ++stats.drawn;
     stats.triangles += count / 3;
   }
@@ -273,28 +289,29 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
   out.height = frame.camera.height;
   out.stats.draw_items = uint32_t(frame.draws.size());
 
-  auto start = Clock::now();  // prepare
-  r.prepare_targets(out.width, out.height);
-  r.prepare_frame_group(frame, options.label);
+  // The stages of a frame, in order (docs/architecture.md); each is timed on the CPU.
+  auto start = Clock::now();
+  r.prepare(frame, options);
   out.stats.cpu_prepare_ms = ms_since(start);
 
+  start = Clock::now();
+  r.queue_camera(frame, options, out.stats);
+  out.stats.cpu_queue_ms = ms_since(start);
+
+  start = Clock::now();
   CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
   // Probes first: the main pass reads what they render this frame.
   out.probes = r.update_probes(encoder, frame, options, options.label);
+  r.resolve_lookups(frame);
+  out.stats.cpu_probes_ms = ms_since(start);
 
-  start = Clock::now();  // queue, sort
-  r.queue_draws(frame, options, out.stats);
-  sort_draw_list(r.commands, options.sort);
-  out.stats.materials = uint32_t(r.materials.size());
-  out.stats.cpu_queue_ms = ms_since(start);
-
-  start = Clock::now();  // render
+  start = Clock::now();
   {
     RenderPass pass = encoder.begin_render_pass(
         {.label = "forward main",
          .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
-    r.record(pass, frame, r.commands, r.frame_group, {&*r.lit, &*r.reflective, &r.background}, glm::ivec4(0), out.stats);
+    r.record(pass, frame, r.commands, r.frame_group, glm::ivec4(0), out.stats);
   }
   CommandBuffer commands = encoder.finish();
   out.stats.cpu_record_ms = ms_since(start);

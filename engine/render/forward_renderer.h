@@ -56,9 +56,10 @@ struct FrameStats {
   uint32_t drawn = 0;       // draw calls of surfaces (the background is one more)
   uint64_t triangles = 0;   // of the drawn surfaces
   uint32_t materials = 0;   // distinct material bind groups prepared so far
-  double cpu_prepare_ms = 0.0;  // uploads, uniforms
-  double cpu_queue_ms = 0.0;    // culling, sort keys and sorting
-  double cpu_record_ms = 0.0;   // recording the pass and finishing the command buffer
+  double cpu_prepare_ms = 0.0;  // prepare: uploads, materials, pipelines, uniforms; each draw resolved
+  double cpu_queue_ms = 0.0;    // queue: the camera's culling, sort keys and sorting
+  double cpu_probes_ms = 0.0;   // probes: their faces culled, queued and recorded; conversions, mips
+  double cpu_record_ms = 0.0;   // record: the main pass, and finishing the command buffer
 };
 
 // "probe 'NAME'": how the passes and textures of a probe are labelled (pass reports, errors).

@@ -21,6 +21,7 @@
 #include "render/gpu_assets.h"
 #include "render/material_cache.h"
 #include "render/probe_conversion.h"
+#include "render/prepared_draw.h"
 #include "render/probe_mips.h"
 #include "render/surface_pipelines.h"
 
@@ -39,14 +40,6 @@ inline gpu::VertexBufferLayout forward_vertex_layout() {
                          {gpu::VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
                          {gpu::VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
 }
-
-// The pipelines one pass draws with; reflective null: reflective surfaces are drawn plain (probe
-// passes: one bounce, the probe's own readers left out).
-struct PassPipelines {
-  const SurfacePipelines* lit = nullptr;
-  const SurfacePipelines* reflective = nullptr;
-  const gpu::RenderPipeline* background = nullptr;
-};
 
 // One probe's textures and bookkeeping, kept across frames while its mapping and size stay.
 struct ProbeResources {
@@ -99,7 +92,9 @@ struct ForwardRenderer::Resources {
   gpu::Texture empty_cube, empty_layers;                        // bound where a probe has no such view
   gpu::BindGroup frame_group, environment_lookup_group;
   gpu::Texture color, depth;
-  std::vector<DrawCommand> commands;  // reused across frames
+  std::vector<PreparedDraw> prepared;  // one per FrameData::draws entry, reused across frames
+  std::vector<DrawCommand> commands;   // the camera's queued draws, reused across frames
+  std::vector<bool> probes_used;       // per FrameData::probes: read by a mirror the camera sees
   std::map<std::string, ProbeResources> probes;  // by probe name
 
   Resources(const gpu::Device& d, gpu::Queue& q);
@@ -110,10 +105,13 @@ struct ForwardRenderer::Resources {
 
   void prepare_targets(uint32_t width, uint32_t height);
   void prepare_frame_group(const frame::FrameData& frame, const std::string& where);
-  void queue_draws(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats);
+  // The stages of ForwardRenderer::render, in order.
+  void prepare(const frame::FrameData& frame, const RenderOptions& options);
+  void queue_camera(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats);
+  void resolve_lookups(const frame::FrameData& frame);
   // Walks `list` binding only what changed; counts draws and triangles into stats.
   void record(gpu::RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
-              const gpu::BindGroup& group, const PassPipelines& pipelines, glm::ivec4 view, FrameStats& stats);
+              const gpu::BindGroup& group, glm::ivec4 view, FrameStats& stats);
   const gpu::BindGroup& lookup_group_of(const frame::FrameData& frame, const frame::DrawItem& item);
 
   // forward_probes.cpp: records the updates the schedule asks for, before the main pass.

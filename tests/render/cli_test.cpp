@@ -67,7 +67,7 @@ TEST(RenderCli, ProfileJsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["sort"], "none");
   ASSERT_EQ(j["frames"].size(), 2u);
   const auto& f = j["frames"][0];
-  for (const char* key : {"frame", "draws", "culled", "triangles", "cpu_record_ms", "gpu_time_ms", "passes"})
+  for (const char* key : {"frame", "draws", "culled", "triangles", "prepare_ms", "queue_ms", "probes_ms", "record_ms", "gpu_time_ms", "passes"})
     EXPECT_TRUE(f.contains(key)) << key;
   // Probe passes come first; the camera's pass is "forward main".
   const auto main_pass = std::find_if(f["passes"].begin(), f["passes"].end(),

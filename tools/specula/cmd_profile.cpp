@@ -78,8 +78,9 @@ int run_profile(const ProfileArgs& args) {
     const auto& s = frame.stats;
     frames.push_back({{"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
                       {"draw_items", s.draw_items}, {"culled", s.culled}, {"draws", s.drawn}, {"triangles", s.triangles},
-                      {"materials", s.materials}, {"cpu_prepare_ms", s.cpu_prepare_ms}, {"cpu_queue_ms", s.cpu_queue_ms},
-                      {"cpu_record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms}, {"passes", passes},
+                      {"materials", s.materials}, {"prepare_ms", s.cpu_prepare_ms}, {"queue_ms", s.cpu_queue_ms},
+                      {"probes_ms", s.cpu_probes_ms}, {"record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms},
+                      {"passes", passes},
                       {"probes", probes}});
   }
   if (args.json) {
@@ -103,7 +104,7 @@ int run_profile(const ProfileArgs& args) {
                f["draws"].get<uint32_t>(), f["culled"].get<uint32_t>(), f["triangles"].get<uint64_t>(),
                c["pipeline_binds"].get<uint32_t>(), c["bind_group_binds"].get<uint32_t>(),
                c["textures_bound"].get<uint32_t>(), c["vertex_buffer_binds"].get<uint32_t>(),
-               f["cpu_record_ms"].get<double>(), f["gpu_time_ms"].get<double>(), probe_faces, probe_ms);
+               f["record_ms"].get<double>(), f["gpu_time_ms"].get<double>(), probe_faces, probe_ms);
   }
   return 0;
 }
