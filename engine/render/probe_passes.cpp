@@ -1,18 +1,20 @@
-// Probe updates of the forward renderer (docs/probes.md): before the main pass, every probe that a
-// visible reflective surface reads is brought up to date as its policy asks (probe_schedule.h):
-// cube faces one pass per face with per-face culling, or six at once in a multiview pass; a
-// dual-paraboloid probe directly in two warped passes; every other mapping converted from the
-// cube on the GPU; mip chains rebuilt after each update.
+// Probe updates (docs/probes.md): before the camera's pass, every probe that a visible mirror
+// reads is brought up to date as its policy asks (frame/probe_schedule.h): cube faces one pass
+// per face with per-face culling, or six at once in a multiview pass; a dual-paraboloid probe
+// directly in two warped passes; every other mapping converted from the cube on the GPU; mip
+// chains rebuilt after each update.
+#include "render/probe_passes.h"
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
 
 #include "frame/frustum.h"
 #include "frame/probe_views.h"
-#include "render/forward_resources.h"
-#include "render/probe_conversion.h"
+#include "render/draw_recording.h"
+#include "render/forward_layouts.h"
+#include "render/frame_uniforms.h"
 #include "render/probe_lookup.h"
-#include "render/probe_mips.h"
 #include "render/probe_readback.h"
 
 namespace specula::render {
@@ -32,36 +34,66 @@ TextureView attachment_view(const Texture& t, int layer) {
                         .base_array_layer = uint32_t(layer), .array_layer_count = 1});
 }
 
+Texture empty_texture(const Device& device, const char* label, uint32_t layers) {
+  return device.create_texture({.label = label, .size = {1, 1, layers}, .format = TextureFormat::RGBA16Float,
+                                .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
+}
+
 }  // namespace
+
+ProbePasses::ProbePasses(const Device& device, Queue& queue, ForwardLayouts layouts)
+    : device_(device), queue_(queue), layouts_(std::move(layouts)),
+      sampler_(device.create_sampler({.label = "probe sampler", .mag_filter = FilterMode::Linear,
+                                      .min_filter = FilterMode::Linear, .mipmap_filter = FilterMode::Linear})),
+      wrap_sampler_(device.create_sampler({.label = "probe sampler (wraps in s)", .address_mode_u = AddressMode::Repeat,
+                                           .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
+                                           .mipmap_filter = FilterMode::Linear})),
+      empty_cube_(empty_texture(device, "no cube probe", 6)), empty_layers_(empty_texture(device, "no layered probe", 1)) {
+  // Surfaces without a probe read the distant environment through the same bind group slot.
+  Buffer lookup = device.create_buffer({.label = "environment lookup", .size = sizeof(ProbeLookupUniforms),
+                                        .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
+  const ProbeLookupUniforms none{};
+  queue.write_buffer(lookup, 0, std::as_bytes(std::span(&none, 1)));
+  environment_lookup_ = device.create_bind_group(
+      {.label = "environment lookup", .layout = layouts_.probe,
+       .entries = {{0, BufferBinding{lookup}}, {1, empty_cube_.create_view({.dimension = TextureViewDimension::Cube})},
+                   {2, empty_layers_.create_view({.dimension = TextureViewDimension::D2Array})}, {3, sampler_}}});
+}
+
+const BindGroup& ProbePasses::lookup_group(const frame::FrameData& frame, int probe) const {
+  if (probe < 0 || size_t(probe) >= frame.probes.size()) return environment_lookup_;
+  const auto it = probes_.find(frame.probes[size_t(probe)].name);
+  return it == probes_.end() ? environment_lookup_ : it->second.lookup_group;
+}
 
 std::string probe_label(const std::string& name) { return "probe '" + name + "'"; }
 
-ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::probe_pipeline(ProbePassKind kind) {
-  if (!probe_pipelines) probe_pipelines.emplace(ProbePipelines{.converter = ProbeConverter(device), .mips = ProbeMipBuilder(device)});
-  ProbePipelines& all = *probe_pipelines;
-  std::optional<ProbePipelines::Pair>& slot = kind == ProbePassKind::Face        ? all.face
-                                              : kind == ProbePassKind::Multiview ? all.multiview
-                                              : all.paraboloid[kind == ProbePassKind::ParaboloidFront ? 0 : 1];
+ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind) {
+  if (!pipelines_) pipelines_.emplace(Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_)});
+  Pipelines& all = *pipelines_;
+  std::optional<Pipelines::Pair>& slot = kind == PassKind::Face        ? all.face
+                                              : kind == PassKind::Multiview ? all.multiview
+                                              : all.paraboloid[kind == PassKind::ParaboloidFront ? 0 : 1];
   if (slot) return *slot;
-  const bool paraboloid = kind == ProbePassKind::ParaboloidFront || kind == ProbePassKind::ParaboloidBack;
-  const uint32_t mask = kind == ProbePassKind::Multiview ? 0x3Fu : 0u;
-  const FrontFace front = kind == ProbePassKind::ParaboloidBack ? FrontFace::Ccw : FrontFace::Cw;
-  const std::string label = kind == ProbePassKind::Face        ? "face"
-                            : kind == ProbePassKind::Multiview ? "multiview"
-                            : kind == ProbePassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
+  const bool paraboloid = kind == PassKind::ParaboloidFront || kind == PassKind::ParaboloidBack;
+  const uint32_t mask = kind == PassKind::Multiview ? 0x3Fu : 0u;
+  const FrontFace front = kind == PassKind::ParaboloidBack ? FrontFace::Ccw : FrontFace::Cw;
+  const std::string label = kind == PassKind::Face        ? "face"
+                            : kind == PassKind::Multiview ? "multiview"
+                            : kind == PassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
   std::vector<std::pair<std::string, std::string>> defines = {{"LINEAR_OUTPUT", "1"}};
   if (paraboloid) defines.emplace_back("PARABOLOID", "1");
   auto module = [&](ShaderStage stage, const char* path) {
-    return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
+    return device_.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
   };
   const VertexBufferLayout vertex_layout = forward_vertex_layout();
   const ShaderModule vertex = module(ShaderStage::Vertex, "forward/mesh.vert");
   const ShaderModule fragment = module(ShaderStage::Fragment, "forward/lit.frag");
-  ProbePipelines::Pair pair{
+  Pipelines::Pair pair{
       .lit = SurfacePipelines(
           [this, label, vertex, fragment, vertex_layout, mask](const PrimitiveState& primitive) {
-            return device.create_render_pipeline(
-                {.label = "probe lit " + label, .layout = surface_layout,
+            return device_.create_render_pipeline(
+                {.label = "probe lit " + label, .layout = layouts_.surface,
                  .vertex = {.module = vertex, .buffers = {vertex_layout}},
                  .fragment = FragmentState{.module = fragment, .targets = {{.format = kProbeFormat}}},
                  .primitive = primitive,
@@ -69,8 +101,8 @@ ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::pr
                  .multiview_mask = mask});
           },
           front)};
-  pair.background = device.create_render_pipeline(
-      {.label = "probe background " + label, .layout = background_layout,
+  pair.background = device_.create_render_pipeline(
+      {.label = "probe background " + label, .layout = layouts_.background,
        .vertex = {.module = module(ShaderStage::Vertex, "forward/sky.vert")},
        .fragment = FragmentState{.module = module(ShaderStage::Fragment, "forward/sky.frag"), .targets = {{.format = kProbeFormat}}},
        .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
@@ -79,20 +111,20 @@ ForwardRenderer::Resources::ProbePipelines::Pair& ForwardRenderer::Resources::pr
   return *(slot = std::move(pair));
 }
 
-ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& encoder, const frame::ProbeData& probe,
+ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::ProbeData& probe,
                                                            const RenderOptions& options) {
   const envmap::Mapping mapping = probe.probe.mapping;
   const int size = probe.probe.size;
   const bool direct = mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct;
-  auto it = probes.find(probe.name);
-  if (it != probes.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
+  auto it = probes_.find(probe.name);
+  if (it != probes_.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
     return it->second;
   const std::string label = probe_label(probe.name);
   ProbeResources r;
   r.mapping = mapping;
   r.size = size;
   r.direct = direct;
-  if (!direct) r.cube = create_probe_texture(device, envmap::Mapping::Cube, size, label + " cube");
+  if (!direct) r.cube = create_probe_texture(device_, envmap::Mapping::Cube, size, label + " cube");
   // Only the cube is read through its mips (probe_lookup.glsl); the other maps are read at level
   // 0, so they get one level and no mip rebuild.
   if (mapping == envmap::Mapping::Cube) {
@@ -100,11 +132,11 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& enco
   } else {
     gpu::TextureDescriptor d = probe_texture_descriptor(mapping, size, label + " map");
     d.mip_level_count = 1;
-    r.map = device.create_texture(d);
+    r.map = device_.create_texture(d);
   }
   const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
   const uint32_t layers = direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
-  r.depth = device.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
+  r.depth = device_.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
                                    .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
   const envmap::LayerExtent map_extent = envmap::layer_extent(mapping, size);
   const uint64_t map_bytes = mapping == envmap::Mapping::Cube
@@ -112,28 +144,30 @@ ProbeResources& ForwardRenderer::Resources::probe_resources(CommandEncoder& enco
                                  : uint64_t(map_extent.width) * uint64_t(map_extent.height) * uint64_t(envmap::layer_count(mapping)) * 8;
   r.memory_bytes = map_bytes + (r.cube && mapping != envmap::Mapping::Cube ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
                    uint64_t(extent.width) * uint64_t(extent.height) * layers * 4;
-  r.frame_buffer = device.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
+  r.frame_buffer = device_.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
                                          .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
-  r.lookup_buffer = device.create_buffer({.label = label + " lookup", .size = sizeof(ProbeLookupUniforms),
+  r.lookup_buffer = device_.create_buffer({.label = label + " lookup", .size = sizeof(ProbeLookupUniforms),
                                           .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
   const bool cube = mapping == envmap::Mapping::Cube;
   const bool wraps = envmap::is_panorama(mapping);
-  r.lookup_group = device.create_bind_group(
-      {.label = label + " lookup", .layout = probe_layout,
+  r.lookup_group = device_.create_bind_group(
+      {.label = label + " lookup", .layout = layouts_.probe,
        .entries = {{0, BufferBinding{r.lookup_buffer}},
-                   {1, (cube ? r.map : empty_cube).create_view({.dimension = TextureViewDimension::Cube})},
-                   {2, (cube ? empty_layers : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
-                   {3, wraps ? probe_wrap_sampler : probe_sampler}}});
+                   {1, (cube ? r.map : empty_cube_).create_view({.dimension = TextureViewDimension::Cube})},
+                   {2, (cube ? empty_layers_ : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
+                   {3, wraps ? wrap_sampler_ : sampler_}}});
   // A time-sliced probe shows faces it has not rendered yet: they start black, not undefined.
   const Texture& target = direct ? r.map : r.cube;
   for (uint32_t layer = 0; layer < layers; ++layer)
     encoder.begin_render_pass({.label = label + " clear " + std::to_string(layer),
                                .color_attachments = {{.view = attachment_view(target, int(layer)), .clear_value = {0, 0, 0, 1}}}});
-  return probes.insert_or_assign(probe.name, std::move(r)).first->second;
+  return probes_.insert_or_assign(probe.name, std::move(r)).first->second;
 }
 
-std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncoder& encoder, const frame::FrameData& frame,
-                                                                   const RenderOptions& options, const std::string& where) {
+std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const frame::FrameData& frame,
+                                             const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
+                                             FrameBindings& bindings, const RenderOptions& options,
+                                             const std::string& where) {
   std::vector<ProbeReport> reports;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
   for (int p = 0; p < int(frame.probes.size()); ++p) {
@@ -143,8 +177,8 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     report.name = probe.name;
     report.mapping = probe.probe.mapping;
     report.size = probe.probe.size;
-    if (!probes_used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
-    ProbeResources& res = probe_resources(encoder, probe, options);
+    if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
+    ProbeResources& res = resources(encoder, probe, options);
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
@@ -187,14 +221,14 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
         u.view_proj[f] = frame::cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
         u.inverse_view_proj[f] = glm::inverse(u.view_proj[f]);
       }
-      queue.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
-      const BindGroup group = make_frame_group(frame, res.frame_buffer, label + " frame");
+      queue_.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
+      const BindGroup group = bindings.make_group(frame, res.frame_buffer, label + " frame");
 
       // One pass into `layer`: the items in range, culled against `frustum` (none: all of them),
       // each split into its runs of visible clusters.
-      auto pass_for = [&](const std::string& pass_label, ProbePassKind kind, const Texture& target,
+      auto pass_for = [&](const std::string& pass_label, PassKind kind, const Texture& target,
                           int layer, uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
-        ProbePipelines::Pair& pipes = probe_pipeline(kind);
+        Pipelines::Pair& pipes = pipeline(kind);
         std::vector<DrawCommand> list;
         for (const InRange& candidate : in_range) {
           const uint32_t i = candidate.item;
@@ -229,7 +263,7 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
              .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
              .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
              .view_mask = view_mask});
-        record(pass, frame, list, group, view, stats);
+        record_draws(pass, frame, list, group, view, stats);
         report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
         ++report.passes;
       };
@@ -244,16 +278,16 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
           const float side = layer == 0 ? 1.0f : -1.0f;
           half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * probe.position.z);
           pass_for(label + " paraboloid " + std::to_string(layer),
-                   layer == 0 ? ProbePassKind::ParaboloidFront : ProbePassKind::ParaboloidBack, res.map, layer, 0,
+                   layer == 0 ? PassKind::ParaboloidFront : PassKind::ParaboloidBack, res.map, layer, 0,
                    {0, layer, 0, 0}, options.probe_culling ? &half : nullptr);
         }
       } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
-        pass_for(label + " multiview", ProbePassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
+        pass_for(label + " multiview", PassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
       } else {
         for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
           if (!(faces & (1u << f))) continue;
           const frame::Frustum frustum = frame::frustum_from_view_projection(u.view_proj[f]);
-          pass_for(label + " face " + std::to_string(f), ProbePassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
+          pass_for(label + " face " + std::to_string(f), PassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
                    options.probe_culling ? &frustum : nullptr);
         }
       }
@@ -267,28 +301,28 @@ std::vector<ProbeReport> ForwardRenderer::Resources::update_probes(CommandEncode
     const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
     if (faces == 0 && !turned) continue;
     const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
-    if (res.cube && faces != 0) probe_pipelines->mips.build(encoder, res.cube);
+    if (res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
     if (res.cube && res.map != res.cube)
-      probe_pipelines->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
+      pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
     res.converted_for_view = view_rotation;
     report.converted = true;
     const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
-    queue.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+    queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
   }
   for (size_t i = 0; i < reports.size(); ++i)
     reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();
   // Probes no longer in the scene (despawned, renamed) give their textures back.
-  std::erase_if(probes, [&](const auto& entry) {
+  std::erase_if(probes_, [&](const auto& entry) {
     return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const frame::ProbeData& p) { return p.name == entry.first; });
   });
   return reports;
 }
 
-std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& name) const {
-  const auto it = r_->probes.find(name);
-  if (it == r_->probes.end() || !it->second.schedule.ever_rendered) return std::nullopt;
+std::optional<envmap::EnvMap> ProbePasses::read(const std::string& name) const {
+  const auto it = probes_.find(name);
+  if (it == probes_.end() || !it->second.schedule.ever_rendered) return std::nullopt;
   const ProbeResources& res = it->second;
-  envmap::EnvMap map = read_probe_map(r_->queue, res.map, res.mapping, res.size);
+  envmap::EnvMap map = read_probe_map(queue_, res.map, res.mapping, res.size);
   if (res.converted_for_view && res.mapping == envmap::Mapping::Hemispherical)
     map.world_to_map = glm::transpose(*res.converted_for_view);
   return map;

@@ -1,0 +1,50 @@
+#include "render/draw_recording.h"
+
+#include "render/forward_layouts.h"
+#include "render/prepared_draw.h"
+
+namespace specula::render {
+
+using namespace specula::gpu;
+
+void record_draws(RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
+                  const BindGroup& frame_group, glm::ivec4 view, FrameStats& stats) {
+  pass.set_bind_group(0, frame_group);
+  const RenderPipeline* current_pipeline = nullptr;
+  const BindGroup* current_material = nullptr;
+  const BindGroup* current_lookup = nullptr;
+  const Buffer* current_vertices = nullptr;
+  for (const DrawCommand& c : list) {
+    if (c.pipeline != current_pipeline) {
+      pass.set_pipeline(*c.pipeline);
+      current_pipeline = c.pipeline;
+    }
+    if (!c.draw) {  // the background: a full-screen triangle
+      pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{glm::mat4(1.0f), view});
+      pass.draw(3);
+      continue;
+    }
+    const PreparedDraw& d = *c.draw;
+    if (d.material != current_material) {
+      pass.set_bind_group(1, *d.material);
+      current_material = d.material;
+    }
+    if (c.reads_probe && d.lookup != current_lookup) {
+      pass.set_bind_group(2, *d.lookup);
+      current_lookup = d.lookup;
+    }
+    if (d.vertices != current_vertices) {
+      pass.set_vertex_buffer(0, *d.vertices);
+      pass.set_index_buffer(*d.indices, IndexFormat::Uint32);
+      current_vertices = d.vertices;
+    }
+    pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{frame.draws[c.item].world, view});
+    const uint32_t count = c.index_count ? c.index_count : d.primitive->index_count;
+    if (count == 0) continue;
+    pass.draw_indexed(count, 1, d.primitive->first_index + c.first_index, d.primitive->base_vertex);
+    ++stats.drawn;
+    stats.triangles += count / 3;
+  }
+}
+
+}  // namespace specula::render

@@ -1,0 +1,91 @@
+#pragma once
+// The probes stage of a frame (docs/probes.md): each probe a visible mirror reads gets its
+// textures on first use, renders the faces its update policy asks for (each face's list culled
+// and queued from the prepared draws, then recorded), and is converted to its mapping and its
+// mips rebuilt on the GPU. The lookup groups mirrors bind come from here.
+#include <glm/glm.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "envmap/env_map.h"
+#include "frame/frame_data.h"
+#include "frame/probe_schedule.h"
+#include "gpu/command_encoder.h"
+#include "gpu/device.h"
+#include "gpu/queue.h"
+#include "render/forward_layouts.h"
+#include "render/forward_renderer.h"
+#include "render/frame_bindings.h"
+#include "render/prepared_draw.h"
+#include "render/probe_conversion.h"
+#include "render/probe_mips.h"
+#include "render/surface_pipelines.h"
+
+namespace specula::render {
+
+// One probe's textures and bookkeeping, kept across frames while its mapping and size stay.
+struct ProbeResources {
+  envmap::Mapping mapping = envmap::Mapping::Cube;
+  int size = 0;
+  bool direct = false;      // dual-paraboloid rendered directly (two warped passes), no cube
+  gpu::Texture cube;        // the rendered faces (absent when direct)
+  gpu::Texture map;         // what surfaces read: the cube itself, or the converted/direct map
+  gpu::Texture depth;       // one layer per face (or paraboloid half)
+  gpu::Buffer frame_buffer; // the probe passes' views
+  gpu::Buffer lookup_buffer;
+  gpu::BindGroup lookup_group;
+  frame::ProbeUpdateState schedule;
+  std::optional<glm::mat3> converted_for_view;  // hemispherical: camera rotation of the last conversion
+  uint64_t memory_bytes = 0;
+};
+
+class ProbePasses {
+ public:
+  ProbePasses(const gpu::Device& device, gpu::Queue& queue, ForwardLayouts layouts);
+
+  // Records the updates of the probes that `used` marks (per FrameData::probes), before the
+  // camera's pass; one report per probe of the frame. `prepared` holds one entry per draw item.
+  std::vector<ProbeReport> update(gpu::CommandEncoder& encoder, const frame::FrameData& frame,
+                                  const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
+                                  FrameBindings& bindings, const RenderOptions& options, const std::string& where);
+  // What a mirror reading probe `probe` (an index of frame.probes; -1: none) binds at set 2: the
+  // probe's lookup group, or the distant environment's while the probe has no textures.
+  const gpu::BindGroup& lookup_group(const frame::FrameData& frame, int probe) const;
+  // ForwardRenderer::read_probe.
+  std::optional<envmap::EnvMap> read(const std::string& name) const;
+
+ private:
+  enum class PassKind { Face, Multiview, ParaboloidFront, ParaboloidBack };
+  // Probe passes (linear RGBA16F targets), made on the first probe update only.
+  struct Pipelines {
+    struct Pair {
+      SurfacePipelines lit;
+      gpu::RenderPipeline background;
+    };
+    // Each kind is compiled on first use. Cube faces and the front paraboloid half are mirror
+    // images of a camera's view (a cube map is left-handed), so their front faces wind clockwise.
+    std::optional<Pair> face;             // one face per pass
+    std::optional<Pair> multiview;        // six faces in one pass
+    std::optional<Pair> paraboloid[2];    // direct dual-paraboloid halves (front, back)
+    ProbeConverter converter;
+    ProbeMipBuilder mips;
+  };
+  Pipelines::Pair& pipeline(PassKind kind);
+  // The probe's resources, made (and their render targets cleared through `encoder`) when it is
+  // first used or its mapping, size or method changed.
+  ProbeResources& resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, const RenderOptions& options);
+
+  const gpu::Device& device_;
+  gpu::Queue& queue_;
+  ForwardLayouts layouts_;
+  gpu::Sampler sampler_, wrap_sampler_;  // trilinear; wrap_sampler_ repeats in s for lat-long maps
+  gpu::Texture empty_cube_, empty_layers_;  // bound where a probe has no such view
+  gpu::BindGroup environment_lookup_;
+  std::optional<Pipelines> pipelines_;
+  std::map<std::string, ProbeResources> probes_;  // by probe name
+};
+
+}  // namespace specula::render
