@@ -164,6 +164,172 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
   return probes_.insert_or_assign(probe.name, std::move(r)).first->second;
 }
 
+namespace {
+
+// An item the probe can see at all, with what every face pass needs of it, found once per
+// update: its sort key (the distance is to the probe, whatever the face), its primitive and
+// where its clusters' world boxes start.
+struct InRange {
+  uint32_t item;
+  uint64_t key;
+  frame::FaceCulling culling;
+  const GpuPrimitive* primitive;
+  size_t first_box;  // its clusters' boxes in ProbeItems::cluster_boxes (none with one cluster)
+};
+struct ProbeItems {
+  std::vector<InRange> in_range;
+  std::vector<frame::Aabb> cluster_boxes;
+  uint64_t triangles = 0;
+};
+
+ProbeItems items_in_range(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared, int p,
+                          uint32_t face_count, bool cull_clusters) {
+  const frame::ProbeData& probe = frame.probes[size_t(p)];
+  ProbeItems out;
+  for (uint32_t i = 0; i < frame.draws.size(); ++i) {
+    const frame::DrawItem& item = frame.draws[i];
+    if (!frame::probe_sees(frame, p, face_count, item)) continue;
+    const PreparedDraw& d = prepared[i];
+    const GpuPrimitive& prim = *d.primitive;
+    const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
+    const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
+                                          .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index()),
+                                          .material = d.material_id, .depth = glm::distance(centre, probe.position)});
+    out.in_range.push_back({i, key, d.culling, &prim, out.cluster_boxes.size()});
+    if (cull_clusters && prim.clusters.size() > 1)
+      for (const MeshCluster& c : prim.clusters) out.cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
+    out.triangles += prim.index_count / 3;
+  }
+  return out;
+}
+
+// The probe's six cube-face views (the paraboloid passes warp in the vertex shader instead).
+FrameUniforms probe_views(const frame::FrameData& frame, const frame::ProbeData& probe, const std::string& where) {
+  FrameUniforms u = pack_frame_uniforms(frame, where);
+  u.camera_position = glm::vec4(probe.position, 1.0f);
+  u.probe_range = {probe.probe.near, probe.probe.far, 0.0f, 0.0f};
+  for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
+    u.view_proj[f] = frame::cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
+    u.inverse_view_proj[f] = glm::inverse(u.view_proj[f]);
+  }
+  return u;
+}
+
+// The culling plane of a direct paraboloid half: z = centre.z, the clip plane of the warp; the
+// other five planes always pass.
+frame::Frustum paraboloid_half(const glm::vec3& centre, int layer) {
+  frame::Frustum half{};
+  half.planes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  const float side = layer == 0 ? 1.0f : -1.0f;
+  half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * centre.z);
+  return half;
+}
+
+// One pass's queue: the items in range culled against `frustum` (none: all of them), each split
+// into its runs of visible clusters, drawn plain with the pass's pipelines (one bounce; the
+// probe's own readers are already left out), then sorted.
+std::vector<DrawCommand> queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
+                                    const ProbeItems& items, SurfacePipelines& lit, const RenderPipeline& background,
+                                    const frame::Frustum* frustum, const RenderOptions& options) {
+  const bool cull_clusters = options.probe_culling;
+  std::vector<DrawCommand> list;
+  for (const InRange& candidate : items.in_range) {
+    const uint32_t i = candidate.item;
+    if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
+    const RenderPipeline* pipeline = &lit.prepare(candidate.culling);
+    const PreparedDraw* draw = &prepared[i];
+    const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
+    if (!frustum || !cull_clusters || clusters.size() <= 1) {
+      list.push_back({.key = candidate.key, .item = i, .pipeline = pipeline, .draw = draw});
+      continue;
+    }
+    for (size_t k = 0; k < clusters.size(); ++k) {  // runs of visible clusters become one draw each
+      const MeshCluster& c = clusters[k];
+      if (!frame::intersects(*frustum, items.cluster_boxes[candidate.first_box + k])) continue;
+      if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
+        list.back().index_count += c.index_count;
+      else
+        list.push_back({.key = candidate.key, .item = i, .first_index = c.first_index, .index_count = c.index_count,
+                        .pipeline = pipeline, .draw = draw});
+    }
+  }
+  if (frame.environment)
+    list.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Background),
+                                            .pipeline = pipeline_key(ForwardPipeline::Background)}),
+                    .item = DrawCommand::kBackgroundItem, .pipeline = &background});
+  sort_draw_list(list, options.sort);
+  return list;
+}
+
+}  // namespace
+
+void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
+                               FrameBindings& bindings, int p, ProbeResources& res, uint32_t faces,
+                               const RenderOptions& options, const std::string& where, ProbeReport& report) {
+  const frame::ProbeData& probe = frame.probes[size_t(p)];
+  const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
+  // Only when it renders: an unchanged probe costs no walk over the scene.
+  const ProbeItems items = items_in_range(frame, prepared, p, face_count, options.probe_culling);
+  report.triangles_in_range += items.triangles;
+  const FrameUniforms u = probe_views(frame, probe, where);
+  queue_.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
+  const std::string label = probe_label(probe.name);
+  const BindGroup group = bindings.make_group(frame, res.frame_buffer, label + " frame");
+
+  // One pass into `layer` of `target` (-1 with a view mask: every layer).
+  auto record_pass = [&](const std::string& pass_label, PassKind kind, const Texture& target, int layer,
+                         uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
+    Pipelines::Pair& pipes = pipeline(kind);
+    const std::vector<DrawCommand> list = queue_face(frame, prepared, items, pipes.lit, pipes.background, frustum, options);
+    FrameStats stats;
+    RenderPass pass = encoder.begin_render_pass(
+        {.label = pass_label,
+         .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
+         .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
+         .view_mask = view_mask});
+    record_draws(pass, frame, list, group, view, stats);
+    report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
+    ++report.passes;
+  };
+
+  if (res.direct) {
+    for (int layer = 0; layer < int(frame::kDualParaboloidProbeFaces); ++layer) {
+      if (!(faces & (1u << layer))) continue;
+      const frame::Frustum half = paraboloid_half(probe.position, layer);
+      record_pass(label + " paraboloid " + std::to_string(layer),
+                  layer == 0 ? PassKind::ParaboloidFront : PassKind::ParaboloidBack, res.map, layer, 0, {0, layer, 0, 0},
+                  options.probe_culling ? &half : nullptr);
+    }
+  } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
+    record_pass(label + " multiview", PassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
+  } else {
+    for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
+      if (!(faces & (1u << f))) continue;
+      const frame::Frustum frustum = frame::frustum_from_view_projection(u.view_proj[f]);
+      record_pass(label + " face " + std::to_string(f), PassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
+                  options.probe_culling ? &frustum : nullptr);
+    }
+  }
+  report.faces_rendered = uint32_t(std::popcount(faces));
+}
+
+// Conversion: after any face update, and for hemispherical maps whenever the camera turned (the
+// map lives in eye space, so it is rebuilt for each camera view); then the lookup's uniforms.
+void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
+                          ProbeResources& res, uint32_t faces, ProbeReport& report) {
+  const glm::mat3 view_rotation = world_from_eye(frame);
+  const bool hemispherical = probe.probe.mapping == envmap::Mapping::Hemispherical;
+  const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
+  if (faces == 0 && !turned) return;
+  const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
+  if (res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
+  if (res.cube && res.map != res.cube) pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
+  res.converted_for_view = view_rotation;
+  report.converted = true;
+  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
+  queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+}
+
 std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const frame::FrameData& frame,
                                              const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
                                              FrameBindings& bindings, const RenderOptions& options,
@@ -182,132 +348,8 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
-
-    const std::string label = probe_label(probe.name);
-    if (faces != 0) {
-      // Items the probe can see at all, and the triangles they hold (only when it renders: an
-      // unchanged probe costs no walk over the scene). What every face pass needs of an item is
-      // found once here: its sort key (the distance is to the probe, whatever the face), its
-      // primitive and its clusters' world boxes.
-      struct InRange {
-        uint32_t item;
-        uint64_t key;
-        frame::FaceCulling culling;
-        const GpuPrimitive* primitive;
-        size_t first_box;  // its clusters' boxes in cluster_boxes (none when it has one cluster)
-      };
-      std::vector<InRange> in_range;
-      std::vector<frame::Aabb> cluster_boxes;
-      const bool cull_clusters = options.probe_culling;
-      for (uint32_t i = 0; i < frame.draws.size(); ++i) {
-        const frame::DrawItem& item = frame.draws[i];
-        if (!frame::probe_sees(frame, p, face_count, item)) continue;
-        const PreparedDraw& d = prepared[i];
-        const GpuPrimitive& prim = *d.primitive;
-        const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
-        const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                              .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index()),
-                                              .material = d.material_id, .depth = glm::distance(centre, probe.position)});
-        in_range.push_back({i, key, d.culling, &prim, cluster_boxes.size()});
-        if (cull_clusters && prim.clusters.size() > 1)
-          for (const MeshCluster& c : prim.clusters) cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
-        report.triangles_in_range += prim.index_count / 3;
-      }
-
-      FrameUniforms u = pack_frame_uniforms(frame, where);
-      u.camera_position = glm::vec4(probe.position, 1.0f);
-      u.probe_range = {probe.probe.near, probe.probe.far, 0.0f, 0.0f};
-      for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
-        u.view_proj[f] = frame::cube_face_view_projection(probe.position, f, probe.probe.near, probe.probe.far);
-        u.inverse_view_proj[f] = glm::inverse(u.view_proj[f]);
-      }
-      queue_.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
-      const BindGroup group = bindings.make_group(frame, res.frame_buffer, label + " frame");
-
-      // One pass into `layer`: the items in range, culled against `frustum` (none: all of them),
-      // each split into its runs of visible clusters.
-      auto pass_for = [&](const std::string& pass_label, PassKind kind, const Texture& target,
-                          int layer, uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
-        Pipelines::Pair& pipes = pipeline(kind);
-        std::vector<DrawCommand> list;
-        for (const InRange& candidate : in_range) {
-          const uint32_t i = candidate.item;
-          if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
-          // Reflective items are drawn plain (one bounce; the probe's own readers are left out).
-          const RenderPipeline* pipeline = &pipes.lit.prepare(candidate.culling);
-          const PreparedDraw* draw = &prepared[i];
-          const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
-          if (!frustum || !cull_clusters || clusters.size() <= 1) {
-            list.push_back({.key = candidate.key, .item = i, .pipeline = pipeline, .draw = draw});
-            continue;
-          }
-          // Cluster culling: runs of visible clusters become one draw each.
-          for (size_t k = 0; k < clusters.size(); ++k) {
-            const MeshCluster& c = clusters[k];
-            if (!frame::intersects(*frustum, cluster_boxes[candidate.first_box + k])) continue;
-            if (!list.empty() && list.back().item == i && list.back().first_index + list.back().index_count == c.first_index)
-              list.back().index_count += c.index_count;
-            else
-              list.push_back({.key = candidate.key, .item = i, .first_index = c.first_index, .index_count = c.index_count,
-                              .pipeline = pipeline, .draw = draw});
-          }
-        }
-        if (frame.environment)
-          list.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Background),
-                                                  .pipeline = pipeline_key(ForwardPipeline::Background)}),
-                          .item = DrawCommand::kBackgroundItem, .pipeline = &pipes.background});
-        sort_draw_list(list, options.sort);
-        FrameStats stats;
-        RenderPass pass = encoder.begin_render_pass(
-            {.label = pass_label,
-             .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
-             .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
-             .view_mask = view_mask});
-        record_draws(pass, frame, list, group, view, stats);
-        report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
-        ++report.passes;
-      };
-
-      if (res.direct) {
-        for (int layer = 0; layer < int(frame::kDualParaboloidProbeFaces); ++layer) {
-          if (!(faces & (1u << layer))) continue;
-          // Cull against the half's plane z = centre.z (the clip plane of the warp); the other
-          // five planes always pass.
-          frame::Frustum half{};
-          half.planes.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-          const float side = layer == 0 ? 1.0f : -1.0f;
-          half.planes[0] = glm::vec4(0.0f, 0.0f, side, -side * probe.position.z);
-          pass_for(label + " paraboloid " + std::to_string(layer),
-                   layer == 0 ? PassKind::ParaboloidFront : PassKind::ParaboloidBack, res.map, layer, 0,
-                   {0, layer, 0, 0}, options.probe_culling ? &half : nullptr);
-        }
-      } else if (options.probe_faces == ProbeFaces::Multiview && faces == 0x3Fu) {
-        pass_for(label + " multiview", PassKind::Multiview, res.cube, -1, 0x3F, glm::ivec4(0), nullptr);
-      } else {
-        for (uint32_t f = 0; f < frame::kCubeProbeFaces; ++f) {
-          if (!(faces & (1u << f))) continue;
-          const frame::Frustum frustum = frame::frustum_from_view_projection(u.view_proj[f]);
-          pass_for(label + " face " + std::to_string(f), PassKind::Face, res.cube, int(f), 0, {int(f), -1, 0, 0},
-                   options.probe_culling ? &frustum : nullptr);
-        }
-      }
-      report.faces_rendered = uint32_t(std::popcount(faces));
-    }
-
-    // Conversion: after any face update, and for hemispherical maps whenever the camera turned
-    // (the map lives in eye space, so it is rebuilt for each camera view).
-    const glm::mat3 view_rotation = world_from_eye(frame);
-    const bool hemispherical = probe.probe.mapping == envmap::Mapping::Hemispherical;
-    const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
-    if (faces == 0 && !turned) continue;
-    const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
-    if (res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
-    if (res.cube && res.map != res.cube)
-      pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
-    res.converted_for_view = view_rotation;
-    report.converted = true;
-    const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
-    queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+    if (faces != 0) render_faces(encoder, frame, prepared, bindings, p, res, faces, options, where, report);
+    convert(encoder, frame, probe, res, faces, report);
   }
   for (size_t i = 0; i < reports.size(); ++i)
     reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();

@@ -74,6 +74,13 @@ class ProbePasses {
     ProbeMipBuilder mips;
   };
   Pipelines::Pair& pipeline(PassKind kind);
+  // The faces `faces` (bits) of probe `p`: its items in range found once, then per face (or one
+  // multiview pass) culled, queued and recorded.
+  void render_faces(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
+                    FrameBindings& bindings, int p, ProbeResources& res, uint32_t faces, const RenderOptions& options,
+                    const std::string& where, ProbeReport& report);
+  void convert(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
+               ProbeResources& res, uint32_t faces, ProbeReport& report);
   // The probe's resources, made (and their render targets cleared through `encoder`) when it is
   // first used or its mapping, size or method changed.
   ProbeResources& resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, const RenderOptions& options);
