@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "frame/frustum.h"
+#include "scene/components.h"
 #include "scene/gltf_import.h"
 
 namespace specula::frame {
@@ -26,6 +27,10 @@ const std::vector<std::vector<Aabb>>& AssetCache::primitive_bounds(const scene::
   const auto it = by_asset_.find(&asset);
   if (it == by_asset_.end()) throw std::logic_error("AssetCache::primitive_bounds: asset not from this cache");
   return it->second->bounds;
+}
+
+void import_assets(const ecs::World& world, AssetCache& assets) {
+  world.each<const scene::MeshInstance>([&](ecs::Entity, const scene::MeshInstance& instance) { assets.gltf(instance.asset_path); });
 }
 
 }  // namespace specula::frame

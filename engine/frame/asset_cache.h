@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "ecs/world.h"
 #include "frame/frame_data.h"
 #include "scene/gltf_scene.h"
 
@@ -28,5 +29,10 @@ class AssetCache {
   std::map<std::filesystem::path, Entry> gltf_;
   std::map<const scene::ImportedScene*, const Entry*> by_asset_;
 };
+
+// The import stage of a frame: every glTF file a MeshInstance of `world` names, imported now if it
+// is new (entities spawned since the last frame included), so extraction only reads the cache.
+// Throws InputError like scene::import_gltf.
+void import_assets(const ecs::World& world, AssetCache& assets);
 
 }  // namespace specula::frame

@@ -9,6 +9,7 @@ SceneFrames::SceneFrames(const std::filesystem::path& scene_file) : scene_(scene
 SceneFrames::SceneFrames(scene::LoadedScene scene) : scene_(std::move(scene)) {}
 
 FrameData SceneFrames::frame(const FrameRequest& request) {
+  import_assets(scene_.world, assets_);
   const float time = frame_time(request.frame);
   apply_animation(scene_.world, time);
   ExtractOptions options{.frame_index = request.frame, .time_seconds = time, .camera = request.camera};

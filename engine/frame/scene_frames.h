@@ -1,7 +1,8 @@
 #pragma once
 // A scene file as a sequence of frames: the loaded world, the imported assets, and the frame
-// clock. Each frame animates the world to its time, extracts a FrameData (frame/extract.h) and
-// closes the ECS tick, so `on_change` probes see edits made between two frames. The rasterizer
+// clock. Each frame imports the glTF files it needs that are new (frame/asset_cache.h), animates
+// the world to its time, extracts a FrameData (frame/extract.h) and closes the ECS tick, so
+// `on_change` probes see edits made between two frames. The rasterizer
 // (render::SceneSession), the tracer, profile and every command read frames through this one
 // class, so they all see the same frame of a scene. Frames of one SceneFrames share their
 // imported assets, so a TraceScene can update() from one frame to the next instead of rebuilding.
