@@ -92,11 +92,4 @@ glm::vec4 sample_cube_clamped_faces(const EnvMap& map, const glm::vec3& world_di
   return bilinear(map, locate(map, world_direction), false);
 }
 
-glm::vec4 sample_nearest(const EnvMap& map, const glm::vec3& world_direction) {
-  const MapCoord c = locate(map, world_direction);
-  const int x = std::clamp(int(c.uv.x * float(map.width())), 0, map.width() - 1);
-  const int y = std::clamp(int(c.uv.y * float(map.height())), 0, map.height() - 1);
-  return fetch(map, {c.layer, x, y});
-}
-
 }  // namespace specula::envmap

@@ -48,7 +48,4 @@ struct TexelIndex {
 };
 TexelIndex resolve_texel(const EnvMap& map, TexelIndex texel, bool seamless_cube = true);
 
-// Nearest texel (the GPU's nearest filter), with the same addressing.
-glm::vec4 sample_nearest(const EnvMap& map, const glm::vec3& world_direction);
-
 }  // namespace specula::envmap

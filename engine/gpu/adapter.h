@@ -47,8 +47,6 @@ class Adapter {
   // synchronization2 (all required), plus BC compression and anisotropy where available.
   std::pair<Device, Queue> request_device(const DeviceDescriptor& desc = {}) const;
 
-  VkPhysicalDevice physical_device() const { return physical_; }
-
  private:
   std::shared_ptr<detail::InstanceShared> instance_;
   VkPhysicalDevice physical_;

@@ -64,7 +64,6 @@ Instance::Instance(const InstanceDescriptor& desc) : shared_(std::make_shared<de
     throw Error(ErrorKind::InvalidDescriptor, "Instance", desc.label,
                 "validation requested but VK_LAYER_KHRONOS_validation is not installed "
                 "(Debian package vulkan-validationlayers)");
-  shared_->validation = validation;
 
   VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO, .pApplicationName = "specula",
                         .applicationVersion = 1, .pEngineName = "specula", .engineVersion = 1,
@@ -141,16 +140,9 @@ Adapter Instance::request_adapter(const RequestAdapterOptions& options) const {
   return adapters.front();
 }
 
-bool Instance::validation_enabled() const { return shared_->validation; }
-
 std::vector<std::string> Instance::validation_messages() const {
   std::lock_guard lock(shared_->messages_mutex);
   return shared_->messages;
-}
-
-void Instance::clear_validation_messages() {
-  std::lock_guard lock(shared_->messages_mutex);
-  shared_->messages.clear();
 }
 
 }  // namespace specula::gpu

@@ -35,10 +35,8 @@ class Instance {
   Adapter request_adapter(const RequestAdapterOptions& options = {}) const;
   std::vector<Adapter> enumerate_adapters() const;
 
-  bool validation_enabled() const;
   // Every validation warning or error reported since creation (tests assert this stays empty).
   std::vector<std::string> validation_messages() const;
-  void clear_validation_messages();
 
  private:
   std::shared_ptr<detail::InstanceShared> shared_;

@@ -67,8 +67,6 @@ void Queue::on_submitted_work_done(std::function<void()> callback) {
   d->in_flight.back().on_done.push_back(std::move(callback));
 }
 
-void Queue::wait_idle() { device_.shared()->poll(true); }
-
 void Queue::write_buffer(const Buffer& buffer, uint64_t offset, std::span<const std::byte> data) {
   const auto& d = device_.shared();
   if (!buffer) throw Error(ErrorKind::InvalidDescriptor, "Queue", d->label, "write_buffer: buffer is not set");

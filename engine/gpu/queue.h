@@ -29,10 +29,6 @@ class Queue {
   void submit(const CommandBuffer& command_buffer) { submit(std::span(&command_buffer, 1)); }
 
   void write_buffer(const Buffer& buffer, uint64_t offset, std::span<const std::byte> data);
-  template <typename T>
-  void write_buffer_typed(const Buffer& buffer, uint64_t offset, std::span<const T> data) {
-    write_buffer(buffer, offset, std::as_bytes(data));
-  }
   // Block-compressed formats take whole 4x4 blocks; bytes_per_row then counts block rows' bytes.
   void write_texture(const ImageCopyTexture& dst, std::span<const std::byte> data, const TextureDataLayout& layout,
                      Extent3d size);
@@ -40,7 +36,6 @@ class Queue {
   // Runs `callback` once all work submitted so far is done, from Device::poll or the next
   // submit (immediately when nothing is in flight).
   void on_submitted_work_done(std::function<void()> callback);
-  void wait_idle();
 
   // Blocking read-back for tools and tests: one mip level of `layer_count` layers starting at
   // `base_layer`, tightly packed (rows of bytes_per_row(format, width)).

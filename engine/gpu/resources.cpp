@@ -102,11 +102,6 @@ SamplerDescriptor SamplerDescriptor::linear_clamp(std::string label) {
   return {.label = std::move(label), .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
           .mipmap_filter = FilterMode::Linear};
 }
-SamplerDescriptor SamplerDescriptor::linear_repeat(std::string label) {
-  return {.label = std::move(label), .address_mode_u = AddressMode::Repeat, .address_mode_v = AddressMode::Repeat,
-          .address_mode_w = AddressMode::Repeat, .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
-          .mipmap_filter = FilterMode::Linear};
-}
 
 BindGroupLayoutState::~BindGroupLayoutState() {
   if (layout) vkDestroyDescriptorSetLayout(device->device, layout, nullptr);

@@ -25,9 +25,8 @@ struct SamplerDescriptor {
   uint16_t anisotropy_clamp = 1;
   BorderColor border_color = BorderColor::TransparentBlack;  // used by AddressMode::ClampToBorder
 
-  // Named presets (wgpu habit).
+  // Named preset (wgpu habit).
   static SamplerDescriptor linear_clamp(std::string label = "linear clamp");
-  static SamplerDescriptor linear_repeat(std::string label = "linear repeat");
 };
 
 struct SamplerState {

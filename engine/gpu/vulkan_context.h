@@ -21,7 +21,6 @@ void check(VkResult result, std::string_view call, std::string_view object_type,
 struct InstanceShared {
   VkInstance instance = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
-  bool validation = false;
   std::mutex messages_mutex;
   std::vector<std::string> messages;  // validation warnings and errors, in order
   ~InstanceShared();

@@ -96,7 +96,6 @@ class TraceScene {
   size_t instance_count() const { return instances_.size(); }
   size_t distinct_primitive_count() const { return bottom_levels_.size(); }
   uint64_t triangle_count() const { return triangle_count_; }  // over all instances
-  RTCScene top_level() const { return top_; }
 
  private:
   using PrimitiveKey = std::tuple<const scene::ImportedScene*, uint32_t, uint32_t>;
