@@ -1,6 +1,6 @@
 // envmap.glsl: the GLSL twin of engine/envmap (mapping.h, direction.h, the per-mapping .cpp files
-// and envmap.cpp). Same formulas, same branches, same order of operations, so that the two agree to
-// float rounding; any change here must be made there too (and the other way round).
+// and map_directions.cpp). Same formulas, same branches, same order of operations, so that the two
+// agree to float rounding; any change here must be made there too (and the other way round).
 // Include it from a shader (#extension GL_GOOGLE_include_directive) and call
 //   EnvCoord envmap_forward(int mapping, vec3 direction_in_map_frame);
 //   vec3     envmap_inverse(int mapping, int layer, vec2 uv);
@@ -182,7 +182,7 @@ vec3 envmap_octahedral_inverse(vec2 uv) {
   return normalize(vec3(xy, z));
 }
 
-// --- envmap.cpp ---
+// --- map_directions.cpp ---
 EnvCoord envmap_forward(int mapping, vec3 direction) {
   vec3 d = envmap_sanitize(direction);
   if (mapping == ENVMAP_CYLINDRICAL) return envmap_cylindrical_forward(d);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 namespace specula::envmap {
 

@@ -25,7 +25,7 @@ struct EnvMap {
 // Black layers of layer_extent(mapping, size).
 EnvMap make_envmap(Mapping mapping, int size, int channels);
 
-// Bilinear sample in direction `world_direction` (any vector; see envmap.h). Addressing per mapping:
+// Bilinear sample in direction `world_direction` (any vector; see map_directions.h). Addressing per mapping:
 // panoramas wrap in u and clamp in v; octahedral uses mirrored borders (a texel across an edge of
 // the square is the one mirrored about that edge's midpoint); cube filters seamlessly across faces
 // (a tap beyond a face edge is the texel of the neighbouring face in that direction, as Vulkan

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
 #include "envmap/legend.h"
+#include "envmap/map_directions.h"
 #include "envmap/reference_pattern.h"
 #include "envmap/sweep.h"
 

@@ -2,8 +2,8 @@
 // The per-mapping formulas (one .cpp per mapping). Each forward takes a UNIT direction in the map
 // frame and returns uv clamped to [0,1]; each inverse takes any uv (texel centres outside the used
 // region included) and returns a unit direction. Callers normally use forward()/inverse() in
-// envmap.h, which sanitise the input and dispatch on the mapping. shaders/envmap.glsl holds the
-// same formulas, line for line.
+// map_directions.h, which sanitise the input and dispatch on the mapping. shaders/envmap.glsl
+// holds the same formulas, line for line.
 #include "envmap/map_coord.h"
 
 namespace specula::envmap::detail {

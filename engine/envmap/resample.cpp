@@ -6,7 +6,7 @@
 #include <cmath>
 #include <mutex>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 namespace specula::envmap {
 

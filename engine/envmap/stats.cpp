@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/safe_math.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 namespace specula::envmap {
 

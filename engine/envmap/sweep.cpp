@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "core/safe_math.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 namespace specula::envmap {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/sweep.h"
 
 namespace specula::envmap {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 namespace specula::frame {
 

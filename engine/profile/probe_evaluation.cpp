@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "frame/probe_schedule.h"
 #include "frame/scene_frames.h"
 #include "frame/shading_model.h"

@@ -8,7 +8,7 @@
 #include <span>
 #include <stdexcept>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "raytrace/parallel.h"
 #include "raytrace/progress.h"
 #include "raytrace/rgb_pixel.h"

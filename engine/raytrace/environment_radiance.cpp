@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "envmap/direction.h"
-#include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
+#include "envmap/map_directions.h"
 
 namespace specula::raytrace {
 

@@ -13,7 +13,8 @@ specula_module(scene
     gltf_resources_check.cpp
     gltf_source.cpp
     gltf_stats.cpp
-    json_position.cpp
+    json_parser.cpp
+    json_value.cpp
     scene_file_components.cpp
     scene_file_fields.cpp
     scene_file_load.cpp

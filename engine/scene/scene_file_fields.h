@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/json_position.h"
+#include "scene/json_value.h"
 
 namespace specula::scene {
 

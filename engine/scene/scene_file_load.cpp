@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scene/json_position.h"
+#include "scene/json_parser.h"
 #include "scene/scene_file.h"
 #include "scene/scene_file_components.h"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "envmap/env_map.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/reference_pattern.h"
 #include "envmap_gpu_fixture.h"
 

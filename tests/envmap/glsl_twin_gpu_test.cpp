@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/mapping.h"
 #include "envmap/sweep.h"
 #include "envmap_gpu_fixture.h"

@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
+#include "envmap/map_directions.h"
 #include "envmap/reference_pattern.h"
 #include "envmap/resample.h"
 #include "envmap/sweep.h"

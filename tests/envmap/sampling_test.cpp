@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "envmap/env_map.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/sweep.h"
 
 namespace specula::envmap {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/frame_tracer.h"

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/mapping.h"
 #include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "envmap/env_map.h"
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 #include "envmap/resample.h"
 #include "gpu/error.h"
 #include "gpu/gpu_test_fixture.h"

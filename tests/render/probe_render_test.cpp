@@ -20,8 +20,8 @@
 
 #include "core/image.h"
 #include "envmap/env_map.h"
-#include "envmap/envmap.h"
 #include "envmap/envmap_io.h"
+#include "envmap/map_directions.h"
 #include "frame/extract.h"
 #include "gpu/gpu_test_fixture.h"
 #include "render/forward_renderer.h"

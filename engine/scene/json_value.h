@@ -1,7 +1,7 @@
 #pragma once
 // A JSON document tree in which every value and object key remembers its line and column, so that
-// scene-file errors can point at the offending text. nlohmann::json keeps no positions, hence this
-// small reader (RFC 8259, plus a nesting limit and a duplicate-key check).
+// scene-file errors can point at the offending text (nlohmann::json keeps no positions); read by
+// parse_json_with_positions (json_parser.h). Also JSON pointers for the messages.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,10 +40,6 @@ struct JsonMember {
 
 // "null", "a boolean", "a number", "a string", "an array", "an object".
 std::string_view describe(JsonValue::Kind kind);
-
-// Parses `text`; malformed JSON throws InputError("file:line:column", "<JSON pointer of the
-// enclosing value>: malformed JSON: <what>").
-JsonValue parse_json_with_positions(std::string_view text, const std::string& file);
 
 // `parent` + "/" + key with RFC 6901 escaping ("~" → "~0", "/" → "~1").
 std::string json_pointer_child(const std::string& parent, std::string_view key);

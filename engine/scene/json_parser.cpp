@@ -1,5 +1,5 @@
-// A recursive-descent JSON reader that records the position of every value (json_position.h).
-#include "scene/json_position.h"
+// A recursive-descent JSON reader that records the position of every value (json_parser.h).
+#include "scene/json_parser.h"
 
 #include <fmt/format.h>
 
@@ -315,40 +315,8 @@ class Reader {
 
 }  // namespace
 
-const JsonValue* JsonValue::find(std::string_view key) const {
-  for (const auto& member : members)
-    if (member.key == key) return &member.value;
-  return nullptr;
-}
-
-std::string_view describe(JsonValue::Kind kind) {
-  switch (kind) {
-    case JsonValue::Kind::Null: return "null";
-    case JsonValue::Kind::Bool: return "a boolean";
-    case JsonValue::Kind::Number: return "a number";
-    case JsonValue::Kind::String: return "a string";
-    case JsonValue::Kind::Array: return "an array";
-    case JsonValue::Kind::Object: return "an object";
-  }
-  return "a value";
-}
-
 JsonValue parse_json_with_positions(std::string_view text, const std::string& file) {
   return Reader(text, file).document();
-}
-
-std::string json_pointer_child(const std::string& parent, std::string_view key) {
-  std::string out = parent + "/";
-  for (const char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-
-std::string json_pointer_child(const std::string& parent, std::size_t index) {
-  return parent + "/" + std::to_string(index);
 }
 
 }  // namespace specula::scene

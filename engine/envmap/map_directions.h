@@ -1,6 +1,6 @@
 #pragma once
-// Forward and inverse maps of every mapping (formulas in the per-mapping .cpp files, twin in
-// shaders/envmap.glsl: envmap_forward / envmap_inverse).
+// Directions <-> map coordinates: the forward and inverse maps of every mapping (formulas in the
+// per-mapping .cpp files, twin in shaders/envmap.glsl: envmap_forward / envmap_inverse).
 //
 //   forward(m, d):          any vector d in the map frame → layer and uv in [0,1]². d need not be
 //                           unit length; zero, subnormal-only, NaN or infinite vectors map as +z

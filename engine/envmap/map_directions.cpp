@@ -1,4 +1,4 @@
-#include "envmap/envmap.h"
+#include "envmap/map_directions.h"
 
 #include "envmap/mapping_formulas.h"
 
