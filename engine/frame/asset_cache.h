@@ -31,7 +31,8 @@ class AssetCache {
 };
 
 // The import stage of a frame: every glTF file a MeshInstance of `world` names, imported now if it
-// is new (entities spawned since the last frame included), so extraction only reads the cache.
+// is new (entities spawned since the last frame included), so extraction finds them imported.
+// (extract_frame still imports on a miss, for callers that extract without SceneFrames.)
 // Throws InputError like scene::import_gltf.
 void import_assets(const ecs::World& world, AssetCache& assets);
 

@@ -19,7 +19,6 @@ struct FaceCulling {
 
   // 0..kFaceCullingVariants-1: the variant a rasterizer specializes its surface pipelines for.
   uint32_t index() const { return (cull_back ? 1u : 0u) | (mirrored ? 2u : 0u); }
-  static FaceCulling from_index(uint32_t index) { return {(index & 1u) != 0, (index & 2u) != 0}; }
   friend bool operator==(const FaceCulling&, const FaceCulling&) = default;
 };
 inline constexpr uint32_t kFaceCullingVariants = 4;

@@ -99,16 +99,23 @@ uint32_t plan_probe_update(const FrameData& frame, int probe_index, uint32_t fac
   return mask;
 }
 
-std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling) {
+std::vector<bool> probes_in_use(const FrameData& frame, const std::vector<bool>& visible) {
   std::vector<bool> used(frame.probes.size(), false);
-  const Frustum frustum = frustum_from_view_projection(frame.camera.view_projection());
-  for (const DrawItem& item : frame.draws) {
-    if (!item.is_mirror()) continue;
+  for (size_t i = 0; i < frame.draws.size(); ++i) {
+    const DrawItem& item = frame.draws[i];
+    if (!visible[i] || !item.is_mirror()) continue;
     if (item.probe < 0 || size_t(item.probe) >= frame.probes.size()) continue;  // reads the environment
-    if (frustum_culling && !intersects(frustum, item.world_bounds)) continue;
     used[size_t(item.probe)] = true;
   }
   return used;
+}
+
+std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling) {
+  const Frustum frustum = frustum_from_view_projection(frame.camera.view_projection());
+  std::vector<bool> visible(frame.draws.size());
+  for (size_t i = 0; i < frame.draws.size(); ++i)
+    visible[i] = !frustum_culling || intersects(frustum, frame.draws[i].world_bounds);
+  return probes_in_use(frame, visible);
 }
 
 }  // namespace specula::frame

@@ -69,6 +69,9 @@ uint32_t plan_probe_update(const FrameData& frame, int probe_index, uint32_t fac
 // conservative box test the forward renderer uses). With frustum_culling false (the renderer's
 // RenderOptions::frustum_culling off) every read probe counts, since every draw is then drawn.
 std::vector<bool> probes_in_use(const FrameData& frame, bool frustum_culling = true);
+// The same rule over a camera view already culled: `visible[i]` says whether frame.draws[i]
+// survived (the forward renderer passes its own queue's culling, so it culls once).
+std::vector<bool> probes_in_use(const FrameData& frame, const std::vector<bool>& visible);
 
 // on_change's visibility rule, exposed for tests and tools: whether `box` reaches the far range
 // of a probe at `position` rendered with `face_count` faces (see plan_probe_update).

@@ -37,6 +37,11 @@ class SceneFrames {
   explicit SceneFrames(const std::filesystem::path& scene_file);
   // A scene already loaded (scene::load_scene_text, or a world edited by hand).
   explicit SceneFrames(scene::LoadedScene scene);
+  // The asset cache indexes its own entries: a copy would point into the original; a move keeps them.
+  SceneFrames(const SceneFrames&) = delete;
+  SceneFrames& operator=(const SceneFrames&) = delete;
+  SceneFrames(SceneFrames&&) = default;
+  SceneFrames& operator=(SceneFrames&&) = default;
   // Throws InputError for a bad asset or an unknown camera.
   FrameData frame(const FrameRequest& request);
 

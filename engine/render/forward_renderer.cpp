@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "frame/frustum.h"
+#include "frame/probe_schedule.h"
 #include "render/draw_recording.h"
 #include "render/forward_layouts.h"
 #include "render/frame_bindings.h"
@@ -61,6 +62,7 @@ struct ForwardRenderer::Resources {
   Texture color, depth;
   std::vector<PreparedDraw> prepared;  // one per FrameData::draws entry, reused across frames
   std::vector<DrawCommand> commands;   // the camera's queued draws, reused across frames
+  std::vector<bool> visible;           // per FrameData::draws: survived the camera's culling
   std::vector<bool> probes_used;       // per FrameData::probes: read by a mirror the camera sees
 
   Resources(const Device& d, Queue& q, ForwardLayouts l)
@@ -122,15 +124,15 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
   const frame::Frustum frustum = frame::frustum_from_view_projection(frame.camera.view_projection());
   const glm::mat4& view = frame.camera.view;
   commands.clear();
-  probes_used.assign(frame.probes.size(), options.update_unused_probes);
+  visible.assign(frame.draws.size(), false);
   for (uint32_t i = 0; i < frame.draws.size(); ++i) {
     const frame::DrawItem& item = frame.draws[i];
     if (options.frustum_culling && !frame::intersects(frustum, item.world_bounds)) {
       ++stats.culled;
       continue;
     }
+    visible[i] = true;
     const PreparedDraw& d = prepared[i];
-    if (d.mirror && item.probe >= 0 && size_t(item.probe) < probes_used.size()) probes_used[size_t(item.probe)] = true;
     const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
     const float view_depth = -(view * glm::vec4(centre, 1.0f)).z;
     const ForwardPipeline kind = d.mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit;
@@ -147,6 +149,8 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
                         .item = DrawCommand::kBackgroundItem, .pipeline = &background});
   sort_draw_list(commands, options.sort);
   stats.materials = uint32_t(materials.size());
+  probes_used = frame::probes_in_use(frame, visible);
+  if (options.update_unused_probes) probes_used.assign(probes_used.size(), true);
 }
 
 ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue)

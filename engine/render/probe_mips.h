@@ -2,8 +2,8 @@
 // Mip chains of probe textures, rebuilt on the GPU after every probe update (render or conversion).
 // Each level is the 2x2 box average of the level above, per layer, in linear radiance
 // (shaders/probes/downsample.comp). For odd sizes the last row or column of the level above is
-// dropped (texel (x, y) averages (2x..2x+1, 2y..2y+1), clamped to the level), as in
-// render/mip_chain.h; power-of-two probes, the usual case, are exact box pyramids.
+// dropped (texel (x, y) averages (2x..2x+1, 2y..2y+1), clamped to the level); power-of-two
+// probes, the usual case, are exact box pyramids.
 #include "gpu/bind_group.h"
 #include "gpu/command_encoder.h"
 #include "gpu/device.h"

@@ -45,6 +45,9 @@ struct ProbeResources {
 class ProbePasses {
  public:
   ProbePasses(const gpu::Device& device, gpu::Queue& queue, ForwardLayouts layouts);
+  // Its pipelines' make functions point back at it.
+  ProbePasses(const ProbePasses&) = delete;
+  ProbePasses& operator=(const ProbePasses&) = delete;
 
   // Records the updates of the probes that `used` marks (per FrameData::probes), before the
   // camera's pass; one report per probe of the frame. `prepared` holds one entry per draw item.

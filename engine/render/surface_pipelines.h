@@ -1,8 +1,8 @@
 #pragma once
 // One surface pipeline (lit or reflective, for one kind of pass) in its face-culling variants
 // (frame/face_culling.h): back faces culled or not, front faces wound as the pass draws an
-// unmirrored mesh or reversed. Each variant is made the first time a frame's queue stage asks
-// for it; the record stage then only reads them.
+// unmirrored mesh or reversed. Each variant is made the first time a frame needs it (the prepare
+// stage for the camera's pass, the probes stage for a probe pass kind); recording only reads them.
 #include <array>
 #include <functional>
 #include <optional>

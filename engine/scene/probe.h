@@ -1,7 +1,7 @@
 #pragma once
 // An environment probe (DESIGN.md §1.2): a reflection map rendered from the entity's position,
 // with an update policy and optional parallax and influence boxes. Parsed and validated here;
-// the forward renderer updates them (render/forward_probes.cpp, docs/probes.md).
+// the forward renderer updates them (render/probe_passes.cpp, docs/probes.md).
 #include <glm/vec3.hpp>
 
 #include <optional>

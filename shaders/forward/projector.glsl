@@ -1,4 +1,4 @@
-// projector.glsl: the GLSL twin of engine/render/projector_math.h (projective texturing,
+// projector.glsl: the GLSL twin of engine/frame/projector_math.h (projective texturing,
 // docs/projectors.md). Same formulas, same constants, same order; change both or neither.
 #ifndef SPECULA_FORWARD_PROJECTOR_GLSL
 #define SPECULA_FORWARD_PROJECTOR_GLSL

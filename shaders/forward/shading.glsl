@@ -1,4 +1,4 @@
-// shading.glsl: the GLSL twin of engine/render/shading_model.h, the one shading model of Specula.
+// shading.glsl: the GLSL twin of engine/frame/shading_model.h, the one shading model of Specula.
 // Same formulas, same constants, same order of operations; change both or neither (the ray
 // tracer implements the CPU side and a parity test compares the two images).
 //

@@ -47,7 +47,7 @@ Frames probe_scene(const std::string& update, const std::string& extra,
   ]
 }})",
                                        assets, update, kFar, probe_extra, mirror_extra, extra);
-  return {SceneFrames(scene::load_scene_text(text, kSource / "tests/render/probe_schedule.json"))};
+  return {SceneFrames(scene::load_scene_text(text, kSource / "tests/frame/probe_schedule.json"))};
 }
 
 // A unit box (scale 0.5) animated along x between the given keyframes (time, x).

@@ -26,6 +26,7 @@ constexpr float kEdgeContrast = 0.04f;
 
 struct Comparison {
   double psnr_db = 0;
+  double mean = 0;  // mean RGB of the traced image: an all-black pair would agree perfectly
   float max_interior_difference = 0;
   int interior_pixels = 0;
 };
@@ -48,6 +49,8 @@ Comparison compare_renders(const std::filesystem::path& scene, const std::filesy
   const OIIO::ImageBufAlgo::CompareResults cr = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f, rgb);
   Comparison c;
   c.psnr_db = cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error) : 200.0;
+  const OIIO::ImageBufAlgo::PixelStats traced_stats = OIIO::ImageBufAlgo::computePixelStats(b);
+  c.mean = (traced_stats.avg[0] + traced_stats.avg[1] + traced_stats.avg[2]) / 3.0;
   const OIIO::ROI roi = a.roi();
   auto value = [](const OIIO::ImageBuf& im, int x, int y, int ch) {
     float v[4] = {};
@@ -149,6 +152,7 @@ constexpr const char* kInside = R"({"translation": [0.2, 1.4, 1.7], "rotation": 
 
 void expect_parity(const std::filesystem::path& scene, const std::filesystem::path& dir) {
   const Comparison c = compare_renders(scene, dir, 0);
+  EXPECT_GT(c.mean, 0.05) << "the room must be in view and lit";
   EXPECT_GE(c.psnr_db, kMinPsnrDb);
   EXPECT_GT(c.interior_pixels, 240 * 136 / 3);
   EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
