@@ -26,6 +26,12 @@ bool is_direction(const Vec3T<T>& v) {
   return largest >= T(std::numeric_limits<float>::min());
 }
 
+// The angle in radians between two vectors of any nonzero length: atan2 of |a × b| and a · b,
+// accurate near 0 and π where the arc cosine of the dot product is not.
+inline double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
 template <typename T>
 Vec3T<T> sanitize_direction(const Vec3T<T>& v) {
   if (!is_direction(v)) return kFallbackDirection<T>;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/safe_math.h"
+#include "envmap/direction.h"
 #include "envmap/map_directions.h"
 
 namespace specula::envmap {
@@ -20,10 +21,6 @@ double signed_spherical_triangle_area(const glm::dvec3& a, const glm::dvec3& b, 
   const double numerator = glm::dot(a, glm::cross(b, c));
   const double denominator = 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a);
   return 2.0 * std::atan2(numerator, denominator);
-}
-
-double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 // σ_max/σ_min of the 3×2 Jacobian [du dv], from its 2×2 Gram matrix.

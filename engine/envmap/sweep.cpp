@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/safe_math.h"
+#include "envmap/direction.h"
 #include "envmap/map_directions.h"
 
 namespace specula::envmap {
@@ -18,10 +19,6 @@ uint64_t splitmix64(uint64_t& state) {
 }
 
 double unit_interval(uint64_t& state) { return double(splitmix64(state) >> 11) * 0x1.0p-53; }
-
-double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
-}
 
 }  // namespace
 

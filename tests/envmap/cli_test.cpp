@@ -1,30 +1,21 @@
 // `specula mappings --stats --json`: the keys the issue names, and analytic values via the CLI.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <sys/wait.h>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include "support/cli.h"
 
 namespace {
 
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
+using specula::test_support::run_specula;
 
 TEST(Envmap, MappingsStatsJsonHasTheIssuesKeysAndAnalyticValues) {
   const std::string specula = SPECULA_BINARY_DIR "/specula";
   if (!std::filesystem::exists(specula)) GTEST_SKIP() << "specula not built";
-  const auto all = nlohmann::json::parse(run(specula + " mappings --stats --json --size 132"));
+  const auto all = nlohmann::json::parse(run_specula({"mappings", "--stats", "--json", "--size", "132"}).out);
   ASSERT_EQ(all.size(), 8u);
   for (const auto& entry : all)
     for (const char* key : {"mapping", "solid_angle_ratio", "max_anisotropy", "texel_use", "max_roundtrip_error_rad"})
@@ -39,8 +30,7 @@ TEST(Envmap, MappingsStatsJsonHasTheIssuesKeysAndAnalyticValues) {
 TEST(Envmap, ConvertRejectsAnUnknownMappingWithExitCodeTwo) {
   const std::string specula = SPECULA_BINARY_DIR "/specula";
   if (!std::filesystem::exists(specula)) GTEST_SKIP() << "specula not built";
-  const int status = std::system((specula + " convert x.exr -o y.exr --from cubic --to cube 2>/dev/null").c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(run_specula({"convert", "x.exr", "-o", "y.exr", "--from", "cubic", "--to", "cube"}).exit_code, 2);
 }
 
 }  // namespace

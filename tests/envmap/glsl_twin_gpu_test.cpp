@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "envmap/direction.h"
 #include "envmap/map_directions.h"
 #include "envmap/mapping.h"
 #include "envmap/sweep.h"
@@ -66,10 +67,6 @@ bool near_layer_boundary(Mapping m, const glm::vec3& unit) {
   }
   if (m == Mapping::DualParaboloid) return a.z <= kSeamMargin;
   return false;
-}
-
-double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 glm::dvec3 back_direction(Mapping m, int layer, glm::vec2 uv) { return inverse(m, layer, glm::dvec2(uv)); }

@@ -2,12 +2,12 @@
 # results files read back, and the gnuplot chart (needs gnuplot-nox, installed by tools/setup.sh).
 specula_test(test_profile
   SOURCES pareto_test.cpp results_file_test.cpp tradeoff_plot_test.cpp
-  DEPS specula_profile nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS specula_profile specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 
 # `specula evaluate` on cornell-mirror (names ProbeEvaluate*): parallax against none, the
 # hemispherical map's view dependence, each method's map error within its documented bound, and
 # the dual-paraboloid warp's tessellation error.
 specula_test(test_probe_evaluate
   SOURCES probe_evaluate_test.cpp
-  DEPS specula_core nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_probe_evaluate specula)

@@ -10,25 +10,28 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
-#include "tools/run_specula.h"
+#include "support/cli.h"
 
 namespace {
 
-using specula::testing::run_specula;
+using specula::test_support::run_specula;
 
 struct Result {
   double psnr_db = 0, map_psnr_db = 0;
 };
 
 // Runs evaluate and returns its results by "method size parallax".
-std::map<std::string, Result> evaluate(const std::string& name, const std::string& args,
+std::map<std::string, Result> evaluate(const std::string& name, const std::vector<std::string>& args,
                                        const std::string& scene = "scenes/cornell-mirror.json") {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("specula-evaluate-" + name);
   std::filesystem::remove_all(dir);
-  const auto r = run_specula(fmt::format("evaluate {}/{} -o {} --width 160 --height 90 {}", SPECULA_SOURCE_DIR, scene,
-                                         dir.string(), args));
-  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::vector<std::string> command = {"evaluate", fmt::format("{}/{}", SPECULA_SOURCE_DIR, scene), "-o", dir.string(),
+                                      "--width", "160", "--height", "90"};
+  command.insert(command.end(), args.begin(), args.end());
+  const auto r = run_specula(command);
+  EXPECT_EQ(r.exit_code, 0) << r.output();
   std::map<std::string, Result> out;
   std::ifstream in(dir / "results.json");
   if (!in) {
@@ -45,7 +48,7 @@ std::map<std::string, Result> evaluate(const std::string& name, const std::strin
 }
 
 TEST(ProbeEvaluate, BoxParallaxRaisesTheCubeProbesPsnr) {
-  const auto r = evaluate("parallax", "--methods cube --sizes 256 --parallax both");
+  const auto r = evaluate("parallax", {"--methods", "cube", "--sizes", "256", "--parallax", "both"});
   ASSERT_EQ(r.size(), 2u);
   // The mirror sphere sits 0.6-1.4 m from the walls its probe sees: without correction the
   // reflection of every wall is displaced. Measured 22.3 dB without, 26.1 dB with (320x180).
@@ -53,8 +56,10 @@ TEST(ProbeEvaluate, BoxParallaxRaisesTheCubeProbesPsnr) {
 }
 
 TEST(ProbeEvaluate, HemisphericalAfterACameraTurnIsWorseThanSpherical) {
-  const auto turned = evaluate("turned", "--methods hemispherical,spherical --sizes 128 --parallax off --turn 25");
-  const auto straight = evaluate("straight", "--methods hemispherical --sizes 128 --parallax off --turn 0");
+  const auto turned =
+      evaluate("turned", {"--methods", "hemispherical,spherical", "--sizes", "128", "--parallax", "off", "--turn", "25"});
+  const auto straight =
+      evaluate("straight", {"--methods", "hemispherical", "--sizes", "128", "--parallax", "off", "--turn", "0"});
   ASSERT_EQ(turned.size(), 2u);
   // The viewer-at-infinity lookup is wrong for every pixel a camera sees at an angle.
   EXPECT_LT(turned.at("hemispherical 128 off").psnr_db, turned.at("spherical 128 off").psnr_db - 1.0);
@@ -71,7 +76,7 @@ const std::map<std::string, std::pair<double, double>> kMapPsnrBound = {
     {"octahedral", {25.5, 29.0}},      {"dual-paraboloid-direct", {13.0, 13.0}}};
 
 TEST(ProbeEvaluate, EachMethodsMapErrorStaysWithinItsDocumentedBound) {
-  const auto r = evaluate("bounds", "--sizes 64,128 --parallax off");
+  const auto r = evaluate("bounds", {"--sizes", "64,128", "--parallax", "off"});
   ASSERT_EQ(r.size(), 2 * kMapPsnrBound.size());
   for (const auto& [method, bound] : kMapPsnrBound) {
     EXPECT_GE(r.at(method + " 64 off").map_psnr_db, bound.first) << method;
@@ -87,9 +92,10 @@ TEST(ProbeEvaluate, EachMethodsMapErrorStaysWithinItsDocumentedBound) {
 TEST(ProbeEvaluate, DirectDualParaboloidErrorIsTheMeshTessellation) {
   // The same room with every wall quad split 16 x 16: the warped straight edges approach the
   // true curved images of the walls, and the map error falls to that of conversion.
-  const auto coarse = evaluate("dp-coarse", "--methods dual-paraboloid-direct,dual-paraboloid --sizes 128 --parallax off");
-  const auto fine = evaluate("dp-fine", "--methods dual-paraboloid-direct,dual-paraboloid --sizes 128 --parallax off",
-                             "scenes/cornell-mirror-fine.json");
+  const std::vector<std::string> args = {"--methods", "dual-paraboloid-direct,dual-paraboloid", "--sizes", "128",
+                                         "--parallax", "off"};
+  const auto coarse = evaluate("dp-coarse", args);
+  const auto fine = evaluate("dp-fine", args, "scenes/cornell-mirror-fine.json");
   const double coarse_direct = coarse.at("dual-paraboloid-direct 128 off").map_psnr_db;
   const double fine_direct = fine.at("dual-paraboloid-direct 128 off").map_psnr_db;
   EXPECT_GT(fine_direct, coarse_direct + 10.0);
@@ -115,7 +121,7 @@ std::filesystem::path double_sided_cornell() {
 
 TEST(ProbeEvaluate, DoubleSidedWallsAreLitFromTheirFrontInProbePasses) {
   const std::filesystem::path scene = double_sided_cornell();
-  const auto r = evaluate("double-sided", "--methods cube,dual-paraboloid-direct --sizes 64 --parallax off",
+  const auto r = evaluate("double-sided", {"--methods", "cube,dual-paraboloid-direct", "--sizes", "64", "--parallax", "off"},
                           std::filesystem::relative(scene, SPECULA_SOURCE_DIR).string());
   // The same bounds as the single-sided room: the bake (Embree) lights double-sided walls from
   // the side the ray arrives on.
@@ -125,7 +131,8 @@ TEST(ProbeEvaluate, DoubleSidedWallsAreLitFromTheirFrontInProbePasses) {
 }
 
 TEST(ProbeEvaluate, ASceneWithoutProbesIsAnError) {
-  const auto r = run_specula(fmt::format("evaluate {}/scenes/gallery.json -o /tmp/specula-evaluate-none", SPECULA_SOURCE_DIR));
+  const auto r = run_specula(
+      {"evaluate", fmt::format("{}/scenes/gallery.json", SPECULA_SOURCE_DIR), "-o", "/tmp/specula-evaluate-none"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists("/tmp/specula-evaluate-none/results.json"));
 }

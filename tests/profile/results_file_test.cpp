@@ -13,6 +13,7 @@
 #include "profile/pareto.h"
 #include "profile/results_file.h"
 #include "profile_test_support.h"
+#include "support/files.h"
 
 namespace specula::profile {
 namespace {
@@ -26,7 +27,7 @@ TEST(ProfileResultsFile, JsonReadsBackFieldByField) {
   const std::vector<MethodResult> results = testing::sample_results();
   const auto path = testing::scratch_dir("json") / "results.json";
   write_results_json(path, results);
-  const nlohmann::json j = nlohmann::json::parse(testing::read_text(path));
+  const nlohmann::json j = nlohmann::json::parse(test_support::read_text(path));
   ASSERT_TRUE(j.is_array());
   ASSERT_EQ(j.size(), results.size());
   const std::set<size_t> front = front_set(results);
@@ -51,7 +52,7 @@ TEST(ProfileResultsFile, JsonInfinitePsnrIsNull) {
   std::vector<MethodResult> results = {{.mapping = "cube", .size = 8, .psnr_db = std::numeric_limits<double>::infinity()}};
   const auto path = testing::scratch_dir("json_inf") / "results.json";
   write_results_json(path, results);
-  const nlohmann::json j = nlohmann::json::parse(testing::read_text(path));
+  const nlohmann::json j = nlohmann::json::parse(test_support::read_text(path));
   EXPECT_TRUE(j[0].at("psnr_db").is_null());
   EXPECT_EQ(j[0].at("rmse").get<double>(), 0.0);
 }
@@ -74,7 +75,7 @@ TEST(ProfileResultsFile, CsvReadsBackFieldByField) {
   const std::vector<MethodResult> results = testing::sample_results();
   const auto path = testing::scratch_dir("csv") / "results.csv";
   write_results_csv(path, results);
-  std::istringstream in(testing::read_text(path));
+  std::istringstream in(test_support::read_text(path));
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(csv_fields(line), (std::vector<std::string>{"mapping", "size", "parallax", "psnr_db", "rmse", "map_psnr_db",

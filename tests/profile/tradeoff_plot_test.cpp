@@ -12,6 +12,7 @@
 #include "core/image.h"
 #include "profile/tradeoff_plot.h"
 #include "profile_test_support.h"
+#include "support/files.h"
 
 namespace specula::profile {
 namespace {
@@ -44,7 +45,7 @@ TEST(ProfileTradeoffPlot, SvgHasThePointsAndTheParetoSeries) {
   const auto path = testing::scratch_dir("svg") / "tradeoff.svg";
   const std::vector<MethodResult> results = testing::sample_results();
   plot_tradeoff(path, results, "probe methods", {.width = 800, .height = 500});
-  const std::string svg = testing::read_text(path);
+  const std::string svg = test_support::read_text(path);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_EQ(count_of(svg, "<"), count_of(svg, ">")) << "unbalanced markup";
@@ -71,7 +72,8 @@ TEST(ProfileTradeoffPlot, TitleCannotRunCommands) {
                             marker.string() + "')\nnext";
   plot_tradeoff(dir / "tradeoff.svg", testing::sample_results(), title);
   EXPECT_FALSE(std::filesystem::exists(marker));
-  EXPECT_NE(testing::read_text(dir / "tradeoff.svg").find("it's `touch " + marker.string() + "` $(touch"), std::string::npos);
+  EXPECT_NE(test_support::read_text(dir / "tradeoff.svg").find("it's `touch " + marker.string() + "` $(touch"),
+            std::string::npos);
 }
 
 // Restores an environment variable when it goes out of scope.

@@ -2,31 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
-#include <iterator>
-#include <stdexcept>
 
 namespace specula::raytrace::test {
-
-RunResult run_specula(const std::vector<std::string>& args) {
-  std::string command = std::string(SPECULA_BINARY_DIR) + "/specula";
-  for (const std::string& a : args) command += " '" + a + "'";
-  command += " 2>&1";
-  RunResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
-}
 
 std::filesystem::path fresh_directory(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("specula_raytrace_" + name + "_" + std::to_string(::getpid()));
@@ -55,11 +35,5 @@ std::filesystem::path scene_variant(const std::string& name, const std::filesyst
   std::ofstream(out) << scene.dump(2);
   return out;
 }
-
-std::string file_bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 
 }  // namespace specula::raytrace::test

@@ -1,19 +1,10 @@
 #pragma once
-// Running the specula binary from the tracer's tests, and scene-file variants written to a
-// temporary directory (asset paths made absolute so the copy loads from anywhere).
+// Scene-file variants for the tracer's command-line tests, written to a temporary directory (asset
+// paths made absolute so the copy loads from anywhere). Running `specula`: support/cli.h.
 #include <filesystem>
 #include <string>
-#include <vector>
 
 namespace specula::raytrace::test {
-
-struct RunResult {
-  int exit_code = -1;  // 128 + signal when killed by one
-  std::string output;  // stdout and stderr
-};
-
-// Runs SPECULA_BINARY_DIR/specula with `args`, waiting for it.
-RunResult run_specula(const std::vector<std::string>& args);
 
 // A fresh, empty directory under the system temp directory, unique to this process and `name`.
 std::filesystem::path fresh_directory(const std::string& name);
@@ -23,8 +14,5 @@ std::filesystem::path fresh_directory(const std::string& name);
 // size 8) spread through the room.
 std::filesystem::path scene_variant(const std::string& name, const std::filesystem::path& directory, bool diffuse,
                                     int extra_probes = 0);
-
-std::string file_bytes(const std::filesystem::path& path);
-
 
 }  // namespace specula::raytrace::test

@@ -14,22 +14,27 @@
 #include <thread>
 
 #include "cli_support.h"
+#include "support/cli.h"
+#include "support/files.h"
 
 extern char** environ;
 
 namespace specula::raytrace {
 namespace {
 
+using test_support::read_text;
+using test_support::run_specula;
+
 TEST(RaytraceCli, TraceWritesTheSameBytesOnOneAndTwoThreads) {
   const auto dir = test::fresh_directory("cli_threads");
   const auto scene = test::scene_variant("cornell-mirror", dir, false);
   for (const char* threads : {"1", "2"}) {
-    const auto r = test::run_specula({"trace", scene.string(), "-o", (dir / (std::string(threads) + ".exr")).string(),
-                                      "--width", "64", "--height", "36", "--spp", "2", "--threads", threads});
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("trace: 100%"), std::string::npos) << "progress on stderr";
+    const auto r = run_specula({"trace", scene.string(), "-o", (dir / (std::string(threads) + ".exr")).string(),
+                                "--width", "64", "--height", "36", "--spp", "2", "--threads", threads});
+    ASSERT_EQ(r.exit_code, 0) << r.output();
+    EXPECT_NE(r.output().find("trace: 100%"), std::string::npos) << "progress on stderr";
   }
-  EXPECT_EQ(test::file_bytes(dir / "1.exr"), test::file_bytes(dir / "2.exr"));
+  EXPECT_EQ(read_text(dir / "1.exr"), read_text(dir / "2.exr"));
   std::filesystem::remove_all(dir);
 }
 
@@ -37,18 +42,18 @@ TEST(RaytraceCli, ThreeShardsOfBakeAllEqualOneUnshardedBakeByteForByte) {
   const auto dir = test::fresh_directory("cli_shards");
   const auto scene = test::scene_variant("cornell-mirror", dir, false, 4);  // 5 probes
   for (int i = 0; i < 3; ++i) {
-    const auto r = test::run_specula({"bake", scene.string(), "--all", "--out", (dir / "sharded").string(), "--shard",
-                                      std::to_string(i) + "/3", "--size", "8", "--threads", i == 1 ? "1" : "2"});
-    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto r = run_specula({"bake", scene.string(), "--all", "--out", (dir / "sharded").string(), "--shard",
+                                std::to_string(i) + "/3", "--size", "8", "--threads", i == 1 ? "1" : "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.output();
   }
-  const auto r = test::run_specula({"bake", scene.string(), "--all", "--out", (dir / "whole").string(), "--size", "8"});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto r = run_specula({"bake", scene.string(), "--all", "--out", (dir / "whole").string(), "--size", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "whole")) {
     ++files;
-    const std::string whole = test::file_bytes(entry.path());
+    const std::string whole = read_text(entry.path());
     EXPECT_FALSE(whole.empty());
-    EXPECT_EQ(whole, test::file_bytes(dir / "sharded" / entry.path().filename())) << entry.path().filename();
+    EXPECT_EQ(whole, read_text(dir / "sharded" / entry.path().filename())) << entry.path().filename();
   }
   EXPECT_EQ(files, 5);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "sharded"), {}), 5);
@@ -58,21 +63,21 @@ TEST(RaytraceCli, ThreeShardsOfBakeAllEqualOneUnshardedBakeByteForByte) {
 TEST(RaytraceCli, BadShardAndUnknownProbeAreInputErrors) {
   const auto dir = test::fresh_directory("cli_errors");
   const auto scene = test::scene_variant("cornell-mirror", dir, false);
-  auto r = test::run_specula({"bake", scene.string(), "--all", "--out", dir.string(), "--shard", "3/3"});
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("0..2"), std::string::npos) << r.output;
-  r = test::run_specula({"bake", scene.string(), "--probe", "nope", "-o", (dir / "p.exr").string()});
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("room_probe"), std::string::npos) << r.output;
+  auto r = run_specula({"bake", scene.string(), "--all", "--out", dir.string(), "--shard", "3/3"});
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("0..2"), std::string::npos) << r.output();
+  r = run_specula({"bake", scene.string(), "--probe", "nope", "-o", (dir / "p.exr").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.output().find("room_probe"), std::string::npos) << r.output();
   std::filesystem::remove_all(dir);
 }
 
 TEST(RaytraceCli, BenchTraceReportsRatesWhoseRatiosAreTheirQuotients) {
   const auto dir = test::fresh_directory("cli_bench");
   const auto scene = test::scene_variant("cornell-mirror", dir, false);
-  const auto r = test::run_specula({"bench-trace", scene.string(), "--json", "--size", "8", "--seconds", "0.01", "--repeat", "1"});
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto json = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  const auto r = run_specula({"bench-trace", scene.string(), "--json", "--size", "8", "--seconds", "0.01", "--repeat", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto json = nlohmann::json::parse(r.out.substr(r.out.find('{')));
   EXPECT_EQ(json["rays_per_pass"], 6 * 8 * 8);
   EXPECT_EQ(json["origin"], "probe room_probe");
   for (const char* t : {"1t", "2t"}) {

@@ -5,10 +5,10 @@
 
 #include <cstring>
 
-#include "cli_support.h"
 #include "raytrace/bake_all.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/trace_image.h"
+#include "support/files.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
@@ -88,7 +88,7 @@ TEST(RaytraceDeterminism, ThreeShardsWriteTheSameFilesAsOneUnshardedBake) {
     ASSERT_EQ(sharded.size(), 4u);
     ASSERT_EQ(whole.size(), 4u);
     for (const auto& f : whole) {
-      const std::string a = test::file_bytes(f), b = test::file_bytes(dir / "sharded" / f.filename());
+      const std::string a = test_support::read_text(f), b = test_support::read_text(dir / "sharded" / f.filename());
       EXPECT_FALSE(a.empty());
       EXPECT_EQ(a, b) << "spp " << spp << " " << f.filename();
     }

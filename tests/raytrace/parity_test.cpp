@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
+#include "support/cli.h"
 
 namespace specula::raytrace::test {
 namespace {
@@ -37,9 +38,9 @@ Comparison compare_renders(const std::filesystem::path& scene, const std::filesy
   std::vector<std::string> trace_args = {"trace", scene.string(), "-o", traced.string()};
   render_args.insert(render_args.end(), size.begin(), size.end());
   trace_args.insert(trace_args.end(), size.begin(), size.end());
-  const RunResult r = run_specula(render_args), t = run_specula(trace_args);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(t.exit_code, 0) << t.output;
+  const test_support::CliResult r = test_support::run_specula(render_args), t = test_support::run_specula(trace_args);
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_EQ(t.exit_code, 0) << t.output();
   OIIO::ImageBuf a(raster.string()), b(traced.string());
   a.read(0, 0, true, OIIO::TypeDesc::FLOAT);
   b.read(0, 0, true, OIIO::TypeDesc::FLOAT);

@@ -18,18 +18,15 @@
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
 #include "raytrace/sample_hash.h"
+#include "support/frame_queries.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
 namespace {
 
-const std::filesystem::path kCornell = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes" / "cornell-mirror.json";
+using test_support::probe_index;
 
-size_t probe_index(const frame::FrameData& frame, const std::string& name) {
-  const auto it = std::find_if(frame.probes.begin(), frame.probes.end(), [&](const auto& p) { return p.name == name; });
-  EXPECT_NE(it, frame.probes.end()) << name;
-  return size_t(it - frame.probes.begin());
-}
+const std::filesystem::path kCornell = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes" / "cornell-mirror.json";
 
 // Texels of two maps whose radiance differs by more than `tolerance` in any channel, as indices
 // into BakeRays::centres.
@@ -59,7 +56,7 @@ double fraction_differing(const envmap::EnvMap& a, const envmap::EnvMap& b) {
 
 TEST(RaytraceBake, AProbeDoesNotSeeTheSurfacesThatReadIt) {
   frame::FrameData frame = frame::load_frame(kCornell, {});
-  const size_t room = probe_index(frame, "room_probe");
+  const size_t room = size_t(probe_index(frame, "room_probe"));
   // The mirror sphere is centred on its probe. Made double-sided, its inside would fill the whole
   // bake; the rule must leave it out all the same.
   int readers = 0;

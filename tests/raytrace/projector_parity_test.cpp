@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "cli_support.h"
+#include "support/cli.h"
 
 namespace specula::raytrace::test {
 namespace {
@@ -18,8 +19,9 @@ namespace {
 constexpr double kMinPsnrDb = 38.0;
 
 OIIO::ImageBuf run(const std::string& command, const std::filesystem::path& scene, const std::filesystem::path& out) {
-  const RunResult r = run_specula({command, scene.string(), "-o", out.string(), "--width", "240", "--height", "136"});
-  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const test_support::CliResult r =
+      test_support::run_specula({command, scene.string(), "-o", out.string(), "--width", "240", "--height", "136"});
+  EXPECT_EQ(r.exit_code, 0) << r.output();
   OIIO::ImageBuf image(out.string());
   image.read(0, 0, true, OIIO::TypeDesc::FLOAT);
   return image;

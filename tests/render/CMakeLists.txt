@@ -4,7 +4,7 @@ specula_test(test_render
   SOURCES sort_key_test.cpp extract_test.cpp lambert_test.cpp culling_test.cpp sort_state_test.cpp cli_test.cpp
           mesh_clusters_test.cpp
           render_test_support.cpp
-  DEPS specula_render fmt::fmt nlohmann_json::nlohmann_json)
+  DEPS specula_render specula_test_support fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET specula)
   add_dependencies(test_render specula)
 endif()

@@ -4,23 +4,19 @@
 #include <algorithm>
 #include <gtest/gtest.h>
 
-#include <fmt/format.h>
-
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 
 #include "core/image.h"
 #include "render_test_support.h"
+#include "support/cli.h"
 
 namespace specula::render {
 namespace {
 
-// Both streams, for failure messages.
-std::string both(const testing::CommandResult& r) { return r.out + r.err; }
+using test_support::CliResult;
+using test_support::run_specula;
 
 std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "render";
@@ -33,8 +29,8 @@ const std::string kCornell = testing::source_path("scenes/cornell-mirror.json").
 TEST(RenderCli, CornellMirrorWritesAPng) {
   const auto out = scratch("cornell.png");
   std::filesystem::remove(out);
-  const testing::CommandResult r = testing::specula_command(fmt::format("render {} -o {} --width 64 --height 36", kCornell, out.string()));
-  ASSERT_EQ(r.exit_code, 0) << both(r);
+  const CliResult r = run_specula({"render", kCornell, "-o", out.string(), "--width", "64", "--height", "36"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   const Image image = load_image(out);
   EXPECT_EQ(image.width, 64);
   EXPECT_EQ(image.height, 36);
@@ -47,22 +43,24 @@ TEST(RenderCli, CornellMirrorWritesAPng) {
 
 TEST(RenderCli, FramesWritesNumberedImagesAndTheBoxMoves) {
   const auto out = scratch("anim.png");
-  const testing::CommandResult r = testing::specula_command(fmt::format("render {} -o {} --width 48 --height 27 --frame 3 --frames 2", kCornell, out.string()));
-  ASSERT_EQ(r.exit_code, 0) << both(r);
+  const CliResult r = run_specula(
+      {"render", kCornell, "-o", out.string(), "--width", "48", "--height", "27", "--frame", "3", "--frames", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   EXPECT_TRUE(std::filesystem::exists(scratch("anim_0003.png")));
   EXPECT_TRUE(std::filesystem::exists(scratch("anim_0004.png")));
 }
 
 TEST(RenderCli, BadInputExitsTwo) {
-  EXPECT_EQ(testing::specula_command(fmt::format("render {} -o {}", testing::source_path("scenes/missing.json").string(),
-                            scratch("x.png").string())).exit_code, 2);
-  EXPECT_EQ(testing::specula_command(fmt::format("render {} -o {} --camera nobody", kCornell, scratch("x.png").string())).exit_code, 2);
-  EXPECT_NE(testing::specula_command(fmt::format("profile {} --sort sideways", kCornell)).exit_code, 0);
+  const std::string missing = testing::source_path("scenes/missing.json").string();
+  EXPECT_EQ(run_specula({"render", missing, "-o", scratch("x.png").string()}).exit_code, 2);
+  EXPECT_EQ(run_specula({"render", kCornell, "-o", scratch("x.png").string(), "--camera", "nobody"}).exit_code, 2);
+  EXPECT_NE(run_specula({"profile", kCornell, "--sort", "sideways"}).exit_code, 0);
 }
 
 TEST(RenderCli, ProfileJsonHasTheDocumentedKeys) {
-  const testing::CommandResult r = testing::specula_command(fmt::format("profile {} --frames 2 --sort none --json --width 48 --height 27", kCornell));
-  ASSERT_EQ(r.exit_code, 0) << both(r);
+  const CliResult r = run_specula(
+      {"profile", kCornell, "--frames", "2", "--sort", "none", "--json", "--width", "48", "--height", "27"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sort"], "none");
   ASSERT_EQ(j["frames"].size(), 2u);

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "envmap/direction.h"
 #include "envmap/env_map.h"
 #include "envmap/map_directions.h"
 #include "envmap/resample.h"
@@ -36,6 +37,7 @@ namespace specula::render {
 namespace {
 
 using envmap::Mapping;
+using envmap::angle_between;
 using Vec = glm::dvec3;
 
 // ---------------------------------------------------------------------------------------------
@@ -100,8 +102,6 @@ constexpr double kCpuBilinearFactor = 1.155 / 4.0;
 
 constexpr int kCubeSize = 128;
 constexpr std::array<int, 3> kTargetSizes = {32, 64, 96};
-
-double angle_between(const Vec& a, const Vec& b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
 
 // Tangent vector at `from` pointing to `to`, of length the angle between them.
 Vec log_map(const Vec& from, const Vec& to) {

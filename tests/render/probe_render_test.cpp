@@ -31,9 +31,15 @@
 #include "scene/probe.h"
 #include "scene/scene_file.h"
 #include "scene/transform.h"
+#include "support/cli.h"
+#include "support/frame_queries.h"
 
 namespace specula::render {
 namespace {
+
+using test_support::CliResult;
+using test_support::probe_index;
+using test_support::run_specula;
 
 class ProbeRender : public gpu::testing::GpuTest {};
 
@@ -121,12 +127,6 @@ InRange triangles_in_range(const frame::FrameData& frame, int probe_index) {
     out.triangles += item.geometry().indices.size() / 3;
   }
   return out;
-}
-
-int probe_index(const frame::FrameData& frame, const std::string& name) {
-  for (size_t i = 0; i < frame.probes.size(); ++i)
-    if (frame.probes[i].name == name) return int(i);
-  throw std::runtime_error("no probe " + name);
 }
 
 // ---- 1. No more work than the scene needs ---------------------------------------------------
@@ -524,8 +524,8 @@ const std::string kCornell = testing::source_path("scenes/cornell-mirror.json").
 
 TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
   for (const char* faces : {"per-face", "multiview"}) {
-    const testing::CommandResult r = testing::specula_command(
-        fmt::format("profile {} --frames 2 --json --width 48 --height 27 --probe-faces {} --probe-culling off", kCornell, faces));
+    const CliResult r = run_specula({"profile", kCornell, "--frames", "2", "--json", "--width", "48", "--height", "27",
+                                     "--probe-faces", faces, "--probe-culling", "off"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["probe_faces"], faces);
@@ -543,11 +543,11 @@ TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
       EXPECT_EQ(p["triangles_submitted"].get<uint64_t>(), 6 * p["triangles_in_range"].get<uint64_t>());
     }
   }
-  EXPECT_EQ(testing::specula_command(fmt::format("profile {} --probe-faces sideways", kCornell)).exit_code, 2);
+  EXPECT_EQ(run_specula({"profile", kCornell, "--probe-faces", "sideways"}).exit_code, 2);
 }
 
 TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {
-  const testing::CommandResult r = testing::specula_command(fmt::format("bench-probes {} --frames 2 --size 16 --json", kCornell));
+  const CliResult r = run_specula({"bench-probes", kCornell, "--frames", "2", "--size", "16", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"culled_update_ms", "unculled_update_ms", "multiview_update_ms", "culled_ratio",
@@ -563,7 +563,7 @@ TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {
   const std::string missing = testing::source_path("scenes/missing.json").string();
   const std::string gallery = testing::source_path("scenes/gallery.json").string();
   for (const std::string& file : {missing, gallery}) {  // no such file; a scene without probes
-    const testing::CommandResult r = testing::specula_command("bench-probes " + file);
+    const CliResult r = run_specula({"bench-probes", file});
     EXPECT_EQ(r.exit_code, 2) << file;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;

@@ -1,12 +1,6 @@
 #include "render_test_support.h"
 
-#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 
 #include "frame/frustum.h"
 
@@ -54,25 +48,6 @@ frame::DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& ass
 
 std::filesystem::path source_path(const std::filesystem::path& relative) {
   return std::filesystem::path(SPECULA_SOURCE_DIR) / relative;
-}
-
-CommandResult specula_command(const std::string& arguments) {
-  // One file per test process: ctest -j runs several tests of this binary at once.
-  const std::filesystem::path err =
-      std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / fmt::format("specula-stderr-{}.txt", ::getpid());
-  std::filesystem::create_directories(err.parent_path());
-  const std::string command = fmt::format("{}/specula {} 2>{}", SPECULA_BINARY_DIR, arguments, err.string());
-  CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  FILE* e = std::fopen(err.string().c_str(), "r");
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), e)) r.err.append(buffer.data(), n);
-  std::fclose(e);
-  std::filesystem::remove(err);
-  return r;
 }
 
 }  // namespace specula::render::testing

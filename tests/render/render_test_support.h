@@ -20,11 +20,4 @@ frame::DrawItem quad_item(const std::shared_ptr<const scene::ImportedScene>& ass
 
 std::filesystem::path source_path(const std::filesystem::path& relative);
 
-// Runs the built `specula` with `arguments` (a shell command line), stdout and stderr apart.
-struct CommandResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-CommandResult specula_command(const std::string& arguments);
-
 }  // namespace specula::render::testing

@@ -4,9 +4,14 @@
 
 #include "scene/gltf_import.h"
 #include "scene/gltf_test_support.h"
+#include "support/cli.h"
+#include "support/files.h"
 
 namespace specula::scene::test {
 namespace {
+
+using test_support::read_text;
+using test_support::run_specula;
 
 constexpr const char* kValidatorKeys[] = {"drawCallCount", "totalVertexCount", "totalTriangleCount", "materialCount"};
 // assimp-testmodels 5.2.5 has 27 models without validator errors; fewer means the data changed.
@@ -25,9 +30,9 @@ TEST(GltfCounts, InfoJsonMatchesValidatorForEveryErrorFreeModel) {
     const auto report = report_for(file);
     if (report.is_null() || report["issues"]["numErrors"] != 0) continue;
     const auto run = run_specula({"info", "--json", (kModelDir / file).string()});
-    ASSERT_EQ(run.exit_code, 0) << file << ": " << run.output;
-    // Warnings go before the JSON object; the object is the rest of the output.
-    const auto json = nlohmann::json::parse(run.output.substr(run.output.find("\n{") == std::string::npos ? 0 : run.output.find("\n{") + 1));
+    ASSERT_EQ(run.exit_code, 0) << file << ": " << run.output();
+    // Warnings go to stderr; stdout is the JSON object.
+    const auto json = nlohmann::json::parse(run.out);
     for (const char* key : kValidatorKeys) EXPECT_EQ(json.at(key), report["info"].at(key)) << file << ": " << key;
     ++checked;
   }

@@ -8,9 +8,12 @@
 
 #include "scene/gltf_import.h"
 #include "scene/gltf_test_support.h"
+#include "support/files.h"
 
 namespace specula::scene::test {
 namespace {
+
+using test_support::read_text;
 
 constexpr float kTolerance = 1e-5f;
 const std::string kModes = "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_";

@@ -5,9 +5,13 @@
 #include <set>
 
 #include "scene/gltf_test_support.h"
+#include "support/cli.h"
 
 namespace specula::scene::test {
 namespace {
+
+using test_support::CliResult;
+using test_support::run_specula;
 
 // The validator codes the importer must reject (issue 3); NODE_LOOP is the validator's code for
 // cycles in the node graph and ACCESSOR_INVALID_FLOAT its code for non-finite positions.
@@ -15,13 +19,14 @@ const std::set<std::string> kStructuralCodes = {"ACCESSOR_INDEX_OOB", "BUFFER_VI
                                                 "INVALID_INDEX", "NODE_LOOP", "TYPE_MISMATCH", "ACCESSOR_INVALID_FLOAT"};
 constexpr int kMaxExitCode = 127;  // 128 and above mean "killed by a signal" to a shell
 
-void expect_one_line_rejection(const RunResult& run, const std::string& file, const std::string& what) {
+void expect_one_line_rejection(const CliResult& run, const std::string& file, const std::string& what) {
   EXPECT_GE(run.exit_code, 1) << what;
   EXPECT_LE(run.exit_code, kMaxExitCode) << what;
-  ASSERT_FALSE(run.output.empty()) << what;
-  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << what << ": not one line:\n" << run.output;
-  EXPECT_NE(run.output.find(file), std::string::npos) << what << ": message does not name the file: " << run.output;
-  EXPECT_NE(run.output.find(": /"), std::string::npos) << what << ": message has no JSON pointer: " << run.output;
+  const std::string output = run.output();
+  ASSERT_FALSE(output.empty()) << what;
+  EXPECT_EQ(output.find('\n'), output.size() - 1) << what << ": not one line:\n" << output;
+  EXPECT_NE(output.find(file), std::string::npos) << what << ": message does not name the file: " << output;
+  EXPECT_NE(output.find(": /"), std::string::npos) << what << ": message has no JSON pointer: " << output;
 }
 
 // The JSON pointer in "error: <file>: <pointer>: <what>".
@@ -53,7 +58,7 @@ TEST(GltfRejection, EveryStructuralErrorInTheTestModelsIsRejectedAtTheValidators
     expect_one_line_rejection(run, file, relative);
     // Ours is at or below one of the validator's pointers (a missing required member is reported
     // at the member, the validator reports the object).
-    const auto ours = pointer_in(run.output, file);
+    const auto ours = pointer_in(run.output(), file);
     bool matches = false;
     for (const auto& theirs : pointers) matches = matches || (!theirs.empty() && ours.rfind(theirs, 0) == 0);
     EXPECT_TRUE(matches) << relative << ": rejected at '" << ours << "', validator: " << nlohmann::json(pointers).dump();
@@ -67,7 +72,7 @@ TEST(GltfRejection, NonStructuralValidatorErrorsAreAccepted) {
   ASSERT_EQ(missing_data_message(), "");
   for (const char* relative : {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", "ClearCoat-glTF/ClearCoatTest.gltf"}) {
     const auto run = run_specula({"info", (kModelDir / relative).string()});
-    EXPECT_EQ(run.exit_code, 0) << relative << ": " << run.output;
+    EXPECT_EQ(run.exit_code, 0) << relative << ": " << run.output();
   }
 }
 
@@ -107,8 +112,8 @@ TEST(GltfRejection, GeneratedBrokenFilesAreRejectedAtTheirPointer) {
     const auto run = run_specula({"info", file});
     EXPECT_GE(run.exit_code, 1) << file;
     EXPECT_LE(run.exit_code, kMaxExitCode) << file;
-    EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << run.output;
-    EXPECT_NE(run.output.find(file + ": " + cases[i].second), std::string::npos) << "case " << i << ": " << run.output;
+    EXPECT_EQ(run.output().find('\n'), run.output().size() - 1) << run.output();
+    EXPECT_NE(run.output().find(file + ": " + cases[i].second), std::string::npos) << "case " << i << ": " << run.output();
   }
 }
 
@@ -120,7 +125,7 @@ TEST(GltfRejection, MissingImageIsAnIoErrorAtItsUri) {
   const auto file = (dir / "BoxTextured.gltf").string();
   const auto run = run_specula({"info", file});
   expect_one_line_rejection(run, file, "missing image");
-  EXPECT_EQ(pointer_in(run.output, file), "/images/0/uri") << run.output;
+  EXPECT_EQ(pointer_in(run.output(), file), "/images/0/uri") << run.output();
 }
 
 }  // namespace

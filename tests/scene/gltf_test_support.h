@@ -1,6 +1,6 @@
 #pragma once
-// Shared helpers of the glTF tests: where the models and the validator's reports are, and running
-// `specula info` as a child process.
+// Shared helpers of the glTF tests: where the models and the validator's reports are, and scratch
+// files. Running `specula info` and reading files back: support/cli.h, support/files.h.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -12,7 +12,6 @@ namespace specula::scene::test {
 // Debian assimp-testmodels; the tests fail (not skip) when it is missing.
 inline const std::filesystem::path kModelDir = "/usr/share/assimp/models/glTF2";
 inline const std::filesystem::path kReportDir = std::filesystem::path(SPECULA_SOURCE_DIR) / "tests/data/gltf-validator";
-inline const std::filesystem::path kSpecula = std::filesystem::path(SPECULA_BINARY_DIR) / "specula";
 
 // Every .gltf/.glb below kModelDir, as paths relative to it, sorted.
 std::vector<std::string> model_files();
@@ -20,13 +19,6 @@ nlohmann::json report_for(const std::string& relative);
 // "" with a message naming the package when kModelDir is missing.
 std::string missing_data_message();
 
-struct RunResult {
-  int exit_code = -1;  // -1 when killed by a signal
-  std::string output;  // stdout and stderr together
-};
-RunResult run_specula(const std::vector<std::string>& args);
-
-std::string read_text(const std::filesystem::path& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 std::filesystem::path fresh_temp_dir(const std::string& name);
 

@@ -5,9 +5,12 @@
 #include "core/error.h"
 #include "scene/gltf_import.h"
 #include "scene/gltf_test_support.h"
+#include "support/files.h"
 
 namespace specula::scene::test {
 namespace {
+
+using test_support::read_text;
 
 // Every length up to this is tried, then a spread of longer ones: the headers and the start of the
 // JSON are where parsers go wrong, and the rest is sampled to keep the test at a few seconds.

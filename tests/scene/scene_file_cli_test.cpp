@@ -3,39 +3,23 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/cli.h"
+
 namespace {
 
-const std::string kSpecula = std::string(SPECULA_BINARY_DIR) + "/specula";
+using specula::test_support::CliResult;
+using specula::test_support::run_specula;
+
 const std::filesystem::path kDataDir = std::filesystem::path(SPECULA_SOURCE_DIR) / "tests/scene/data/scene_files";
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run_specula(const std::string& arguments) {
-  CommandResult result;
-  FILE* pipe = popen((kSpecula + " " + arguments + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
 TEST(SceneFileCli, ValidSceneSummaryCountsComponents) {
-  const CommandResult r = run_specula("scene-check --json " + (kDataDir / "full.json").string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto j = nlohmann::json::parse(r.output);
+  const CliResult r = run_specula({"scene-check", "--json", (kDataDir / "full.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["entities"], 12);
   EXPECT_EQ(j["gltfAssets"], 1);
   EXPECT_EQ(j["imageAssets"], 2);
@@ -52,9 +36,9 @@ TEST(SceneFileCli, BadSceneExitsTwoWithOneErrorLine) {
   std::filesystem::create_directories(dir);
   const auto file = dir / "bad.json";
   std::ofstream(file) << "{\n  \"entities\": [{\"name\": \"p\", \"probe\": {\"size\": -4}}]\n}\n";
-  const CommandResult r = run_specula("scene-check " + file.string());
+  const CliResult r = run_specula({"scene-check", file.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.output, "error: " + file.string() + ":2:48: /entities/0/probe/size: must be in 1..4096, got -4\n");
+  EXPECT_EQ(r.output(), "error: " + file.string() + ":2:48: /entities/0/probe/size: must be in 1..4096, got -4\n");
 }
 
 }  // namespace

@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "scene/scene_file.h"
+#include "support/files.h"
 
 namespace specula::scene {
 namespace {
+
+using test_support::read_text;
 
 const std::filesystem::path kFullScene =
     std::filesystem::path(SPECULA_SOURCE_DIR) / "tests/scene/data/scene_files/full.json";
@@ -19,13 +20,6 @@ std::filesystem::path fresh_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 template <class T>

@@ -4,12 +4,16 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
-#include "run_specula.h"
+#include "support/cli.h"
 
 namespace specula::testing {
 namespace {
+
+using test_support::run_specula;
 
 std::filesystem::path temp_path(const char* name) {
   return std::filesystem::temp_directory_path() / (std::string("specula_cli_") + std::to_string(::getpid()) + "_" + name);
@@ -17,8 +21,8 @@ std::filesystem::path temp_path(const char* name) {
 
 TEST(DemoCliTest, WritesAnImageOfTheRequestedSize) {
   const auto out = temp_path("demo.png");
-  const auto run = run_specula("demo --width 160 --height 90 --env-size 32 -o " + out.string());
-  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto run = run_specula({"demo", "--width", "160", "--height", "90", "--env-size", "32", "-o", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output();
   auto in = OIIO::ImageInput::open(out.string());
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().width, 160);
@@ -28,9 +32,9 @@ TEST(DemoCliTest, WritesAnImageOfTheRequestedSize) {
 
 TEST(DemoCliTest, BadArgumentsFailWithoutWritingAFile) {
   const auto out = temp_path("bad.png");
-  EXPECT_EQ(run_specula("demo --width 0 -o " + out.string()).exit_code, 2);
+  EXPECT_EQ(run_specula({"demo", "--width", "0", "-o", out.string()}).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_NE(run_specula("demo -o /proc/no/such/dir/x.png").exit_code, 0);
+  EXPECT_NE(run_specula({"demo", "-o", "/proc/no/such/dir/x.png"}).exit_code, 0);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/gpu_test_fixture.h"
-#include "run_specula.h"
+#include "support/cli.h"
 
 namespace specula::gpu::testing {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 class FormatsCliTest : public GpuTest {};
 
 TEST_F(FormatsCliTest, TableMatchesWhatTheDeviceAccepts) {
-  const auto run = specula::testing::run_specula("formats --json");
+  const auto run = test_support::run_specula({"formats", "--json"});
   ASSERT_EQ(run.exit_code, 0);
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j.at("adapter").get<std::string>(), adapter_.info().name);
@@ -42,7 +42,7 @@ TEST_F(FormatsCliTest, TableMatchesWhatTheDeviceAccepts) {
 
 TEST_F(FormatsCliTest, LavapipeSamplesBcButNotEtc2OrAstc) {
   if (adapter_.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "lavapipe-specific facts";
-  const auto j = nlohmann::json::parse(specula::testing::run_specula("formats --json").out);
+  const auto j = nlohmann::json::parse(test_support::run_specula({"formats", "--json"}).out);
   std::map<std::string, nlohmann::json> rows;
   for (const auto& row : j.at("formats")) rows[row.at("format").get<std::string>()] = row;
   for (const char* bc : {"bc1-rgba-unorm", "bc2-rgba-unorm", "bc3-rgba-unorm", "bc4-r-unorm", "bc5-rg-unorm",
@@ -68,10 +68,10 @@ TEST(AdapterSelectionTest, SpeculaAdapterPicksByNameAndRejectsUnknownNames) {
   const std::vector<Adapter> adapters = instance.enumerate_adapters();
   ASSERT_FALSE(adapters.empty());
   const std::string name = adapters.back().info().name;
-  const auto picked = specula::testing::run_specula("formats --json", "SPECULA_ADAPTER='" + name + "'");
+  const auto picked = test_support::run_specula({"formats", "--json"}, {"SPECULA_ADAPTER=" + name});
   ASSERT_EQ(picked.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(picked.out).at("adapter").get<std::string>(), name);
-  const auto unknown = specula::testing::run_specula("formats", "SPECULA_ADAPTER=no-such-gpu");
+  const auto unknown = test_support::run_specula({"formats"}, {"SPECULA_ADAPTER=no-such-gpu"});
   EXPECT_EQ(unknown.exit_code, 1);
 }
 

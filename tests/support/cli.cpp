@@ -1,0 +1,98 @@
+#include "support/cli.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+#include "support/files.h"
+
+namespace specula::test_support {
+namespace {
+
+std::string_view variable_name(std::string_view entry) { return entry.substr(0, entry.find('=')); }
+
+// This process's environment with the entries of `overrides` (NAME=value) set.
+std::vector<std::string> child_environment(const std::vector<std::string>& overrides) {
+  std::vector<std::string> out;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string_view entry(*e);
+    const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](const std::string& o) {
+      return variable_name(o) == variable_name(entry);
+    });
+    if (!overridden) out.emplace_back(entry);
+  }
+  out.insert(out.end(), overrides.begin(), overrides.end());
+  return out;
+}
+
+// argv/envp for posix_spawn: pointers into `strings`, null-terminated.
+std::vector<char*> c_strings(std::vector<std::string>& strings) {
+  std::vector<char*> out;
+  for (std::string& s : strings) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+}  // namespace
+
+CliResult run_specula(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
+  std::vector<std::string> argv_strings = {binary};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<std::string> env_strings = child_environment(env);
+  const std::vector<char*> argv = c_strings(argv_strings), envp = c_strings(env_strings);
+
+  // stderr into a file of this child's own (mkostemp names it), stdout through a pipe.
+  const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(directory);
+  std::string err_path = (directory / "specula-stderr-XXXXXX").string();
+  const int err_fd = ::mkostemp(err_path.data(), O_CLOEXEC);
+  if (err_fd < 0)
+    throw std::runtime_error("cannot create a file in " + directory.string() + ": " + std::strerror(errno));
+  int out_pipe[2];
+  if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
+    ::close(err_fd);
+    std::filesystem::remove(err_path);
+    throw std::runtime_error(std::string("pipe2 failed: ") + std::strerror(errno));
+  }
+  posix_spawn_file_actions_t actions;
+  ::posix_spawn_file_actions_init(&actions);
+  ::posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
+  ::posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), envp.data());
+  ::posix_spawn_file_actions_destroy(&actions);
+  ::close(out_pipe[1]);
+  ::close(err_fd);
+  if (spawned != 0) {
+    ::close(out_pipe[0]);
+    std::filesystem::remove(err_path);
+    throw std::runtime_error("cannot run " + binary + ": " + std::strerror(spawned));
+  }
+
+  CliResult result;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(out_pipe[0], buffer, sizeof buffer);
+    if (n > 0) result.out.append(buffer, size_t(n));
+    else if (n == 0 || errno != EINTR) break;
+  }
+  ::close(out_pipe[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.err = read_text(err_path);
+  std::filesystem::remove(err_path);
+  return result;
+}
+
+}  // namespace specula::test_support
