@@ -1,6 +1,6 @@
 // specula bench-malloc: measures what the in-program malloc tuning (core/malloc_tuning.h) buys.
-// It runs the same steady-state frame loop (a scene file, scenes/demo.json by default: its probe
-// and the camera view every frame; resources created once) in
+// It runs the same steady-state frame loop (a scene file, scenes/probe-field.json by default: its
+// probe and the camera view every frame; resources created once) in
 // child processes of this one binary, alternating three configurations in one run:
 //   defaults  SPECULA_MALLOC_TUNING=0                         glibc's defaults
 //   tuned     (nothing set)                                   what every user gets
@@ -28,7 +28,9 @@ extern char** environ;
 
 namespace {
 
-const std::string kDefaultScene = std::string(SPECULA_SCENE_DIR_DEFAULT) + "/demo.json";
+// The heaviest bundled scene (71k triangles in view, a probe of 166k triangles per update): the
+// large per-frame blocks lavapipe allocates for it are what the tuning is about.
+const std::string kDefaultScene = std::string(SPECULA_SCENE_DIR_DEFAULT) + "/probe-field.json";
 constexpr const char* kTunables =
     "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824:glibc.malloc.arena_max=1";
 
