@@ -1,7 +1,7 @@
 #pragma once
-// The draw list: every draw of a frame as (sort key, what to draw). The renderer fills it in
-// scene order (queue), sorts it (sort) and walks it (render), applying only the state that
-// changed since the previous draw.
+// The draw list: every draw of a pass as (sort key, what to draw, already resolved). The queue
+// stage fills it in scene order and sorts it; the record stage (draw_recording.h) walks it,
+// applying only the state that changed since the previous draw.
 #include <cstdint>
 #include <string_view>
 #include <vector>

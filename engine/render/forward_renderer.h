@@ -4,10 +4,11 @@
 //   render::ForwardRenderer renderer(device, queue);
 //   render::RenderedFrame image = renderer.render(frame, {.sort = render::SortMode::State});
 //
-// One frame is one readable chain (Bevy's habit): prepare (GPU copies of new assets, materials,
-// the environment, the frame uniforms) -> queue (cull each draw item against the camera frustum,
-// give each survivor a sort key) -> sort -> render (walk the keys, bind only what changed, draw)
-// -> submit and read back. GPU resources persist across frames; each asset is uploaded once.
+// One frame is one readable chain (Bevy's habit), each stage one function called from render():
+// prepare (GPU copies of new assets, materials, pipeline variants, the frame uniforms; each item
+// resolved) -> queue (cull each item once against the camera frustum, sort keys, sort) -> probes
+// (the probes a visible mirror reads) -> record (walk the list, bind only what changed, draw) ->
+// submit and read back. GPU resources persist across frames; each asset is uploaded once.
 // Target: RGBA8UnormSrgb (the shader writes tone-mapped linear colour; the target applies the
 // sRGB curve), Depth32Float. docs/rendering.md has the details.
 #include <cstddef>
