@@ -117,8 +117,9 @@ TEST(RaytraceParity, TexturedGltfScene) {
 // glTF's face culling (frame/face_culling.h) in both renderers: the bundled room's walls are
 // single-sided and face inward, so from outside the near walls are culled and the far walls' insides
 // show through; a mirrored instance (negative determinant) reverses which winding faces front; a
-// double-sided copy of the room shows its walls from behind, lit with the normal reversed. Without
-// culling in the rasterizer, the outside view differs by 17 dB.
+// double-sided copy of the room shows its walls from behind, lit with the normal reversed. A
+// rasterizer that culls nothing shows the outside of the near walls instead and fails the first
+// test far below its bound.
 std::filesystem::path room_scene(const std::filesystem::path& dir, const std::string& name, const std::string& camera,
                                  const std::string& room_scale, bool double_sided) {
   const std::filesystem::path assets = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes/assets";
