@@ -2,7 +2,7 @@
 // lavapipe allocates and frees large blocks every frame (rasterizer bins, JIT scratch). With glibc's
 // defaults each such block is a fresh mmap that the kernel faults in page by page and munmaps again,
 // and its worker threads each get their own arena that is trimmed back to the OS: 2.5-3.7x slower
-// frames (../shared/DESIGN.md §4). The fix is applied inside the program so that users need no
+// frames (docs/lavapipe.md). The fix is applied inside the program so that users need no
 // GLIBC_TUNABLES: see malloc_tuning.cpp for what is set and tools/specula/cmd_bench_malloc.cpp for
 // the benchmark that measures it.
 #include <string>

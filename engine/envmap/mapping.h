@@ -1,5 +1,5 @@
 #pragma once
-// The environment-map parameterizations of DESIGN.md §1.1 and what each one's texture looks like.
+// The environment-map parameterizations of docs/mappings.md and what each one's texture looks like.
 // A mapping turns a unit direction, given in the map's own frame (see EnvMap::world_to_map), into a
 // layer (cube face, paraboloid half) and uv in [0,1]², and a texel back into a direction.
 //

@@ -12,7 +12,7 @@ template <typename T> MapCoordT<T> cylindrical_forward(const Vec3T<T>& d);
 template <typename T> MapCoordT<T> cylindrical_atan_forward(const Vec3T<T>& d);
 template <typename T> Vec3T<T> cylindrical_inverse(const Vec2T<T>& uv);
 
-// Hemispherical and spherical share this disc (DESIGN.md: the same function for unit r).
+// Hemispherical and spherical share this disc (docs/mappings.md: one function for unit r).
 template <typename T> MapCoordT<T> disc_forward(const Vec3T<T>& d);
 template <typename T> Vec3T<T> disc_inverse(const Vec2T<T>& uv);
 

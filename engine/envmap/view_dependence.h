@@ -1,5 +1,5 @@
 #pragma once
-// View dependence (DESIGN.md §1.1): a hemispherical map is indexed by EYE-space reflection vectors
+// View dependence (docs/mappings.md): a hemispherical map is indexed by EYE-space reflection vectors
 // with the viewer at infinity, so it holds for the view it was built for only; a spherical map is
 // indexed by WORLD-space vectors about a fixed axis, so one map serves every view.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Probe update scheduling (DESIGN.md §1.2): which faces of which probe the renderer draws this
+// Probe update scheduling (docs/probes.md): which faces of which probe the renderer draws this
 // frame, from the probe's update policy, whether anything visible reads it, and the ECS change
 // ticks that extract copied into the frame. Pure CPU logic over FrameData; no GPU.
 //

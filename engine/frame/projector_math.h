@@ -1,5 +1,5 @@
 #pragma once
-// Projective texturing (DESIGN.md §1.4, docs/projectors.md): the texture matrix of a projector
+// Projective texturing (docs/projectors.md): the texture matrix of a projector
 // and its evaluation at a world point, written once for the CPU (the ray tracer and the tests call
 // these) and once in shaders/forward/projector.glsl; same formulas, same constants, same order.
 //

@@ -27,7 +27,7 @@ void EncoderState::check_recording(std::string_view command) const {
 
 void EncoderState::barrier(std::vector<VkImageMemoryBarrier2>& image_barriers) {
   // Every copy and pass is preceded by a full memory dependency: simple and always correct;
-  // its cost is negligible next to a pass (DESIGN.md §4 measures binds, not barriers).
+  // its cost is negligible next to a pass (docs/lavapipe.md: binds were measured, barriers not).
   VkMemoryBarrier2 memory{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
                           .srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                           .srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT,

@@ -1,5 +1,5 @@
 #pragma once
-// One row of the speed-against-accuracy table (DESIGN.md §1.2-1.3): a probe method at one map
+// One row of the speed-against-accuracy table (docs/probes.md): a probe method at one map
 // size, evaluated on one frame against the ray-traced reference.
 #include <cstdint>
 #include <string>

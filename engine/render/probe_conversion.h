@@ -1,6 +1,6 @@
 #pragma once
 // Dynamic reflection probes on the GPU: the probe textures of every mapping, and the compute pass
-// that makes any mapping from the probe's rendered cube (DESIGN.md §1.1-1.2).
+// that makes any mapping from the probe's rendered cube (docs/mappings.md, docs/probes.md).
 //
 // A probe is rendered into a cube (RGBA16Float, 6 layers in Vulkan's face order +x,-x,+y,-y,+z,-z,
 // linear radiance, full mip chain). Every other mapping is made from that cube by

@@ -1,7 +1,7 @@
 #pragma once
 // The 64-bit draw sort key (bgfx's SortKey habit). Sorting keys in ascending order groups draws
 // by pass, then pipeline, then material bind group, and orders each group front to back, so the
-// submit loop changes the most expensive state least often (DESIGN.md §1.5).
+// submit loop changes the most expensive state least often (docs/rendering.md).
 //
 //   63    60 59       52 51                      32 31                                   0
 //   +-------+-----------+-------------------------+--------------------------------------+

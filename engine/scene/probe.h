@@ -1,5 +1,5 @@
 #pragma once
-// An environment probe (DESIGN.md §1.2): a reflection map rendered from the entity's position,
+// An environment probe (docs/probes.md): a reflection map rendered from the entity's position,
 // with an update policy and optional parallax and influence boxes. Parsed and validated here;
 // the forward renderer updates them (render/probe_passes.cpp, docs/probes.md).
 #include <glm/vec3.hpp>

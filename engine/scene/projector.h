@@ -1,5 +1,5 @@
 #pragma once
-// A projected texture (DESIGN.md §1.4): a pose, a frustum and what to do behind the projector.
+// A projected texture (docs/projectors.md): a pose, a frustum and what to do behind the projector.
 #include <glm/vec3.hpp>
 
 #include <filesystem>

@@ -23,7 +23,7 @@ vec3 box_exit_point(vec3 p, vec3 d, vec3 box_min, vec3 box_max) {
 }
 
 // Radiance reflected towards the eye at surface point p with unit normal n. r: the reflection of
-// the true view ray. Hemispherical maps assume a viewer at infinity (DESIGN.md §1.1): their
+// the true view ray. Hemispherical maps assume a viewer at infinity (docs/mappings.md): their
 // lookup reflects the camera's forward direction instead of the per-pixel view ray.
 vec3 probe_radiance(vec3 p, vec3 n, vec3 r, bool parallax) {
   if (probe.mode.x == 0) return environment_radiance(r);

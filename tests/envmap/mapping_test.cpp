@@ -1,4 +1,4 @@
-// The mappings against the textbook formulas of DESIGN.md §1.1 (written here literally, in double)
+// The mappings against the textbook formulas of docs/mappings.md (written here literally, in double)
 // and against the Vulkan cube face table.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kUvTolerance = 2e-6f;  // float formulas against double references
 
-// Literal DESIGN.md forms in double, biased to [0,1] with image top = +y where the engine says so.
+// Literal textbook forms (docs/mappings.md) in double, biased to [0,1] with image top = +y where
+// the engine says so.
 glm::dvec2 textbook(Mapping m, const glm::dvec3& r, int& layer) {
   layer = 0;
   switch (m) {

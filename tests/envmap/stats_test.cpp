@@ -1,4 +1,4 @@
-// Sampling statistics against the analytic values of DESIGN.md §1.1.
+// Sampling statistics against the analytic values of docs/mappings.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

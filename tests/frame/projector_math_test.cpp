@@ -1,5 +1,5 @@
 // The projector's texture matrix against hand-computed coordinates, and the anti-projection
-// modes on points in front of, behind and on the plane of the projector (DESIGN.md §1.4).
+// modes on points in front of, behind and on the plane of the projector (docs/projectors.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

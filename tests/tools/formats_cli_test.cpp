@@ -1,6 +1,6 @@
 // `specula formats --json` must describe exactly what the device lets Device::create_texture do:
 // every format it calls sampled can be created as a sampled texture, every format it calls
-// unsupported is refused with UnsupportedFormat. On lavapipe, DESIGN.md §4's measured facts hold:
+// unsupported is refused with UnsupportedFormat. On lavapipe, docs/lavapipe.md's measured facts hold:
 // BC1-BC7 sample, ETC2 and ASTC are absent.
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 // child processes of this one binary, alternating three configurations in one run:
 //   defaults  SPECULA_MALLOC_TUNING=0                         glibc's defaults
 //   tuned     (nothing set)                                   what every user gets
-//   tunables  SPECULA_MALLOC_TUNING=0 + GLIBC_TUNABLES=...    the environment fix of DESIGN.md §4
+//   tunables  SPECULA_MALLOC_TUNING=0 + GLIBC_TUNABLES=...    the environment fix of docs/lavapipe.md
 // and reports the median milliseconds per frame, minor page faults per frame, and the ratios.
 #include <fmt/format.h>
 #include <spawn.h>
