@@ -1,6 +1,7 @@
 // Bind-group, push-constant and end-of-pass logic shared by render and compute passes.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "gpu/error.h"
@@ -9,6 +10,13 @@
 #include "gpu/vulkan_context.h"
 
 namespace specula::gpu::detail {
+
+PassState::PassState(EncoderState* e, std::string l)
+    : encoder(e), label(std::move(l)), recording(acquire_recording(*e->device)) {}
+
+PassState::~PassState() {
+  if (recording) release_recording(*encoder->device, std::move(recording));
+}
 
 void PassState::check_open(const char* pass_type) const {
   if (ended) throw Error(ErrorKind::InvalidState, pass_type, label, "used after end()");
@@ -25,24 +33,25 @@ void PassState::set_bind_group(const char* pass_type, uint32_t index, const Bind
     throw Error(ErrorKind::InvalidDescriptor, pass_type, label,
                 fmt::format("set_bind_group({}): '{}' needs {} dynamic offsets, got {}", index, g->label,
                             g->dynamic_offset_count, dynamic_offsets.size()));
-  std::vector<uint32_t> offsets(dynamic_offsets.begin(), dynamic_offsets.end());
-  if (groups[index] == g && group_offsets[index] == offsets) {
+  if (dynamic_offsets.size() > kMaxDynamicOffsets)
+    throw Error(ErrorKind::OutOfBounds, pass_type, label,
+                fmt::format("set_bind_group({}): '{}' takes {} dynamic offsets, at most {} are supported", index,
+                            g->label, dynamic_offsets.size(), kMaxDynamicOffsets));
+  auto& offsets = group_offsets[index];
+  if (groups[index] == g && std::equal(dynamic_offsets.begin(), dynamic_offsets.end(), offsets.begin())) {
     ++counters.redundant_bind_group_binds;
     return;
   }
   groups[index] = g;
-  group_offsets[index] = std::move(offsets);
+  std::copy(dynamic_offsets.begin(), dynamic_offsets.end(), offsets.begin());
+  group_offset_counts[index] = uint32_t(dynamic_offsets.size());
   dirty[index] = true;
   ++counters.bind_group_binds;
-  for (const auto& v : g->sampled_views) {
-    if (textures_seen.insert(v->texture.get()).second) ++counters.textures_bound;
-    sampled_views.push_back(v);
-  }
-  for (const auto& v : g->storage_views) {
-    if (textures_seen.insert(v->texture.get()).second) ++counters.textures_bound;
-    storage_views.push_back(v);
-  }
-  encoder->retained.push_back(g);
+  if (!first_sight(recording->groups_seen, g.get())) return;
+  recording->groups.push_back(g);
+  for (const auto* views : {&g->sampled_views, &g->storage_views})
+    for (const auto& v : *views)
+      if (first_sight(recording->textures_seen, v->texture.get())) ++counters.textures_bound;
 }
 
 void PassState::on_pipeline_layout(const std::shared_ptr<PipelineLayout::State>& new_layout) {
@@ -66,12 +75,12 @@ void PassState::flush_bind_groups(const char* pass_type, const char* command, Vk
   for (uint32_t i = 0; i < needed.size(); ++i) {
     if (!dirty[i]) continue;
     dirty[i] = false;
-    const VkPipelineLayout pl = layout->layout;
-    const VkDescriptorSet set = groups[i]->set;
-    const std::vector<uint32_t> offsets = group_offsets[i];
-    commands.push_back([=](VkCommandBuffer cb, uint32_t) {
-      vkCmdBindDescriptorSets(cb, bind_point, pl, i, 1, &set, uint32_t(offsets.size()), offsets.data());
-    });
+    std::vector<uint32_t>& offsets = recording->dynamic_offsets;
+    const uint32_t first = uint32_t(offsets.size());
+    offsets.insert(offsets.end(), group_offsets[i].begin(), group_offsets[i].begin() + group_offset_counts[i]);
+    recording->commands.emplace_back(cmd::BindDescriptorSet{.bind_point = bind_point, .layout = layout->layout, .index = i,
+                                                            .set = groups[i]->set, .first_offset = first,
+                                                            .offset_count = group_offset_counts[i]});
   }
 }
 
@@ -91,22 +100,26 @@ void PassState::set_push_constants(const char* pass_type, ShaderStage stages, ui
                 fmt::format("set_push_constants: bytes [{}, {}) for these stages are not in a push constant range of layout '{}'",
                             offset, end, layout->desc.label));
   ++counters.push_constant_updates;
-  const VkPipelineLayout pl = layout->layout;
-  const VkShaderStageFlags vk_stages = to_vk(stages);
-  std::vector<std::byte> bytes(data.begin(), data.end());
-  commands.push_back([pl, vk_stages, offset, bytes = std::move(bytes)](VkCommandBuffer cb, uint32_t) {
-    vkCmdPushConstants(cb, pl, vk_stages, offset, uint32_t(bytes.size()), bytes.data());
-  });
+  std::vector<std::byte>& bytes = recording->push_bytes;
+  const uint32_t first = uint32_t(bytes.size());
+  bytes.insert(bytes.end(), data.begin(), data.end());
+  recording->commands.emplace_back(cmd::PushConstants{.layout = layout->layout, .stages = to_vk(stages), .offset = offset,
+                                                      .size = uint32_t(data.size()), .first_byte = first});
 }
 
-void PassState::record(std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> attachments,
+void PassState::record(std::vector<std::pair<const TextureView::State*, VkImageLayout>> attachments,
                        const std::function<void(VkCommandBuffer, uint32_t)>& begin,
                        const std::function<void(VkCommandBuffer)>& end_fn, bool compute) {
+  PassRecording& r = *recording;
+  remove_repeats(r.pipelines);
+  remove_repeats(r.buffers);
   // Every subresource the pass touches, with the one layout it needs for the whole pass.
+  std::vector<std::pair<const TextureView::State*, VkImageLayout>> uses = std::move(attachments);
+  for (const auto& g : r.groups) {
+    for (const auto& v : g->sampled_views) uses.emplace_back(v.get(), VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
+    for (const auto& v : g->storage_views) uses.emplace_back(v.get(), VK_IMAGE_LAYOUT_GENERAL);
+  }
   std::map<std::pair<const Texture::State*, uint32_t>, VkImageLayout> needed;  // (texture, subresource index)
-  std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> uses = std::move(attachments);
-  for (const auto& v : sampled_views) uses.emplace_back(v, VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
-  for (const auto& v : storage_views) uses.emplace_back(v, VK_IMAGE_LAYOUT_GENERAL);
   for (const auto& [view, layout_needed] : uses) {
     const Texture::State& t = *view->texture;
     for (uint32_t l = view->base_layer; l < view->base_layer + view->layer_count; ++l)
@@ -131,13 +144,16 @@ void PassState::record(std::vector<std::pair<std::shared_ptr<TextureView::State>
   for (uint32_t view = 0; view < 32; ++view) {
     if (!(views & (1u << view))) continue;
     begin(cb, view);
-    for (auto& c : commands) c(cb, view);
+    r.replay(cb, view);
     end_fn(cb);
   }
   if (queries) vkCmdWriteTimestamp2(cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, encoder->timestamp_pool, queries->second);
   encoder->reports.push_back({.label = label, .compute = compute, .counters = counters});
   encoder->report_queries.push_back(queries ? *queries : std::pair<uint32_t, uint32_t>{0, 0});
-  commands.clear();
+  encoder->retained.insert(encoder->retained.end(), r.pipelines.begin(), r.pipelines.end());
+  encoder->retained.insert(encoder->retained.end(), r.groups.begin(), r.groups.end());
+  encoder->buffers_used.insert(encoder->buffers_used.end(), r.buffers.begin(), r.buffers.end());
+  release_recording(*encoder->device, std::move(recording));
 }
 
 }  // namespace specula::gpu::detail

@@ -16,9 +16,8 @@ constexpr const char* kType = "RenderPass";
 
 }  // namespace
 
-RenderPass::RenderPass(detail::EncoderState* encoder, const RenderPassDescriptor& desc) : desc_(desc) {
-  pass_.encoder = encoder;
-  pass_.label = desc.label;
+RenderPass::RenderPass(detail::EncoderState* encoder, const RenderPassDescriptor& desc)
+    : pass_(encoder, desc.label), desc_(desc) {
   auto fail = [&](ErrorKind k, const std::string& rule) { throw Error(k, kType, desc.label, rule); };
   if (desc.color_attachments.empty() && !desc.depth_stencil_attachment)
     fail(ErrorKind::InvalidDescriptor, "needs at least one attachment");
@@ -104,12 +103,10 @@ void RenderPass::set_pipeline(const RenderPipeline& pipeline) {
   pipeline_emulates_multiview_ = !p->view_pipelines.empty();
   pass_.on_pipeline_layout(p->layout);
   ++pass_.counters.pipeline_binds;
-  pass_.encoder->retained.push_back(p);
-  const VkPipeline vk = p->pipeline;
-  const std::vector<VkPipeline> per_view = p->view_pipelines;
-  pass_.commands.push_back([vk, per_view](VkCommandBuffer cb, uint32_t view) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, per_view.empty() ? vk : per_view[view]);
-  });
+  pass_.recording->pipelines.push_back(p);
+  pass_.recording->commands.emplace_back(detail::cmd::BindPipeline{
+      .bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS, .pipeline = p->pipeline,
+      .per_view = p->view_pipelines.empty() ? nullptr : &p->view_pipelines});
 }
 
 void RenderPass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
@@ -132,10 +129,9 @@ void RenderPass::set_vertex_buffer(uint32_t slot, const Buffer& buffer, uint64_t
   }
   vertex_[slot] = {buffer.state(), offset};
   ++pass_.counters.vertex_buffer_binds;
-  pass_.encoder->buffers_used.push_back(buffer.state());
-  const VkBuffer vk = buffer.state()->buffer;
-  const VkDeviceSize off = offset;
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdBindVertexBuffers(cb, slot, 1, &vk, &off); });
+  pass_.recording->buffers.push_back(buffer.state());
+  pass_.recording->commands.emplace_back(
+      detail::cmd::BindVertexBuffer{.slot = slot, .buffer = buffer.state()->buffer, .offset = offset});
 }
 
 void RenderPass::set_index_buffer(const Buffer& buffer, IndexFormat format, uint64_t offset) {
@@ -155,10 +151,10 @@ void RenderPass::set_index_buffer(const Buffer& buffer, IndexFormat format, uint
   index_format_ = format;
   index_offset_ = offset;
   ++pass_.counters.index_buffer_binds;
-  pass_.encoder->buffers_used.push_back(buffer.state());
-  const VkBuffer vk = buffer.state()->buffer;
-  const VkIndexType type = format == IndexFormat::Uint16 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32;
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdBindIndexBuffer(cb, vk, offset, type); });
+  pass_.recording->buffers.push_back(buffer.state());
+  pass_.recording->commands.emplace_back(
+      detail::cmd::BindIndexBuffer{.buffer = buffer.state()->buffer, .offset = offset,
+                                   .type = format == IndexFormat::Uint16 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32});
 }
 
 void RenderPass::set_push_constants(ShaderStage stages, uint32_t offset, std::span<const std::byte> data) {
@@ -172,8 +168,7 @@ void RenderPass::set_viewport(float x, float y, float width, float height, float
     throw Error(ErrorKind::OutOfBounds, kType, pass_.label,
                 fmt::format("set_viewport({}, {}, {}, {}) is outside the {}x{} attachments or has a bad depth range", x, y,
                             width, height, width_, height_));
-  VkViewport vp{x, y, width, height, min_depth, max_depth};
-  pass_.commands.push_back([vp](VkCommandBuffer cb, uint32_t) { vkCmdSetViewport(cb, 0, 1, &vp); });
+  pass_.recording->commands.emplace_back(detail::cmd::SetViewport{{x, y, width, height, min_depth, max_depth}});
 }
 
 void RenderPass::set_scissor(uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
@@ -181,8 +176,7 @@ void RenderPass::set_scissor(uint32_t x, uint32_t y, uint32_t width, uint32_t he
   if (x + width > width_ || y + height > height_)
     throw Error(ErrorKind::OutOfBounds, kType, pass_.label,
                 fmt::format("set_scissor({}, {}, {}, {}) is outside the {}x{} attachments", x, y, width, height, width_, height_));
-  VkRect2D r{{int32_t(x), int32_t(y)}, {width, height}};
-  pass_.commands.push_back([r](VkCommandBuffer cb, uint32_t) { vkCmdSetScissor(cb, 0, 1, &r); });
+  pass_.recording->commands.emplace_back(detail::cmd::SetScissor{{{int32_t(x), int32_t(y)}, {width, height}}});
 }
 
 void RenderPass::check_draw(const char* command, bool indexed, uint32_t vertex_or_index_end, uint32_t instance_end) {
@@ -230,16 +224,15 @@ void RenderPass::count_triangles(uint32_t count, uint32_t instances) {
 void RenderPass::draw(uint32_t vertex_count, uint32_t instance_count, uint32_t first_vertex, uint32_t first_instance) {
   check_draw("draw", false, first_vertex + vertex_count, first_instance + instance_count);
   count_triangles(vertex_count, instance_count);
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDraw(cb, vertex_count, instance_count, first_vertex, first_instance); });
+  pass_.recording->commands.emplace_back(detail::cmd::Draw{vertex_count, instance_count, first_vertex, first_instance});
 }
 
 void RenderPass::draw_indexed(uint32_t index_count, uint32_t instance_count, uint32_t first_index, int32_t base_vertex,
                               uint32_t first_instance) {
   check_draw("draw_indexed", true, first_index + index_count, first_instance + instance_count);
   count_triangles(index_count, instance_count);
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) {
-    vkCmdDrawIndexed(cb, index_count, instance_count, first_index, base_vertex, first_instance);
-  });
+  pass_.recording->commands.emplace_back(
+      detail::cmd::DrawIndexed{index_count, instance_count, first_index, base_vertex, first_instance});
 }
 
 void RenderPass::draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t offset) {
@@ -251,9 +244,9 @@ void RenderPass::draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t o
                 fmt::format("draw_indexed_indirect: 20 bytes at offset {} do not fit '{}'", offset, indirect_buffer.label()));
   check_draw("draw_indexed_indirect", true, 0, 0);
   ++pass_.counters.draw_calls;
-  pass_.encoder->buffers_used.push_back(indirect_buffer.state());
-  const VkBuffer vk = indirect_buffer.state()->buffer;
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDrawIndexedIndirect(cb, vk, offset, 1, kCommandSize); });
+  pass_.recording->buffers.push_back(indirect_buffer.state());
+  pass_.recording->commands.emplace_back(
+      detail::cmd::DrawIndexedIndirect{.buffer = indirect_buffer.state()->buffer, .offset = offset});
 }
 
 void RenderPass::end() {
@@ -261,7 +254,7 @@ void RenderPass::end() {
   pass_.ended = true;
   pass_.encoder->pass_open = false;
   std::vector<VkRenderingAttachmentInfo> colors;
-  std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> attachments;
+  std::vector<std::pair<const TextureView::State*, VkImageLayout>> attachments;
   for (const auto& a : desc_.color_attachments) {
     VkClearValue clear{};
     clear.color = {{float(a.clear_value.r), float(a.clear_value.g), float(a.clear_value.b), float(a.clear_value.a)}};
@@ -271,7 +264,7 @@ void RenderPass::end() {
                       .loadOp = a.load_op == LoadOp::Clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
                       .storeOp = a.store_op == StoreOp::Store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE,
                       .clearValue = clear});
-    attachments.emplace_back(a.view.state(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
+    attachments.emplace_back(a.view.state().get(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
     pass_.encoder->retained.push_back(a.view.state());
   }
   VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -284,7 +277,7 @@ void RenderPass::end() {
     depth.storeOp = d.depth_store_op == StoreOp::Store ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     depth.clearValue.depthStencil = {d.depth_clear_value, 0};
     has_stencil = format_info(d.view.format()).stencil;
-    attachments.emplace_back(d.view.state(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
+    attachments.emplace_back(d.view.state().get(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
     pass_.encoder->retained.push_back(d.view.state());
   }
   const uint32_t w = width_, h = height_;
@@ -324,9 +317,7 @@ void RenderPass::end() {
 
 // --- ComputePass ---
 
-ComputePass::ComputePass(detail::EncoderState* encoder, const ComputePassDescriptor& desc) {
-  pass_.encoder = encoder;
-  pass_.label = desc.label;
+ComputePass::ComputePass(detail::EncoderState* encoder, const ComputePassDescriptor& desc) : pass_(encoder, desc.label) {
   encoder->pass_open = true;
 }
 
@@ -353,9 +344,9 @@ void ComputePass::set_pipeline(const ComputePipeline& pipeline) {
   pipeline_ = pipeline.state();
   pass_.on_pipeline_layout(pipeline_->layout);
   ++pass_.counters.pipeline_binds;
-  pass_.encoder->retained.push_back(pipeline_);
-  const VkPipeline vk = pipeline_->pipeline;
-  pass_.commands.push_back([vk](VkCommandBuffer cb, uint32_t) { vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, vk); });
+  pass_.recording->pipelines.push_back(pipeline_);
+  pass_.recording->commands.emplace_back(detail::cmd::BindPipeline{
+      .bind_point = VK_PIPELINE_BIND_POINT_COMPUTE, .pipeline = pipeline_->pipeline, .per_view = nullptr});
 }
 
 void ComputePass::set_bind_group(uint32_t index, const BindGroup& group, std::span<const uint32_t> dynamic_offsets) {
@@ -371,7 +362,7 @@ void ComputePass::dispatch(uint32_t x, uint32_t y, uint32_t z) {
   if (!pipeline_) throw Error(ErrorKind::MissingPipeline, "ComputePass", pass_.label, "dispatch before set_pipeline");
   pass_.flush_bind_groups("ComputePass", "dispatch", VK_PIPELINE_BIND_POINT_COMPUTE);
   ++pass_.counters.draw_calls;
-  pass_.commands.push_back([=](VkCommandBuffer cb, uint32_t) { vkCmdDispatch(cb, x, y, z); });
+  pass_.recording->commands.emplace_back(detail::cmd::Dispatch{x, y, z});
 }
 
 void ComputePass::end() {

@@ -1,16 +1,17 @@
 #pragma once
-// A render pass records state (set_*) and work (draw_*). Commands are validated when called and
-// replayed into Vulkan when the pass ends, after the layout transitions that its attachments and
-// bound textures need. Redundant binds are skipped and counted (pass_counters.h).
+// A render pass records state (set_*) and work (draw_*). Commands are validated when called,
+// kept as plain values (pass_recording.h) and replayed into Vulkan when the pass ends, after the
+// layout transitions that its attachments and bound textures need. Redundant binds are skipped
+// and counted (pass_counters.h).
 #include <array>
 #include <functional>
 #include <memory>
 #include <span>
-#include <unordered_set>
 #include <vector>
 
 #include "gpu/bind_group.h"
 #include "gpu/command_encoder.h"
+#include "gpu/pass_recording.h"
 #include "gpu/pipeline.h"
 
 namespace specula::gpu {
@@ -21,24 +22,27 @@ inline constexpr uint32_t kMaxBindGroups = 4;
 inline constexpr uint32_t kMaxVertexBuffers = 8;
 
 namespace detail {
-// A command recorded in a pass, replayed at end(); `view` is the view being replayed when
-// multiview is emulated (multiview_emulation.h), else 0.
-using RecordedCommand = std::function<void(VkCommandBuffer, uint32_t view)>;
+// Dynamic offsets one bind group may take (Vulkan guarantees 8 dynamic uniform and 4 dynamic
+// storage buffers per pipeline layout).
+inline constexpr uint32_t kMaxDynamicOffsets = 12;
 
-// State shared by render and compute passes: bound groups, counters, deferred commands.
+// State shared by render and compute passes: bound groups, counters, the recorded commands.
 struct PassState {
   EncoderState* encoder = nullptr;
   std::string label;
-  std::vector<RecordedCommand> commands;
-  uint32_t emulated_view_mask = 0;  // non-zero: replay once per view bit
+  std::unique_ptr<PassRecording> recording;  // from the device's pool until end()
+  uint32_t emulated_view_mask = 0;           // non-zero: replay once per view bit
   std::array<std::shared_ptr<BindGroup::State>, kMaxBindGroups> groups{};
-  std::array<std::vector<uint32_t>, kMaxBindGroups> group_offsets{};
+  std::array<std::array<uint32_t, kMaxDynamicOffsets>, kMaxBindGroups> group_offsets{};
+  std::array<uint32_t, kMaxBindGroups> group_offset_counts{};
   std::array<bool, kMaxBindGroups> dirty{};        // set but not yet bound in Vulkan
   std::shared_ptr<PipelineLayout::State> layout;  // of the current pipeline
   PassCounters counters;
-  std::unordered_set<const Texture::State*> textures_seen;
-  std::vector<std::shared_ptr<TextureView::State>> sampled_views, storage_views;
   bool ended = false;
+
+  PassState(EncoderState* encoder, std::string label);
+  PassState(PassState&&) noexcept = default;
+  ~PassState();
 
   void set_bind_group(const char* pass_type, uint32_t index, const BindGroup& group,
                       std::span<const uint32_t> dynamic_offsets);
@@ -49,8 +53,10 @@ struct PassState {
   // groups are bound in Vulkan with the current pipeline's layout.
   void flush_bind_groups(const char* pass_type, const char* command, VkPipelineBindPoint bind_point);
   void check_open(const char* pass_type) const;
-  // Layout transitions for the attachments and every texture bound in the pass, then replay.
-  void record(std::vector<std::pair<std::shared_ptr<TextureView::State>, VkImageLayout>> attachments,
+  // Layout transitions for the attachments and every texture bound in the pass, then the replay
+  // between `begin` and `end_fn` (once per view when multiview is emulated); the encoder keeps
+  // what the commands used, and the recording goes back to the device's pool.
+  void record(std::vector<std::pair<const TextureView::State*, VkImageLayout>> attachments,
               const std::function<void(VkCommandBuffer, uint32_t view)>& begin,
               const std::function<void(VkCommandBuffer)>& end_fn, bool compute);
 };

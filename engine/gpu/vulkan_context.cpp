@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "gpu/error.h"
+#include "gpu/pass_recording.h"
 
 namespace specula::gpu::detail {
 
@@ -58,6 +59,8 @@ uint32_t DeviceShared::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlag
   }
   throw Error(ErrorKind::Vulkan, "Device", label, "no memory type with the required properties");
 }
+
+DeviceShared::DeviceShared() = default;
 
 DeviceShared::~DeviceShared() {
   if (!device) return;

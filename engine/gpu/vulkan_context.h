@@ -26,6 +26,8 @@ struct InstanceShared {
   ~InstanceShared();
 };
 
+struct PassRecording;  // pass_recording.h
+
 struct DeviceShared {
   std::shared_ptr<InstanceShared> instance;
   VkPhysicalDevice physical = VK_NULL_HANDLE;
@@ -54,6 +56,10 @@ struct DeviceShared {
   };
   std::deque<InFlight> in_flight;
 
+  // Finished passes' recordings, kept for their capacity (pass_recording.h).
+  std::mutex recordings_mutex;
+  std::vector<std::unique_ptr<PassRecording>> free_recordings;
+
   uint64_t completed_value() const;
   void wait_for(uint64_t value) const;
   // Releases what finished submissions retained and runs their callbacks; with wait, waits for all.
@@ -61,6 +67,7 @@ struct DeviceShared {
 
   uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                             VkMemoryPropertyFlags preferred) const;
+  DeviceShared();  // out of line, where PassRecording is complete
   ~DeviceShared();
 };
 
