@@ -168,34 +168,40 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
   out.stats.draw_items = uint32_t(frame.draws.size());
 
   // The stages of a frame, in order (docs/architecture.md); each is timed on the CPU.
-  auto start = Clock::now();
-  r.prepare(frame, options);
-  out.stats.cpu_prepare_ms = ms_since(start);
+  const auto stage = [&](FrameStage which, auto&& work) {
+    if (options.stage_observer) options.stage_observer->begin(which);
+    const auto start = Clock::now();
+    work();
+    const double ms = ms_since(start);
+    if (options.stage_observer) options.stage_observer->end(which);
+    return ms;
+  };
+  out.stats.cpu_prepare_ms = stage(FrameStage::Prepare, [&] { r.prepare(frame, options); });
+  out.stats.cpu_queue_ms = stage(FrameStage::Queue, [&] { r.queue_camera(frame, options, out.stats); });
 
-  start = Clock::now();
-  r.queue_camera(frame, options, out.stats);
-  out.stats.cpu_queue_ms = ms_since(start);
-
-  start = Clock::now();
   CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
-  // Probes first: the main pass reads what they render this frame.
-  out.probes = r.probes.update(encoder, frame, r.prepared, r.probes_used, r.bindings, options, options.label);
-  r.resolve_lookups(frame);
-  out.stats.cpu_probes_ms = ms_since(start);
+  out.stats.cpu_probes_ms = stage(FrameStage::Probes, [&] {
+    // Probes first: the main pass reads what they render this frame.
+    out.probes = r.probes.update(encoder, frame, r.prepared, r.probes_used, r.bindings, options, options.label);
+    r.resolve_lookups(frame);
+  });
 
-  start = Clock::now();
-  {
-    RenderPass pass = encoder.begin_render_pass(
-        {.label = "forward main",
-         .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
-         .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
-    record_draws(pass, frame, r.commands, r.bindings.camera_group(), glm::ivec4(0), out.stats);
-  }
-  CommandBuffer commands = encoder.finish();
-  out.stats.cpu_record_ms = ms_since(start);
+  CommandBuffer commands;
+  out.stats.cpu_record_ms = stage(FrameStage::Record, [&] {
+    {
+      RenderPass pass = encoder.begin_render_pass(
+          {.label = "forward main",
+           .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
+           .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
+      record_draws(pass, frame, r.commands, r.bindings.camera_group(), glm::ivec4(0), out.stats);
+    }
+    commands = encoder.finish();
+  });
 
-  r.queue.submit(commands);
-  if (options.read_back) out.rgba = r.queue.read_texture(r.color);
+  stage(FrameStage::Submit, [&] {
+    r.queue.submit(commands);
+    if (options.read_back) out.rgba = r.queue.read_texture(r.color);
+  });
   out.passes = commands.pass_reports();
   // Each probe's GPU time: the passes recorded while it was updated.
   for (ProbeReport& p : out.probes)

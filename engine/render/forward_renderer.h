@@ -39,6 +39,18 @@ enum class ParaboloidMethod {
   FromCube,  // render the cube, then convert it on the GPU (as every other mapping is)
 };
 
+// The stages of ForwardRenderer::render, in the order it runs them (docs/architecture.md).
+enum class FrameStage { Prepare, Queue, Probes, Record, Submit };
+
+// Told when each stage of a frame begins and ends, on the rendering thread: how a profiler or a
+// test sees inside one frame (tests/render/record_allocation_test.cpp counts heap allocations).
+class FrameStageObserver {
+ public:
+  virtual ~FrameStageObserver() = default;
+  virtual void begin(FrameStage stage) = 0;
+  virtual void end(FrameStage stage) = 0;
+};
+
 struct RenderOptions {
   SortMode sort = SortMode::State;
   bool frustum_culling = true;
@@ -49,6 +61,7 @@ struct RenderOptions {
   bool update_unused_probes = false;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
   std::string label = "frame";  // names the scene in errors
+  FrameStageObserver* stage_observer = nullptr;
 };
 
 struct FrameStats {

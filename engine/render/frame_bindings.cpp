@@ -48,6 +48,7 @@ void FrameBindings::prepare(const frame::FrameData& frame, const std::string& wh
   for (const frame::ProjectorData& p : frame.projectors) projector_keys.push_back(p.projector.texture_path.string());
   if (camera_group_ && env_key == bound_environment_ && projector_keys == bound_projectors_) return;
   camera_group_ = make_group(frame, camera_uniforms_, "forward frame");
+  ++generation_;
   bound_environment_ = env_key;
   bound_projectors_ = std::move(projector_keys);
 }

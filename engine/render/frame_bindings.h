@@ -24,6 +24,8 @@ class FrameBindings {
   // changed. Loads what is new (InputError names `where` for unreadable files).
   void prepare(const frame::FrameData& frame, const std::string& where);
   const gpu::BindGroup& camera_group() const { return camera_group_; }
+  // Counts the camera group's remakes: a group from make_group is current while this is unchanged.
+  uint64_t generation() const { return generation_; }
   // A group over other uniforms (a probe's views) with the frame's environment and projectors.
   gpu::BindGroup make_group(const frame::FrameData& frame, const gpu::Buffer& uniforms, const std::string& label);
 
@@ -36,6 +38,7 @@ class FrameBindings {
   gpu::BindGroupLayout layout_;
   gpu::Buffer camera_uniforms_;
   gpu::BindGroup camera_group_;
+  uint64_t generation_ = 0;
   std::map<std::pair<std::string, int>, EnvironmentTexture> environments_;  // by path and mapping
   EnvironmentTexture no_environment_;
   std::optional<std::pair<std::string, int>> bound_environment_;

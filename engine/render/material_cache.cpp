@@ -1,8 +1,8 @@
 #include "render/material_cache.h"
 
 #include <cstring>
+#include <string>
 
-#include "render/frame_uniforms.h"
 
 namespace specula::render {
 
@@ -16,13 +16,13 @@ const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& as
   const bool textured = m.base_color_texture.present();
   const MaterialUniforms u = pack_material_uniforms(m, item.reflective, textured);
   // The key: the uniform bytes, plus which texture (asset and glTF texture index) when textured.
-  std::string key(sizeof(u), '\0');
+  Key key{};
   std::memcpy(key.data(), &u, sizeof(u));
   if (textured) {
     const void* asset = item.asset.get();
     const int texture = m.base_color_texture.texture;
-    key.append(reinterpret_cast<const char*>(&asset), sizeof(asset));
-    key.append(reinterpret_cast<const char*>(&texture), sizeof(texture));
+    std::memcpy(key.data() + sizeof(u), &asset, sizeof(asset));
+    std::memcpy(key.data() + sizeof(u) + sizeof(asset), &texture, sizeof(texture));
   }
   if (auto it = materials_.find(key); it != materials_.end()) return it->second;
 

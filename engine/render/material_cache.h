@@ -2,14 +2,13 @@
 // One bind group per distinct resolved material (factors after overrides, base-colour texture and
 // sampler): draws that look the same share a bind, so sorting by material id saves binds. Ids
 // are dense, in first-use order, and go into the sort key's material field.
+#include <array>
+#include <cstddef>
 #include <map>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "frame/frame_data.h"
 #include "gpu/device.h"
+#include "render/frame_uniforms.h"
 #include "render/gpu_assets.h"
 
 namespace specula::render {
@@ -30,7 +29,10 @@ class MaterialCache {
   const gpu::Device& device_;
   gpu::Queue& queue_;
   gpu::BindGroupLayout layout_;
-  std::map<std::string, GpuMaterial> materials_;  // by the bytes of what the bind group holds
+  // The bytes of what the bind group holds: the uniforms, then (textured) which asset and glTF
+  // texture; fixed-size, so that looking an item's material up allocates nothing.
+  using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + sizeof(int)>;
+  std::map<Key, GpuMaterial> materials_;
 };
 
 }  // namespace specula::render

@@ -39,7 +39,30 @@ Texture empty_texture(const Device& device, const char* label, uint32_t layers) 
                                 .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
 }
 
+// An item the probe can see at all, with what every face pass needs of it, found once per
+// update: its sort key (the distance is to the probe, whatever the face), its primitive and
+// where its clusters' world boxes start.
+struct InRange {
+  uint32_t item;
+  uint64_t key;
+  frame::FaceCulling culling;
+  const GpuPrimitive* primitive;
+  size_t first_box;  // its clusters' boxes in ProbeItems::cluster_boxes (none with one cluster)
+};
+struct ProbeItems {
+  std::vector<InRange> in_range;
+  std::vector<frame::Aabb> cluster_boxes;
+  uint64_t triangles = 0;
+};
+
 }  // namespace
+
+struct ProbePasses::Scratch {
+  ProbeItems items;
+  std::vector<DrawCommand> face_list;
+};
+
+ProbePasses::~ProbePasses() = default;
 
 ProbePasses::ProbePasses(const Device& device, Queue& queue, ForwardLayouts layouts)
     : device_(device), queue_(queue), layouts_(std::move(layouts)),
@@ -48,7 +71,8 @@ ProbePasses::ProbePasses(const Device& device, Queue& queue, ForwardLayouts layo
       wrap_sampler_(device.create_sampler({.label = "probe sampler (wraps in s)", .address_mode_u = AddressMode::Repeat,
                                            .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
                                            .mipmap_filter = FilterMode::Linear})),
-      empty_cube_(empty_texture(device, "no cube probe", 6)), empty_layers_(empty_texture(device, "no layered probe", 1)) {
+      empty_cube_(empty_texture(device, "no cube probe", 6)), empty_layers_(empty_texture(device, "no layered probe", 1)),
+      scratch_(std::make_unique<Scratch>()) {
   // Surfaces without a probe read the distant environment through the same bind group slot.
   Buffer lookup = device.create_buffer({.label = "environment lookup", .size = sizeof(ProbeLookupUniforms),
                                         .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
@@ -166,26 +190,12 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
 
 namespace {
 
-// An item the probe can see at all, with what every face pass needs of it, found once per
-// update: its sort key (the distance is to the probe, whatever the face), its primitive and
-// where its clusters' world boxes start.
-struct InRange {
-  uint32_t item;
-  uint64_t key;
-  frame::FaceCulling culling;
-  const GpuPrimitive* primitive;
-  size_t first_box;  // its clusters' boxes in ProbeItems::cluster_boxes (none with one cluster)
-};
-struct ProbeItems {
-  std::vector<InRange> in_range;
-  std::vector<frame::Aabb> cluster_boxes;
-  uint64_t triangles = 0;
-};
-
-ProbeItems items_in_range(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared, int p,
-                          uint32_t face_count, bool cull_clusters) {
+void items_in_range(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared, int p, uint32_t face_count,
+                    bool cull_clusters, ProbeItems& out) {
   const frame::ProbeData& probe = frame.probes[size_t(p)];
-  ProbeItems out;
+  out.in_range.clear();
+  out.cluster_boxes.clear();
+  out.triangles = 0;
   for (uint32_t i = 0; i < frame.draws.size(); ++i) {
     const frame::DrawItem& item = frame.draws[i];
     if (!frame::probe_sees(frame, p, face_count, item)) continue;
@@ -200,7 +210,6 @@ ProbeItems items_in_range(const frame::FrameData& frame, const std::vector<Prepa
       for (const MeshCluster& c : prim.clusters) out.cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
     out.triangles += prim.index_count / 3;
   }
-  return out;
 }
 
 // The probe's six cube-face views (the paraboloid passes warp in the vertex shader instead).
@@ -227,12 +236,12 @@ frame::Frustum paraboloid_half(const glm::vec3& centre, int layer) {
 
 // One pass's queue: the items in range culled against `frustum` (none: all of them), each split
 // into its runs of visible clusters, drawn plain with the pass's pipelines (one bounce; the
-// probe's own readers are already left out), then sorted.
-std::vector<DrawCommand> queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
-                                    const ProbeItems& items, SurfacePipelines& lit, const RenderPipeline& background,
-                                    const frame::Frustum* frustum, const RenderOptions& options) {
+// probe's own readers are already left out), then sorted, into `list`.
+void queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared, const ProbeItems& items,
+                SurfacePipelines& lit, const RenderPipeline& background, const frame::Frustum* frustum,
+                const RenderOptions& options, std::vector<DrawCommand>& list) {
   const bool cull_clusters = options.probe_culling;
-  std::vector<DrawCommand> list;
+  list.clear();
   for (const InRange& candidate : items.in_range) {
     const uint32_t i = candidate.item;
     if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
@@ -258,10 +267,10 @@ std::vector<DrawCommand> queue_face(const frame::FrameData& frame, const std::ve
                                             .pipeline = pipeline_key(ForwardPipeline::Background)}),
                     .item = DrawCommand::kBackgroundItem, .pipeline = &background});
   sort_draw_list(list, options.sort);
-  return list;
 }
 
 }  // namespace
+
 
 void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
                                FrameBindings& bindings, int p, ProbeResources& res, uint32_t faces,
@@ -269,25 +278,30 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
   const frame::ProbeData& probe = frame.probes[size_t(p)];
   const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
   // Only when it renders: an unchanged probe costs no walk over the scene.
-  const ProbeItems items = items_in_range(frame, prepared, p, face_count, options.probe_culling);
+  const ProbeItems& items = scratch_->items;
+  items_in_range(frame, prepared, p, face_count, options.probe_culling, scratch_->items);
   report.triangles_in_range += items.triangles;
   const FrameUniforms u = probe_views(frame, probe, where);
   queue_.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));
   const std::string label = probe_label(probe.name);
-  const BindGroup group = bindings.make_group(frame, res.frame_buffer, label + " frame");
+  if (res.frame_group_generation != bindings.generation()) {
+    res.frame_group = bindings.make_group(frame, res.frame_buffer, label + " frame");
+    res.frame_group_generation = bindings.generation();
+  }
 
   // One pass into `layer` of `target` (-1 with a view mask: every layer).
   auto record_pass = [&](const std::string& pass_label, PassKind kind, const Texture& target, int layer,
                          uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
     Pipelines::Pair& pipes = pipeline(kind);
-    const std::vector<DrawCommand> list = queue_face(frame, prepared, items, pipes.lit, pipes.background, frustum, options);
+    std::vector<DrawCommand>& list = scratch_->face_list;
+    queue_face(frame, prepared, items, pipes.lit, pipes.background, frustum, options, list);
     FrameStats stats;
     RenderPass pass = encoder.begin_render_pass(
         {.label = pass_label,
          .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
          .view_mask = view_mask});
-    record_draws(pass, frame, list, group, view, stats);
+    record_draws(pass, frame, list, res.frame_group, view, stats);
     report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
     ++report.passes;
   };

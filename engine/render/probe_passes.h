@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ struct ProbeResources {
   gpu::Texture map;         // what surfaces read: the cube itself, or the converted/direct map
   gpu::Texture depth;       // one layer per face (or paraboloid half)
   gpu::Buffer frame_buffer; // the probe passes' views
+  gpu::BindGroup frame_group;         // set 0 of its passes, over frame_buffer
+  uint64_t frame_group_generation = 0;  // FrameBindings::generation() it was made at
   gpu::Buffer lookup_buffer;
   gpu::BindGroup lookup_group;
   frame::ProbeUpdateState schedule;
@@ -45,6 +48,7 @@ struct ProbeResources {
 class ProbePasses {
  public:
   ProbePasses(const gpu::Device& device, gpu::Queue& queue, ForwardLayouts layouts);
+  ~ProbePasses();
   // Its pipelines' make functions point back at it.
   ProbePasses(const ProbePasses&) = delete;
   ProbePasses& operator=(const ProbePasses&) = delete;
@@ -96,6 +100,9 @@ class ProbePasses {
   gpu::BindGroup environment_lookup_;
   std::optional<Pipelines> pipelines_;
   std::map<std::string, ProbeResources> probes_;  // by probe name
+  // Lists reused by every update, so that a steady frame allocates nothing that grows with the scene.
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
 };
 
 }  // namespace specula::render
