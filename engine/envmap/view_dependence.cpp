@@ -15,34 +15,32 @@ glm::mat3 turned_view(float degrees) {
   return glm::transpose(camera_to_world);
 }
 
-double view_turn_error(Mapping mapping, const Radiance& environment, int size, float turn_degrees, size_t directions) {
+ViewTurnError view_turn_error(Mapping mapping, const Radiance& environment, int size, float turn_degrees,
+                              size_t directions) {
   const glm::mat3 before = turned_view(0.0f), after = turned_view(turn_degrees);
   const bool eye_space = mapping == Mapping::Hemispherical;
   ResampleOptions built;
-  built.world_to_map = eye_space ? before : frame_from_axis(glm::vec3(0, 0, 1));
-  ResampleOptions rebuilt = built;
-  if (eye_space) rebuilt.world_to_map = after;
+  built.world_to_map = eye_space ? before : mapping == Mapping::Spherical ? frame_from_axis(glm::vec3(0, 0, 1))
+                                                                          : glm::mat3(1.0f);
   const EnvMap stale = resample(environment, 4, mapping, size, built);
-  const EnvMap fresh = resample(environment, 4, mapping, size, rebuilt);
+  ResampleOptions rebuilt = built;
+  rebuilt.world_to_map = after;
+  const EnvMap fresh = eye_space ? resample(environment, 4, mapping, size, rebuilt) : stale;
 
-  double difference = 0, energy = 0;
+  // The renderer's lookup for world reflection vector r: an eye-space map is read with r in the
+  // eye space of the current view, whatever view it was built for; the others with r itself.
+  const auto lookup = [&](const EnvMap& map, const glm::vec3& r) {
+    return eye_space ? sample(map, glm::transpose(map.world_to_map) * eye_direction(after, r)) : sample(map, r);
+  };
+  double stale_difference = 0, fresh_difference = 0, energy = 0;
   for (const glm::vec3& r : random_directions(directions, 17)) {
-    glm::vec4 old_value, new_value;
-    if (eye_space) {
-      // The renderer looks up the eye-space vector of the NEW view; the stale map reads it as if it
-      // were eye space of the old view.
-      const glm::vec3 r_eye = eye_direction(after, r);
-      old_value = sample(stale, glm::transpose(before) * r_eye);
-      new_value = sample(fresh, glm::transpose(after) * r_eye);
-    } else {
-      old_value = sample(stale, r);  // world-space lookup: the view does not enter
-      new_value = sample(fresh, r);
-    }
-    const glm::vec3 delta(old_value - new_value);
-    difference += glm::dot(delta, delta);
-    energy += glm::dot(glm::vec3(new_value), glm::vec3(new_value));
+    const glm::vec3 truth(environment(r));
+    const glm::vec3 d_stale = glm::vec3(lookup(stale, r)) - truth, d_fresh = glm::vec3(lookup(fresh, r)) - truth;
+    stale_difference += glm::dot(d_stale, d_stale);
+    fresh_difference += glm::dot(d_fresh, d_fresh);
+    energy += glm::dot(truth, truth);
   }
-  return std::sqrt(difference / energy);
+  return {std::sqrt(stale_difference / energy), std::sqrt(fresh_difference / energy)};
 }
 
 }  // namespace specula::envmap
