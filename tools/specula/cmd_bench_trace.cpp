@@ -150,12 +150,10 @@ int run_bench_trace(const BenchTraceArgs& a) {
   out["raw_scaling_1_to_2t"] = raw2 / raw1;
   out["bake_scaling_1_to_2t"] = bake2 / bake1;
   out["bake_oneshot_scaling_1_to_2t"] = once2 / once1;
-  // Rays per CPU-second do not depend on what else the machine runs: the bake's own cost against
-  // raw, and 2 x (rate per CPU-second at 2 threads / at 1) is the scaling an idle machine would show
-  // (less any memory-bandwidth limit, which only an idle machine measures).
+  // Rays per CPU-second depend less on what else the machine runs: the bake's own cost against
+  // raw. (CPU time says nothing about scaling: serial code would show the same rate per
+  // CPU-second on any thread count; only the clock ratios above measure it.)
   out["bake_over_raw_cpu_1t"] = bake[0].mrays_per_cpu_second / raw[0].mrays_per_cpu_second;
-  out["bake_cpu_scaling_1_to_2t"] = 2.0 * bake[1].mrays_per_cpu_second / bake[0].mrays_per_cpu_second;
-  out["raw_cpu_scaling_1_to_2t"] = 2.0 * raw[1].mrays_per_cpu_second / raw[0].mrays_per_cpu_second;
   out["goal_bake_ge_80pct_raw"] = bake1 / raw1 >= 0.8 && bake2 / raw2 >= 0.8;
   out["goal_scaling_ge_1_7"] = bake2 / bake1 >= 1.7;
   double load[3] = {0, 0, 0};
