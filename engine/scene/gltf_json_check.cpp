@@ -40,6 +40,7 @@ class DocumentCheck {
     for_each("bufferViews", [&](const json& view, const std::string& p) { check_buffer_view(view, p); });
     for_each("accessors", [&](const json& accessor, const std::string& p) { check_accessor(accessor, p); });
     for_each("materials", [&](const json& material, const std::string& p) { check_material(material, p); });
+    for_each("meshes", [&](const json& mesh, const std::string& p) { check_texture_coordinate_sets(mesh, p); });
     for_each("textures", [&](const json& texture, const std::string& p) { check_texture(texture, p); });
     for_each("images", [&](const json& image, const std::string& p) { check_image(image, p); });
     for_each("samplers", [&](const json& sampler, const std::string& p) { check_sampler(sampler, p); });
@@ -143,6 +144,7 @@ class DocumentCheck {
       const auto* attributes = f_.object_member(primitive, "attributes", child(q, "attributes"));
       if (!attributes) f_.fail(child(q, "attributes"), "required property is missing");
       for (const auto& [name, accessor] : attributes->items()) f_.index_value(accessor, child(child(q, "attributes"), name), "accessors");
+      check_indexed_semantics(*attributes, child(q, "attributes"));
       f_.index_member(primitive, "indices", child(q, "indices"), "accessors");
       f_.index_member(primitive, "material", child(q, "material"), "materials");
       const auto mode = f_.uint_member(primitive, "mode", child(q, "mode"));
@@ -151,6 +153,58 @@ class DocumentCheck {
         for (std::size_t t = 0; t < targets->size(); ++t)
           for (const auto& [name, accessor] : (*targets)[t].items()) f_.index_value(accessor, child(child(child(q, "targets"), t), name), "accessors");
       f_.object_member(primitive, "extensions", child(q, "extensions"));
+    }
+  }
+
+  // TEXCOORD_n, COLOR_n, JOINTS_n and WEIGHTS_n sets start at 0 and have no gaps (the validator's
+  // MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY): a TEXCOORD_1 alone is not a second UV set.
+  void check_indexed_semantics(const json& attributes, const std::string& p) {
+    for (const std::string_view prefix : {"TEXCOORD_", "COLOR_", "JOINTS_", "WEIGHTS_"}) {
+      std::vector<bool> present;
+      for (const auto& item : attributes.items()) {
+        const std::string_view name = item.key();
+        if (name.substr(0, prefix.size()) != prefix) continue;
+        const std::string_view digits = name.substr(prefix.size());
+        if (digits.empty() || digits.size() > 3 || digits.find_first_not_of("0123456789") != std::string_view::npos) continue;
+        const std::size_t set = std::stoul(std::string(digits));
+        if (present.size() <= set) present.resize(set + 1, false);
+        present[set] = true;
+      }
+      for (std::size_t set = 0; set < present.size(); ++set)
+        if (!present[set])
+          f_.fail(p, fmt::format("{}{} is present but {}{} is not: attribute sets must start at 0 and be continuous",
+                                 prefix, present.size() - 1, prefix, set));
+    }
+  }
+
+  // Every texture a primitive's material binds reads a TEXCOORD set the primitive has (the
+  // validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS). Runs after the materials' own checks.
+  void check_texture_coordinate_sets(const json& mesh, const std::string& p) {
+    const auto& primitives = mesh["primitives"];
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
+      const json& primitive = primitives[i];
+      const auto material = JsonFields::find(primitive, "material");
+      if (!material) continue;
+      std::size_t sets = 0;
+      while (primitive["attributes"].contains(fmt::format("TEXCOORD_{}", sets))) ++sets;
+      const json& m = doc_["materials"][material->get<std::size_t>()];
+      const auto check = [&](const json& owner, const char* key, const std::string& where) {
+        const auto* info = JsonFields::find(owner, key);
+        if (!info) return;
+        const auto* coordinate_set = JsonFields::find(*info, "texCoord");
+        if (const auto* extensions = JsonFields::find(*info, "extensions"))  // KHR_texture_transform may override it
+          if (const auto* transform = JsonFields::find(*extensions, "KHR_texture_transform"))
+            if (const auto* override_set = JsonFields::find(*transform, "texCoord")) coordinate_set = override_set;
+        const std::size_t set = coordinate_set ? coordinate_set->get<std::size_t>() : 0;
+        if (set >= sets)
+          f_.fail(child(child(child(p, "primitives"), i), "material"),
+                  fmt::format("{} reads TEXCOORD_{}, which the primitive does not have", where, set));
+      };
+      const std::string mp = child("/materials", material->get<std::size_t>());
+      if (const auto* pbr = JsonFields::find(m, "pbrMetallicRoughness"))
+        for (const char* key : {"baseColorTexture", "metallicRoughnessTexture"})
+          check(*pbr, key, child(child(mp, "pbrMetallicRoughness"), key));
+      for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) check(m, key, child(mp, key));
     }
   }
 

@@ -15,8 +15,12 @@ using test_support::run_specula;
 
 // The validator codes the importer must reject (issue 3); NODE_LOOP is the validator's code for
 // cycles in the node graph and ACCESSOR_INVALID_FLOAT its code for non-finite positions.
+// MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY and MESH_PRIMITIVE_TOO_FEW_TEXCOORDS: a texture
+// bound to a UV set the primitive lacks has no defined texel to read.
 const std::set<std::string> kStructuralCodes = {"ACCESSOR_INDEX_OOB", "BUFFER_VIEW_TOO_LONG", "IO_ERROR", "UNRESOLVED_REFERENCE",
-                                                "INVALID_INDEX", "NODE_LOOP", "TYPE_MISMATCH", "ACCESSOR_INVALID_FLOAT"};
+                                                "INVALID_INDEX", "NODE_LOOP", "TYPE_MISMATCH", "ACCESSOR_INVALID_FLOAT",
+                                                "MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY",
+                                                "MESH_PRIMITIVE_TOO_FEW_TEXCOORDS"};
 constexpr int kMaxExitCode = 127;  // 128 and above mean "killed by a signal" to a shell
 
 void expect_one_line_rejection(const CliResult& run, const std::string& file, const std::string& what) {
@@ -102,6 +106,8 @@ TEST(GltfRejection, GeneratedBrokenFilesAreRejectedAtTheirPointer) {
       {with_triangle(accessors + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":7}}]}])"), "/meshes/0/primitives/0/attributes/POSITION"},
       // required field of the wrong type
       {with_triangle(R"("accessors":[{"bufferView":0,"componentType":"float","count":3,"type":"VEC3"}])"), "/accessors/0/componentType"},
+      // a base-colour texture on UV set 1 of a primitive that has only set 0
+      {with_triangle(accessors + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":0},"material":0}]}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"texCoord":1}}}],"textures":[{}])"), "/meshes/0/primitives/0/material"},
       // not JSON at all
       {"{\"asset\": ", ""},
   };
