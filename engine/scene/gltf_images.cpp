@@ -27,11 +27,8 @@ struct FloatLevel {
   std::vector<float> rgba;  // linear values (colour channels decoded from sRGB when applicable)
 };
 
-std::string one_line(std::string text) {
-  for (char& ch : text)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  return text.empty() ? "unknown error" : text;
-}
+// OIIO's reports may span lines; InputError makes them one.
+std::string decoder_error(std::string text) { return text.empty() ? "unknown error" : text; }
 
 // The file name OpenImageIO needs to pick a reader, from the image's signature bytes.
 const char* format_hint(const std::vector<std::uint8_t>& bytes) {
@@ -48,7 +45,7 @@ FloatLevel decode(const ConvertContext& c, const std::vector<std::uint8_t>& byte
   if (!hint) fail_at(c.file, pointer, "image is neither PNG nor JPEG (the formats glTF 2.0 allows without extensions)");
   OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
   auto in = OIIO::ImageInput::open(hint, nullptr, &reader);
-  if (!in) fail_at(c.file, pointer, "cannot decode image: " + one_line(OIIO::geterror()));
+  if (!in) fail_at(c.file, pointer, "cannot decode image: " + decoder_error(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageSide || spec.height > kMaxImageSide || spec.nchannels <= 0)
     fail_at(c.file, pointer, fmt::format("image of {}x{} with {} channels is out of range", spec.width, spec.height, spec.nchannels));
@@ -57,7 +54,7 @@ FloatLevel decode(const ConvertContext& c, const std::vector<std::uint8_t>& byte
   std::vector<float> pixels(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
   // OIIO 2.4's PNG reader can return true on a truncated file and only record the error.
   const bool read = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
-  if (!read || in->has_error()) fail_at(c.file, pointer, "cannot decode image: " + one_line(in->geterror()));
+  if (!read || in->has_error()) fail_at(c.file, pointer, "cannot decode image: " + decoder_error(in->geterror()));
 
   FloatLevel level{spec.width, spec.height, std::vector<float>(std::size_t(spec.width) * std::size_t(spec.height) * kRgba)};
   for (std::size_t p = 0; p < std::size_t(spec.width) * std::size_t(spec.height); ++p) {

@@ -26,6 +26,11 @@ nlohmann::json parse_json(const detail::GltfSource& source) {
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
     std::string what = e.what();
     if (auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+    // "...; last read: '<the token so far>'": an unterminated data URI is the whole rest of the file.
+    constexpr std::string_view kLastRead = "; last read: '";
+    constexpr std::size_t kQuoted = 40;
+    if (auto at = what.find(kLastRead); at != std::string::npos && what.size() > at + kLastRead.size() + kQuoted + 1)
+      what = what.substr(0, at + kLastRead.size() + kQuoted) + "...'";
     throw InputError(source.file, "invalid JSON: " + what);
   }
 }

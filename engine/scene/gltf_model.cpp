@@ -20,14 +20,6 @@ bool capture_encoded_image(tinygltf::Image* /*image*/, const int image_index, st
   return true;
 }
 
-// tinygltf reports several lines; our messages are one line.
-std::string one_line(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  std::replace(text.begin(), text.end(), '\r', ' ');
-  return text;
-}
-
 // tinygltf 2.7 refuses an indices accessor without a bufferView, which draco-compressed primitives
 // have. The importer skips those primitives, so the copy of the JSON tinygltf reads drops their
 // indices. Returns nullopt when the document needs no change.
@@ -96,7 +88,8 @@ LoadedModel load_gltf_model(const GltfSource& source, const nlohmann::json& docu
     ok = loader.LoadASCIIFromString(&loaded.model, &error, &warning, json_text.data(), unsigned(json_text.size()), base_dir,
                                     tinygltf::REQUIRE_VERSION);
   }
-  if (!ok) throw InputError(source.file, "tinygltf: " + one_line(error.empty() ? warning : error));
+  // tinygltf reports several lines; InputError makes them one.
+  if (!ok) throw InputError(source.file, "tinygltf: " + (error.empty() ? warning : error));
   loaded.encoded_images.resize(loaded.model.images.size());
 
   // Data URIs are decoded by tinygltf; their length is only known now.

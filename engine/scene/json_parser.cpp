@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/printable_line.h"
 
 namespace specula::scene {
 
@@ -22,6 +23,8 @@ constexpr int kMaxNestingDepth = 128;
 // while reading the digits keeps the arithmetic from overflowing.
 constexpr long kExponentClamp = 100000;
 
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+
 bool is_continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0u) == 0x80u; }
 
 class Reader {
@@ -29,6 +32,9 @@ class Reader {
   Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
   JsonValue document() {
+    // RFC 8259 lets a parser ignore a byte-order mark; it is not part of the first line's columns.
+    if (text_.substr(0, kByteOrderMark.size()) == kByteOrderMark) at_ = line_start_ = kByteOrderMark.size();
+    check_utf8();
     skip_whitespace();
     JsonValue root = value(0);
     skip_whitespace();
@@ -45,6 +51,38 @@ class Reader {
   }
 
   [[noreturn]] void fail(const std::string& what) const { fail_at(position_at(at_), what); }
+
+  // JSON text is UTF-8 (RFC 8259 section 8.1): the first byte that is not is reported where it is.
+  void check_utf8() {
+    std::size_t line_start = at_;
+    int line = 1;
+    for (std::size_t i = at_; i < text_.size();) {
+      const std::size_t length = utf8_sequence_length(text_, i);
+      if (length == 0) {
+        int column = 1;
+        for (std::size_t j = line_start; j < i; ++j)
+          if (!is_continuation_byte(text_[j])) ++column;
+        fail_at({line, column}, fmt::format("invalid UTF-8 (byte 0x{:02X}); a scene file must be UTF-8",
+                                            static_cast<unsigned char>(text_[i])));
+      }
+      if (text_[i] == '\n') {
+        ++line;
+        line_start = i + 1;
+      }
+      i += length;
+    }
+  }
+
+  // The character at the reader's position, for messages: itself when it is printable ASCII, else
+  // its code point (the text is valid UTF-8 by now).
+  std::string character_here() const {
+    const unsigned char c = static_cast<unsigned char>(text_[at_]);
+    if (c > 0x20 && c < 0x7F) return fmt::format("'{}'", char(c));
+    const std::size_t length = utf8_sequence_length(text_, at_);
+    std::uint32_t code = length == 1 ? c : c & (0x7Fu >> length);
+    for (std::size_t i = 1; i < length; ++i) code = (code << 6) | (static_cast<unsigned char>(text_[at_ + i]) & 0x3Fu);
+    return fmt::format("U+{:04X}", code);
+  }
 
   [[noreturn]] void fail_at(TextPosition p, const std::string& what) const {
     std::string pointer;
@@ -100,7 +138,7 @@ class Reader {
     } else if (literal("null")) {
       v.kind = JsonValue::Kind::Null;
     } else {
-      fail(fmt::format("unexpected character '{}', expected a value", c));
+      fail(fmt::format("unexpected character {}, expected a value", character_here()));
     }
     return v;
   }

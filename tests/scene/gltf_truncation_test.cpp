@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/printable_line.h"
 #include "scene/gltf_import.h"
 #include "scene/gltf_test_support.h"
 #include "support/files.h"
@@ -39,8 +40,11 @@ void check_truncations(const std::filesystem::path& source, const std::filesyste
       // Only cutting trailing whitespace off a .gltf leaves a valid file.
       EXPECT_TRUE(is_space_only(bytes.substr(length))) << name << " truncated to " << length << " bytes was accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
-      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+      const std::string message = e.what();
+      EXPECT_NE(message.find(file.string()), std::string::npos) << printable_line(message);
+      // One short printable line, whatever the cut leaves unterminated (a data URI, a string).
+      EXPECT_LE(message.size(), kMaxErrorLineBytes) << name << " cut to " << length << ": " << printable_line(message);
+      EXPECT_EQ(printable_line(message, message.size()), message) << "not printable: " << printable_line(message);
     }
   }
 }

@@ -55,6 +55,24 @@ TEST(SceneFileErrors, TruncatedJsonGivesTheEndOfFile) {
             kFile.string() + ":1:15: /entities/0: malformed JSON: unexpected end of file, expected a value");
 }
 
+TEST(SceneFileErrors, InvalidUtf8IsRejectedWhereItIsWithoutPrintingIt) {
+  // An entity named with the bytes FF FE (RFC 8259: JSON text is UTF-8).
+  const std::string line = "{\"name\": \"\xFF\xFE\", \"mesh\": {\"asset\": \"tri\"}}";
+  EXPECT_EQ(load_error(scene_with(line)),
+            on_line_3(line, "\xFF", "/: malformed JSON: invalid UTF-8 (byte 0xFF); a scene file must be UTF-8"));
+}
+
+TEST(SceneFileErrors, ByteOrderMarkIsSkippedAndNotCounted) {
+  const std::string bom = "\xEF\xBB\xBF";
+  EXPECT_EQ(load_error(bom + scene_with(R"({"name": "a", "mesh": {"asset": "tri"}})")), "(loaded without error)");
+  EXPECT_EQ(load_error(bom + "{\"a\": 1,,}"), kFile.string() + ":1:9: /: malformed JSON: expected a string key");
+}
+
+TEST(SceneFileErrors, AnUnexpectedCharacterIsNamedByItsCodePoint) {
+  EXPECT_EQ(load_error("{\"a\": \xC3\xA9}"),
+            kFile.string() + ":1:7: /a: malformed JSON: unexpected character U+00E9, expected a value");
+}
+
 TEST(SceneFileErrors, ColumnsCountCharactersNotBytes) {
   // "é" is two bytes of UTF-8 but one column.
   EXPECT_EQ(load_error("{\"é\": 1,,}"), kFile.string() + ":1:9: /: malformed JSON: expected a string key");

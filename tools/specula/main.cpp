@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/malloc_tuning.h"
+#include "core/printable_line.h"
 #include "gpu/instance.h"
 
 namespace {
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    std::fprintf(stderr, "error: %s\n", specula::printable_line(e.what()).c_str());
     return 1;
   }
   if (const std::size_t n = specula::gpu::process_validation_message_count(); n > 0) {
