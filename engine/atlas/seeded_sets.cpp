@@ -1,7 +1,5 @@
 #include "atlas/seeded_sets.h"
 
-#include <algorithm>
-
 namespace specula::atlas {
 
 namespace {
