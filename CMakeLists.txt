@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPECULA_WERROR "Treat warnings in Specula's own code as errors" ON)
+option(SPECULA_FUZZ "Build the libFuzzer targets of tests/fuzz (the fuzz preset: clang, sanitizers)" OFF)
 
 # All system dependencies (Debian 12 packages) are found in one place.
 include(third_party/dependencies.cmake)
@@ -14,7 +15,7 @@ include(third_party/dependencies.cmake)
 # Warnings apply to our own targets only, never to system headers.
 add_library(specula_warnings INTERFACE)
 target_compile_options(specula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers
-  -Wno-restrict  # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>  # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329)
   $<$<BOOL:${SPECULA_WERROR}>:-Werror>)
 
 # Where the GLSL sources live; the runtime compiler (engine/gpu/shader_compiler) reads them from here

@@ -32,3 +32,7 @@ foreach(module core gpu envmap ecs scene frame raytrace render atlas compress pr
     add_subdirectory(${module})
   endif()
 endforeach()
+
+if(SPECULA_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -3,7 +3,8 @@
 # only when missing and the build is incremental.
 #
 #   bash tools/setup.sh demo   # install, build (release) and render scenes/cornell-mirror.json to out/demo.png
-#   bash tools/setup.sh test   # install, build (release) and run every test with ctest -j2
+#   bash tools/setup.sh test   # install, build (release) and run every test with ctest -j2, then
+#                              # the fuzz targets for 30 s each (build/fuzz, clang + sanitizers)
 #
 # SPECULA_PRESET=debug|asan-ubsan picks another CMake preset (default: release).
 set -euo pipefail
@@ -21,12 +22,15 @@ packages=(
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox
 )
+# The fuzz preset (tests/fuzz): clang with its sanitizer and libFuzzer runtimes.
+fuzz_packages=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 # Real data: glTF sample and broken files; CC0 HDR environments and matcaps. The bundled scenes
 # read blender-data's environments (cornell-mirror's window) and assimp-testmodels (gallery).
 data_packages=(assimp-testmodels blender-data)
 
 case "$mode" in
-  demo|test) packages+=("${data_packages[@]}") ;;
+  demo) packages+=("${data_packages[@]}") ;;
+  test) packages+=("${data_packages[@]}" "${fuzz_packages[@]}") ;;
   *) echo "usage: bash tools/setup.sh demo|test" >&2; exit 2 ;;
 esac
 
@@ -53,5 +57,12 @@ case "$mode" in
     ;;
   test)
     ctest --preset "$preset" -j2
+    # Then every libFuzzer target for 30 s under ASan and UBSan (SPECULA_FUZZ_SECONDS=0 skips them).
+    fuzz_seconds=${SPECULA_FUZZ_SECONDS:-30}
+    if ((fuzz_seconds > 0)); then
+      cmake --preset fuzz -DSPECULA_FUZZ_SECONDS="$fuzz_seconds" >/dev/null
+      cmake --build --preset fuzz
+      ctest --preset fuzz
+    fi
     ;;
 esac

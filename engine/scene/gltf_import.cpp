@@ -22,8 +22,9 @@ namespace {
 nlohmann::json parse_json(const detail::GltfSource& source) {
   try {
     return nlohmann::json::parse(source.json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
+  } catch (const nlohmann::json::exception& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."; a number
+    // beyond a double's range is an out_of_range.406, also a parse failure (fuzz_gltf found it).
     std::string what = e.what();
     if (auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
     // "...; last read: '<the token so far>'": an unterminated data URI is the whole rest of the file.
@@ -60,10 +61,7 @@ void warn_about_required_extensions(const nlohmann::json& document, ImportedScen
   }
 }
 
-}  // namespace
-
-ImportedScene import_gltf(const std::filesystem::path& file, const GltfImportOptions& options) {
-  const detail::GltfSource source = detail::read_gltf_source(file);
+ImportedScene import_gltf_source(const detail::GltfSource& source, const GltfImportOptions& options) {
   const nlohmann::json document = parse_json(source);
   detail::check_gltf_document(document, source);
   detail::check_gltf_resources(document, source);
@@ -81,6 +79,17 @@ ImportedScene import_gltf(const std::filesystem::path& file, const GltfImportOpt
   detail::convert_nodes(context, scene);
   scene.images = detail::decode_images(context, loaded, image_color_spaces(scene.materials, scene.textures, loaded.model.images.size()), options);
   return scene;
+}
+
+}  // namespace
+
+ImportedScene import_gltf(const std::filesystem::path& file, const GltfImportOptions& options) {
+  return import_gltf_source(detail::read_gltf_source(file), options);
+}
+
+ImportedScene import_gltf_bytes(std::span<const std::uint8_t> bytes, const std::string& name,
+                                const std::filesystem::path& base_dir, const GltfImportOptions& options) {
+  return import_gltf_source(detail::gltf_source_from_bytes({bytes.begin(), bytes.end()}, name, base_dir), options);
 }
 
 }  // namespace specula::scene

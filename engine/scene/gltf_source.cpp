@@ -62,10 +62,15 @@ void split_glb(GltfSource& source) {
 }  // namespace
 
 GltfSource read_gltf_source(const std::filesystem::path& file) {
+  return gltf_source_from_bytes(read_whole_file(file), file.string(), file.parent_path());
+}
+
+GltfSource gltf_source_from_bytes(std::vector<std::uint8_t> bytes, const std::string& name,
+                                  const std::filesystem::path& base_dir) {
   GltfSource source;
-  source.file = file.string();
-  source.base_dir = file.parent_path();
-  source.bytes = read_whole_file(file);
+  source.file = name;
+  source.base_dir = base_dir;
+  source.bytes = std::move(bytes);
   source.is_glb = source.bytes.size() >= 4 && read_u32_le(source.bytes.data()) == kGlbMagic;
   if (source.is_glb) {
     split_glb(source);

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a glTF file from disk: a .gltf is JSON text; a .glb is a container (12-byte header, a
+// Reading a glTF file (from disk or memory): a .gltf is JSON text; a .glb is a container (12-byte header, a
 // JSON chunk and an optional BIN chunk) that is split here with every length checked, so truncated
 // or padded-wrong files fail with a message instead of reading past the end.
 #include <cstdint>
@@ -21,5 +21,8 @@ struct GltfSource {
 };
 
 GltfSource read_gltf_source(const std::filesystem::path& file);
+// The same from bytes already in memory; `name` stands for the file in messages.
+GltfSource gltf_source_from_bytes(std::vector<std::uint8_t> bytes, const std::string& name,
+                                  const std::filesystem::path& base_dir);
 
 }  // namespace specula::scene::detail

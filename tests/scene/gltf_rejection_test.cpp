@@ -108,6 +108,8 @@ TEST(GltfRejection, GeneratedBrokenFilesAreRejectedAtTheirPointer) {
       {with_triangle(R"("accessors":[{"bufferView":0,"componentType":"float","count":3,"type":"VEC3"}])"), "/accessors/0/componentType"},
       // a base-colour texture on UV set 1 of a primitive that has only set 0
       {with_triangle(accessors + R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":0},"material":0}]}],"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"texCoord":1}}}],"textures":[{}])"), "/meshes/0/primitives/0/material"},
+      // a number beyond a double's range (the JSON parser's out_of_range, not its parse_error)
+      {with_triangle(R"("nodes":[{"translation":[1e99999,0,0]}])"), ""},
       // not JSON at all
       {"{\"asset\": ", ""},
   };
