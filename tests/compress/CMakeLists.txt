@@ -1,0 +1,11 @@
+# engine/compress: decoders against the spec's formulas and libsquish's decoder; encoders on real
+# images against block means and the stb_dxt peer; punch-through alpha, partial edge blocks;
+# DDS files read back by OpenImageIO; the `specula compress` and `bench-compress` commands.
+specula_test(test_compress
+  SOURCES decoder_test.cpp block_test.cpp encoder_test.cpp dds_test.cpp test_images.cpp
+  DEPS specula_compress specula_compress_peers OpenImageIO::OpenImageIO)
+
+specula_test(test_compress_cli
+  SOURCES compress_cli_test.cpp test_images.cpp
+  DEPS specula_compress specula_test_support nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+add_dependencies(test_compress_cli specula)

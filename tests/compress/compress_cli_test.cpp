@@ -1,0 +1,130 @@
+// `specula compress` and `specula bench-compress` end to end: the auto rule on images made here,
+// the output read back by OpenImageIO, PSNR above a block-mean image's, bad input, JSON keys.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "compress/dds.h"
+#include "compress/image_error.h"
+#include "support/cli.h"
+#include "test_images.h"
+
+namespace sc = specula::compress;
+using specula::test_support::run_specula;
+
+namespace {
+
+std::filesystem::path temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("specula_compress_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+// Writes an 8-bit PNG of `channels` channels; alpha (channel 4 or 2) from `alpha(x, y)`.
+std::filesystem::path write_png(const std::string& name, int channels, int (*alpha)(int, int)) {
+  const int w = 40, h = 24;
+  std::vector<uint8_t> pixels(size_t(w * h * channels));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const bool is_alpha = (channels == 4 && c == 3) || (channels == 2 && c == 1);
+        pixels[size_t((y * w + x) * channels + c)] = uint8_t(is_alpha ? alpha(x, y) : (x * 6 + y * 3 * (c + 1)) & 255);
+      }
+  const auto path = temp_path(name);
+  auto out = OIIO::ImageOutput::create(path.string());
+  OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
+  EXPECT_TRUE(out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close());
+  return path;
+}
+
+nlohmann::json compress_json(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& format) {
+  const auto r = run_specula({"compress", in.string(), "-o", out.string(), "--format", format, "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json{};
+}
+
+}  // namespace
+
+TEST(CompressCli, AutoPicksTheFormatByChannelsAndAlpha) {
+  struct Case {
+    std::string name;
+    int channels;
+    int (*alpha)(int, int);
+    std::string format;
+    bool punch_through;
+  };
+  const Case cases[] = {
+      {"grey.png", 1, [](int, int) { return 255; }, "bc4", false},
+      {"opaque.png", 3, [](int, int) { return 255; }, "bc1", false},
+      {"opaque_alpha.png", 4, [](int, int) { return 255; }, "bc1", false},
+      {"mask.png", 4, [](int x, int y) { return (x + y) % 5 == 0 ? 0 : 255; }, "bc1", true},
+      {"graded.png", 4, [](int x, int) { return x * 6; }, "bc3", false},
+  };
+  for (const Case& c : cases) {
+    const auto in = write_png(c.name, c.channels, c.alpha);
+    const auto out = temp_path(c.name + ".dds");
+    const auto j = compress_json(in, out, "auto");
+    EXPECT_EQ(j["format"], c.format) << c.name;
+    EXPECT_EQ(j["punch_through_alpha"], c.punch_through) << c.name;
+    EXPECT_EQ(sc::read_dds(out).format, sc::dds_format(*sc::parse_format(c.format))) << c.name;
+  }
+}
+
+TEST(CompressCli, RealImageBeatsBlockMeansAndHasEveryKey) {
+  auto images = specula::compress::testing::small_real_images(1);
+  if (images.empty()) GTEST_SKIP() << "blender-data / assimp-testmodels not installed";
+  const sc::Rgba8Image& image = images[0].image;
+  const double block_mean = sc::error_sums(image, specula::compress::testing::block_mean_image(image)).psnr_db(0, 3);
+  const auto out = temp_path("real.dds");
+  const auto r = run_specula({"compress", images[0].path, "-o", out.string(), "--format", "bc1", "--mips", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"input", "output", "format", "format_reason", "quality", "srgb", "punch_through_alpha", "width",
+                          "height", "mip_levels", "file_bytes", "bits_per_texel", "psnr_db"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["psnr_db"].get<double>(), block_mean + 3.0);
+  EXPECT_EQ(j["file_bytes"].get<uintmax_t>(), std::filesystem::file_size(out));
+  const sc::DdsTexture t = sc::read_dds(out);
+  EXPECT_EQ(t.mip_levels, j["mip_levels"].get<int>());
+  EXPECT_TRUE(t.srgb);
+  EXPECT_NEAR(j["bits_per_texel"].get<double>(), 4.0, 0.1);
+  EXPECT_NE(r.err.find("compress: 100%"), std::string::npos) << r.err;
+}
+
+TEST(CompressCli, BadInputIsOneLineNamingTheFileAndWritesNothing) {
+  const auto bad = temp_path("not_an_image.png");
+  { std::ofstream(bad) << "this is not a PNG"; }
+  const auto out = temp_path("bad.dds");
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"compress", bad.string(), "-o", out.string()},
+           {"compress", temp_path("missing.png").string(), "-o", out.string()},
+           {"compress", write_png("ok.png", 3, [](int, int) { return 255; }).string(), "-o", out.string(), "--format", "bc9"}}) {
+    const auto r = run_specula(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output();
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.err.find(args[1]) != std::string::npos || r.err.find("--format") != std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
+TEST(BenchCompressCli, PrintsEveryEncoderWithEveryKey) {
+  const auto in = write_png("bench.png", 4, [](int x, int) { return x * 6; });
+  const auto r = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const auto rows = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rows.size(), 2u * 7u);  // ours fast/normal/best, squish range/cluster, stb normal/highqual
+  for (const auto& row : rows) {
+    for (const char* key : {"encoder", "quality", "format", "pooled_psnr_db", "mean_psnr_db", "mpix_s_1t", "mpix_s_all",
+                            "threads_all", "images", "megapixels", "load_average", "speed_peer",
+                            "mpix_s_1t_over_speed_peer", "quality_peer", "pooled_psnr_minus_quality_peer_db"})
+      EXPECT_TRUE(row.contains(key)) << key << " in " << row.dump();
+    EXPECT_EQ(row.contains("alpha_pooled_psnr_db"), row["format"] == "bc3");
+    EXPECT_EQ(row["load_average"].size(), 3u);
+    EXPECT_GT(row["pooled_psnr_db"].get<double>(), 20.0) << row.dump();
+  }
+}
