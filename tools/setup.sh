@@ -17,6 +17,8 @@ packages=(
   glslang-dev glslang-tools spirv-tools
   libglm-dev libembree-dev libopenimageio-dev openimageio-tools libtinygltf-dev
   nlohmann-json3-dev libtbb-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libstb-dev
+  # libsquish-dev: a peer of engine/compress (bench-compress, tests), as stb_dxt from libstb-dev.
+  libsquish-dev
   # gnuplot draws the speed-against-accuracy charts (engine/profile runs it as a child process;
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox

@@ -11,8 +11,8 @@
 
 namespace specula::compress {
 
-// Matcaps, then world environments, then assimp textures; each group sorted by path. Missing
-// packages give fewer paths (possibly none).
+// Taken in turn from the three groups (a matcap, a world, an assimp texture, the next matcap, ...),
+// each group sorted by path, so that any prefix mixes them. Missing packages give fewer paths.
 std::vector<std::filesystem::path> default_image_paths();
 
 struct NamedImage {
@@ -20,9 +20,12 @@ struct NamedImage {
   Rgba8Image image;
 };
 
-// Loads up to `max_images` (0: all) images, skipping any whose texels repeat an earlier one's
-// (assimp ships the same texture under several models). `on_loaded(i, n)` reports progress.
+// Loads up to `max_images` images (0: no limit), stopping before the total would pass
+// `max_megapixels` (0: no limit; the first image is always taken), skipping any whose texels
+// repeat an earlier one's (assimp ships the same texture under several models).
+// `on_loaded(i, n)` reports progress.
 std::vector<NamedImage> load_distinct_images(const std::vector<std::filesystem::path>& paths, size_t max_images,
-                                             const std::function<void(size_t, size_t)>& on_loaded = {});
+                                             const std::function<void(size_t, size_t)>& on_loaded = {},
+                                             double max_megapixels = 0);
 
 }  // namespace specula::compress

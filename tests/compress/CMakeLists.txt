@@ -9,3 +9,8 @@ specula_test(test_compress_cli
   SOURCES compress_cli_test.cpp test_images.cpp
   DEPS specula_compress specula_test_support nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 add_dependencies(test_compress_cli specula)
+
+# The race of docs/compression.md: every encoder on the default image set (about two minutes;
+# label benchmark, so CI and the default ctest preset leave it out).
+add_test(NAME BenchCompress.DefaultImages COMMAND specula bench-compress --json)
+set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIMEOUT 900)

@@ -46,6 +46,29 @@ TEST(Bc1Decoder, FourColourBlockFollowsTheSpecFormulas) {
     }
 }
 
+// Every pair of red and of green endpoints, so every rounding case of n/3 and n/2 occurs.
+TEST(Bc1Decoder, EveryEndpointPairFollowsTheSpecFormulas) {
+  for (int v0 = 0; v0 < 64; ++v0)
+    for (int v1 = 0; v1 < 64; ++v1) {
+      const int r0 = v0 & 31, r1 = v1 & 31;
+      const uint16_t c0 = uint16_t(r0 << 11 | v0 << 5), c1 = uint16_t(r1 << 11 | v1 << 5);
+      uint8_t block[8], rgba[64];
+      put_bc1(block, c0, c1, 0b11100100u * 0x01010101u);
+      sc::decode_bc1_block(block, rgba);
+      const double e0[2] = {double(expand(r0, 5)), double(expand(v0, 6))};
+      const double e1[2] = {double(expand(r1, 5)), double(expand(v1, 6))};
+      for (int c = 0; c < 2; ++c) {
+        if (c0 > c1) {
+          ASSERT_EQ(rgba[4 * 2 + c], interpolate(e0[c], e1[c], 2, 1, 3)) << v0 << " " << v1;
+          ASSERT_EQ(rgba[4 * 3 + c], interpolate(e0[c], e1[c], 1, 2, 3)) << v0 << " " << v1;
+        } else {
+          ASSERT_EQ(rgba[4 * 2 + c], int(std::floor((e0[c] + e1[c]) / 2.0 + 0.5))) << v0 << " " << v1;
+          ASSERT_EQ(rgba[4 * 3 + c], 0);
+        }
+      }
+    }
+}
+
 TEST(Bc1Decoder, ThreeColourBlockHasMidpointAndTransparentBlack) {
   const uint16_t c0 = uint16_t(3 << 11 | 10 << 5 | 7), c1 = uint16_t(20 << 11 | 50 << 5 | 29);  // c0 <= c1
   uint8_t block[8], rgba[64];

@@ -7,7 +7,7 @@ specula_test(test_frame
 
 # The layers of docs/architecture.md, checked on the build itself: the frame links neither the GPU
 # layer nor the tracer; the tracer (Embree ground truth) links no Vulkan, no glslang and not the
-# renderer; the renderer does not link the tracer.
+# renderer; the renderer does not link the tracer; compression links no GPU layer and no peer.
 include(${CMAKE_CURRENT_LIST_DIR}/link_closure.cmake)
 set(gpu_libraries "^Vulkan::" "^glslang::" "vulkan" "glslang" "SPIRV" "^specula_gpu$")
 function(specula_layer_test target)
@@ -23,3 +23,6 @@ endfunction()
 specula_layer_test(specula_frame ${gpu_libraries} "^specula_render$" "^specula_raytrace$" "embree")
 specula_layer_test(specula_raytrace ${gpu_libraries} "^specula_render$")
 specula_layer_test(specula_render "^specula_raytrace$" "embree")
+# Block compression runs on the CPU alone and links none of its peers (libsquish, stb_dxt).
+specula_layer_test(specula_compress ${gpu_libraries} "^specula_render$" "^specula_raytrace$" "embree" "squish"
+                   "^specula_compress_peers$")

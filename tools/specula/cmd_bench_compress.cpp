@@ -31,6 +31,7 @@ struct BenchOptions {
   std::vector<std::string> images;
   std::string formats = "bc1,bc3,bc4,bc5";
   size_t max_images = 0;
+  double max_megapixels = -1;  // -1: 8 for the default set, no limit for images given
   int threads = 0;
   bool json = false;
 };
@@ -143,9 +144,15 @@ int run_bench(const BenchOptions& o) {
   std::vector<std::filesystem::path> paths(o.images.begin(), o.images.end());
   if (paths.empty()) paths = sc::default_image_paths();
   if (paths.empty()) throw specula::InputError("bench-compress", "no images given and the default set (blender-data, assimp-testmodels) is not installed");
-  const auto images = sc::load_distinct_images(paths, o.max_images, [](size_t i, size_t n) {
-    if (i % 10 == 0 || i == n) fmt::print(stderr, "bench-compress: loaded {}/{} images\n", i, n);
-  });
+  // The default set holds about 30 megapixels; libsquish's cluster fit alone would take minutes on
+  // all of it, so by default the race takes the set's mixed prefix up to 8 megapixels.
+  const double max_megapixels = o.max_megapixels >= 0 ? o.max_megapixels : o.images.empty() ? 8.0 : 0.0;
+  const auto images = sc::load_distinct_images(
+      paths, o.max_images,
+      [](size_t i, size_t n) {
+        if (i % 10 == 0 || i == n) fmt::print(stderr, "bench-compress: loaded {}/{} images\n", i, n);
+      },
+      max_megapixels);
   nlohmann::json rows = nlohmann::json::array();
   for (sc::Format format : formats)
     for (const Contender& c : contenders(format)) {
@@ -159,15 +166,20 @@ int run_bench(const BenchOptions& o) {
     fmt::print("{}\n", rows.dump(2));
     return 0;
   }
+  // Without --json: a Markdown table, so docs/compression.md shows the output as printed.
   const double mp = rows[0]["megapixels"].get<double>();
-  fmt::print("{} images, {:.1f} megapixels; load average {}\n", images.size(), mp, rows.back()["load_average"].dump());
-  fmt::print("{:<6} {:<10} {:<12} {:>9} {:>9} {:>10} {:>10} {:>10}\n", "format", "encoder", "quality", "pooled dB",
-             "mean dB", "Mpix/s 1t", "Mpix/s all", "1t/peer");
-  for (const auto& r : rows)
-    fmt::print("{:<6} {:<10} {:<12} {:>9.2f} {:>9.2f} {:>10.1f} {:>10.1f} {:>10.2f}\n", r["format"].get<std::string>(),
-               r["encoder"].get<std::string>(), r["quality"].get<std::string>(), r["pooled_psnr_db"].get<double>(),
-               r["mean_psnr_db"].get<double>(), r["mpix_s_1t"].get<double>(), r["mpix_s_all"].get<double>(),
-               r["mpix_s_1t_over_speed_peer"].get<double>());
+  fmt::print("{} images, {:.1f} megapixels, {} threads in the all-threads run; load average {}\n\n", images.size(), mp,
+             rows[0]["threads_all"].get<int>(), rows.back()["load_average"].dump());
+  fmt::print("| format | encoder | quality | pooled PSNR dB | mean PSNR dB | Mpix/s 1 thread | Mpix/s all | 1 thread / speed peer | PSNR - quality peer dB |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& r : rows) {
+    std::string psnr = fmt::format("{:.2f}", r["pooled_psnr_db"].get<double>());
+    if (r.contains("alpha_pooled_psnr_db")) psnr += fmt::format(" (alpha {:.2f})", r["alpha_pooled_psnr_db"].get<double>());
+    fmt::print("| {} | {} | {} | {} | {:.2f} | {:.1f} | {:.1f} | {:.2f} | {:+.2f} |\n", r["format"].get<std::string>(),
+               r["encoder"].get<std::string>(), r["quality"].get<std::string>(), psnr, r["mean_psnr_db"].get<double>(),
+               r["mpix_s_1t"].get<double>(), r["mpix_s_all"].get<double>(), r["mpix_s_1t_over_speed_peer"].get<double>(),
+               r["pooled_psnr_minus_quality_peer_db"].get<double>());
+  }
   return 0;
 }
 
@@ -177,6 +189,8 @@ const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_co
   cmd->add_option("IMAGE", o->images, "Images (default: blender-data matcaps and worlds, assimp-testmodels textures)");
   cmd->add_option("--formats", o->formats, "Comma-separated formats")->capture_default_str();
   cmd->add_option("--max-images", o->max_images, "Use at most N distinct images (0: all)")->capture_default_str();
+  cmd->add_option("--max-megapixels", o->max_megapixels,
+                  "Stop adding images at this many megapixels (0: no limit; default 8 for the default set, none for images given)");
   cmd->add_option("--threads", o->threads, "Threads of the all-threads run (0: every hardware thread)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print a JSON array, one object per encoder and quality");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
