@@ -1,5 +1,5 @@
 // specula compress IN -o OUT.dds --format bc1|bc3|bc4|bc5|auto [--quality fast|normal|best] [--mips]
-// [--linear] [--json]: one image to a DDS file (DX10 header) of BC blocks (docs/commands/compress.md).
+// [--linear] [--threads N] [--json]: one image to a DDS file (DX10 header) of BC blocks (docs/commands/compress.md).
 // Prints the size, bits per texel and the PSNR of level 0 (decoded by our decoder) against the input.
 #include <fmt/format.h>
 
@@ -22,6 +22,7 @@ namespace sc = specula::compress;
 struct CompressCommandOptions {
   std::string input, output, format = "auto", quality = "normal";
   bool mips = false, linear = false, json = false;
+  int threads = 0;
 };
 
 std::string auto_reason(const sc::AutoChoice& c) {
@@ -59,7 +60,7 @@ int run_compress(const CompressCommandOptions& o) {
   int last_decile = -1;
   for (const auto& level : levels) {
     const double level_texels = double(level.width) * level.height;
-    sc::CompressOptions options{.quality = *quality, .punch_through_alpha = choice.punch_through_alpha};
+    sc::CompressOptions options{.quality = *quality, .punch_through_alpha = choice.punch_through_alpha, .threads = o.threads};
     options.progress = [&](double fraction) {
       const int decile = int((done_texels + fraction * level_texels) / total_texels * 10);
       if (decile != last_decile) fmt::print(stderr, "compress: {:3d}%\n", decile * 10);
@@ -105,6 +106,7 @@ const specula::cli::SpeculaCommand kCompress([](CLI::App& app, int& exit_code) {
   cmd->add_option("--quality", o->quality, "fast, normal or best")->capture_default_str();
   cmd->add_flag("--mips", o->mips, "Write the whole mip chain down to 1x1");
   cmd->add_flag("--linear", o->linear, "Store BC1/BC3 as UNORM, not UNORM_SRGB (data, not colour)");
+  cmd->add_option("--threads", o->threads, "Encoding threads (0: every hardware thread)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->callback([o, &exit_code] { exit_code = run_compress(*o); });
 });
