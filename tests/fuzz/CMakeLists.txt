@@ -23,4 +23,8 @@ specula_fuzz_target(fuzz_scene_file DEPS specula_scene
 specula_fuzz_target(fuzz_gltf DEPS specula_scene SEEDS "${gltf_seeds}")
 specula_fuzz_target(fuzz_gltf_image DEPS specula_scene SEEDS "/usr/share/assimp/models/glTF2")
 
-add_custom_target(fuzz_targets DEPENDS fuzz_scene_file fuzz_gltf fuzz_gltf_image)
+# DDS seeds: no Debian package ships DDS files, so tests/fuzz/seeds/dds holds four 8x8 files with
+# mips (BC1, BC3, BC4, BC5, DX10 header) written by `specula compress` from an oiiotool checker.
+specula_fuzz_target(fuzz_dds DEPS specula_compress SEEDS "${PROJECT_SOURCE_DIR}/tests/fuzz/seeds/dds")
+
+add_custom_target(fuzz_targets DEPENDS fuzz_scene_file fuzz_gltf fuzz_gltf_image fuzz_dds)
