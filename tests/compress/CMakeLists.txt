@@ -14,3 +14,6 @@ add_dependencies(test_compress_cli specula)
 # label benchmark, so CI and the default ctest preset leave it out).
 add_test(NAME BenchCompress.DefaultImages COMMAND specula bench-compress --json)
 set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIMEOUT 900)
+
+# DDS files through the GPU: uploaded blocks read back unchanged (Vulkan, validation layer on).
+specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp DEPS specula_compress specula_gpu)
