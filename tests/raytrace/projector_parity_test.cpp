@@ -1,6 +1,7 @@
 // Projectors (issue 7, docs/projectors.md) on scenes/projector.json: `specula render` against the
 // exact per-hit projection of `specula trace` (>= 38 dB PSNR), and the anti-projection counted in
-// pixels: the box behind the slide projector is lit with "none" and not with "reject" or "frustum".
+// pixels: the box behind the slide projector is lit with "none" and not with "reject", "frustum" or
+// "clamp".
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
@@ -102,6 +103,25 @@ TEST(ProjectorParity, BehindTheProjectorLitOnlyWithNone) {
   EXPECT_GT(front, 500);
   EXPECT_EQ(elsewhere, 0);
   EXPECT_GT(behind_none, 1000) << "with none the wall behind the projector gets the mirrored image";
+}
+
+// clamp (q = max(q, epsilon) before the divide): a point behind the projector lands far outside
+// [0, 1]^2 and gets the black border, so clamp lights exactly what reject lights; the tracer agrees.
+TEST(ProjectorParity, ClampLightsWhatRejectLightsAndMatchesTheTracer) {
+  const auto dir = fresh_directory("projector_clamp");
+  const auto scene = scene_variant("projector", dir, false);
+  const OIIO::ImageBuf clamp = run("render", with_slide_mode(scene, "clamp"), dir / "clamp.png");
+  const OIIO::ImageBuf reject = run("render", with_slide_mode(scene, "reject"), dir / "reject.png");
+  const OIIO::ImageBuf none = run("render", with_slide_mode(scene, "none"), dir / "none.png");
+  const OIIO::ImageBuf clamp_traced = run("trace", with_slide_mode(scene, "clamp"), dir / "clamp-traced.png");
+  const int brighter_than_reject = brighter_pixels(clamp, reject), darker_than_reject = brighter_pixels(reject, clamp);
+  const int darker_than_none = brighter_pixels(none, clamp);
+  std::printf("clamp against reject: %d brighter, %d darker; against none: %d darker\n", brighter_than_reject,
+              darker_than_reject, darker_than_none);
+  EXPECT_EQ(brighter_than_reject, 0);
+  EXPECT_EQ(darker_than_reject, 0);
+  EXPECT_GT(darker_than_none, 200) << "none's anti-projection must be gone";
+  EXPECT_GE(psnr(clamp, clamp_traced), kMinPsnrDb);
 }
 
 }  // namespace
