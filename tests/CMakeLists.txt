@@ -1,10 +1,13 @@
 include(GoogleTest)
 
-# specula_test(NAME SOURCES ... DEPS ... [LABELS ...]) builds one GoogleTest binary and registers
+# specula_test(NAME SOURCES ... DEPS ... [LABELS ...] [TIMEOUT seconds, default 600]) builds one GoogleTest binary and registers
 # each of its tests with ctest. Vulkan tests always run with the Khronos validation layer on
 # (tests/gpu/gpu_test_fixture.h fails a test on any validation message).
 function(specula_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main specula_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -15,7 +18,7 @@ function(specula_test name)
     set(labels unit)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${labels}" TIMEOUT 600
+    PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT}
                ENVIRONMENT "SPECULA_VALIDATION=1;SPECULA_SHADER_DIR=${SPECULA_SHADER_DIR}")
 endfunction()
 
