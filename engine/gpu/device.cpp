@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "gpu/error.h"
+#include "gpu/fault_injection.h"
 #include "gpu/vk_convert.h"
 #include "gpu/vulkan_context.h"
 
@@ -20,7 +21,9 @@ VkDeviceMemory allocate(const detail::DeviceShared& d, VkMemoryRequirements req,
   VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size,
                             .memoryTypeIndex = d.find_memory_type(req.memoryTypeBits, required, preferred)};
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  detail::check(vkAllocateMemory(d.device, &info, nullptr, &memory), "vkAllocateMemory", type, label);
+  VkResult result = detail::injected_fault(detail::FaultSite::Allocation);
+  if (result == VK_SUCCESS) result = vkAllocateMemory(d.device, &info, nullptr, &memory);
+  detail::check(result, "vkAllocateMemory", type, label);
   return memory;
 }
 

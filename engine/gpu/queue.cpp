@@ -6,6 +6,7 @@
 
 #include "gpu/device.h"
 #include "gpu/error.h"
+#include "gpu/fault_injection.h"
 #include "gpu/vulkan_context.h"
 
 namespace specula::gpu {
@@ -45,7 +46,9 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
                                  .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
     VkSubmitInfo2 info{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = uint32_t(cbs.size()),
                        .pCommandBufferInfos = cbs.data(), .signalSemaphoreInfoCount = 1, .pSignalSemaphoreInfos = &signal};
-    detail::check(vkQueueSubmit2(d->queue, 1, &info, VK_NULL_HANDLE), "vkQueueSubmit2", "Queue", d->label);
+    VkResult result = detail::injected_fault(detail::FaultSite::Submission);
+    if (result == VK_SUCCESS) result = vkQueueSubmit2(d->queue, 1, &info, VK_NULL_HANDLE);
+    detail::check(result, "vkQueueSubmit2", "Queue", d->label);
     d->last_submitted = value;
     s.submitted = true;
     s.submission = value;

@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 
 #include "gpu/error.h"
+#include "gpu/fault_injection.h"
 #include "gpu/pass_recording.h"
 
 namespace specula::gpu::detail {
 
 void check(VkResult result, std::string_view call, std::string_view object_type, std::string_view label) {
   if (result >= 0) return;
-  throw Error(ErrorKind::Vulkan, object_type, label, fmt::format("{} failed with VkResult {}", call, int(result)));
+  const char* text = vk_result_text(result);
+  throw Error(ErrorKind::Vulkan, object_type, label,
+              text ? fmt::format("{} failed: {}", call, text) : fmt::format("{} failed with VkResult {}", call, int(result)));
 }
 
 InstanceShared::~InstanceShared() {
@@ -71,7 +74,12 @@ DeviceShared::~DeviceShared() {
 }
 
 DeviceOwner::~DeviceOwner() {
-  if (shared && shared->device) shared->poll(true);
+  // A lost device fails the wait; the error was (or will be) reported where it happened, and a
+  // destructor must not throw.
+  try {
+    if (shared && shared->device) shared->poll(true);
+  } catch (const std::exception&) {
+  }
 }
 
 }  // namespace specula::gpu::detail

@@ -80,3 +80,35 @@ TEST(RenderCli, ProfileJsonHasTheDocumentedKeys) {
 
 }  // namespace
 }  // namespace specula::render
+
+namespace specula::render {
+namespace {
+
+// A GPU that runs out of memory or is lost mid-frame (gpu/fault_injection.h makes the driver's
+// call fail at the Nth allocation or submission): one error line that says which, a non-zero exit
+// that is not a signal, no output file and no temporary left behind, and no hang (ctest's timeout).
+TEST(RenderCli, OutOfGpuMemoryAndALostDeviceAreOneErrorLineAndNoOutput) {
+  struct Fault {
+    const char* spec;
+    const char* words;
+  };
+  for (const Fault f : {Fault{"allocation:1", "VK_ERROR_OUT_OF_DEVICE_MEMORY"}, Fault{"allocation:12", "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
+                        Fault{"device-lost:1", "VK_ERROR_DEVICE_LOST"}, Fault{"device-lost:6", "VK_ERROR_DEVICE_LOST"}}) {
+    SCOPED_TRACE(f.spec);
+    const auto dir = scratch(std::string("fault-") + f.spec);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto out = dir / "frame.png";
+    const CliResult r = run_specula({"render", kCornell, "-o", out.string(), "--width", "32", "--height", "18"},
+                                    {std::string("SPECULA_GPU_FAULT=") + f.spec});
+    EXPECT_GE(r.exit_code, 1);
+    EXPECT_LE(r.exit_code, 127) << "killed by a signal";
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line:\n" << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(f.words), std::string::npos) << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << "an output or temporary file was left";
+  }
+}
+
+}  // namespace
+}  // namespace specula::render
