@@ -24,8 +24,9 @@ packages=(
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox
 )
-# The fuzz preset (tests/fuzz): clang with its sanitizer and libFuzzer runtimes.
-fuzz_packages=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+# The fuzz preset (tests/fuzz): clang with its sanitizer and libFuzzer runtimes; llvm-14 for
+# llvm-symbolizer, which names the functions in a finding's stack.
+fuzz_packages=(clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14)
 # Real data: glTF sample and broken files; CC0 HDR environments and matcaps. The bundled scenes
 # read blender-data's environments (cornell-mirror's window) and assimp-testmodels (gallery).
 data_packages=(assimp-testmodels blender-data)

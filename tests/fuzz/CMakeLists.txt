@@ -15,7 +15,7 @@ function(specula_fuzz_target name)
                    -DARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name} -DSEEDS=${F_SEEDS}
                    -DSECONDS=${SPECULA_FUZZ_SECONDS} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(Fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600
-                       ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+                       ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer")
 endfunction()
 
 specula_fuzz_target(fuzz_scene_file DEPS specula_scene
