@@ -5,7 +5,8 @@
 #   bash tools/docs-figures.sh --check   # only check that every block is well formed and names
 #                                        # its command (the DocsFigures ctest runs this)
 #
-# A generated block in a Markdown file is
+# A generated block in a Markdown file is (each marker at the start of its line; a marker quoted
+# inside a line, as in docs/architecture.md, is text)
 #
 #   <!-- figures: COMMAND -->
 #   ...the command's standard output, verbatim...
@@ -22,35 +23,35 @@ export SPECULA=${SPECULA:-$PWD/build/release/specula}
 status=0
 blocks=0
 while IFS= read -r -d '' doc; do
-  grep -q '<!-- figures:' "$doc" || continue
+  grep -q '^<!-- figures:' "$doc" || continue
   # Well-formed: every opening names a command, and is closed before the next one opens.
   if ! awk -v doc="$doc" '
-      /<!-- figures:/ {
+      /^<!-- figures:/ {
         if (open) { printf "%s:%d: a figures block opens inside another\n", doc, NR; bad = 1 }
         cmd = $0; sub(/.*<!-- figures:[ ]*/, "", cmd); sub(/[ ]*-->.*/, "", cmd)
         if (cmd == "") { printf "%s:%d: a figures block names no command\n", doc, NR; bad = 1 }
         open = NR; next }
-      /<!-- \/figures -->/ {
+      /^<!-- \/figures -->/ {
         if (!open) { printf "%s:%d: a figures block closes without opening\n", doc, NR; bad = 1 }
         open = 0 }
       END { if (open) { printf "%s:%d: a figures block is never closed\n", doc, open; bad = 1 }; exit bad }' "$doc"; then
     status=1
     continue
   fi
-  blocks=$((blocks + $(grep -c '<!-- figures:' "$doc")))
+  blocks=$((blocks + $(grep -c '^<!-- figures:' "$doc")))
   [[ "$mode" == "--check" ]] && continue
 
   tmp=$(mktemp "$doc.XXXXXX")
   trap 'rm -f "$tmp"' EXIT INT TERM
   in_block=0
   while IFS= read -r line || [[ -n "$line" ]]; do
-    if [[ "$line" =~ \<!--\ figures:\ *(.*[^ ])\ *--\> ]]; then
+    if [[ "$line" =~ ^\<!--\ figures:\ *(.*[^ ])\ *--\> ]]; then
       command=${BASH_REMATCH[1]}
       printf '%s\n' "$line" >>"$tmp"
       echo "docs-figures: $doc: $command" >&2
       bash -c "$command" >>"$tmp"
       in_block=1
-    elif [[ "$line" == *"<!-- /figures -->"* ]]; then
+    elif [[ "$line" == "<!-- /figures -->"* ]]; then
       printf '%s\n' "$line" >>"$tmp"
       in_block=0
     elif ((in_block == 0)); then
