@@ -8,23 +8,10 @@
 
 namespace specula::compress {
 
-namespace {
-
-const std::array<float, 256>& srgb_decode_table() {
-  static const std::array<float, 256> table = [] {
-    std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) t[size_t(i)] = srgb_to_linear(float(i) / 255.0f);
-    return t;
-  }();
-  return table;
-}
-
-}  // namespace
-
 Rgba8Image half_size(const Rgba8Image& image, bool srgb) {
   Rgba8Image out(std::max(1, image.width / 2), std::max(1, image.height / 2));
   out.source_channels = image.source_channels;
-  const auto& decode = srgb_decode_table();
+  const auto& decode = srgb_byte_to_linear_table();
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x) {
       const int x0 = std::min(2 * x, image.width - 1), x1 = std::min(2 * x + 1, image.width - 1);

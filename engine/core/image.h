@@ -1,6 +1,7 @@
 #pragma once
 // A CPU image of 32-bit floats, row-major, top row first, channels interleaved. Linear values for
 // HDR data; tools decide the encoding when they save (EXR keeps floats, PNG/JPEG get 8 bits).
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <span>
@@ -40,5 +41,7 @@ Image image_from_rgba8(const std::byte* data, int width, int height);
 
 float srgb_to_linear(float c);
 float linear_to_srgb(float c);
+// srgb_to_linear(b / 255) for every byte b: decoding 8-bit sRGB texels without a pow per texel.
+const std::array<float, 256>& srgb_byte_to_linear_table();
 
 }  // namespace specula

@@ -17,7 +17,4 @@ enum class FaultSite { Allocation, Submission };
 // VK_SUCCESS, or the error injected at this call of `site`.
 VkResult injected_fault(FaultSite site);
 
-// "VK_ERROR_DEVICE_LOST (the device was lost)" and the like, for error messages.
-const char* vk_result_text(VkResult result);
-
 }  // namespace specula::gpu::detail

@@ -10,15 +10,6 @@
 namespace specula::raytrace {
 namespace {
 
-const std::array<float, 256>& srgb_byte_table() {
-  static const std::array<float, 256> table = [] {
-    std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) t[size_t(i)] = srgb_to_linear(float(i) / 255.0f);
-    return t;
-  }();
-  return table;
-}
-
 // Vulkan's wrapping of an integer texel coordinate (spec "Wrapping Operation").
 int wrap(int i, int size, scene::Wrap mode) {
   if (unsigned(i) < unsigned(size)) return i;  // inside the image every mode leaves it alone: most taps
@@ -66,7 +57,7 @@ LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sam
   LinearTexture out;
   out.sampler = sampler;
   const bool srgb = image.color_space == scene::ColorSpace::Srgb;
-  const auto& table = srgb_byte_table();
+  const auto& table = srgb_byte_to_linear_table();
   for (const scene::MipLevel& mip : image.mips) {
     LinearTexture::Level level;
     level.width = mip.width;

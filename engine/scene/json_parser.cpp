@@ -43,11 +43,14 @@ class Reader {
   }
 
  private:
-  TextPosition position_at(std::size_t offset) const {
+  TextPosition position_at(std::size_t offset) const { return {line_, column_of(line_start_, offset)}; }
+
+  // 1-based: characters (not bytes) from the start of the line to `offset`.
+  int column_of(std::size_t line_start, std::size_t offset) const {
     int column = 1;
-    for (std::size_t i = line_start_; i < offset; ++i)
+    for (std::size_t i = line_start; i < offset; ++i)
       if (!is_continuation_byte(text_[i])) ++column;
-    return {line_, column};
+    return column;
   }
 
   [[noreturn]] void fail(const std::string& what) const { fail_at(position_at(at_), what); }
@@ -58,13 +61,9 @@ class Reader {
     int line = 1;
     for (std::size_t i = at_; i < text_.size();) {
       const std::size_t length = utf8_sequence_length(text_, i);
-      if (length == 0) {
-        int column = 1;
-        for (std::size_t j = line_start; j < i; ++j)
-          if (!is_continuation_byte(text_[j])) ++column;
-        fail_at({line, column}, fmt::format("invalid UTF-8 (byte 0x{:02X}); a scene file must be UTF-8",
-                                            static_cast<unsigned char>(text_[i])));
-      }
+      if (length == 0)
+        fail_at({line, column_of(line_start, i)}, fmt::format("invalid UTF-8 (byte 0x{:02X}); a scene file must be UTF-8",
+                                                            static_cast<unsigned char>(text_[i])));
       if (text_[i] == '\n') {
         ++line;
         line_start = i + 1;
