@@ -111,6 +111,8 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
   e.shaderClipDistance = h.shaderClipDistance;  // the dual-paraboloid probe pass clips at its hemisphere
   e.shaderFloat64 = h.shaderFloat64;
   shared->features = e;
+  shared->descriptor_indexing = have12.descriptorIndexing && have12.runtimeDescriptorArray &&
+                                have12.shaderSampledImageArrayNonUniformIndexing;
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,

@@ -32,6 +32,9 @@ VkDeviceMemory allocate(const detail::DeviceShared& d, VkMemoryRequirements req,
 Device::Device(std::shared_ptr<detail::DeviceOwner> owner, Adapter adapter)
     : owner_(std::move(owner)), adapter_(std::move(adapter)) {
   const VkPhysicalDeviceLimits& l = owner_->shared->properties.limits;
+  features_.multi_draw_indirect = shared()->features.multiDrawIndirect;
+  features_.draw_indirect_first_instance = shared()->features.drawIndirectFirstInstance;
+  features_.descriptor_indexing = shared()->descriptor_indexing;
   limits_.max_texture_dimension_2d = l.maxImageDimension2D;
   limits_.max_texture_array_layers = l.maxImageArrayLayers;
   limits_.max_bind_groups = std::min<uint32_t>(l.maxBoundDescriptorSets, 4);

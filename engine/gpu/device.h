@@ -28,6 +28,13 @@ struct Limits {
   uint32_t max_multiview_view_count = 0;
 };
 
+// Optional features, enabled wherever the adapter has them.
+struct Features {
+  bool multi_draw_indirect = false;           // draw_indexed_indirect with more than one draw
+  bool draw_indirect_first_instance = false;  // indirect draws with a non-zero first instance
+  bool descriptor_indexing = false;           // runtime arrays of sampled images, non-uniform indices
+};
+
 class Device {
  public:
   Device(std::shared_ptr<detail::DeviceOwner> owner, Adapter adapter);
@@ -50,12 +57,14 @@ class Device {
 
   const Adapter& adapter() const { return adapter_; }
   const Limits& limits() const { return limits_; }
+  const Features& features() const { return features_; }
   const std::shared_ptr<detail::DeviceShared>& shared() const;
 
  private:
   std::shared_ptr<detail::DeviceOwner> owner_;
   Adapter adapter_;
   Limits limits_;
+  Features features_;
 };
 
 }  // namespace specula::gpu

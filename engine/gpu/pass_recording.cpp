@@ -32,7 +32,7 @@ struct Replay {
     vkCmdDrawIndexed(cb, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
   }
   void operator()(const cmd::DrawIndexedIndirect& c) const {
-    vkCmdDrawIndexedIndirect(cb, c.buffer, c.offset, 1, sizeof(VkDrawIndexedIndirectCommand));
+    vkCmdDrawIndexedIndirect(cb, c.buffer, c.offset, c.draw_count, c.stride);
   }
   void operator()(const cmd::Dispatch& c) const { vkCmdDispatch(cb, c.x, c.y, c.z); }
 };

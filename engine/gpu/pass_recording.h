@@ -67,6 +67,8 @@ struct DrawIndexed {
 struct DrawIndexedIndirect {
   VkBuffer buffer;
   VkDeviceSize offset;
+  uint32_t draw_count;
+  uint32_t stride;
 };
 struct Dispatch {
   uint32_t x, y, z;

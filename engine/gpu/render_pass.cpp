@@ -235,18 +235,30 @@ void RenderPass::draw_indexed(uint32_t index_count, uint32_t instance_count, uin
       detail::cmd::DrawIndexed{index_count, instance_count, first_index, base_vertex, first_instance});
 }
 
-void RenderPass::draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t offset) {
+void RenderPass::draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t offset, uint32_t draw_count,
+                                       uint32_t stride, uint64_t triangles) {
   if (!indirect_buffer || !has(indirect_buffer.usage(), BufferUsage::Indirect))
     throw Error(ErrorKind::MissingUsage, kType, pass_.label, "draw_indexed_indirect: buffer lacks usage Indirect");
   constexpr uint64_t kCommandSize = 5 * sizeof(uint32_t);
-  if (offset % 4 || offset + kCommandSize > indirect_buffer.size())
+  if (draw_count > 1 && !pass_.encoder->device->features.multiDrawIndirect)
+    throw Error(ErrorKind::InvalidDescriptor, kType, pass_.label,
+                fmt::format("draw_indexed_indirect: {} draws in one call need the multiDrawIndirect feature", draw_count));
+  if (draw_count > 1 && (stride % 4 || stride < kCommandSize))
+    throw Error(ErrorKind::InvalidDescriptor, kType, pass_.label,
+                fmt::format("draw_indexed_indirect: stride {} is not a multiple of 4 of at least 20 bytes", stride));
+  const uint64_t end = draw_count == 0 ? offset : offset + uint64_t(draw_count - 1) * stride + kCommandSize;
+  if (offset % 4 || end > indirect_buffer.size())
     throw Error(ErrorKind::OutOfBounds, kType, pass_.label,
-                fmt::format("draw_indexed_indirect: 20 bytes at offset {} do not fit '{}'", offset, indirect_buffer.label()));
+                fmt::format("draw_indexed_indirect: {} commands at offset {} do not fit '{}'", draw_count, offset,
+                            indirect_buffer.label()));
   check_draw("draw_indexed_indirect", true, 0, 0);
+  if (draw_count == 0) return;
   ++pass_.counters.draw_calls;
+  pass_.counters.triangles += triangles;
   pass_.recording->buffers.push_back(indirect_buffer.state());
-  pass_.recording->commands.emplace_back(
-      detail::cmd::DrawIndexedIndirect{.buffer = indirect_buffer.state()->buffer, .offset = offset});
+  pass_.recording->commands.emplace_back(detail::cmd::DrawIndexedIndirect{
+      .buffer = indirect_buffer.state()->buffer, .offset = offset, .draw_count = draw_count,
+      .stride = draw_count > 1 ? stride : uint32_t(kCommandSize)});
 }
 
 void RenderPass::end() {

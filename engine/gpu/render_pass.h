@@ -84,9 +84,13 @@ class RenderPass {
   void draw(uint32_t vertex_count, uint32_t instance_count = 1, uint32_t first_vertex = 0, uint32_t first_instance = 0);
   void draw_indexed(uint32_t index_count, uint32_t instance_count = 1, uint32_t first_index = 0,
                     int32_t base_vertex = 0, uint32_t first_instance = 0);
-  // Reads VkDrawIndexedIndirectCommand (5 x u32: index count, instance count, first index, base
-  // vertex, first instance) at `offset` in `indirect_buffer`.
-  void draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t offset);
+  // Reads `draw_count` VkDrawIndexedIndirectCommands (5 x u32: index count, instance count, first
+  // index, base vertex, first instance), `stride` bytes apart from `offset` in `indirect_buffer`:
+  // one call, counted as one draw call. More than one needs Features::multi_draw_indirect; a
+  // non-zero first instance needs Features::draw_indirect_first_instance. The layer cannot read
+  // the commands, so the caller who wrote them says how many triangles they draw (counted).
+  void draw_indexed_indirect(const Buffer& indirect_buffer, uint64_t offset, uint32_t draw_count = 1,
+                             uint32_t stride = 20, uint64_t triangles = 0);
 
   // Ends the pass (also done by the destructor). Records the pass into the encoder.
   void end();

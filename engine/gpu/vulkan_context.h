@@ -37,6 +37,7 @@ struct DeviceShared {
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceMemoryProperties memory{};
   VkPhysicalDeviceFeatures features{};  // what was enabled
+  bool descriptor_indexing = false;     // enabled: runtime arrays of sampled images, indexed non-uniformly
   bool timestamps = false;              // the queue family has valid timestamp bits
   std::string label;
   // Whether view i of a multiview pass lands in layer i (probed on the first multiview
