@@ -25,6 +25,22 @@ std::vector<uint32_t> longest_side_first(const TileGrid& grid, std::span<const S
   return order;
 }
 
+// Further orders tried when one page must hold every tile (with each fit rule in turn): a set
+// that the longest-side order does not fit on a page often fits by area, or by one side, first.
+std::vector<std::vector<uint32_t>> candidate_orders(const TileGrid& grid, std::span<const Size> sizes) {
+  std::vector<std::vector<uint32_t>> orders{longest_side_first(grid, sizes)};
+  auto by = [&](auto key) {
+    std::vector<uint32_t> order = orders[0];
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) > key(b); });
+    orders.push_back(std::move(order));
+  };
+  by([&](uint32_t i) { return grid.tile_width(sizes[i]) * grid.tile_height(sizes[i]); });
+  by([&](uint32_t i) { return grid.tile_height(sizes[i]); });
+  by([&](uint32_t i) { return grid.tile_width(sizes[i]); });
+  by([&](uint32_t i) { return grid.tile_width(sizes[i]) + grid.tile_height(sizes[i]); });
+  return orders;
+}
+
 CellRect tile_at(const TileGrid& grid, const Size& s, const MaxRectsFit& fit) {
   return {fit.x, fit.y, uint32_t(grid.tile_width(s)), uint32_t(grid.tile_height(s))};
 }
@@ -32,10 +48,10 @@ CellRect tile_at(const TileGrid& grid, const Size& s, const MaxRectsFit& fit) {
 // The tiles of `order` on one square page of `side_cells`, into tiles[i] (page `page`); false as
 // soon as one does not fit.
 bool fill_one_page(const TileGrid& grid, std::span<const Size> sizes, std::span<const uint32_t> order,
-                   uint32_t side_cells, uint32_t page, std::vector<PlacedTile>& tiles) {
+                   uint32_t side_cells, uint32_t page, std::vector<PlacedTile>& tiles, FitRule rule = FitRule::BestShortSide) {
   MaxRectsBin bin(side_cells, side_cells);
   for (uint32_t i : order) {
-    const auto fit = bin.best_fit(uint32_t(grid.tile_width(sizes[i])), uint32_t(grid.tile_height(sizes[i])));
+    const auto fit = bin.best_fit(uint32_t(grid.tile_width(sizes[i])), uint32_t(grid.tile_height(sizes[i])), rule);
     if (!fit) return false;
     tiles[i] = {page, tile_at(grid, sizes[i], *fit)};
     bin.place(tiles[i].cells);
@@ -49,8 +65,11 @@ std::optional<Packing> pack_maxrects_on_page(std::span<const Size> sizes, const 
   const TileGrid grid(options);
   grid.check(sizes);
   std::vector<PlacedTile> tiles(sizes.size());
-  if (!fill_one_page(grid, sizes, longest_side_first(grid, sizes), grid.cells_per_side(side), 0, tiles)) return std::nullopt;
-  return make_square_packing(grid, tiles, side);
+  for (FitRule rule : {FitRule::BestShortSide, FitRule::BottomLeft, FitRule::BestArea})
+    for (const std::vector<uint32_t>& order : candidate_orders(grid, sizes))
+      if (fill_one_page(grid, sizes, order, grid.cells_per_side(side), 0, tiles, rule))
+        return make_square_packing(grid, tiles, side);
+  return std::nullopt;
 }
 
 Packing pack_maxrects(std::span<const Size> sizes, const PackOptions& options) {

@@ -25,13 +25,21 @@ MaxRectsBin::MaxRectsBin(uint32_t width, uint32_t height) : width_(width), heigh
   if (width > 0 && height > 0) free_.push_back({0, 0, width, height});
 }
 
-std::optional<MaxRectsFit> MaxRectsBin::best_fit(uint32_t width, uint32_t height) const {
+std::optional<MaxRectsFit> MaxRectsBin::best_fit(uint32_t width, uint32_t height, FitRule rule) const {
   std::optional<MaxRectsFit> best;
+  uint64_t best_area = 0;
   for (const CellRect& f : free_) {
     if (f.width < width || f.height < height) continue;
     const uint32_t dw = f.width - width, dh = f.height - height;
     const MaxRectsFit fit{f.x, f.y, std::min(dw, dh), std::max(dw, dh)};
-    if (!best || fit.better_than(*best)) best = fit;
+    const uint64_t area = uint64_t(f.width) * f.height;
+    bool better = !best;
+    if (best) switch (rule) {
+        case FitRule::BestShortSide: better = fit.better_than(*best); break;
+        case FitRule::BottomLeft: better = std::pair{fit.y, fit.x} < std::pair{best->y, best->x}; break;
+        case FitRule::BestArea: better = area < best_area || (area == best_area && fit.better_than(*best)); break;
+      }
+    if (better) best = fit, best_area = area;
   }
   return best;
 }

@@ -18,12 +18,19 @@ struct MaxRectsFit {
   bool better_than(const MaxRectsFit& o) const;
 };
 
+// How best_fit ranks the free rectangles a tile fits in.
+enum class FitRule {
+  BestShortSide,  // the shortest leftover side (the default, MaxRects' BSSF)
+  BottomLeft,     // the top-most position, then the left-most ("Tetris")
+  BestArea,       // the smallest free rectangle, then the shortest leftover side
+};
+
 class MaxRectsBin {
  public:
   MaxRectsBin(uint32_t width, uint32_t height);
 
   // Where a width x height tile fits best, or nullopt when no free rectangle holds it.
-  std::optional<MaxRectsFit> best_fit(uint32_t width, uint32_t height) const;
+  std::optional<MaxRectsFit> best_fit(uint32_t width, uint32_t height, FitRule rule = FitRule::BestShortSide) const;
   // Marks the rectangle used; it must lie in free space (a best_fit result).
   void place(const CellRect& rect);
 

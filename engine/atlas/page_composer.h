@@ -1,0 +1,56 @@
+#pragma once
+// Atlas pages with mip chains that stay correct per tile (docs/atlases.md): every tile's level L
+// is its own texture's level L, never a filtered mix of neighbours, and a gutter of g texels
+// around it repeats the texture's edge as its sampler would (clamp-to-edge, repeat, mirrored
+// repeat). With g a power of two, tiles are placed on a grid of g texels, so at every level
+// L <= log2(g) a tile starts on a whole texel and keeps g / 2^L gutter texels: sampling a tile
+// at those levels never reads another tile. Levels past log2(g) would, so a page built with
+// `clamp_lod` stops there, and the shader samples up to that level only.
+//
+//   ComposedAtlas atlas = compose_atlas(tiles, {.gutter = 4, .clamp_lod = true});
+//   atlas.pages[p].levels[L]   // RGBA8 texels of level L of page p, rows top first
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "atlas/pack_types.h"
+
+namespace specula::atlas {
+
+// How a texture continues past its edge: what its gutter holds.
+enum class EdgeRule { Clamp, Repeat, Mirror };
+
+struct Rgba8Level {
+  uint32_t width = 0, height = 0;
+  std::span<const uint8_t> texels;  // width * height * 4
+};
+
+struct TileSource {
+  std::vector<Rgba8Level> levels;  // the texture's own mip chain, level 0 first
+  EdgeRule wrap_u = EdgeRule::Clamp, wrap_v = EdgeRule::Clamp;
+};
+
+struct ComposeOptions {
+  uint32_t gutter = 4;         // 0 or a power of two
+  bool clamp_lod = true;       // levels 0..log2(gutter) only; false: the whole chain (tiles bleed)
+  uint32_t max_side = 4096;    // largest page side in texels
+};
+
+struct ComposedPage {
+  uint32_t side = 0;                        // level 0 is side x side
+  std::vector<std::vector<uint8_t>> levels;  // RGBA8, level L is max(1, side >> L) square
+};
+
+struct ComposedAtlas {
+  std::vector<ComposedPage> pages;
+  std::vector<Placement> placements;  // per tile: its page and its level-0 texel position
+  uint32_t level_count = 1;           // of every page
+};
+
+// Throws PackError for a gutter that is not 0 or a power of two, or a tile no page holds.
+ComposedAtlas compose_atlas(std::span<const TileSource> tiles, const ComposeOptions& options);
+
+// The level count compose_atlas gives pages of `side` texels.
+uint32_t atlas_level_count(const ComposeOptions& options, uint32_t side);
+
+}  // namespace specula::atlas
