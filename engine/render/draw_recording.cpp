@@ -7,13 +7,28 @@ namespace specula::render {
 
 using namespace specula::gpu;
 
+void BoundDrawState::bind(RenderPass& pass, const DrawCommand& c) {
+  const PreparedDraw& d = *c.draw;
+  if (d.material != group_) {
+    pass.set_bind_group(1, *d.material);
+    group_ = d.material;
+  }
+  if (c.reads_probe && d.lookup != lookup_) {
+    pass.set_bind_group(2, *d.lookup);
+    lookup_ = d.lookup;
+  }
+  if (d.vertices != vertices_) {
+    pass.set_vertex_buffer(0, *d.vertices);
+    pass.set_index_buffer(*d.indices, IndexFormat::Uint32);
+    vertices_ = d.vertices;
+  }
+}
+
 void record_draws(RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
                   const BindGroup& frame_group, glm::ivec4 view, FrameStats& stats) {
   pass.set_bind_group(0, frame_group);
   const RenderPipeline* current_pipeline = nullptr;
-  const BindGroup* current_material = nullptr;
-  const BindGroup* current_lookup = nullptr;
-  const Buffer* current_vertices = nullptr;
+  BoundDrawState bound;
   for (const DrawCommand& c : list) {
     if (c.pipeline != current_pipeline) {
       pass.set_pipeline(*c.pipeline);
@@ -25,19 +40,7 @@ void record_draws(RenderPass& pass, const frame::FrameData& frame, const std::ve
       continue;
     }
     const PreparedDraw& d = *c.draw;
-    if (d.material != current_material) {
-      pass.set_bind_group(1, *d.material);
-      current_material = d.material;
-    }
-    if (c.reads_probe && d.lookup != current_lookup) {
-      pass.set_bind_group(2, *d.lookup);
-      current_lookup = d.lookup;
-    }
-    if (d.vertices != current_vertices) {
-      pass.set_vertex_buffer(0, *d.vertices);
-      pass.set_index_buffer(*d.indices, IndexFormat::Uint32);
-      current_vertices = d.vertices;
-    }
+    bound.bind(pass, c);
     pass.set_push_constants(ShaderStage::Vertex, 0, ObjectPush{frame.draws[c.item].world, view});
     const uint32_t count = c.index_count ? c.index_count : d.primitive->index_count;
     if (count == 0) continue;

@@ -13,6 +13,18 @@
 
 namespace specula::render {
 
+// What a forward pass has bound at set 1 (material or page group), set 2 (a mirror's lookup) and
+// its vertex and index buffers; bind() sets what a surface command needs that differs.
+class BoundDrawState {
+ public:
+  void bind(gpu::RenderPass& pass, const DrawCommand& command);
+
+ private:
+  const gpu::BindGroup* group_ = nullptr;
+  const gpu::BindGroup* lookup_ = nullptr;
+  const gpu::Buffer* vertices_ = nullptr;
+};
+
 // Binds `frame_group` at set 0, then records `list`; counts surface draws and triangles into stats.
 void record_draws(gpu::RenderPass& pass, const frame::FrameData& frame, const std::vector<DrawCommand>& list,
                   const gpu::BindGroup& frame_group, glm::ivec4 view, FrameStats& stats);

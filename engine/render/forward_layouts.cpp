@@ -41,11 +41,23 @@ ForwardLayouts make_forward_layouts(const Device& d) {
                    {1, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::Cube}},
                    {2, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::D2Array}},
                    {3, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+  const BufferBindingLayout storage{.type = BufferBindingType::ReadOnlyStorage};
+  l.batch = d.create_bind_group_layout({.label = "forward batch",
+                                        .entries = {{0, ShaderStage::Vertex | ShaderStage::Fragment, storage},
+                                                    {1, ShaderStage::Vertex, storage},
+                                                    {2, ShaderStage::Vertex, storage},
+                                                    {3, ShaderStage::Fragment, TextureBindingLayout{}},
+                                                    {4, ShaderStage::Fragment, SamplerBindingLayout{}}}});
   const PushConstantRange push{ShaderStage::Vertex, 0, sizeof(ObjectPush)};
   l.surface = d.create_pipeline_layout(
       {.label = "forward surface", .bind_group_layouts = {l.frame, l.material}, .push_constant_ranges = {push}});
   l.reflective = d.create_pipeline_layout(
       {.label = "forward reflective", .bind_group_layouts = {l.frame, l.material, l.probe}, .push_constant_ranges = {push}});
+  l.batched_surface = d.create_pipeline_layout(
+      {.label = "forward batched surface", .bind_group_layouts = {l.frame, l.batch}, .push_constant_ranges = {push}});
+  l.batched_reflective = d.create_pipeline_layout({.label = "forward batched reflective",
+                                                   .bind_group_layouts = {l.frame, l.batch, l.probe},
+                                                   .push_constant_ranges = {push}});
   l.background = d.create_pipeline_layout(
       {.label = "forward background", .bind_group_layouts = {l.frame}, .push_constant_ranges = {push}});
   return l;

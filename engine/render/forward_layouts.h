@@ -1,7 +1,8 @@
 #pragma once
 // What every forward pass (the camera's and the probes') shares: the push constants, the vertex
 // layout of shaders/forward/mesh.vert, and the bind group and pipeline layouts (set 0 the frame,
-// set 1 the material, set 2 a mirror's probe lookup).
+// set 1 the material, or in batched passes the atlas page with every material and item
+// (batch_buffers.h); set 2 a mirror's probe lookup).
 #include <glm/glm.hpp>
 
 #include "gpu/device.h"
@@ -18,8 +19,9 @@ struct ObjectPush {
 gpu::VertexBufferLayout forward_vertex_layout();
 
 struct ForwardLayouts {
-  gpu::BindGroupLayout frame, material, probe;
+  gpu::BindGroupLayout frame, material, probe, batch;
   gpu::PipelineLayout surface, reflective, background;
+  gpu::PipelineLayout batched_surface, batched_reflective;  // set 1: `batch`
 };
 ForwardLayouts make_forward_layouts(const gpu::Device& device);
 

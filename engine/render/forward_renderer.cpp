@@ -4,6 +4,8 @@
 
 #include "frame/frustum.h"
 #include "frame/probe_schedule.h"
+#include "render/batch_buffers.h"
+#include "render/batched_recording.h"
 #include "render/draw_recording.h"
 #include "render/forward_layouts.h"
 #include "render/frame_bindings.h"
@@ -48,6 +50,11 @@ ShaderModule shader(const Device& device, ShaderStage stage, const char* path,
 
 }  // namespace
 
+void apply_batching(Batching batching, RenderOptions& options) {
+  options.sort = batching == Batching::None ? SortMode::None : SortMode::State;
+  options.materials = batching == Batching::Atlas ? MaterialBinding::Atlas : MaterialBinding::PerMaterial;
+}
+
 // The renderer's state, one member per concern, each owned here and used through its own type.
 struct ForwardRenderer::Resources {
   const Device& device;
@@ -57,6 +64,8 @@ struct ForwardRenderer::Resources {
   MaterialCache materials;
   FrameBindings bindings;
   SurfacePipelines lit, reflective;
+  std::optional<SurfacePipelines> batched_lit, batched_reflective;  // on the first batched frame
+  BatchBuffers batch;
   RenderPipeline background;
   ProbePasses probes;
   Texture color, depth;
@@ -64,6 +73,7 @@ struct ForwardRenderer::Resources {
   std::vector<DrawCommand> commands;   // the camera's queued draws, reused across frames
   std::vector<bool> visible;           // per FrameData::draws: survived the camera's culling
   std::vector<bool> probes_used;       // per FrameData::probes: read by a mirror the camera sees
+  std::vector<uint32_t> material_ids;  // per FrameData::draws: its MaterialCache id (batched frames)
 
   Resources(const Device& d, Queue& q, ForwardLayouts l)
       : device(d), queue(q), layouts(std::move(l)), assets(d, q), materials(d, q, layouts.material),
@@ -73,6 +83,7 @@ struct ForwardRenderer::Resources {
         reflective(camera_surface(d, "forward reflective", layouts.reflective,
                                   shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
                                   shader(d, ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}))),
+        batch(d, q, layouts.batch),
         background(d.create_render_pipeline(
             {.label = "forward background", .layout = layouts.background,
              .vertex = {.module = shader(d, ShaderStage::Vertex, "forward/sky.vert")},
@@ -97,6 +108,9 @@ struct ForwardRenderer::Resources {
     prepare_targets(frame.camera.width, frame.camera.height);
     bindings.prepare(frame, options.label);
     prepared.resize(frame.draws.size());
+    const bool batched = options.materials == MaterialBinding::Atlas;
+    if (batched) prepare_batched_pipelines();
+    material_ids.resize(frame.draws.size());
     for (size_t i = 0; i < frame.draws.size(); ++i) {
       const frame::DrawItem& item = frame.draws[i];
       const GpuAsset& asset = assets.prepare(item.asset);
@@ -105,8 +119,38 @@ struct ForwardRenderer::Resources {
       d = {.vertices = &asset.vertices, .indices = &asset.indices, .primitive = &asset.primitives[item.mesh][item.primitive],
            .material = &material.bind_group, .material_id = material.id, .lookup = nullptr,
            .culling = frame::face_culling(item), .mirror = item.is_mirror()};
-      (d.mirror ? reflective : lit).prepare(d.culling);
+      material_ids[i] = material.id;
+      surface(d.mirror, options).prepare(d.culling);
     }
+    if (batched) batch.prepare(frame, materials, material_ids, prepared, max_passes(frame, options), options.atlas, options.label);
+  }
+
+  // The camera pass's surface pipelines for a mirror or not, as the material binding draws them.
+  SurfacePipelines& surface(bool mirror, const RenderOptions& options) {
+    if (options.materials == MaterialBinding::Atlas) return mirror ? *batched_reflective : *batched_lit;
+    return mirror ? reflective : lit;
+  }
+
+  void prepare_batched_pipelines() {
+    if (batched_lit) return;
+    const std::pair<std::string, std::string> batched{"BATCHED", "1"};
+    batched_lit.emplace(camera_surface(device, "forward batched lit", layouts.batched_surface,
+                                       shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
+                                       shader(device, ShaderStage::Fragment, "forward/lit.frag", {batched})));
+    batched_reflective.emplace(camera_surface(device, "forward batched reflective", layouts.batched_reflective,
+                                              shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
+                                              shader(device, ShaderStage::Fragment, "forward/lit.frag",
+                                                     {batched, {"REFLECTIVE", "1"}})));
+  }
+
+  // The most passes one frame can record draws in: the camera's, and every face of every probe.
+  static uint32_t max_passes(const frame::FrameData& frame, const RenderOptions& options) {
+    uint32_t passes = 1;
+    for (const frame::ProbeData& p : frame.probes)
+      passes += p.probe.mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct
+                    ? frame::kDualParaboloidProbeFaces
+                    : frame::kCubeProbeFaces;
+    return passes;
   }
 
   void queue_camera(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats);
@@ -140,7 +184,7 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
                                                 .pipeline = pipeline_key(kind, d.culling.index()),
                                                 .material = d.material_id, .depth = view_depth}),
                         .item = i,
-                        .pipeline = &(d.mirror ? reflective : lit).prepared(d.culling.index()),
+                        .pipeline = &surface(d.mirror, options).prepared(d.culling.index()),
                         .draw = &d, .reads_probe = d.mirror});
   }
   if (frame.environment)
@@ -179,10 +223,18 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
   out.stats.cpu_prepare_ms = stage(FrameStage::Prepare, [&] { r.prepare(frame, options); });
   out.stats.cpu_queue_ms = stage(FrameStage::Queue, [&] { r.queue_camera(frame, options, out.stats); });
 
+  const bool batched = options.materials == MaterialBinding::Atlas;
+  BatchBuffers* batch = batched ? &r.batch : nullptr;
+  if (batched) {
+    r.batch.begin_frame();
+    out.stats.atlas_pages = uint32_t(r.batch.atlas().page_count());
+    out.stats.atlas_bytes = r.batch.atlas().bytes();
+    out.stats.atlas_texture_bytes = r.batch.atlas().texture_bytes();
+  }
   CommandEncoder encoder = r.device.create_command_encoder({.label = options.label});
   out.stats.cpu_probes_ms = stage(FrameStage::Probes, [&] {
     // Probes first: the main pass reads what they render this frame.
-    out.probes = r.probes.update(encoder, frame, r.prepared, r.probes_used, r.bindings, options, options.label);
+    out.probes = r.probes.update(encoder, frame, r.prepared, r.probes_used, r.bindings, batch, options, options.label);
     r.resolve_lookups(frame);
   });
 
@@ -193,12 +245,16 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
           {.label = "forward main",
            .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
            .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
-      record_draws(pass, frame, r.commands, r.bindings.camera_group(), glm::ivec4(0), out.stats);
+      if (batched)
+        record_batched(pass, r.commands, r.bindings.camera_group(), glm::ivec4(0), r.batch, out.stats);
+      else
+        record_draws(pass, frame, r.commands, r.bindings.camera_group(), glm::ivec4(0), out.stats);
     }
     commands = encoder.finish();
   });
 
   stage(FrameStage::Submit, [&] {
+    if (batched) r.batch.upload();  // the instances and indirect draws the passes appended
     r.queue.submit(commands);
     if (options.read_back) out.rgba = r.queue.read_texture(r.color);
   });

@@ -24,6 +24,7 @@
 #include "gpu/device.h"
 #include "gpu/pass_counters.h"
 #include "gpu/queue.h"
+#include "render/batching.h"
 #include "render/draw_list.h"
 
 namespace specula::render {
@@ -53,6 +54,8 @@ class FrameStageObserver {
 
 struct RenderOptions {
   SortMode sort = SortMode::State;
+  MaterialBinding materials = MaterialBinding::PerMaterial;  // Atlas: batched draws (batching.h)
+  AtlasSettings atlas;                                       // the pages of MaterialBinding::Atlas
   bool frustum_culling = true;
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
@@ -74,7 +77,13 @@ struct FrameStats {
   double cpu_queue_ms = 0.0;    // queue: the camera's culling, sort keys and sorting
   double cpu_probes_ms = 0.0;   // probes: their faces culled, queued and recorded; conversions, mips
   double cpu_record_ms = 0.0;   // record: the main pass, and finishing the command buffer
+  uint32_t atlas_pages = 0;     // MaterialBinding::Atlas: pages, and their bytes (every level)
+  uint64_t atlas_bytes = 0;
+  uint64_t atlas_texture_bytes = 0;  // ... what its textures take as separate textures
 };
+
+// The sort mode and material binding of a batching strategy (batching.h).
+void apply_batching(Batching batching, RenderOptions& options);
 
 // "probe 'NAME'": how the passes and textures of a probe are labelled (pass reports, errors).
 std::string probe_label(const std::string& name);

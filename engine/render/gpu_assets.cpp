@@ -18,8 +18,9 @@ AddressMode address_mode(scene::Wrap w) {
 }
 FilterMode filter_mode(scene::Filter f) { return f == scene::Filter::Nearest ? FilterMode::Nearest : FilterMode::Linear; }
 
-// 8-bit texels of a level; 16-bit sources (imported as floats in the same encoding) are rounded.
-std::vector<uint8_t> rgba8_of(const scene::MipLevel& level, scene::PixelFormat format) {
+}  // namespace
+
+std::vector<uint8_t> rgba8_texels(const scene::MipLevel& level, scene::PixelFormat format) {
   if (format == scene::PixelFormat::Rgba8) return level.rgba8;
   std::vector<uint8_t> out(level.rgba32f.size());
   std::transform(level.rgba32f.begin(), level.rgba32f.end(), out.begin(),
@@ -27,7 +28,12 @@ std::vector<uint8_t> rgba8_of(const scene::MipLevel& level, scene::PixelFormat f
   return out;
 }
 
-}  // namespace
+SamplerDescriptor sampler_descriptor(const scene::Sampler& s) {
+  // Isotropic filtering (anisotropy 1): the mip rule in docs/rendering.md, shared with the tracer.
+  return {.label = "glTF sampler", .address_mode_u = address_mode(s.wrap_u), .address_mode_v = address_mode(s.wrap_v),
+          .mag_filter = filter_mode(s.mag_filter), .min_filter = filter_mode(s.min_filter),
+          .mipmap_filter = filter_mode(s.mip_filter), .lod_max_clamp = s.use_mipmaps ? 32.0f : 0.0f};
+}
 
 GpuAssets::GpuAssets(const Device& device, Queue& queue) : device_(device), queue_(queue) {
   Texture white = device.create_texture({.label = "white", .size = {1, 1}, .format = TextureFormat::RGBA8UnormSrgb,
@@ -82,7 +88,7 @@ TextureView GpuAssets::texture_view(const std::shared_ptr<const scene::ImportedS
                                         .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
     for (uint32_t level = 0; level < image.mips.size(); ++level) {
       const scene::MipLevel& m = image.mips[level];
-      const std::vector<uint8_t> texels = rgba8_of(m, image.format);
+      const std::vector<uint8_t> texels = rgba8_texels(m, image.format);
       queue_.write_texture({.texture = t, .mip_level = level}, std::as_bytes(std::span(texels)), {},
                            {uint32_t(m.width), uint32_t(m.height), 1});
     }
@@ -94,16 +100,7 @@ TextureView GpuAssets::texture_view(const std::shared_ptr<const scene::ImportedS
 Sampler GpuAssets::sampler(const scene::Sampler& s) {
   const auto key = std::tuple{int(s.wrap_u), int(s.wrap_v), int(s.mag_filter), int(s.min_filter), int(s.mip_filter), s.use_mipmaps};
   auto it = samplers_.find(key);
-  if (it == samplers_.end()) {
-    // Isotropic filtering (anisotropy 1): the mip rule in docs/rendering.md, shared with the tracer.
-    it = samplers_.emplace(key, device_.create_sampler({.label = "glTF sampler",
-                                                        .address_mode_u = address_mode(s.wrap_u),
-                                                        .address_mode_v = address_mode(s.wrap_v),
-                                                        .mag_filter = filter_mode(s.mag_filter),
-                                                        .min_filter = filter_mode(s.min_filter),
-                                                        .mipmap_filter = filter_mode(s.mip_filter),
-                                                        .lod_max_clamp = s.use_mipmaps ? 32.0f : 0.0f})).first;
-  }
+  if (it == samplers_.end()) it = samplers_.emplace(key, device_.create_sampler(sampler_descriptor(s))).first;
   return it->second;
 }
 

@@ -34,6 +34,11 @@ struct GpuAsset {
   std::map<int, gpu::Texture> images;                 // by image index, uploaded on first use
 };
 
+// 8-bit texels of an imported level; 16-bit sources (imported as floats in the same encoding) are rounded.
+std::vector<uint8_t> rgba8_texels(const scene::MipLevel& level, scene::PixelFormat format);
+// The sampler description of a glTF sampler (isotropic; the mip rule of docs/rendering.md).
+gpu::SamplerDescriptor sampler_descriptor(const scene::Sampler& sampler);
+
 class GpuAssets {
  public:
   GpuAssets(const gpu::Device& device, gpu::Queue& queue);

@@ -40,7 +40,14 @@ const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& as
   }
   BindGroup group = device_.create_bind_group(
       {.label = label, .layout = layout_, .entries = {{0, BufferBinding{buffer}}, {1, view}, {2, sampler}}});
-  return materials_.emplace(key, GpuMaterial{uint32_t(materials_.size()), group}).first->second;
+  const GpuMaterial& made =
+      materials_
+          .emplace(key, GpuMaterial{.id = uint32_t(materials_.size()), .bind_group = group, .uniforms = u,
+                                    .asset = textured ? item.asset.get() : nullptr,
+                                    .texture = textured ? m.base_color_texture.texture : -1})
+          .first->second;
+  by_id_.push_back(&made);
+  return made;
 }
 
 }  // namespace specula::render

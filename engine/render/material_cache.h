@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <map>
+#include <vector>
 
 #include "frame/frame_data.h"
 #include "gpu/device.h"
@@ -16,6 +17,11 @@ namespace specula::render {
 struct GpuMaterial {
   uint32_t id = 0;
   gpu::BindGroup bind_group;
+  // What the bind group holds, for batched passes that keep every material in one buffer
+  // (batch_buffers.h): the uniforms, and the glTF texture (texture -1: none).
+  MaterialUniforms uniforms;
+  const scene::ImportedScene* asset = nullptr;
+  int texture = -1;
 };
 
 class MaterialCache {
@@ -24,6 +30,8 @@ class MaterialCache {
 
   const GpuMaterial& get(const frame::DrawItem& item, GpuAssets& assets);
   std::size_t size() const { return materials_.size(); }
+  // The material of id `id` (< size()).
+  const GpuMaterial& at(uint32_t id) const { return *by_id_[id]; }
 
  private:
   const gpu::Device& device_;
@@ -33,6 +41,7 @@ class MaterialCache {
   // texture; fixed-size, so that looking an item's material up allocates nothing.
   using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + sizeof(int)>;
   std::map<Key, GpuMaterial> materials_;
+  std::vector<const GpuMaterial*> by_id_;  // map nodes stay where they are
 };
 
 }  // namespace specula::render

@@ -11,6 +11,7 @@
 
 #include "frame/frustum.h"
 #include "frame/probe_views.h"
+#include "render/batched_recording.h"
 #include "render/draw_recording.h"
 #include "render/forward_layouts.h"
 #include "render/frame_uniforms.h"
@@ -92,12 +93,9 @@ const BindGroup& ProbePasses::lookup_group(const frame::FrameData& frame, int pr
 
 std::string probe_label(const std::string& name) { return "probe '" + name + "'"; }
 
-ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind) {
+ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind, bool batched) {
   if (!pipelines_) pipelines_.emplace(Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_)});
-  Pipelines& all = *pipelines_;
-  std::optional<Pipelines::Pair>& slot = kind == PassKind::Face        ? all.face
-                                              : kind == PassKind::Multiview ? all.multiview
-                                              : all.paraboloid[kind == PassKind::ParaboloidFront ? 0 : 1];
+  std::optional<Pipelines::Pair>& slot = pipelines_->pairs[size_t(kind) * 2 + (batched ? 1 : 0)];
   if (slot) return *slot;
   const bool paraboloid = kind == PassKind::ParaboloidFront || kind == PassKind::ParaboloidBack;
   const uint32_t mask = kind == PassKind::Multiview ? 0x3Fu : 0u;
@@ -107,6 +105,8 @@ ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind) {
                             : kind == PassKind::ParaboloidFront ? "paraboloid front" : "paraboloid back";
   std::vector<std::pair<std::string, std::string>> defines = {{"LINEAR_OUTPUT", "1"}};
   if (paraboloid) defines.emplace_back("PARABOLOID", "1");
+  if (batched) defines.emplace_back("BATCHED", "1");
+  const PipelineLayout& surface_layout = batched ? layouts_.batched_surface : layouts_.surface;
   auto module = [&](ShaderStage stage, const char* path) {
     return device_.create_shader_module({.source = {.stage = stage, .path = path, .defines = defines}});
   };
@@ -115,9 +115,9 @@ ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind) {
   const ShaderModule fragment = module(ShaderStage::Fragment, "forward/lit.frag");
   Pipelines::Pair pair{
       .lit = SurfacePipelines(
-          [this, label, vertex, fragment, vertex_layout, mask](const PrimitiveState& primitive) {
+          [this, label, vertex, fragment, vertex_layout, mask, surface_layout](const PrimitiveState& primitive) {
             return device_.create_render_pipeline(
-                {.label = "probe lit " + label, .layout = layouts_.surface,
+                {.label = "probe lit " + label, .layout = surface_layout,
                  .vertex = {.module = vertex, .buffers = {vertex_layout}},
                  .fragment = FragmentState{.module = fragment, .targets = {{.format = kProbeFormat}}},
                  .primitive = primitive,
@@ -273,7 +273,7 @@ void queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& 
 
 
 void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
-                               FrameBindings& bindings, int p, ProbeResources& res, uint32_t faces,
+                               FrameBindings& bindings, BatchBuffers* batch, int p, ProbeResources& res, uint32_t faces,
                                const RenderOptions& options, const std::string& where, ProbeReport& report) {
   const frame::ProbeData& probe = frame.probes[size_t(p)];
   const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
@@ -292,7 +292,7 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
   // One pass into `layer` of `target` (-1 with a view mask: every layer).
   auto record_pass = [&](const std::string& pass_label, PassKind kind, const Texture& target, int layer,
                          uint32_t view_mask, glm::ivec4 view, const frame::Frustum* frustum) {
-    Pipelines::Pair& pipes = pipeline(kind);
+    Pipelines::Pair& pipes = pipeline(kind, batch != nullptr);
     std::vector<DrawCommand>& list = scratch_->face_list;
     queue_face(frame, prepared, items, pipes.lit, pipes.background, frustum, options, list);
     FrameStats stats;
@@ -301,7 +301,10 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
          .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
          .view_mask = view_mask});
-    record_draws(pass, frame, list, res.frame_group, view, stats);
+    if (batch)
+      record_batched(pass, list, res.frame_group, view, *batch, stats);
+    else
+      record_draws(pass, frame, list, res.frame_group, view, stats);
     report.triangles_submitted += stats.triangles * (view_mask ? uint64_t(std::popcount(view_mask)) : 1u);
     ++report.passes;
   };
@@ -346,8 +349,8 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
 
 std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const frame::FrameData& frame,
                                              const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
-                                             FrameBindings& bindings, const RenderOptions& options,
-                                             const std::string& where) {
+                                             FrameBindings& bindings, BatchBuffers* batch,
+                                             const RenderOptions& options, const std::string& where) {
   std::vector<ProbeReport> reports;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
   for (int p = 0; p < int(frame.probes.size()); ++p) {
@@ -362,7 +365,7 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
-    if (faces != 0) render_faces(encoder, frame, prepared, bindings, p, res, faces, options, where, report);
+    if (faces != 0) render_faces(encoder, frame, prepared, bindings, batch, p, res, faces, options, where, report);
     convert(encoder, frame, probe, res, faces, report);
   }
   for (size_t i = 0; i < reports.size(); ++i)

@@ -5,6 +5,7 @@
 // mips rebuilt on the GPU. The lookup groups mirrors bind come from here.
 #include <glm/glm.hpp>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "gpu/command_encoder.h"
 #include "gpu/device.h"
 #include "gpu/queue.h"
+#include "render/batch_buffers.h"
 #include "render/forward_layouts.h"
 #include "render/forward_renderer.h"
 #include "render/frame_bindings.h"
@@ -55,9 +57,11 @@ class ProbePasses {
 
   // Records the updates of the probes that `used` marks (per FrameData::probes), before the
   // camera's pass; one report per probe of the frame. `prepared` holds one entry per draw item.
+  // `batch`: the batched frame's buffers (MaterialBinding::Atlas), else null.
   std::vector<ProbeReport> update(gpu::CommandEncoder& encoder, const frame::FrameData& frame,
                                   const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
-                                  FrameBindings& bindings, const RenderOptions& options, const std::string& where);
+                                  FrameBindings& bindings, BatchBuffers* batch, const RenderOptions& options,
+                                  const std::string& where);
   // What a mirror reading probe `probe` (an index of frame.probes; -1: none) binds at set 2: the
   // probe's lookup group, or the distant environment's while the probe has no textures.
   const gpu::BindGroup& lookup_group(const frame::FrameData& frame, int probe) const;
@@ -65,27 +69,28 @@ class ProbePasses {
   std::optional<envmap::EnvMap> read(const std::string& name) const;
 
  private:
+  // One face per pass; six faces in one pass; the direct dual-paraboloid halves.
   enum class PassKind { Face, Multiview, ParaboloidFront, ParaboloidBack };
+  static constexpr size_t kPassKinds = 4;
   // Probe passes (linear RGBA16F targets), made on the first probe update only.
   struct Pipelines {
     struct Pair {
       SurfacePipelines lit;
       gpu::RenderPipeline background;
     };
-    // Each kind is compiled on first use. Cube faces and the front paraboloid half are mirror
-    // images of a camera's view (a cube map is left-handed), so their front faces wind clockwise.
-    std::optional<Pair> face;             // one face per pass
-    std::optional<Pair> multiview;        // six faces in one pass
-    std::optional<Pair> paraboloid[2];    // direct dual-paraboloid halves (front, back)
+    // Each kind, per-material or batched, is compiled on first use. Cube faces and the front
+    // paraboloid half are mirror images of a camera's view (a cube map is left-handed), so their
+    // front faces wind clockwise.
+    std::array<std::optional<Pair>, 2 * kPassKinds> pairs;  // [kind * 2 + batched]
     ProbeConverter converter;
     ProbeMipBuilder mips;
   };
-  Pipelines::Pair& pipeline(PassKind kind);
+  Pipelines::Pair& pipeline(PassKind kind, bool batched);
   // The faces `faces` (bits) of probe `p`: its items in range found once, then per face (or one
   // multiview pass) culled, queued and recorded.
   void render_faces(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
-                    FrameBindings& bindings, int p, ProbeResources& res, uint32_t faces, const RenderOptions& options,
-                    const std::string& where, ProbeReport& report);
+                    FrameBindings& bindings, BatchBuffers* batch, int p, ProbeResources& res, uint32_t faces,
+                    const RenderOptions& options, const std::string& where, ProbeReport& report);
   void convert(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
                ProbeResources& res, uint32_t faces, ProbeReport& report);
   // The probe's resources, made (and their render targets cleared through `encoder`) when it is

@@ -3,10 +3,18 @@
 // texture, and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
 // distant environment) mixed in by reflectivity. Outputs tone-mapped linear colour; the sRGB
 // target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
+// BATCHED: the material from set 1's table and the texture from its atlas tile (batch.glsl).
 #include "forward/frame.glsl"
 #ifdef REFLECTIVE
 #include "forward/probe_lookup.glsl"
 #endif
+#ifdef BATCHED
+#include "forward/atlas_sampling.glsl"
+layout(location = 3) flat in uint v_material;
+layout(location = 4) flat in vec4 v_tile_rect;
+layout(location = 5) flat in ivec4 v_tile_wrap;
+layout(location = 6) flat in int v_tile_blend;
+#else
 layout(set = 1, binding = 0) uniform Material {
   vec4 base_color;             // linear factor
   vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
@@ -17,19 +25,28 @@ layout(set = 1, binding = 0) uniform Material {
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
+#endif
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 0) out vec4 color;
 
 void main() {
+#ifdef BATCHED
+  BatchMaterial material = batch_materials[v_material];
+#endif
   vec3 n = normalize(v_normal);
   if (material.flags.y != 0.0 && !gl_FrontFacing) n = -n;
   vec4 base = material.base_color;
   if (material.flags.x != 0.0) {
+#ifdef BATCHED
+    AtlasTile tile = AtlasTile(v_tile_rect, v_tile_wrap, v_tile_blend != 0, material.mean, float(material.sampling.y));
+    base *= sample_atlas(tile, v_uv);  // v_uv is transformed
+#else
     vec3 uv1 = vec3(v_uv, 1.0);
     vec2 uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
     base *= texture(sampler2D(base_color_texture, base_color_sampler), uv);
+#endif
   }
   if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;
   vec3 sum = vec3(0.0);

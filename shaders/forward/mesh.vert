@@ -2,8 +2,19 @@
 // Forward pass vertex shader: object -> world -> clip. Normals by the inverse transpose, so
 // non-uniform scale (the room's walls, stretched boxes) keeps them perpendicular.
 // PARABOLOID: a dual-paraboloid probe pass (probe_paraboloid.glsl) instead of a view matrix.
+// BATCHED: the model matrix and material of the instance's item from set 1 (batch.glsl).
 #include "forward/frame.glsl"
 #include "forward/object.glsl"
+#ifdef BATCHED
+#include "forward/batch.glsl"
+// The material's texture transform is applied here (it is affine, so interpolation commutes
+// with it) and its tile passed flat: what the fragment's derivatives come from must not be
+// loaded there (atlas_sampling.glsl).
+layout(location = 3) flat out uint v_material;
+layout(location = 4) flat out vec4 v_tile_rect;
+layout(location = 5) flat out ivec4 v_tile_wrap;
+layout(location = 6) flat out int v_tile_blend;
+#endif
 #ifdef PARABOLOID
 #include "forward/probe_paraboloid.glsl"
 #endif
@@ -14,10 +25,26 @@ layout(location = 0) out vec3 v_world;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec2 v_uv;
 void main() {
-  vec4 world = object.model * vec4(position, 1.0);
+#ifdef BATCHED
+  BatchItem item = batch_items[batch_instance_items[gl_InstanceIndex]];
+  mat4 model = item.model;
+  v_material = item.material.x;
+#else
+  mat4 model = object.model;
+#endif
+  vec4 world = model * vec4(position, 1.0);
   v_world = world.xyz;
-  v_normal = transpose(inverse(mat3(object.model))) * normal;
+  v_normal = transpose(inverse(mat3(model))) * normal;
+#ifdef BATCHED
+  BatchMaterial material = batch_materials[item.material.x];
+  vec3 uv1 = vec3(uv, 1.0);
+  v_uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
+  v_tile_rect = material.tile;
+  v_tile_wrap = material.wrap;
+  v_tile_blend = material.sampling.x;
+#else
   v_uv = uv;
+#endif
 #ifdef PARABOLOID
   gl_Position = paraboloid_clip_position(world.xyz, object.view.y, gl_ClipDistance[0]);
 #else

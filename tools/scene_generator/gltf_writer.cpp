@@ -143,6 +143,12 @@ int GltfWriter::add_material(const std::string& name, glm::vec4 c, int texture, 
   return int(model_.materials.size() - 1);
 }
 
+void GltfWriter::set_alpha_mask(int material, double cutoff) {
+  tinygltf::Material& m = model_.materials.at(size_t(material));
+  m.alphaMode = "MASK";
+  m.alphaCutoff = cutoff;
+}
+
 int GltfWriter::add_mesh(const std::string& name, int geometry, int material) {
   const Geometry& g = geometries_[size_t(geometry)];
   tinygltf::Primitive p;

@@ -35,6 +35,8 @@ class GltfWriter {
   int add_texture(const std::string& uri, int wrap = TINYGLTF_TEXTURE_WRAP_REPEAT);
   int add_material(const std::string& name, glm::vec4 base_color, int base_color_texture = -1, float metallic = 0.0f,
                    float roughness = 1.0f);
+  // glTF alphaMode MASK with `cutoff` on a material made by add_material.
+  void set_alpha_mask(int material, double cutoff);
   // Geometry buffers of `mesh` (accessors shared by every glTF mesh made from it).
   int add_geometry(const MeshData& mesh);
   int add_mesh(const std::string& name, int geometry, int material);

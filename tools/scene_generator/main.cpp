@@ -7,12 +7,15 @@
 //   sphere.gltf    a unit-radius UV sphere
 //   box.gltf       a 1 m cube with the checker on every face
 //   swatches.gltf  64 small boxes on an 8 x 8 grid with 16 materials in turn (many-material scene)
+//   many-materials.gltf, many-materials/  1,000 objects, 100 textured materials, and the scene
+//                  file that uses them, OUT_DIR/../many-materials.json (many_materials.h)
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 
 #include "core/image.h"
 #include "gltf_writer.h"
+#include "many_materials.h"
 
 namespace {
 
@@ -102,7 +105,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const std::filesystem::path out = argv[1];
+    std::filesystem::path out = argv[1];
+    if (!out.has_filename()) out = out.parent_path();  // "scenes/assets/" names the folder too
     std::filesystem::create_directories(out);
     write_checker(out / "checker.png");
     write_room(out / "room.gltf", 1);
@@ -110,6 +114,7 @@ int main(int argc, char** argv) {
     write_single(out / "sphere.gltf", "sphere", specula::tools::make_sphere(1.0f, 32, 48), {0.9f, 0.9f, 0.9f, 1}, 0);
     write_single(out / "box.gltf", "box", specula::tools::make_box(glm::vec3(0.5f)), {1, 1, 1, 1}, 1);
     write_swatches(out / "swatches.gltf");
+    specula::tools::write_many_materials(out, out.parent_path() / "many-materials.json");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
