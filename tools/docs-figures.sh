@@ -4,6 +4,7 @@
 #   bash tools/docs-figures.sh           # rerun every block's command and rewrite the block
 #   bash tools/docs-figures.sh --check   # only check that every block is well formed and names
 #                                        # its command (the DocsFigures ctest runs this)
+#   bash tools/docs-figures.sh run docs/atlases.md   # rerun the blocks of the documents named
 #
 # A generated block in a Markdown file is (each marker at the start of its line; a marker quoted
 # inside a line, as in docs/architecture.md, is text)
@@ -18,6 +19,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-run}
+shift || true
+only=("$@")  # documents to regenerate (default: every one)
 export SPECULA=${SPECULA:-$PWD/build/release/specula}
 
 status=0
@@ -40,6 +43,7 @@ while IFS= read -r -d '' doc; do
   fi
   blocks=$((blocks + $(grep -c '^<!-- figures:' "$doc")))
   [[ "$mode" == "--check" ]] && continue
+  if ((${#only[@]})) && [[ ! " ${only[*]} " == *" $doc "* ]]; then continue; fi
 
   tmp=$(mktemp "$doc.XXXXXX")
   trap 'rm -f "$tmp"' EXIT INT TERM

@@ -2,11 +2,14 @@
 // draws, triangles, CPU times and GPU time, and what each probe's update did (docs/commands/profile.md).
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "command_registry.h"
 #include "envmap/mapping.h"
 #include "gpu/instance.h"
+#include "profile/batching_comparison.h"
 #include "render/scene_session.h"
 
 namespace {
@@ -17,6 +20,9 @@ struct ProfileArgs {
   std::string scene;
   uint64_t frames = 10;
   std::string sort = "state";
+  std::string batching;  // none | sorted | atlas; overrides --sort
+  uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
+  bool compare = false;
   std::string probe_faces = "per-face";
   std::string probe_culling = "on";
   bool json = false;
@@ -51,14 +57,74 @@ nlohmann::json probe_json(const specula::render::ProbeReport& p) {
           {"memory_bytes", p.memory_bytes}};
 }
 
+nlohmann::json comparison_json(const std::vector<specula::profile::StrategyResult>& results) {
+  nlohmann::json strategies = nlohmann::json::array();
+  const specula::profile::StrategyResult* none = nullptr;
+  for (const auto& r : results)
+    if (r.batching == specula::render::Batching::None) none = &r;
+  // How many times fewer (counts) or faster (times) than none: none / this.
+  auto ratio = [](double base, double value) { return value > 0 ? base / value : 0.0; };
+  for (const auto& r : results) {
+    nlohmann::json j = {{"batching", std::string(specula::render::to_string(r.batching))},
+                        {"draws", r.draws}, {"pipelines", r.pipelines}, {"bind_groups", r.bind_groups},
+                        {"textures", r.textures}, {"record_ms", r.record_ms}, {"gpu_ms", r.gpu_ms},
+                        {"frame_ms", r.frame_ms}, {"atlas_pages", r.atlas_pages}, {"atlas_bytes", r.atlas_bytes}};
+    if (none)
+      j["ratio_to_none"] = {{"draws", ratio(none->draws, r.draws)}, {"pipelines", ratio(none->pipelines, r.pipelines)},
+                            {"bind_groups", ratio(none->bind_groups, r.bind_groups)},
+                            {"textures", ratio(none->textures, r.textures)},
+                            {"record_ms", ratio(none->record_ms, r.record_ms)}, {"gpu_ms", ratio(none->gpu_ms, r.gpu_ms)},
+                            {"frame_ms", ratio(none->frame_ms, r.frame_ms)}};
+    strategies.push_back(j);
+  }
+  return strategies;
+}
+
+double load_average() {
+  double load[1] = {0.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& base) {
+  specula::gpu::Instance instance;
+  const specula::gpu::Adapter adapter = instance.request_adapter();
+  auto [device, queue] = adapter.request_device({.label = "profile"});
+  specula::render::RenderOptions options = base;
+  options.atlas.gutter = args.atlas_gutter;
+  const auto results = specula::profile::compare_batching(
+      device, queue, args.scene,
+      {.frames = args.frames, .width = args.width, .height = args.height, .base = options,
+       .progress = [](const std::string& line) { fmt::print(stderr, "profile --compare: {}\n", line); }});
+  const nlohmann::json strategies = comparison_json(results);
+  if (args.json) {
+    fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
+                                      {"height", args.height}, {"frames", args.frames},
+                                      {"load_average", load_average()}, {"strategies", strategies}}.dump(2));
+    return 0;
+  }
+  fmt::print("{} on {}, {}x{}, medians of frames 1..{}, load average {:.2f}\n", args.scene, adapter.info().name,
+             args.width, args.height, args.frames - 1, load_average());
+  fmt::print("{:>8} {:>8} {:>9} {:>11} {:>8} {:>10} {:>8} {:>9}\n", "batching", "draws", "pipelines", "bind groups",
+             "textures", "record ms", "gpu ms", "frame ms");
+  for (const auto& s : strategies)
+    fmt::print("{:>8} {:>8.0f} {:>9.0f} {:>11.0f} {:>8.0f} {:>10.3f} {:>8.3f} {:>9.3f}\n", s["batching"].get<std::string>(),
+               s["draws"].get<double>(), s["pipelines"].get<double>(), s["bind_groups"].get<double>(),
+               s["textures"].get<double>(), s["record_ms"].get<double>(), s["gpu_ms"].get<double>(),
+               s["frame_ms"].get<double>());
+  return 0;
+}
+
 int run_profile(const ProfileArgs& args) {
   const SortMode sort = specula::render::parse_sort_mode(args.sort);
-  const specula::render::RenderOptions options{
+  specula::render::RenderOptions options{
       .sort = sort,
       .probe_faces = args.probe_faces == "multiview" ? specula::render::ProbeFaces::Multiview
                                                      : specula::render::ProbeFaces::PerFace,
       .probe_culling = args.probe_culling == "on",
       .read_back = false};
+  if (args.compare) return run_compare(args, options);
+  if (!args.batching.empty()) specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
+  options.atlas.gutter = args.atlas_gutter;
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "profile"});
@@ -78,13 +144,16 @@ int run_profile(const ProfileArgs& args) {
     const auto& s = frame.stats;
     frames.push_back({{"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
                       {"draw_items", s.draw_items}, {"culled", s.culled}, {"draws", s.drawn}, {"triangles", s.triangles},
-                      {"materials", s.materials}, {"prepare_ms", s.cpu_prepare_ms}, {"queue_ms", s.cpu_queue_ms},
+                      {"materials", s.materials}, {"atlas_pages", s.atlas_pages}, {"atlas_bytes", s.atlas_bytes},
+                      {"prepare_ms", s.cpu_prepare_ms}, {"queue_ms", s.cpu_queue_ms},
                       {"probes_ms", s.cpu_probes_ms}, {"record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms},
                       {"passes", passes},
                       {"probes", probes}});
   }
   if (args.json) {
     fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"sort", args.sort},
+                                      {"batching", args.batching.empty() ? (args.sort == "none" ? "none" : "sorted")
+                                                                         : args.batching},
                                       {"probe_faces", args.probe_faces}, {"probe_culling", args.probe_culling},
                                       {"width", args.width}, {"height", args.height}, {"frames", frames}}.dump(2));
     return 0;
@@ -117,6 +186,13 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--sort", args->sort, "Draw order: none (scene order) or state (sort keys)")
       ->check(CLI::IsMember({"none", "state"}))->capture_default_str();
+  cmd->add_option("--batching", args->batching,
+                  "none (scene order), sorted (sort keys) or atlas (atlas pages, batched draws); overrides --sort")
+      ->check(CLI::IsMember({"none", "sorted", "atlas"}));
+  cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
+      ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
+  cmd->add_flag("--compare", args->compare,
+                "Run every batching strategy on the same frames and print each one's medians (docs/atlases.md)");
   cmd->add_option("--probe-faces", args->probe_faces, "Cube probe faces: per-face (one pass each) or multiview (one pass)")
       ->check(CLI::IsMember({"per-face", "multiview"}))->capture_default_str();
   cmd->add_option("--probe-culling", args->probe_culling, "Per-face frustum and cluster culling of probe passes")

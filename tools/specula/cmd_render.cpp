@@ -17,6 +17,8 @@ struct RenderArgs {
   uint64_t frames = 1;
   uint32_t width = 960, height = 540;
   std::string camera;
+  std::string batching = "sorted";
+  uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
 };
 
 // out.png with several frames: out_0007.png for frame 7.
@@ -32,8 +34,11 @@ int run_render(const RenderArgs& args) {
   auto [device, queue] = adapter.request_device({.label = "render"});
   specula::render::SceneSession session(device, queue, args.scene,
                                         {.width = args.width, .height = args.height, .camera = args.camera});
+  specula::render::RenderOptions options;
+  specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
+  options.atlas.gutter = args.atlas_gutter;
   for (uint64_t f = args.frame; f < args.frame + args.frames; ++f) {
-    const specula::render::RenderedFrame frame = session.render(f);
+    const specula::render::RenderedFrame frame = session.render(f, options);
     const std::filesystem::path out = args.frames > 1 ? numbered(args.output, f) : std::filesystem::path(args.output);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
     // The bytes are already sRGB-encoded by the sRGB target: store them as they are.
@@ -56,6 +61,10 @@ const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--camera", args->camera, "Name of the camera entity (default: the scene's)");
+  cmd->add_option("--batching", args->batching, "none, sorted or atlas (docs/atlases.md); the pixels agree")
+      ->check(CLI::IsMember({"none", "sorted", "atlas"}))->capture_default_str();
+  cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
+      ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 });
 
