@@ -1,0 +1,69 @@
+// `specula profile --compare` and `specula atlas-gutters` as a user runs them, small: the JSON
+// has the documented keys (docs/commands/profile.md, atlas-gutters.md), the strategies' counts
+// fall as batching promises, and atlas-gutters writes its chart, error maps and results.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+
+#include "render_test_support.h"
+#include "support/cli.h"
+
+namespace specula::render {
+namespace {
+
+using test_support::CliResult;
+using test_support::run_specula;
+
+const std::string kGallery = testing::source_path("scenes/gallery.json").string();
+
+TEST(BatchingCli, CompareJsonHasEveryStrategyAndItsRatios) {
+  const CliResult r = run_specula({"profile", kGallery, "--compare", "--frames", "3", "--width", "96", "--height", "54", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"scene", "adapter", "width", "height", "frames", "load_average", "strategies"}) EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["strategies"].size(), 3u);
+  std::map<std::string, nlohmann::json> by;
+  for (const auto& s : j["strategies"]) {
+    for (const char* key : {"batching", "draws", "pipelines", "bind_groups", "textures", "record_ms", "gpu_ms", "frame_ms",
+                            "atlas_pages", "atlas_bytes", "ratio_to_none"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    by[s["batching"].get<std::string>()] = s;
+  }
+  EXPECT_DOUBLE_EQ(by["none"]["ratio_to_none"]["draws"].get<double>(), 1.0);
+  EXPECT_LT(by["sorted"]["bind_groups"].get<double>(), by["none"]["bind_groups"].get<double>());
+  EXPECT_LT(by["atlas"]["bind_groups"].get<double>(), by["sorted"]["bind_groups"].get<double>());
+  EXPECT_LT(by["atlas"]["draws"].get<double>(), by["none"]["draws"].get<double>());
+  EXPECT_GT(by["atlas"]["atlas_pages"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(by["atlas"]["ratio_to_none"]["draws"].get<double>(),
+                   by["none"]["draws"].get<double>() / by["atlas"]["draws"].get<double>());
+}
+
+TEST(BatchingCli, AtlasGuttersWritesResultsChartAndErrorMaps) {
+  const auto dir = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "atlas-gutters";
+  std::filesystem::remove_all(dir);
+  const CliResult r = run_specula({"atlas-gutters", kGallery, "-o", dir.string(), "--gutters", "2,16", "--frames", "1",
+                                   "--width", "160", "--height", "90", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"scene", "adapter", "width", "height", "load_average", "separate_frame_ms", "texture_bytes", "results"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["results"].size(), 3u);  // gutter 0 with the whole chain, then 2 and 16
+  EXPECT_FALSE(j["results"][0]["clamp_lod"].get<bool>());
+  for (const auto& g : j["results"]) {
+    for (const char* key : {"gutter", "clamp_lod", "psnr_db", "memory_ratio", "atlas_bytes", "frame_ms", "error_map"})
+      EXPECT_TRUE(g.contains(key)) << key;
+    EXPECT_TRUE(std::filesystem::exists(dir / g["error_map"].get<std::string>()));
+  }
+  // A wider gutter keeps more levels exact and costs more memory.
+  EXPECT_GT(j["results"][2]["psnr_db"].get<double>(), j["results"][1]["psnr_db"].get<double>());
+  EXPECT_GT(j["results"][2]["atlas_bytes"].get<double>(), j["results"][1]["atlas_bytes"].get<double>());
+  EXPECT_TRUE(std::filesystem::exists(dir / "gutters.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "results.json"));
+  EXPECT_NE(run_specula({"atlas-gutters", kGallery, "-o", dir.string(), "--gutters", "3"}).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace specula::render
