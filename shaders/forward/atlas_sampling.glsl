@@ -40,7 +40,8 @@ vec2 atlas_level_uv(AtlasTile tile, vec2 folded, int level, float page_side) {
 // blended as the sampler's mip filter would (nearest: the nearer one). A lod just above a whole
 // level keeps the sampler's minification filter where the hardware would use it.
 vec4 sample_atlas(AtlasTile tile, vec2 uv) {
-  // Straight-line code: SPIR-V wants each combined image sampler used in the block that makes it.
+  // Each combined image sampler is made in the statement that uses it: SPIR-V wants it used in
+  // the block that makes it, so no branch may come between (arguments are computed first).
   vec2 unwrapped = tile.rect.xy + uv * tile.rect.zw;
   vec2 query = textureQueryLod(sampler2D(atlas_page, atlas_sampler), unwrapped);
   float side = float(textureSize(sampler2D(atlas_page, atlas_sampler), 0).x);
@@ -54,7 +55,8 @@ vec4 sample_atlas(AtlasTile tile, vec2 uv) {
   vec2 uv_a = atlas_level_uv(tile, folded, level, side), uv_b = atlas_level_uv(tile, folded, level + 1, side);
   float lod_a = magnify ? 0.0 : float(level) + kMinify, lod_b = float(level + 1);
   vec4 a = textureLod(sampler2D(atlas_page, atlas_sampler), uv_a, lod_a);
-  vec4 b = textureLod(sampler2D(atlas_page, atlas_sampler), uv_b, lod_b);
+  vec4 b = a;
+  if (t > 0.0) b = textureLod(sampler2D(atlas_page, atlas_sampler), uv_b, lod_b);  // magnified or nearest: one level
   // Past the page's last level the texture's own chain goes on to 1 x 1. Those levels would read
   // other tiles, so they are approximated: the page's last level blended toward the texture's
   // mean (its 1 x 1 level), instead of staying sharp (aliasing). Each level past it halves the

@@ -5,12 +5,27 @@
 #include <nlohmann/json.hpp>
 
 #include "gpu/gpu_test_fixture.h"
+#include "gpu/vulkan_context.h"
 #include "support/cli.h"
 
 namespace specula::gpu::testing {
 namespace {
 
 class FormatsCliTest : public GpuTest {};
+
+// The features line is what Vulkan itself says the physical device has (asked here directly).
+TEST_F(FormatsCliTest, FeaturesAreWhatThePhysicalDeviceHas) {
+  const auto run = test_support::run_specula({"formats", "--json"});
+  ASSERT_EQ(run.exit_code, 0);
+  const auto features = nlohmann::json::parse(run.out).at("features");
+  VkPhysicalDeviceVulkan12Features v12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 all{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &v12};
+  vkGetPhysicalDeviceFeatures2(device.shared()->physical, &all);
+  EXPECT_EQ(features.at("multi_draw_indirect").get<bool>(), bool(all.features.multiDrawIndirect));
+  EXPECT_EQ(features.at("draw_indirect_first_instance").get<bool>(), bool(all.features.drawIndirectFirstInstance));
+  EXPECT_EQ(features.at("descriptor_indexing").get<bool>(),
+            bool(v12.descriptorIndexing && v12.runtimeDescriptorArray && v12.shaderSampledImageArrayNonUniformIndexing));
+}
 
 TEST_F(FormatsCliTest, TableMatchesWhatTheDeviceAccepts) {
   const auto run = test_support::run_specula({"formats", "--json"});

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "gpu/device.h"
 #include "gpu/instance.h"
+#include "gpu/queue.h"
 
 namespace {
 
@@ -33,16 +35,26 @@ int run_formats(bool json, bool all) {
                  caps.any() ? "" : "   (not supported)");
     }
   }
-  if (json)
+  // The optional features batching can use (docs/atlases.md), as the device enables them.
+  auto [device, queue] = adapter.request_device({.label = "formats"});
+  const specula::gpu::Features& features = device.features();
+  const nlohmann::json feature_json = {{"multi_draw_indirect", features.multi_draw_indirect},
+                                       {"draw_indirect_first_instance", features.draw_indirect_first_instance},
+                                       {"descriptor_indexing", features.descriptor_indexing}};
+  if (json) {
     fmt::print("{}\n", nlohmann::json{{"adapter", adapter.info().name}, {"driver", adapter.info().driver},
-                                      {"formats", rows}}.dump(2));
+                                      {"features", feature_json}, {"formats", rows}}.dump(2));
+    return 0;
+  }
+  fmt::print("features: multi_draw_indirect {}, draw_indirect_first_instance {}, descriptor_indexing {}\n",
+             yes(features.multi_draw_indirect), yes(features.draw_indirect_first_instance), yes(features.descriptor_indexing));
   return 0;
 }
 
 const specula::cli::SpeculaCommand kFormats([](CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("formats", "List texture formats and what the adapter can do with each");
   auto json = std::make_shared<bool>(false), all = std::make_shared<bool>(false);
-  cmd->add_flag("--json", *json, "Print JSON: {adapter, driver, formats: [{format, block, sampled, ...}]}");
+  cmd->add_flag("--json", *json, "Print JSON: {adapter, driver, features, formats: [{format, block, sampled, ...}]}");
   cmd->add_flag("--all", *all, "Also list uncompressed formats the adapter does not support");
   cmd->callback([json, all, &exit_code] { exit_code = run_formats(*json, *all); });
 });
