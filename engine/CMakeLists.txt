@@ -11,7 +11,7 @@ endfunction()
 add_subdirectory(core)
 
 # Modules that exist add themselves here as they land (envmap, ecs, scene, raytrace, render, ...).
-foreach(module gpu envmap ecs scene frame raytrace render atlas compress profile)
+foreach(module gpu envmap ecs scene frame raytrace render atlas compress profile viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

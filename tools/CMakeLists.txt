@@ -3,7 +3,7 @@
 file(GLOB SPECULA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specula/cmd_*.cpp)
 add_executable(specula specula/main.cpp specula/command_registry.cpp ${SPECULA_COMMAND_SOURCES})
 target_link_libraries(specula PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json specula_warnings)
-foreach(module core gpu envmap ecs scene frame raytrace render atlas compress compress_peers profile)
+foreach(module core gpu envmap ecs scene frame raytrace render atlas compress compress_peers profile viewer)
   if(TARGET specula_${module})
     target_link_libraries(specula PRIVATE specula_${module})
   endif()

@@ -116,8 +116,11 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
   VkDeviceQueueCreateInfo queue_info{.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
                                      .queueFamilyIndex = shared->queue_family, .queueCount = 1,
                                      .pQueuePriorities = &priority};
+  const char* swapchain_extension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
   VkDeviceCreateInfo info{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, .pNext = &enabled,
-                          .queueCreateInfoCount = 1, .pQueueCreateInfos = &queue_info};
+                          .queueCreateInfoCount = 1, .pQueueCreateInfos = &queue_info,
+                          .enabledExtensionCount = desc.swapchain ? 1u : 0u,
+                          .ppEnabledExtensionNames = desc.swapchain ? &swapchain_extension : nullptr};
   detail::check(vkCreateDevice(physical_, &info, nullptr, &shared->device), "vkCreateDevice", "Device", desc.label);
   vkGetDeviceQueue(shared->device, shared->queue_family, 0, &shared->queue);
 

@@ -35,6 +35,8 @@ struct AdapterInfo {
 
 struct DeviceDescriptor {
   std::string label = "device";
+  // Enables VK_KHR_swapchain, for presenting to a window (gpu/swapchain.h).
+  bool swapchain = false;
 };
 
 class Adapter {

@@ -192,6 +192,14 @@ void CommandEncoder::write_timestamp(const QuerySet& query_set, uint32_t index) 
   state_->query_sets_used.push_back(query_set.state());
 }
 
+void CommandEncoder::prepare_for_present(const Texture& texture) {
+  state_->check_recording("prepare_for_present");
+  std::vector<VkImageMemoryBarrier2> barriers;
+  state_->tracker.require(texture.state(), {0, 1, 0, 1}, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, barriers);
+  state_->barrier(barriers);
+  state_->retained.push_back(texture.state());
+}
+
 size_t CommandEncoder::passes_recorded() const { return state_->reports.size(); }
 
 CommandBuffer CommandEncoder::finish() {

@@ -114,6 +114,9 @@ class CommandEncoder {
   void copy_buffer_to_texture(const ImageCopyBuffer& src, const ImageCopyTexture& dst, Extent3d copy_size);
   void copy_texture_to_buffer(const ImageCopyTexture& src, const ImageCopyBuffer& dst, Extent3d copy_size);
   void write_timestamp(const QuerySet& query_set, uint32_t index);
+  // Leaves a swapchain image (gpu/swapchain.h) in the layout presentation needs; the last
+  // command for that image before Swapchain::present.
+  void prepare_for_present(const Texture& texture);
 
   // Passes begun so far: the index the next pass will have in CommandBuffer::pass_reports(), so
   // that a caller can tell which reports belong to the work it recorded.

@@ -28,5 +28,6 @@
 #include "gpu/render_pass.h"
 #include "gpu/sampler.h"
 #include "gpu/shader_module.h"
+#include "gpu/swapchain.h"
 #include "gpu/texture.h"
 #include "gpu/types.h"

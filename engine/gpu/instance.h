@@ -16,6 +16,9 @@ struct InstanceDescriptor {
   // Enables VK_LAYER_KHRONOS_validation. Also switched on by SPECULA_VALIDATION=1 in the
   // environment (ctest sets it for every test). Creation fails if the layer is missing.
   bool validation = false;
+  // Instance extensions besides the layer's own, e.g. VK_KHR_surface and the platform surface
+  // extension a window system names (only `specula view` asks; headless is the default).
+  std::vector<std::string> extensions;
 };
 
 enum class PowerPreference { HighPerformance, LowPower };
@@ -37,6 +40,8 @@ class Instance {
 
   // Every validation warning or error reported since creation (tests assert this stays empty).
   std::vector<std::string> validation_messages() const;
+
+  const std::shared_ptr<detail::InstanceShared>& shared() const { return shared_; }
 
  private:
   std::shared_ptr<detail::InstanceShared> shared_;

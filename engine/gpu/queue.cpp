@@ -10,8 +10,11 @@
 #include "gpu/vulkan_context.h"
 
 namespace specula::gpu {
-void Queue::submit(std::span<const CommandBuffer> command_buffers) {
-  const auto& d = device_.shared();
+void Queue::submit(std::span<const CommandBuffer> command_buffers) { detail::submit(device_, command_buffers, {}); }
+
+namespace detail {
+void submit(const Device& device, std::span<const CommandBuffer> command_buffers, const BinarySemaphores& sync) {
+  const auto& d = device.shared();
   for (const CommandBuffer& cb : command_buffers) {
     auto& s = *cb.state();
     if (!s.finished) throw Error(ErrorKind::InvalidState, "Queue", d->label, fmt::format("submit of '{}' before finish()", s.label));
@@ -21,8 +24,9 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
   // that never calls Device::poll does not accumulate them.
   d->poll(false);
   std::lock_guard lock(d->mutex);
-  for (const CommandBuffer& cb : command_buffers) {
-    auto& s = *cb.state();
+  for (size_t i = 0; i < command_buffers.size(); ++i) {
+    auto& s = *command_buffers[i].state();
+    const bool first = i == 0, last = i + 1 == command_buffers.size();
     // Bring every texture from its real layout to the one this command buffer starts with.
     std::vector<VkImageMemoryBarrier2> prelude;
     s.tracker.resolve_at_submit(prelude);
@@ -42,10 +46,20 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
     }
     cbs.push_back({.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = s.cb});
     const uint64_t value = d->last_submitted + 1;
-    VkSemaphoreSubmitInfo signal{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = d->timeline, .value = value,
-                                 .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
-    VkSubmitInfo2 info{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = uint32_t(cbs.size()),
-                       .pCommandBufferInfos = cbs.data(), .signalSemaphoreInfoCount = 1, .pSignalSemaphoreInfos = &signal};
+    // The binary semaphores of a presentation: the first command buffer waits for the image to be
+    // acquired, the last one signals that presentation may read it.
+    std::vector<VkSemaphoreSubmitInfo> signals{{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = d->timeline,
+                                                .value = value, .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT}};
+    if (last && sync.signal)
+      signals.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = sync.signal,
+                         .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT});
+    const VkSemaphoreSubmitInfo wait{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = sync.wait,
+                                     .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
+    const bool waits = first && sync.wait;
+    VkSubmitInfo2 info{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .waitSemaphoreInfoCount = waits ? 1u : 0u,
+                       .pWaitSemaphoreInfos = waits ? &wait : nullptr, .commandBufferInfoCount = uint32_t(cbs.size()),
+                       .pCommandBufferInfos = cbs.data(), .signalSemaphoreInfoCount = uint32_t(signals.size()),
+                       .pSignalSemaphoreInfos = signals.data()};
     VkResult result = detail::injected_fault(detail::FaultSite::Submission);
     if (result == VK_SUCCESS) result = vkQueueSubmit2(d->queue, 1, &info, VK_NULL_HANDLE);
     detail::check(result, "vkQueueSubmit2", "Queue", d->label);
@@ -55,9 +69,10 @@ void Queue::submit(std::span<const CommandBuffer> command_buffers) {
     for (auto& b : s.buffers_used) b->last_use = value;
     for (auto& q : s.query_sets_used) q->last_use = value;
     // The encoder state retains every resource its commands use until the work is done.
-    d->in_flight.push_back({value, {cb.state()}, {}});
+    d->in_flight.push_back({value, {command_buffers[i].state()}, {}});
   }
 }
+}  // namespace detail
 
 void Queue::on_submitted_work_done(std::function<void()> callback) {
   const auto& d = device_.shared();

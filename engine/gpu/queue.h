@@ -20,6 +20,16 @@ struct TextureDataLayout {
   uint32_t rows_per_image = 0;  // texel rows per layer; 0: tightly packed
 };
 
+namespace detail {
+// Binary semaphores one submission waits for (before its first command buffer) and signals
+// (after its last): how a swapchain's acquire and present are ordered around a frame.
+struct BinarySemaphores {
+  VkSemaphore wait = VK_NULL_HANDLE;
+  VkSemaphore signal = VK_NULL_HANDLE;
+};
+void submit(const Device& device, std::span<const CommandBuffer> command_buffers, const BinarySemaphores& sync);
+}  // namespace detail
+
 class Queue {
  public:
   // The queue keeps its device, whose staging buffers and encoders its writes and read-backs use.
@@ -42,6 +52,8 @@ class Queue {
   std::vector<std::byte> read_texture(const Texture& texture, uint32_t mip_level = 0, uint32_t base_layer = 0,
                                       uint32_t layer_count = 1);
   std::vector<std::byte> read_buffer(const Buffer& buffer, uint64_t offset = 0, uint64_t size = 0);
+
+  const Device& device() const { return device_; }
 
  private:
   Device device_;

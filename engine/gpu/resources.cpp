@@ -36,7 +36,7 @@ std::span<std::byte> Buffer::map_write() {
 }
 
 TextureState::~TextureState() {
-  if (image) vkDestroyImage(device->device, image, nullptr);
+  if (image && owns_image) vkDestroyImage(device->device, image, nullptr);
   if (memory) vkFreeMemory(device->device, memory, nullptr);
 }
 

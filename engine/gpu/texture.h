@@ -48,6 +48,7 @@ struct TextureState {
   VkDeviceMemory memory = VK_NULL_HANDLE;
   // Layout of each subresource (layer * mip_level_count + mip) as of the last submission.
   std::vector<VkImageLayout> layouts;
+  bool owns_image = true;  // false for a swapchain's images, which the swapchain destroys
   uint32_t layer_count() const {
     return desc.dimension == TextureDimension::D3 ? 1 : desc.size.depth_or_array_layers;
   }

@@ -85,7 +85,8 @@ struct ForwardRenderer::Resources {
   void prepare_targets(uint32_t width, uint32_t height) {
     if (color && color.width() == width && color.height() == height) return;
     color = device.create_texture({.label = "forward colour", .size = {width, height}, .format = kColorFormat,
-                                   .usage = TextureUsage::RenderAttachment | TextureUsage::CopySrc});
+                                   .usage = TextureUsage::RenderAttachment | TextureUsage::CopySrc |
+                                            TextureUsage::TextureBinding});
     depth = device.create_texture({.label = "forward depth", .size = {width, height}, .format = kDepthFormat,
                                    .usage = TextureUsage::RenderAttachment});
   }
@@ -159,6 +160,8 @@ ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue)
 ForwardRenderer::~ForwardRenderer() = default;
 
 std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& name) const { return r_->probes.read(name); }
+
+const Texture& ForwardRenderer::color_target() const { return r_->color; }
 
 RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const RenderOptions& options) {
   Resources& r = *r_;

@@ -126,6 +126,9 @@ class ForwardRenderer {
   // world_to_map is the eye frame it was last converted for); nullopt when it was never updated.
   // Blocking: a read-back.
   std::optional<envmap::EnvMap> read_probe(const std::string& name) const;
+  // The colour target of the last frame (RGBA8UnormSrgb, the camera's size), for a caller that
+  // shows it without a read-back (`specula view` draws it into a window); empty before one.
+  const gpu::Texture& color_target() const;
 
  private:
   struct Resources;

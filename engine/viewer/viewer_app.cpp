@@ -1,0 +1,323 @@
+#include "viewer/viewer_app.h"
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "gpu/gpu.h"
+#include "viewer/camera_controller.h"
+#include "viewer/imgui_renderer.h"
+#include "viewer/input_script.h"
+#include "viewer/present_pass.h"
+#include "viewer/scene_source.h"
+#include "viewer/viewer_panel.h"
+#include "viewer/window.h"
+
+namespace specula::viewer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The swapchain image's BGRA or RGBA bytes as an RGBA8 image, saved as they are (already sRGB).
+void save_screenshot(const std::filesystem::path& path, std::span<const std::byte> bytes, gpu::TextureFormat format,
+                     uint32_t width, uint32_t height) {
+  std::vector<std::byte> rgba(bytes.begin(), bytes.end());
+  if (format == gpu::TextureFormat::BGRA8Unorm || format == gpu::TextureFormat::BGRA8UnormSrgb)
+    for (size_t i = 0; i + 3 < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  save_image(path, image_from_rgba8(rgba.data(), int(width), int(height)), Encoding::Linear);
+  std::fprintf(stderr, "view: screenshot %s (%ux%u)\n", path.string().c_str(), width, height);
+}
+
+// A probe map's first layer as sRGB-encoded bytes (clamped), for the panel's view of it.
+std::vector<std::byte> map_bytes(const Image& layer) {
+  std::vector<std::byte> out(size_t(layer.width) * layer.height * 4);
+  for (int y = 0; y < layer.height; ++y)
+    for (int x = 0; x < layer.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const float v = c < layer.channels ? layer.at(x, y)[c] : 1.0f;
+        const float e = c == 3 ? 1.0f : linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
+        out[(size_t(y) * layer.width + x) * 4 + c] = std::byte(uint8_t(e * 255.0f + 0.5f));
+      }
+  return out;
+}
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& o)
+      : options_(o), window_(fmt::format("specula view {}", o.scene.filename().string()), o.width, o.height),
+        instance_({.label = "view", .extensions = window_.required_instance_extensions()}),
+        adapter_(instance_.request_adapter()), device_queue_(adapter_.request_device({.label = "view", .swapchain = true})),
+        surface_(std::make_shared<gpu::Surface>(instance_, [this](VkInstance i) { return window_.create_surface(i); })),
+        source_(o.scene) {
+    if (!o.input.empty()) events_ = load_input_script(o.input);
+    uint32_t w = 0, h = 0;
+    window_.framebuffer_size(w, h);
+    swapchain_ = std::make_unique<gpu::Swapchain>(device(), surface_, gpu::SwapchainDescriptor{
+        .label = "view", .width = w, .height = h, .present_mode = o.present_mode});
+    view_ = source_.load(device(), queue());
+    panel_.scene = o.scene.string();
+    panel_.scene_frame = o.first_frame;
+    show_panel_ = o.panel;
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    present_ = std::make_unique<PresentPass>(device(), swapchain_->format());
+    ui_ = std::make_unique<ImGuiRenderer>(device(), queue(), swapchain_->format());
+  }
+  ~Viewer() {
+    device().poll(true);
+    ui_.reset();
+    ImGui::DestroyContext();
+  }
+
+  int run() {
+    while (!window_.should_close() && !quit_) {
+      if (options_.frames && loop_frame_ >= *options_.frames) break;
+      window_.poll();
+      for (int key : window_.take_keys()) on_key(key);
+      while (next_event_ < events_.size() && events_[next_event_].frame <= loop_frame_) on_event(events_[next_event_++]);
+      on_mouse(window_.take_mouse());
+      if (source_.changed()) reload();
+      const bool last = options_.frames && loop_frame_ + 1 == *options_.frames;
+      const bool final_shot = last && !options_.screenshot.empty();
+      draw_frame(final_shot ? options_.screenshot : std::exchange(pending_screenshot_, {}),
+                 !final_shot && std::exchange(screenshot_overlays_, false));
+      ++loop_frame_;
+    }
+    return 0;
+  }
+
+ private:
+  const gpu::Device& device() const { return device_queue_.first; }
+  gpu::Queue& queue() { return device_queue_.second; }
+
+  void reload() {
+    try {
+      std::unique_ptr<LoadedView> fresh = source_.load(device(), queue());
+      device().poll(true);
+      view_ = std::move(fresh);
+      panel_.error.clear();
+      std::fprintf(stderr, "view: reloaded %s\n", source_.path().string().c_str());
+    } catch (const InputError& e) {
+      panel_.error = e.what();
+      std::fprintf(stderr, "view: reload failed, keeping the last good scene: %s\n", e.what());
+    }
+  }
+
+  void on_key(int key) {
+    switch (key) {
+      case GLFW_KEY_ESCAPE: quit_ = true; break;
+      case GLFW_KEY_H: case GLFW_KEY_F1: help_ = !help_; break;
+      case GLFW_KEY_TAB: show_panel_ = !show_panel_; break;
+      case GLFW_KEY_F: fit_ = true; break;
+      case GLFW_KEY_R: reload(); break;
+      case GLFW_KEY_P: case GLFW_KEY_F12: pending_screenshot_ = fmt::format("specula-view-{:04d}.png", screenshots_++); break;
+      case GLFW_KEY_SPACE: panel_.playing = !panel_.playing; break;
+      case GLFW_KEY_PERIOD: if (!panel_.playing) ++panel_.scene_frame; break;
+      case GLFW_KEY_C:
+        camera_.set_mode(CameraMode((int(camera_.mode()) + 1) % 3));
+        break;
+      case GLFW_KEY_W: camera_.move({0, 0, step()}); break;
+      case GLFW_KEY_S: camera_.move({0, 0, -step()}); break;
+      case GLFW_KEY_A: camera_.move({-step(), 0, 0}); break;
+      case GLFW_KEY_D: camera_.move({step(), 0, 0}); break;
+      case GLFW_KEY_Q: camera_.move({0, -step(), 0}); break;
+      case GLFW_KEY_E: camera_.move({0, step(), 0}); break;
+      default: break;
+    }
+  }
+  float step() const { return camera_.mode() == CameraMode::Orbit ? 0.05f : 0.05f * camera_.distance(); }
+
+  void take_camera() {
+    if (camera_.mode() == CameraMode::Scene) camera_.set_mode(CameraMode::Orbit);
+  }
+
+  void on_event(const InputEvent& e) {
+    const auto fail = [&](const std::string& what) { throw InputError(e.where, what); };
+    static const std::pair<const char*, int> kKeys[] = {
+        {"H", GLFW_KEY_H}, {"F1", GLFW_KEY_F1}, {"Tab", GLFW_KEY_TAB}, {"F", GLFW_KEY_F}, {"C", GLFW_KEY_C},
+        {"R", GLFW_KEY_R}, {"P", GLFW_KEY_P}, {"F12", GLFW_KEY_F12}, {"Space", GLFW_KEY_SPACE},
+        {"Period", GLFW_KEY_PERIOD}, {"W", GLFW_KEY_W}, {"A", GLFW_KEY_A}, {"S", GLFW_KEY_S}, {"D", GLFW_KEY_D},
+        {"Q", GLFW_KEY_Q}, {"E", GLFW_KEY_E}, {"Escape", GLFW_KEY_ESCAPE}};
+    if (e.verb == "key") {
+      for (const auto& [name, code] : kKeys)
+        if (e.words[0] == name) return on_key(code);
+      fail(fmt::format("unknown key '{}'", e.words[0]));
+    } else if (e.verb == "orbit") {
+      take_camera();
+      camera_.rotate(e.numbers[0], e.numbers[1]);
+    } else if (e.verb == "move") {
+      take_camera();
+      camera_.move({e.numbers[0], e.numbers[1], e.numbers[2]});
+    } else if (e.verb == "zoom") {
+      take_camera();
+      camera_.zoom(e.numbers[0]);
+    } else if (e.verb == "mode") {
+      for (CameraMode m : {CameraMode::Scene, CameraMode::Orbit, CameraMode::Fly})
+        if (e.words[0] == camera_mode_name(m)) return camera_.set_mode(m);
+      fail(fmt::format("unknown camera mode '{}' (scene, orbit, fly)", e.words[0]));
+    } else if (e.verb == "resize") {
+      if (e.numbers[0] < 1 || e.numbers[1] < 1 || e.numbers[0] > 8192 || e.numbers[1] > 8192) fail("size out of 1..8192");
+      window_.set_size(uint32_t(e.numbers[0]), uint32_t(e.numbers[1]));
+    } else if (e.verb == "minimise") {
+      window_.iconify();
+      minimised_ = true;  // without a window manager (Xvfb) iconify has no effect: say so ourselves
+    } else if (e.verb == "restore") {
+      window_.restore();
+      minimised_ = false;
+    } else if (e.verb == "panel") {
+      if (e.words[0] != "show" && e.words[0] != "hide") fail("panel takes show or hide");
+      show_panel_ = e.words[0] == "show";
+    } else if (e.verb == "probe") {
+      panel_.probe = int(e.numbers[0]);
+      panel_.show_map = true;
+      refresh_map_ = true;
+    } else if (e.verb == "screenshot") {
+      pending_screenshot_ = e.words[0];
+      screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made
+    }
+  }
+
+  void on_mouse(const MouseInput& m) {
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse && show_panel_) return;
+    if (m.left && (m.dx || m.dy)) {
+      take_camera();
+      camera_.rotate(float(-m.dx) * 0.005f, float(-m.dy) * 0.005f);
+    }
+    if (m.right && (m.dx || m.dy) && camera_.mode() == CameraMode::Orbit) camera_.move({float(-m.dx) * 0.002f, float(m.dy) * 0.002f, 0});
+    if (m.scroll != 0) {
+      take_camera();
+      camera_.zoom(m.scroll > 0 ? 0.9f : 1.1f);
+    }
+  }
+
+  // A screenshot hides the panel and overlays unless `with_overlays` (the scripted verb).
+  void draw_frame(const std::filesystem::path& screenshot, bool with_overlays) {
+    uint32_t w = 0, h = 0;
+    window_.framebuffer_size(w, h);
+    if (minimised_ || window_.iconified() || w == 0 || h == 0) {
+      if (swapchain_->size().width) swapchain_->configure(0, 0);  // nothing to present to
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      return;
+    }
+    if (swapchain_->size().width != w || swapchain_->size().height != h) swapchain_->configure(w, h);
+    std::optional<gpu::Texture> image = swapchain_->acquire();
+    if (!image) {
+      swapchain_->configure(w, h);
+      return;
+    }
+    const uint32_t sw = image->width(), sh = image->height();
+    const auto start = Clock::now();
+    frame::FrameData frame = view_->frames.frame({.frame = panel_.scene_frame, .width = sw, .height = sh});
+    if (camera_.mode() == CameraMode::Scene && !camera_initialised_) {
+      camera_.reset(frame.camera, glm::length(frame.camera.position - 0.5f * (scene_bounds(frame).min + scene_bounds(frame).max)));
+      camera_initialised_ = true;
+    }
+    if (fit_) {
+      camera_.frame_to_fit(scene_bounds(frame), frame.camera.lens, frame.camera.aspect);
+      fit_ = false;
+    }
+    camera_.apply(frame.camera);
+    const render::RenderedFrame rendered =
+        view_->renderer.render(frame, {.read_back = false, .label = source_.path().string()});
+
+    gpu::CommandEncoder encoder = device().create_command_encoder({.label = "view present"});
+    const gpu::TextureView target = image->create_view();
+    present_->draw(encoder, view_->renderer.color_target(), target);
+    const bool overlays = (screenshot.empty() || with_overlays) && (show_panel_ || help_ || !panel_.error.empty());
+    const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    counters_ = count_frame(rendered, cpu_ms);
+    history_.push(counters_);
+    if (overlays) draw_overlays(encoder, target, frame, rendered, sw, sh);
+    gpu::Buffer readback;
+    if (!screenshot.empty()) {
+      readback = device().create_buffer({.label = "screenshot", .size = uint64_t(sw) * sh * 4,
+                                         .usage = gpu::BufferUsage::MapRead | gpu::BufferUsage::CopyDst});
+      encoder.copy_texture_to_buffer({.texture = *image}, {.buffer = readback}, {sw, sh, 1});
+    }
+    encoder.prepare_for_present(*image);
+    if (!swapchain_->present(queue(), encoder.finish())) swapchain_->configure(w, h);
+    if (readback) save_screenshot(screenshot, readback.map_read(), swapchain_->format(), sw, sh);
+    if (panel_.playing) ++panel_.scene_frame;
+  }
+
+  void draw_overlays(gpu::CommandEncoder& encoder, const gpu::TextureView& target, const frame::FrameData& frame,
+                     const render::RenderedFrame& rendered, uint32_t w, uint32_t h) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(w), float(h));
+    io.DeltaTime = 1.0f / 60.0f;
+    double mx = 0, my = 0;
+    glfwGetCursorPos(window_.handle(), &mx, &my);
+    io.MousePos = ImVec2(float(mx), float(my));
+    io.MouseDown[0] = glfwGetMouseButton(window_.handle(), GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    panel_.camera = camera_.mode();
+    panel_.present_mode = gpu::present_mode_name(swapchain_->present_mode());
+    ImGui::NewFrame();
+    if (show_panel_) {
+      if (refresh_map_ && panel_.show_map) update_probe_map(frame);
+      refresh_map_ = draw_panel(panel_, frame, rendered, counters_, history_, probe_map_id_);
+    }
+    if (help_) draw_help();
+    if (!panel_.error.empty()) draw_error(panel_.error);
+    ImGui::Render();
+    ui_->draw(encoder, target, ImGui::GetDrawData());
+  }
+
+  void update_probe_map(const frame::FrameData& frame) {
+    refresh_map_ = false;
+    probe_map_id_ = nullptr;
+    ui_->clear_textures();
+    if (panel_.probe < 0 || size_t(panel_.probe) >= frame.probes.size()) return;
+    const std::optional<envmap::EnvMap> map = view_->renderer.read_probe(frame.probes[panel_.probe].name);
+    if (!map || map->layers.empty()) return;
+    const Image& layer = map->layers[0];
+    probe_map_ = device().create_texture({.label = "probe map view", .size = {uint32_t(layer.width), uint32_t(layer.height)},
+                                          .format = gpu::TextureFormat::RGBA8Unorm,
+                                          .usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::CopyDst});
+    const std::vector<std::byte> bytes = map_bytes(layer);
+    queue().write_texture({.texture = probe_map_}, bytes, {}, {uint32_t(layer.width), uint32_t(layer.height), 1});
+    probe_map_id_ = ui_->add_texture(probe_map_.create_view());
+  }
+
+  ViewerOptions options_;
+  Window window_;
+  gpu::Instance instance_;
+  gpu::Adapter adapter_;
+  std::pair<gpu::Device, gpu::Queue> device_queue_;
+  std::shared_ptr<gpu::Surface> surface_;
+  std::unique_ptr<gpu::Swapchain> swapchain_;
+  SceneSource source_;
+  std::unique_ptr<LoadedView> view_;
+  std::unique_ptr<PresentPass> present_;
+  std::unique_ptr<ImGuiRenderer> ui_;
+  std::vector<InputEvent> events_;
+  size_t next_event_ = 0;
+  uint64_t loop_frame_ = 0;
+  CameraController camera_;
+  bool camera_initialised_ = false;
+  PanelState panel_;
+  FrameCounters counters_;
+  CounterHistory history_;
+  bool show_panel_ = true, help_ = false, fit_ = false, quit_ = false, minimised_ = false, refresh_map_ = false;
+  bool screenshot_overlays_ = false;
+  std::filesystem::path pending_screenshot_;
+  int screenshots_ = 0;
+  gpu::Texture probe_map_;
+  ImTextureID probe_map_id_ = nullptr;
+};
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  Viewer viewer(options);
+  return viewer.run();
+}
+
+}  // namespace specula::viewer

@@ -1,0 +1,28 @@
+#pragma once
+// `specula view`: the window, its swapchain, the frame loop (input, hot reload, render, panel,
+// present) and screenshots. docs/commands/view.md describes the keys and the --input format.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "gpu/swapchain.h"
+
+namespace specula::viewer {
+
+struct ViewerOptions {
+  std::filesystem::path scene;            // scene file, or a .gltf / .glb model
+  uint32_t width = 960, height = 540;     // the window's initial size
+  std::optional<uint64_t> frames;         // stop after this many frames (tests, screenshots)
+  uint64_t first_frame = 0;               // the animation frame shown first
+  std::filesystem::path screenshot;       // written from the swapchain image of the last frame
+  std::filesystem::path input;            // scripted events (input_script.h)
+  bool panel = true;
+  gpu::PresentMode present_mode = gpu::PresentMode::Fifo;
+};
+
+// Returns the exit code. Throws InputError for a bad scene at start or a bad input script;
+// later bad edits of the scene are shown in the window and the last good scene stays.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace specula::viewer
