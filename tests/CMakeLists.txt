@@ -30,7 +30,7 @@ target_include_directories(specula_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tes
 target_compile_definitions(specula_test_support PRIVATE SPECULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(specula_test_support PRIVATE specula_warnings)
 
-foreach(module core gpu envmap ecs scene frame raytrace render atlas compress profile tools)
+foreach(module core gpu envmap ecs scene frame raytrace render atlas compress profile viewer tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -66,6 +66,10 @@ class Viewer {
     panel_.scene = o.scene.string();
     panel_.scene_frame = o.first_frame;
     show_panel_ = o.panel;
+    // Orbit and fly start from the scene camera's pose, orbiting the scene's centre's distance ahead.
+    const frame::FrameData first = view_->frames.frame({.frame = o.first_frame, .width = w, .height = h});
+    const frame::Aabb bounds = scene_bounds(first);
+    camera_.reset(first.camera, glm::length(first.camera.position - 0.5f * (bounds.min + bounds.max)));
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
     present_ = std::make_unique<PresentPass>(device(), swapchain_->format());
@@ -216,10 +220,6 @@ class Viewer {
     const uint32_t sw = image->width(), sh = image->height();
     const auto start = Clock::now();
     frame::FrameData frame = view_->frames.frame({.frame = panel_.scene_frame, .width = sw, .height = sh});
-    if (camera_.mode() == CameraMode::Scene && !camera_initialised_) {
-      camera_.reset(frame.camera, glm::length(frame.camera.position - 0.5f * (scene_bounds(frame).min + scene_bounds(frame).max)));
-      camera_initialised_ = true;
-    }
     if (fit_) {
       camera_.frame_to_fit(scene_bounds(frame), frame.camera.lens, frame.camera.aspect);
       fit_ = false;
@@ -301,7 +301,6 @@ class Viewer {
   size_t next_event_ = 0;
   uint64_t loop_frame_ = 0;
   CameraController camera_;
-  bool camera_initialised_ = false;
   PanelState panel_;
   FrameCounters counters_;
   CounterHistory history_;

@@ -1,0 +1,166 @@
+// `specula view` as a user runs it, under Xvfb with lavapipe and SPECULA_VALIDATION=1 (a
+// validation message makes specula exit non-zero, failing the test). The screenshot read from
+// the swapchain image equals `specula render` of the same frame within 1/255 (read back with
+// OIIO); scripted input moves the camera (a full orbit turn comes back to the scene's image) and
+// shows the panel; resize and minimise cycles stay clean. Skipped only when xvfb-run is missing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/cli.h"
+#include "support/files.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDemo = std::string(SPECULA_SOURCE_DIR) + "/scenes/demo.json";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(SPECULA_BINARY_DIR) / "test-output" / "view";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+struct ViewResult {
+  int exit_code = -1;
+  std::string err;
+};
+
+// specula view ARGS in a fresh Xvfb server (xvfb-run -a picks a free display), never an existing DISPLAY.
+ViewResult run_view(const std::vector<std::string>& args, const std::string& name) {
+  const fs::path err = scratch(name + ".stderr");
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1280x1024x24' '" +
+                    std::string(SPECULA_BINARY_DIR) + "/specula' view";
+  for (const std::string& a : args) cmd += " '" + a + "'";
+  cmd += " > /dev/null 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), specula::test_support::read_text(err)};
+}
+
+struct Pixels {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+Pixels read_png(const fs::path& path) {
+  OIIO::ImageBuf buf(path.string());
+  Pixels p;
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) return p;
+  const OIIO::ImageSpec& spec = buf.spec();
+  p.width = spec.width;
+  p.height = spec.height;
+  p.rgba.resize(size_t(p.width) * p.height * 4);
+  buf.get_pixels(OIIO::ROI(0, p.width, 0, p.height, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, p.rgba.data());
+  return p;
+}
+
+// The largest difference of any channel, in 1/255 steps, inside [x0, x1) x [y0, y1) or outside it.
+int max_difference(const Pixels& a, const Pixels& b, bool inside = false, int x0 = 0, int y0 = 0, int x1 = 0, int y1 = 0) {
+  int worst = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const bool in = x >= x0 && x < x1 && y >= y0 && y < y1;
+      if (in != inside) continue;
+      for (int c = 0; c < 4; ++c) {
+        const size_t i = (size_t(y) * a.width + x) * 4 + c;
+        worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+      }
+    }
+  return worst;
+}
+
+class ViewCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+      GTEST_SKIP() << "xvfb-run is not installed (Debian xvfb; tools/setup.sh installs it)";
+  }
+};
+
+fs::path render_reference(uint64_t frame, const std::string& name) {
+  const fs::path out = scratch(name);
+  const auto r = specula::test_support::run_specula(
+      {"render", kDemo, "--width", "320", "--height", "180", "--frame", std::to_string(frame), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  return out;
+}
+
+fs::path write_events(const std::string& name, const std::string& text) {
+  const fs::path p = scratch(name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST_F(ViewCli, ScreenshotThroughTheSwapchainEqualsRender) {
+  const fs::path shot = scratch("demo-view.png");
+  fs::remove(shot);
+  const ViewResult v = run_view({kDemo, "--width", "320", "--height", "180", "--frames", "5", "--screenshot", shot.string()}, "equal");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const Pixels view = read_png(shot), render = read_png(render_reference(4, "demo-render-4.png"));
+  ASSERT_EQ(view.width, 320);
+  ASSERT_EQ(view.height, 180);
+  ASSERT_EQ(render.width, 320);
+  EXPECT_LE(max_difference(view, render), 1);
+}
+
+TEST_F(ViewCli, ScriptedOrbitMovesTheCameraAndAFullTurnComesBack) {
+  const fs::path turned = scratch("orbit-half.png"), full = scratch("orbit-full.png");
+  const fs::path half_events = write_events("half.txt", "0 orbit 3.14159265 0\n");
+  const fs::path full_events = write_events("full.txt", "0 orbit 3.14159265 0\n1 orbit 3.14159265 0\n");
+  ASSERT_EQ(run_view({kDemo, "--width", "320", "--height", "180", "--frames", "5", "--input", half_events.string(),
+                      "--screenshot", turned.string()}, "half").exit_code, 0);
+  const ViewResult v = run_view({kDemo, "--width", "320", "--height", "180", "--frames", "5", "--input",
+                                 full_events.string(), "--screenshot", full.string()}, "full");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const Pixels reference = read_png(render_reference(4, "demo-render-4b.png"));
+  EXPECT_GT(max_difference(read_png(turned), reference), 64);  // looking the other way
+  EXPECT_LE(max_difference(read_png(full), reference), 2);     // float round trip of the pose
+}
+
+TEST_F(ViewCli, ScriptedPanelCoversOnlyItsCorner) {
+  const fs::path shot = scratch("panel.png");
+  // The scripted screenshot keeps the panel; ImGui places it at (8, 8), 330 wide.
+  const fs::path events = write_events("panel.txt", "0 panel show\n4 screenshot " + shot.string() + "\n");
+  const ViewResult v = run_view({kDemo, "--width", "640", "--height", "360", "--frames", "5", "--no-panel", "--input",
+                                 events.string()}, "panel");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const fs::path ref = scratch("demo-render-panel.png");
+  ASSERT_EQ(specula::test_support::run_specula(
+                {"render", kDemo, "--width", "640", "--height", "360", "--frame", "4", "-o", ref.string()}).exit_code, 0);
+  const Pixels panel = read_png(shot), render = read_png(ref);
+  ASSERT_EQ(panel.width, 640);
+  EXPECT_LE(max_difference(panel, render, false, 0, 0, 345, 360), 1);  // outside the panel: the scene
+  EXPECT_GT(max_difference(panel, render, true, 8, 8, 338, 100), 64);  // inside: the panel's text and frame
+}
+
+TEST_F(ViewCli, ResizeAndMinimiseCyclesRaiseNoValidationMessage) {
+  const fs::path shot = scratch("resized.png");
+  const fs::path events = write_events(
+      "resize.txt", "1 resize 200 120\n3 minimise\n5 restore\n6 resize 360 200\n8 minimise\n9 restore\n10 resize 240 160\n"
+                    "12 key H\n13 panel show\n");
+  const ViewResult v = run_view({kDemo, "--width", "320", "--height", "180", "--frames", "16", "--input", events.string(),
+                                 "--screenshot", shot.string()}, "resize");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_EQ(v.err.find("validation"), std::string::npos) << v.err;
+  const Pixels p = read_png(shot);
+  EXPECT_EQ(p.width, 240);  // the swapchain followed the last resize
+  EXPECT_EQ(p.height, 160);
+}
+
+TEST_F(ViewCli, BadInputScriptNamesFileLineAndColumn) {
+  const fs::path events = write_events("bad.txt", "0 key F\n2 orbit 0.1 sideways\n");
+  const ViewResult v = run_view({kDemo, "--frames", "2", "--input", events.string()}, "bad");
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_NE(v.err.find(events.string() + ":2:13: expected a number, found 'sideways'"), std::string::npos) << v.err;
+}
+
+}  // namespace
