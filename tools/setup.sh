@@ -23,6 +23,9 @@ packages=(
   # gnuplot draws the speed-against-accuracy charts (engine/profile runs it as a child process;
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox
+  # `specula view`: GLFW for the window and its Vulkan surface, Dear ImGui for the panel; Xvfb
+  # (with xauth, which xvfb-run needs) runs the viewer's tests without a screen.
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 # The fuzz preset (tests/fuzz): clang with its sanitizer and libFuzzer runtimes; llvm-14 for
 # llvm-symbolizer, which names the functions in a finding's stack.

@@ -82,6 +82,7 @@ class Viewer {
   }
 
   int run() {
+    std::fprintf(stderr, "view: showing %s\n", source_.path().string().c_str());  // tests wait for it
     while (!window_.should_close() && !quit_) {
       if (options_.frames && loop_frame_ >= *options_.frames) break;
       window_.poll();

@@ -22,7 +22,9 @@ function(specula_layer_test target)
 endfunction()
 specula_layer_test(specula_frame ${gpu_libraries} "^specula_render$" "^specula_raytrace$" "embree")
 specula_layer_test(specula_raytrace ${gpu_libraries} "^specula_render$")
-specula_layer_test(specula_render "^specula_raytrace$" "embree")
+specula_layer_test(specula_render "^specula_raytrace$" "embree" "^specula_viewer$" "glfw" "IMGUI")
+# The window system and the panel belong to engine/viewer alone: the GPU layer stays headless.
+specula_layer_test(specula_gpu "^specula_viewer$" "glfw" "IMGUI")
 # Block compression runs on the CPU alone and links none of its peers (libsquish, stb_dxt).
 specula_layer_test(specula_compress ${gpu_libraries} "^specula_render$" "^specula_raytrace$" "embree" "squish"
                    "^specula_compress_peers$")

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/cli.h"
@@ -36,9 +37,12 @@ struct ViewResult {
 };
 
 // specula view ARGS in a fresh Xvfb server (xvfb-run -a picks a free display), never an existing DISPLAY.
-ViewResult run_view(const std::vector<std::string>& args, const std::string& name) {
+// With `pid_file`, specula's process id is written there first (so a test can stop it).
+ViewResult run_view(const std::vector<std::string>& args, const std::string& name, const fs::path& pid_file = {}) {
   const fs::path err = scratch(name + ".stderr");
-  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1280x1024x24' '" +
+  fs::remove(err);
+  const std::string pid = pid_file.empty() ? "" : "sh -c 'echo $$ > \"$0\"; exec \"$@\"' '" + pid_file.string() + "' ";
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1280x1024x24' " + pid + "'" +
                     std::string(SPECULA_BINARY_DIR) + "/specula' view";
   for (const std::string& a : args) cmd += " '" + a + "'";
   cmd += " > /dev/null 2> '" + err.string() + "'";
@@ -154,6 +158,46 @@ TEST_F(ViewCli, ResizeAndMinimiseCyclesRaiseNoValidationMessage) {
   const Pixels p = read_png(shot);
   EXPECT_EQ(p.width, 240);  // the swapchain followed the last resize
   EXPECT_EQ(p.height, 160);
+}
+
+// Waits up to 30 s for `text` to appear in the file.
+bool wait_for(const fs::path& file, const std::string& text) {
+  for (int i = 0; i < 300; ++i) {
+    if (specula::test_support::read_text(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+TEST_F(ViewCli, HotReloadShowsABadEditAndTakesTheNextGoodOne) {
+  const fs::path scene = scratch("hot.json");
+  std::string text = specula::test_support::read_text(kDemo);
+  for (size_t at = 0; (at = text.find("\"assets/", at)) != std::string::npos;)  // the copy lives elsewhere
+    text.replace(at, 8, "\"" + std::string(SPECULA_SOURCE_DIR) + "/scenes/assets/");
+  std::ofstream(scene) << text;
+  ViewResult v;
+  const fs::path pid_file = scratch("hot.pid");
+  fs::remove(pid_file);
+  std::thread viewer([&] { v = run_view({scene.string(), "--width", "64", "--height", "36"}, "hot", pid_file); });
+  const fs::path err = scratch("hot.stderr");
+  const bool started = wait_for(err, "view: showing");
+  std::string bad = text;
+  bad.replace(bad.find("\"intensity\": 2.5"), 16, "\"intensity\": \"x\"");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a new modification time, even at 1 s resolution
+  std::ofstream(scene) << bad;
+  const bool failed = wait_for(err, "reload failed");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  std::ofstream(scene) << text;
+  const bool reloaded = wait_for(err, "view: reloaded");
+  // The viewer runs until closed: stop the process this test started (SIGTERM: specula exits 130).
+  const std::string pid = specula::test_support::read_text(pid_file);
+  if (!pid.empty()) std::system(("kill " + pid).c_str());
+  viewer.join();
+  EXPECT_EQ(v.exit_code, 130) << v.err;
+  EXPECT_TRUE(started);
+  EXPECT_TRUE(failed);
+  EXPECT_TRUE(reloaded);
+  EXPECT_NE(specula::test_support::read_text(err).find("hot.json:24:"), std::string::npos);
 }
 
 TEST_F(ViewCli, BadInputScriptNamesFileLineAndColumn) {
