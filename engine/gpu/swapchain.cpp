@@ -88,7 +88,10 @@ struct Swapchain::State {
   // semaphore wait (presentation happens in queue order).
   void release() {
     d()->poll(true);
-    vkQueueWaitIdle(d()->queue);
+    {
+      std::lock_guard lock(d()->mutex);  // the queue is externally synchronised
+      vkQueueWaitIdle(d()->queue);
+    }
     images.clear();
     for (VkSemaphore s : rendered) vkDestroySemaphore(d()->device, s, nullptr);
     rendered.clear();
