@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstring>
 
 #include "gpu/device.h"
@@ -48,17 +49,19 @@ void submit(const Device& device, std::span<const CommandBuffer> command_buffers
     const uint64_t value = d->last_submitted + 1;
     // The binary semaphores of a presentation: the first command buffer waits for the image to be
     // acquired, the last one signals that presentation may read it.
-    std::vector<VkSemaphoreSubmitInfo> signals{{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = d->timeline,
-                                                .value = value, .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT}};
-    if (last && sync.signal)
-      signals.push_back({.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = sync.signal,
-                         .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT});
+    // A fixed array, not a vector: a warm frame's submit allocates nothing for its semaphores.
+    const std::array<VkSemaphoreSubmitInfo, 2> signals{
+        VkSemaphoreSubmitInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = d->timeline, .value = value,
+                              .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT},
+        VkSemaphoreSubmitInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = sync.signal,
+                              .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT}};
+    const uint32_t signal_count = last && sync.signal ? 2u : 1u;
     const VkSemaphoreSubmitInfo wait{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO, .semaphore = sync.wait,
                                      .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
     const bool waits = first && sync.wait;
     VkSubmitInfo2 info{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .waitSemaphoreInfoCount = waits ? 1u : 0u,
                        .pWaitSemaphoreInfos = waits ? &wait : nullptr, .commandBufferInfoCount = uint32_t(cbs.size()),
-                       .pCommandBufferInfos = cbs.data(), .signalSemaphoreInfoCount = uint32_t(signals.size()),
+                       .pCommandBufferInfos = cbs.data(), .signalSemaphoreInfoCount = signal_count,
                        .pSignalSemaphoreInfos = signals.data()};
     VkResult result = detail::injected_fault(detail::FaultSite::Submission);
     if (result == VK_SUCCESS) result = vkQueueSubmit2(d->queue, 1, &info, VK_NULL_HANDLE);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -42,7 +43,11 @@ ViewResult run_view(const std::vector<std::string>& args, const std::string& nam
   const fs::path err = scratch(name + ".stderr");
   fs::remove(err);
   const std::string pid = pid_file.empty() ? "" : "sh -c 'echo $$ > \"$0\"; exec \"$@\"' '" + pid_file.string() + "' ";
-  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1280x1024x24' " + pid + "'" +
+  // Each run starts its search for a free display at its own number: two tests that start Xvfb at
+  // the same moment (ctest -j) would otherwise race for the same one.
+  const std::string first_display = std::to_string(100 + std::hash<std::string>{}(name) % 800);
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -n " + first_display +
+                    " -s '-screen 0 1280x1024x24' " + pid + "'" +
                     std::string(SPECULA_BINARY_DIR) + "/specula' view";
   for (const std::string& a : args) cmd += " '" + a + "'";
   cmd += " > /dev/null 2> '" + err.string() + "'";
@@ -176,10 +181,10 @@ TEST_F(ViewCli, HotReloadShowsABadEditAndTakesTheNextGoodOne) {
     text.replace(at, 8, "\"" + std::string(SPECULA_SOURCE_DIR) + "/scenes/assets/");
   std::ofstream(scene) << text;
   ViewResult v;
-  const fs::path pid_file = scratch("hot.pid");
+  const fs::path pid_file = scratch("hot.pid"), err = scratch("hot.stderr");
   fs::remove(pid_file);
+  fs::remove(err);  // before the thread starts, so no earlier run's stderr is read as this one's
   std::thread viewer([&] { v = run_view({scene.string(), "--width", "64", "--height", "36"}, "hot", pid_file); });
-  const fs::path err = scratch("hot.stderr");
   const bool started = wait_for(err, "view: showing");
   std::string bad = text;
   bad.replace(bad.find("\"intensity\": 2.5"), 16, "\"intensity\": \"x\"");
