@@ -1,0 +1,274 @@
+#!/usr/bin/env python3
+"""Formats the figures docs/probes.md quotes from what `specula evaluate` and `specula bench-probes`
+wrote. Used by the generated blocks of docs/probes.md (tools/docs-figures.sh); every number it
+prints is read from its input files, none is typed here.
+
+    probe_figures.py methods CSV [--size 128]        the method table and the run's Pareto front
+    probe_figures.py ranking CSV --turn CSV --spp CSV the figures the ranking of the methods quotes
+    probe_figures.py bounds CSV TEST.cpp             the map-error bounds (read from the test) and
+                                                     the measured map PSNR at sizes 64 and 128
+    probe_figures.py tessellation LABEL=CSV ...      direct against converted dual-paraboloid, size 128
+    probe_figures.py culling LABEL=JSON ...          bench-probes --json of several scenes
+    probe_figures.py conversion < ctest -V output    ProbeConversionToMapping's errors per size
+    probe_figures.py prefilter < ctest -V output     DownsizingPrefiltersInsteadOfAliasing's RMSEs
+
+CSV is an evaluate results.csv (columns mapping, size, parallax, psnr_db, rmse, map_psnr_db,
+update_ms, memory_bytes, pareto).
+"""
+import argparse
+import csv
+import json
+import re
+import statistics
+import sys
+
+# The order and names the tables show the methods in.
+METHODS = [
+    ("cube", "cube"),
+    ("cylindrical", "cylindrical"),
+    ("equirect", "equirect"),
+    ("octahedral", "octahedral"),
+    ("spherical", "spherical"),
+    ("dual-paraboloid", "dual-paraboloid (from cube)"),
+    ("dual-paraboloid-direct", "dual-paraboloid-direct"),
+    ("hemispherical", "hemispherical"),
+]
+# Maps resampled from the rendered cube by the conversion shader.
+CONVERTED = ["cylindrical", "equirect", "octahedral", "spherical", "dual-paraboloid", "hemispherical"]
+
+
+def fail(message):
+    sys.exit(f"probe_figures.py: {message}")
+
+
+def read_results(path):
+    """{(mapping, size, parallax): row} with numbers parsed."""
+    out = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            r = {
+                "mapping": row["mapping"],
+                "size": int(row["size"]),
+                "parallax": row["parallax"] == "true",
+                "psnr_db": float(row["psnr_db"]),
+                "map_psnr_db": float(row["map_psnr_db"]),
+                "update_ms": float(row["update_ms"]),
+                "memory_bytes": int(row["memory_bytes"]),
+                "pareto": row["pareto"] == "true",
+            }
+            out[(r["mapping"], r["size"], r["parallax"])] = r
+    if not out:
+        fail(f"{path}: no results")
+    return out
+
+
+def get(results, mapping, size, parallax, path="results"):
+    try:
+        return results[(mapping, size, parallax)]
+    except KeyError:
+        fail(f"{path}: no result for {mapping} {size} parallax {'on' if parallax else 'off'}")
+
+
+def sizes_of(results):
+    return sorted({k[1] for k in results})
+
+
+def span(values, fmt="{:.1f}"):
+    lo, hi = min(values), max(values)
+    a, b = fmt.format(lo), fmt.format(hi)
+    return a if a == b else f"{a}–{b}"
+
+
+def methods(args):
+    r = read_results(args.csv)
+    print(f"| method (size {args.size}) | PSNR, no parallax | PSNR, parallax | map PSNR | update ms | memory |")
+    print("|---|---|---|---|---|---|")
+    for key, name in METHODS:
+        off, on = get(r, key, args.size, False), get(r, key, args.size, True)
+        print(f"| {name} | {off['psnr_db']:.1f} | {on['psnr_db']:.1f} | {on['map_psnr_db']:.1f} | "
+              f"{on['update_ms']:.1f} | {on['memory_bytes'] / 1e6:.2f} MB |")
+    front = sorted((x for x in r.values() if x["pareto"]), key=lambda x: x["update_ms"])
+    names = [f"{x['mapping']} {x['size']}" + ("" if x["parallax"] else " without parallax") for x in front]
+    all_on = all(x["parallax"] for x in front)
+    others = [x["psnr_db"] for x in front if x["mapping"] != "dual-paraboloid-direct"]
+    print()
+    text = f"The Pareto front of this run (update time against RMSE, fastest first): {', '.join(names)}"
+    if all_on:
+        text += ", all with parallax"
+    if others:
+        text += f"; PSNR {span(others)} dB"
+        if len(others) < len(front):
+            text += " except the direct method's"
+    print(text + ".")
+
+
+def ranking(args):
+    r = read_results(args.csv)
+    turn = read_results(args.turn)
+    spp = read_results(args.spp)
+    sizes = sizes_of(r)
+    mid = 128 if 128 in sizes else sizes[0]
+    cube_off = [get(r, "cube", s, False)["psnr_db"] for s in sizes]
+    gains = [(name, get(r, key, mid, True)["psnr_db"] - get(r, key, mid, False)["psnr_db"]) for key, name in METHODS]
+    print(f"- Frame PSNR of the cube without parallax, sizes {sizes[0]}–{sizes[-1]}: {span(cube_off)} dB. "
+          f"Gain from parallax at size {mid}: " + ", ".join(f"{n} {g:+.1f}" for n, g in gains) + " dB.")
+    saturating = [k for k, _ in METHODS if k not in ("hemispherical", "dual-paraboloid-direct")]
+    on = [get(r, k, s, True)["psnr_db"] for k in saturating for s in sizes]
+    print(f"- With parallax, every method but hemispherical and the direct one, sizes {sizes[0]}–{sizes[-1]}: "
+          f"{span(on)} dB.")
+    small_front = [x for x in r.values() if x["pareto"] and x["size"] <= mid]
+    if small_front:
+        print(f"- Update time of the Pareto front's maps of size ≤ {mid}: "
+              f"{span([x['update_ms'] for x in small_front], '{:.0f}')} ms.")
+    steps = []
+    for a, b in zip(sizes, sizes[1:]):
+        ratios = [get(r, k, b, True)["update_ms"] / get(r, k, a, True)["update_ms"] for k, _ in METHODS
+                  if k != "dual-paraboloid-direct"]
+        steps.append(f"{a}→{b} {statistics.median(ratios):.1f}×")
+    print("- Update time per size doubling, median over the cube and the converted maps: " + ", ".join(steps) + ".")
+    one = get(r, "cube", mid, True)["psnr_db"]
+    many = [x for x in spp.values() if x["mapping"] == "cube" and x["parallax"]]
+    if not many:
+        fail(f"{args.spp}: no cube result with parallax")
+    print(f"- Cube {many[0]['size']} with parallax against a reference of {args.spp_rays} rays per pixel: "
+          f"{many[0]['psnr_db']:.1f} dB (1 ray per pixel: {get(r, 'cube', many[0]['size'], True)['psnr_db']:.1f} dB).")
+    cube_map = [get(r, "cube", s, False)["map_psnr_db"] for s in sizes]
+    conv_map = [get(r, k, s, False)["map_psnr_db"] for k in CONVERTED for s in sizes]
+    per_doubling = [get(r, k, b, False)["map_psnr_db"] - get(r, k, a, False)["map_psnr_db"]
+                    for k in CONVERTED for a, b in zip(sizes, sizes[1:])]
+    print(f"- Map PSNR against the bake, sizes {sizes[0]}–{sizes[-1]}: cube {span(cube_map)} dB, converted maps "
+          f"{span(conv_map)} dB, gaining {span(per_doubling)} dB per size doubling "
+          f"(median {statistics.median(per_doubling):.1f}).")
+    hemi, sph = get(r, "hemispherical", mid, True)["psnr_db"], get(r, "spherical", mid, True)["psnr_db"]
+    print(f"- Size {mid} with parallax: hemispherical {hemi:.1f} dB, spherical {sph:.1f} dB.")
+    th = [x for x in turn.values() if x["mapping"] == "hemispherical"]
+    ts = [x for x in turn.values() if x["mapping"] == "spherical"]
+    if not th or not ts:
+        fail(f"{args.turn}: needs hemispherical and spherical results")
+    th, ts = th[0], ts[0]
+    straight = get(r, "hemispherical", th["size"], th["parallax"])
+    print(f"- After a {args.turn_degrees}° camera turn (size {th['size']}, parallax {'on' if th['parallax'] else 'off'}): "
+          f"hemispherical {th['psnr_db']:.1f} dB, spherical {ts['psnr_db']:.1f} dB "
+          f"({ts['psnr_db'] - th['psnr_db']:.1f} dB apart); hemispherical map PSNR {th['map_psnr_db']:.1f} dB "
+          f"against the turned view's bake ({straight['map_psnr_db']:.1f} dB unturned).")
+
+
+def bounds(args):
+    r = read_results(args.csv)
+    text = open(args.test).read()
+    m = re.search(r"kMapPsnrBound\s*=\s*\{(.*?)\};", text, re.S)
+    if not m:
+        fail(f"{args.test}: no kMapPsnrBound")
+    found = dict((k, (a, b)) for k, a, b in re.findall(r'\{"([a-z-]+)",\s*\{([0-9.]+),\s*([0-9.]+)\}\}', m.group(1)))
+    if sorted(found) != sorted(k for k, _ in METHODS):
+        fail(f"{args.test}: kMapPsnrBound names {sorted(found)}, expected the eight methods")
+    print("| method | size 64 | size 128 |")
+    print("|---|---|---|")
+    for key, name in METHODS:
+        cells = [f"{b} ({get(r, key, s, False)['map_psnr_db']:.1f})" for s, b in zip((64, 128), found[key])]
+        print(f"| {name} | {cells[0]} | {cells[1]} |")
+
+
+def tessellation(args):
+    print(f"| scene | direct | converted from the cube | update ms direct / converted |")
+    print("|---|---|---|---|")
+    for item in args.runs:
+        label, _, path = item.partition("=")
+        r = read_results(path)
+        d = [x for x in r.values() if x["mapping"] == "dual-paraboloid-direct" and x["size"] == args.size]
+        c = [x for x in r.values() if x["mapping"] == "dual-paraboloid" and x["size"] == args.size]
+        if not d or not c:
+            fail(f"{path}: needs dual-paraboloid-direct and dual-paraboloid at size {args.size}")
+        d, c = min(d, key=lambda x: x["parallax"]), min(c, key=lambda x: x["parallax"])
+        print(f"| {label} | {d['map_psnr_db']:.1f} dB | {c['map_psnr_db']:.1f} dB | "
+              f"{d['update_ms']:.1f} / {c['update_ms']:.1f} |")
+
+
+def culling(args):
+    print("| scene, size {} | triangles in range | submitted, culled | ratio culled | ratio unculled / multiview "
+          "| update ms culled / unculled / multiview | speedup |".format(args.size))
+    print("|---|---|---|---|---|---|---|")
+    for item in args.runs:
+        label, _, path = item.partition("=")
+        j = json.load(open(path))
+        modes = {m["mode"]: m for m in j["modes"]}
+        c, u, v = modes["culled"], modes["unculled"], modes["multiview"]
+
+        def count(n):
+            return f"{n:,}".replace(",", " ")
+
+        print(f"| {label} | {count(c['triangles_in_range'])} | {count(c['triangles_submitted'])} | "
+              f"**{c['ratio']:.2f}** | {u['ratio']:.1f} / {v['ratio']:.1f} | "
+              f"{c['update_ms']:.1f} / {u['update_ms']:.1f} / {v['update_ms']:.1f} | {j['speedup']:.2f}× |")
+
+
+def conversion(args):
+    # "294: cylindrical        32 |    max bound rmse rms-bound ratio | (the same against the CPU)"
+    rows = {}
+    for line in sys.stdin:
+        m = re.match(r"^(?:\d+: )?([a-z-]+) +(\d+) \| +([0-9.e+-]+) +([0-9.e+-]+) +([0-9.e+-]+) ", line)
+        if m:
+            rows.setdefault(m.group(1), []).append((int(m.group(2)), float(m.group(3)), float(m.group(5))))
+    if not rows:
+        fail("no ProbeConversionToMapping lines on stdin (ctest -V output)")
+    sizes = sorted({s for r in rows.values() for s, _, _ in r})
+    print("| mapping | max error | RMSE |")
+    print("|---|---|---|")
+    for mapping, r in rows.items():
+        r.sort()
+        if [s for s, _, _ in r] != sizes:
+            fail(f"{mapping}: sizes {[s for s, _, _ in r]}, others have {sizes}")
+        name = "cube (level 0 read back)" if mapping == "cube" else mapping
+        print(f"| {name} | {' / '.join(f'{m:.2g}' for _, m, _ in r)} | {' / '.join(f'{e:.2g}' for _, _, e in r)} |")
+    print()
+    print(f"(target sizes {' / '.join(map(str, sizes))})")
+
+
+def prefilter(args):
+    # "289: equirect 16: RMSE against texel averages: converted 0.0593, point samples 0.2073"
+    ratios = []
+    for line in sys.stdin:
+        m = re.search(r"([a-z-]+) (\d+): RMSE against texel averages: converted ([0-9.]+), point samples ([0-9.]+)", line)
+        if m:
+            ratios.append((m.group(1), float(m.group(3)) / float(m.group(4))))
+    if not ratios:
+        fail("no DownsizingPrefiltersInsteadOfAliasing lines on stdin (ctest -V output)")
+    print("Converted RMSE over point-sample RMSE: " + ", ".join(f"{n} {r:.2f}" for n, r in ratios) + ".")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("methods")
+    s.add_argument("csv")
+    s.add_argument("--size", type=int, default=128)
+    s.set_defaults(run=methods)
+    s = sub.add_parser("ranking")
+    s.add_argument("csv")
+    s.add_argument("--turn", required=True, help="results.csv of evaluate --turn")
+    s.add_argument("--turn-degrees", required=True, help="the --turn it ran with")
+    s.add_argument("--spp", required=True, help="results.csv of evaluate --trace-spp")
+    s.add_argument("--spp-rays", required=True, help="the --trace-spp it ran with")
+    s.set_defaults(run=ranking)
+    s = sub.add_parser("bounds")
+    s.add_argument("csv")
+    s.add_argument("test")
+    s.set_defaults(run=bounds)
+    s = sub.add_parser("tessellation")
+    s.add_argument("runs", nargs="+", metavar="LABEL=CSV")
+    s.add_argument("--size", type=int, default=128)
+    s.set_defaults(run=tessellation)
+    s = sub.add_parser("culling")
+    s.add_argument("runs", nargs="+", metavar="LABEL=JSON")
+    s.add_argument("--size", type=int, default=128, help="the --size the runs used (for the header)")
+    s.set_defaults(run=culling)
+    s = sub.add_parser("conversion")
+    s.set_defaults(run=conversion)
+    s = sub.add_parser("prefilter")
+    s.set_defaults(run=prefilter)
+    args = p.parse_args()
+    args.run(args)
+
+
+if __name__ == "__main__":
+    main()
