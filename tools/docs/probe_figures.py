@@ -185,7 +185,7 @@ def tessellation(args):
 
 
 def culling(args):
-    print("| scene, size {} | triangles in range | submitted, culled | ratio culled | ratio unculled / multiview "
+    print(("| scene, size {} " if args.size else "| scene, size ").format(args.size) + "| triangles in range | submitted, culled | ratio culled | ratio unculled / multiview "
           "| update ms culled / unculled / multiview | speedup |".format(args.size))
     print("|---|---|---|---|---|---|---|")
     for item in args.runs:
@@ -260,7 +260,7 @@ def main():
     s.set_defaults(run=tessellation)
     s = sub.add_parser("culling")
     s.add_argument("runs", nargs="+", metavar="LABEL=JSON")
-    s.add_argument("--size", type=int, default=128, help="the --size the runs used (for the header)")
+    s.add_argument("--size", type=int, default=128, help="the --size the runs used (for the header; 0: the labels name it)")
     s.set_defaults(run=culling)
     s = sub.add_parser("conversion")
     s.set_defaults(run=conversion)
