@@ -20,6 +20,8 @@ packages=(
   nlohmann-json3-dev libtbb-dev libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libstb-dev
   # libsquish-dev: a peer of engine/compress (bench-compress, tests), as stb_dxt from libstb-dev.
   libsquish-dev
+  # libnvtt-dev: NVIDIA Texture Tools 2, a third peer of engine/compress (bench-compress).
+  libnvtt-dev
   # gnuplot draws the speed-against-accuracy charts (engine/profile runs it as a child process;
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox

@@ -1,7 +1,8 @@
 #pragma once
 // Other encoders of the same formats, to measure ours against (specula bench-compress, and the
-// tests' peer comparisons): libsquish (RangeFit, ClusterFit) and stb_dxt (normal, HIGHQUAL).
-// Both are Debian packages (third_party/NOTICE.md); this target links them, specula_compress does not.
+// tests' peer comparisons): libsquish (RangeFit, ClusterFit), stb_dxt (normal, HIGHQUAL) and
+// nvtt 2 (fastest, normal, production, highest). All are Debian packages (third_party/NOTICE.md); this target links them, specula_compress does not.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct PeerEncoder {
   std::string quality;  // the peer's own name for its mode, e.g. "cluster_fit", "highqual"
   Format format;
   BlockEncoder encode;  // one block at a time, so every encoder runs under the same threading
+  // Set instead of `encode` by a peer that only takes whole images (nvtt 2 has no per-block entry
+  // point and runs on one thread): the image's blocks in compress_image's order.
+  std::function<std::vector<uint8_t>(const Rgba8Image&)> encode_image;
 };
 
 // Every peer mode that encodes `format`. BC1 peers ignore alpha (opaque four-colour fits).

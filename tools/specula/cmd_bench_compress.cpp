@@ -39,6 +39,11 @@ struct BenchOptions {
 struct Contender {
   std::string encoder, quality;
   sc::BlockEncoder encode;
+  std::function<std::vector<uint8_t>(const sc::Rgba8Image&)> encode_image;  // whole-image peers (nvtt)
+
+  std::vector<uint8_t> run(const sc::Rgba8Image& image, sc::Format format, int threads) const {
+    return encode_image ? encode_image(image) : sc::compress_image(image, format, encode, {.threads = threads});
+  }
 };
 
 // A texel-exact image would have infinite PSNR; per-image values are capped for the mean.
@@ -48,7 +53,7 @@ std::vector<Contender> contenders(sc::Format format) {
   std::vector<Contender> out;
   for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best})
     out.push_back({"specula", std::string(sc::quality_name(q)), sc::block_encoder(format, {.quality = q})});
-  for (auto& peer : sc::peer_encoders(format)) out.push_back({peer.encoder, peer.quality, std::move(peer.encode)});
+  for (auto& peer : sc::peer_encoders(format)) out.push_back({peer.encoder, peer.quality, std::move(peer.encode), std::move(peer.encode_image)});
   return out;
 }
 
@@ -86,7 +91,7 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
   double psnr_sum = 0, texels = 0, seconds_1t = 0, seconds_all = 0;
   for (const auto& named : images) {
     const double start = thread_cpu_seconds();
-    const auto blocks = sc::compress_image(named.image, format, c.encode, {.threads = 1});
+    const auto blocks = c.run(named.image, format, 1);
     seconds_1t += thread_cpu_seconds() - start;
     const auto decoded = sc::decompress_image(blocks, named.image.width, named.image.height, format);
     const sc::ErrorSums sums = sc::error_sums(named.image, decoded);
@@ -96,13 +101,13 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
   }
   for (const auto& named : images) {
     const auto start = std::chrono::steady_clock::now();
-    (void)sc::compress_image(named.image, format, c.encode, {.threads = threads});
+    (void)c.run(named.image, format, threads);
     seconds_all += seconds_since(start);
   }
   nlohmann::json row = {{"encoder", c.encoder}, {"quality", c.quality}, {"format", sc::format_name(format)},
                         {"pooled_psnr_db", pooled.psnr_db(0, channels)}, {"mean_psnr_db", psnr_sum / double(images.size())},
                         {"mpix_s_1t", texels / 1e6 / seconds_1t}, {"mpix_s_all", texels / 1e6 / seconds_all},
-                        {"threads_all", threads > 0 ? threads : int(std::thread::hardware_concurrency())},
+                        {"threads_all", c.encode_image ? 1 : threads > 0 ? threads : int(std::thread::hardware_concurrency())},
                         {"images", images.size()}, {"megapixels", texels / 1e6}, {"load_average", load_average()}};
   if (format == sc::Format::Bc3) row["alpha_pooled_psnr_db"] = pooled.psnr_db(3, 1);
   return row;
