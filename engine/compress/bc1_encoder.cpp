@@ -22,6 +22,8 @@ Block load_block(const uint8_t rgba[64], bool punch_through) {
     const bool opaque = !punch_through || rgba[4 * i + 3] >= 128;
     block.weight[i] = opaque ? 1.0f : 0.0f;
     block.opaque += opaque;
+    block.packed[i] = opaque ? uint64_t(rgba[4 * i]) | uint64_t(rgba[4 * i + 1]) << 16 | uint64_t(rgba[4 * i + 2]) << 32 | uint64_t(1) << 48 : 0;
+    block.packed_total += block.packed[i];
   }
   return block;
 }
@@ -124,10 +126,7 @@ bool projected_fit(const Block& block, const Axis& axis, bool three_colour, bool
     const int bin = int(std::clamp((axis.t[i] - axis.t_min) * to_bin + 0.5f, 0.0f, float(top)));
     indices[i] = three_colour ? kThree[bin] : kFour[bin];
   }
-  uint16_t c0 = 0, c1 = 0;
-  if (!bc1::solve_endpoints(block, indices, three_colour, c0, c1)) return false;
-  fit = bc1::evaluate(block, c0, c1, three_colour, four_colour_only);
-  return true;
+  return bc1::solve_and_evaluate(block, indices, three_colour, four_colour_only, fit);
 }
 
 // The block's mean colour, fitted as a single colour: wins on nearly uniform blocks, where the

@@ -22,47 +22,55 @@ uint16_t quantise(float r, float g, float b) {
   return pack565(t.nearest5[size_t(clamp_byte(r))], t.nearest6[size_t(clamp_byte(g))], t.nearest5[size_t(clamp_byte(b))]);
 }
 
+// The nearest of four palette entries for all 16 texels at once, and the weighted squared error.
+// One 16-lane vector per channel: GCC splits it into the vectors of the target, and the clones let
+// AVX-512 machines take the whole block in one register (AVX2: two, baseline SSE2: four).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+int nearest_entries(const Block& block, const float palette[4][3], uint8_t indices[16]) {
+  using f16 = float __attribute__((vector_size(64)));
+  using i16 = int32_t __attribute__((vector_size(64)));
+  f16 r, g, b, w;
+  std::memcpy(&r, block.r, sizeof r);
+  std::memcpy(&g, block.g, sizeof g);
+  std::memcpy(&b, block.b, sizeof b);
+  std::memcpy(&w, block.weight, sizeof w);
+  f16 best = {};
+  i16 chosen = {};
+  for (int k = 0; k < 4; ++k) {  // no helper returning a vector: its ABI would differ between the clones
+    const f16 dr = r - palette[k][0], dg = g - palette[k][1], db = b - palette[k][2];
+    const f16 d = dr * dr + dg * dg + db * db;
+    const i16 closer = k == 0 ? (i16{} - 1) : d < best;
+    best = closer ? d : best;
+    chosen = closer ? (i16{} + k) : chosen;
+  }
+  // Transparent texels (weight 0) take index 3 and add no error.
+  chosen = w != 0 ? chosen : (i16{} + 3);
+  best *= w;
+  float error = 0;
+  for (int i = 0; i < 16; ++i) error += best[i], indices[i] = uint8_t(chosen[i]);
+  return int(error);
+}
+
+#ifdef BC1_COUNT
+long g_eval=0,g_solve=0;
+#endif
 Fit evaluate(const Block& block, uint16_t c0, uint16_t c1, bool three_colour, bool four_colour_only) {
+#ifdef BC1_COUNT
+++g_eval;
+#endif
   if (three_colour ? c0 > c1 : c0 < c1) std::swap(c0, c1);
   const Bc1Palette p = bc1_palette(c0, c1, four_colour_only);
-  // Equal endpoints outside BC3 decode as three-colour: entry 3 is black there, so leave it out.
+  // Equal endpoints outside BC3 decode as three-colour: entry 3 is black there, so leave it out
+  // (far outside the colour cube, no texel picks it).
   const bool three_entries = three_colour || (c0 == c1 && !four_colour_only);
-  // Four texels per vector (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM). An entry
-  // left out sits far outside the colour cube, so no texel picks it.
-  using f4 = float __attribute__((vector_size(16)));
-  using i4 = int32_t __attribute__((vector_size(16)));
-  f4 pr[4], pg[4], pb[4];
-  for (int k = 0; k < 4; ++k) {
-    const bool unused = k == 3 && three_entries;
-    pr[k] = f4{} + (unused ? 1e4f : float(p[size_t(k)][0]));
-    pg[k] = f4{} + (unused ? 1e4f : float(p[size_t(k)][1]));
-    pb[k] = f4{} + (unused ? 1e4f : float(p[size_t(k)][2]));
-  }
-  f4 error = {};
-  alignas(16) int32_t index[16];
-  for (int j = 0; j < 16; j += 4) {
-    f4 r, g, b, w;
-    std::memcpy(&r, block.r + j, sizeof r);
-    std::memcpy(&g, block.g + j, sizeof g);
-    std::memcpy(&b, block.b + j, sizeof b);
-    std::memcpy(&w, block.weight + j, sizeof w);
-    f4 best = (r - pr[0]) * (r - pr[0]) + (g - pg[0]) * (g - pg[0]) + (b - pb[0]) * (b - pb[0]);
-    i4 chosen = {};
-    for (int k = 1; k < 4; ++k) {
-      const f4 d = (r - pr[k]) * (r - pr[k]) + (g - pg[k]) * (g - pg[k]) + (b - pb[k]) * (b - pb[k]);
-      const i4 closer = d < best;
-      best = closer ? d : best;
-      chosen = closer ? (i4{} + k) : chosen;
-    }
-    error += best * w;
-    std::memcpy(index + j, &chosen, sizeof chosen);
-  }
+  float palette[4][3];
+  for (int k = 0; k < 4; ++k)
+    for (int ch = 0; ch < 3; ++ch) palette[k][ch] = k == 3 && three_entries ? 1e4f : float(p[size_t(k)][size_t(ch)]);
   Fit fit;
   fit.c0 = c0;
   fit.c1 = c1;
   fit.three_colour = three_entries && !four_colour_only;
-  for (int i = 0; i < 16; ++i) fit.indices[i] = uint8_t(block.weight[i] != 0 ? index[i] : 3);
-  fit.error = int(error[0] + error[1] + error[2] + error[3]);
+  fit.error = nearest_entries(block, palette, fit.indices);
   return fit;
 }
 
@@ -74,29 +82,70 @@ struct IndexHistogram {
   int sum[4][3] = {};
 };
 
-IndexHistogram histogram(const Block& block, const uint8_t indices[16]) {
-  IndexHistogram h;
+// Per-entry sums from bit planes of the indices rather than a scalar loop adding into
+// h.sum[index] (consecutive texels on one entry would chain every add through memory): the sums
+// over texels with index bit 0 set, bit 1 set and both set give all four entries with the block's
+// total. Each texel's channels and a count of 1 share a 64-bit lane (16-bit fields; sums < 2^13).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void bit_plane_sums(const uint64_t packed[16], const uint8_t indices[16], uint64_t sums[3]) {
+  uint64_t low = 0, high = 0, both = 0;
   for (int i = 0; i < 16; ++i) {
-    if (block.weight[i] == 0) continue;
-    const int k = indices[i];
-    ++h.count[k];
-    h.sum[k][0] += int(block.r[i]), h.sum[k][1] += int(block.g[i]), h.sum[k][2] += int(block.b[i]);
+    const uint64_t bit0 = -uint64_t(indices[i] & 1), bit1 = -uint64_t(indices[i] >> 1);
+    low += packed[i] & bit0, high += packed[i] & bit1, both += packed[i] & bit0 & bit1;
+  }
+  sums[0] = low, sums[1] = high, sums[2] = both;
+}
+
+IndexHistogram histogram(const Block& block, const uint8_t indices[16]) {
+  uint64_t planes[3];
+  bit_plane_sums(block.packed, indices, planes);
+  const uint64_t entry3 = planes[2], entry1 = planes[0] - entry3, entry2 = planes[1] - entry3;
+  const uint64_t entry[4] = {block.packed_total - entry1 - entry2 - entry3, entry1, entry2, entry3};
+  IndexHistogram h;
+  for (int k = 0; k < 4; ++k) {
+    const uint64_t e = entry[k];
+    h.sum[k][0] = int(e & 0xffff), h.sum[k][1] = int((e >> 16) & 0xffff), h.sum[k][2] = int((e >> 32) & 0xffff);
+    h.count[k] = int(e >> 48);
   }
   return h;
 }
 
-// Error of one channel with the indices held, up to a constant: sum over entries of
-// n*p^2 - 2*p*S, with each entry p decoded exactly as block_decoder.h does.
-int channel_error(const IndexHistogram& h, int ch, int e0, int e1, bool three_colour) {
-  const int p[4] = {e0, e1, three_colour ? (e0 + e1 + 1) / 2 : (2 * e0 + e1 + 1) / 3, (e0 + 2 * e1 + 1) / 3};
-  int error = 0;
-  for (int k = 0; k < (three_colour ? 3 : 4); ++k) error += h.count[k] * p[k] * p[k] - 2 * p[k] * h.sum[k][ch];
-  return error;
+// Of the four code pairs around (q0, q1) in one channel, the one whose decoded entries err least
+// with the indices held: the error up to a constant is the sum over entries of n*p^2 - 2*p*S, each
+// entry p decoded exactly as block_decoder.h does. The four pairs are the lanes of one vector (all
+// terms are integers below 2^24, exact in floats); lanes past the top code never win.
+void best_pair(const IndexHistogram& h, int ch, int q0, int q1, bool three_colour, int& code0, int& code1) {
+  using f4 = float __attribute__((vector_size(16)));
+  using i4 = int32_t __attribute__((vector_size(16)));
+  const int top = ch == 1 ? 63 : 31;
+  const auto expand = [ch, top](int c) { return float(ch == 1 ? expand6(std::min(c, top)) : expand5(std::min(c, top))); };
+  const f4 ea = {expand(q0), expand(q0), expand(q0 + 1), expand(q0 + 1)};
+  const f4 eb = {expand(q1), expand(q1 + 1), expand(q1), expand(q1 + 1)};
+  const auto truncate = [](f4 v) { return __builtin_convertvector(__builtin_convertvector(v, i4), f4); };
+  const auto term = [&](int k, f4 p) { return p * (float(h.count[k]) * p - float(2 * h.sum[k][ch])); };
+  f4 error = term(0, ea) + term(1, eb);
+  if (three_colour) {
+    error += term(2, truncate((ea + eb + 1.0f) * 0.5f));
+  } else {
+    // n/3 truncated: 1/3 as a float is slightly above a third and n <= 766, so multiples of 3 stay whole.
+    error += term(2, truncate((2.0f * ea + eb + 1.0f) * (1.0f / 3.0f)));
+    error += term(3, truncate((ea + 2.0f * eb + 1.0f) * (1.0f / 3.0f)));
+  }
+  const bool a_top = q0 >= top, b_top = q1 >= top;
+  int best = 0;
+  for (int lane = 1; lane < 4; ++lane) {
+    if ((a_top && lane >= 2) || (b_top && (lane & 1))) continue;
+    if (error[lane] < error[best]) best = lane;
+  }
+  code0 = q0 + (best >> 1), code1 = q1 + (best & 1);
 }
 
 }  // namespace
 
 bool solve_endpoints(const Block& block, const uint8_t indices[16], bool three_colour, uint16_t& c0, uint16_t& c1) {
+#ifdef BC1_COUNT
+++g_solve;
+#endif
   // Weight of endpoint c0 in each palette entry, scaled to integers: four-colour thirds
   // (1, 0, 2/3, 1/3), three-colour halves (1, 0, 1/2).
   static constexpr int kFour[4] = {3, 0, 2, 1}, kThree[4] = {2, 0, 1, 0};
@@ -118,27 +167,46 @@ bool solve_endpoints(const Block& block, const uint8_t indices[16], bool three_c
   int code0[3], code1[3];
   for (int ch = 0; ch < 3; ++ch) {
     const auto& below = ch == 1 ? t.below6 : t.below5;
-    const int top = ch == 1 ? 63 : 31;
     const int q0 = below[size_t(clamp_byte(float(bb * ax[ch] - ab * bx[ch]) * f))];
     const int q1 = below[size_t(clamp_byte(float(aa * bx[ch] - ab * ax[ch]) * f))];
-    int best = INT_MAX;
-    for (int a = q0; a <= std::min(top, q0 + 1); ++a)
-      for (int b = q1; b <= std::min(top, q1 + 1); ++b) {
-        const int ea = ch == 1 ? expand6(a) : expand5(a), eb = ch == 1 ? expand6(b) : expand5(b);
-        const int e = channel_error(h, ch, ea, eb, three_colour);
-        if (e < best) best = e, code0[ch] = a, code1[ch] = b;
-      }
+    best_pair(h, ch, q0, q1, three_colour, code0[ch], code1[ch]);
   }
   c0 = pack565(code0[0], code0[1], code0[2]);
   c1 = pack565(code1[0], code1[1], code1[2]);
   return true;
 }
 
+namespace {
+
+// evaluate() orders the endpoints for the mode; swapping them exchanges entries 0 and 1 (and,
+// four-colour, 2 and 3). Settled: the evaluated indices are the ones the endpoints were solved for.
+Fit evaluate_solved(const Block& block, const uint8_t indices[16], uint16_t c0, uint16_t c1, bool three_colour,
+                    bool four_colour_only) {
+  const bool swapped = three_colour ? c0 > c1 : c0 < c1;
+  Fit fit = evaluate(block, c0, c1, three_colour, four_colour_only);
+  fit.settled = fit.three_colour == three_colour;
+  for (int i = 0; i < 16 && fit.settled; ++i) {
+    const int k = indices[i];
+    fit.settled = fit.indices[i] == (!swapped || (three_colour && k >= 2) ? k : k ^ 1);
+  }
+  return fit;
+}
+
+}  // namespace
+
+bool solve_and_evaluate(const Block& block, const uint8_t indices[16], bool three_colour, bool four_colour_only, Fit& fit) {
+  uint16_t c0 = 0, c1 = 0;
+  if (!solve_endpoints(block, indices, three_colour, c0, c1)) return false;
+  fit = evaluate_solved(block, indices, c0, c1, three_colour, four_colour_only);
+  return true;
+}
+
 bool refine_least_squares(const Block& block, Fit& fit, bool four_colour_only) {
+  if (fit.settled) return false;  // solving again would give the same endpoints
   uint16_t c0 = 0, c1 = 0;
   if (!solve_endpoints(block, fit.indices, fit.three_colour, c0, c1)) return false;
   if ((c0 == fit.c0 && c1 == fit.c1) || (c0 == fit.c1 && c1 == fit.c0)) return false;
-  const Fit candidate = evaluate(block, c0, c1, fit.three_colour, four_colour_only);
+  const Fit candidate = evaluate_solved(block, fit.indices, c0, c1, fit.three_colour, four_colour_only);
   if (candidate.error >= fit.error) return false;
   fit = candidate;
   return true;

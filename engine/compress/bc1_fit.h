@@ -13,6 +13,10 @@ struct Block {
   alignas(16) float r[16], g[16], b[16];
   alignas(16) float weight[16];  // 1: the texel counts; 0: transparent (index 3, no colour error)
   int opaque = 0;
+  // Per opaque texel r | g << 16 | b << 32 | 1 << 48 (0 for transparent ones), and their sum: the
+  // per-entry sums of the least-squares step add these.
+  uint64_t packed[16] = {};
+  uint64_t packed_total = 0;
 };
 
 // Endpoints in the order the block stores them, their indices and the squared RGB error.
@@ -21,6 +25,8 @@ struct Fit {
   bool three_colour = false;
   uint8_t indices[16] = {};
   int error = INT_MAX;
+  // The endpoints are the least-squares solution for these very indices: refining cannot move them.
+  bool settled = false;
 };
 
 // Orders the endpoints for the mode (four-colour c0 > c1, three-colour c0 <= c1), picks each
@@ -33,6 +39,10 @@ Fit evaluate(const Block& block, uint16_t c0, uint16_t c1, bool three_colour, bo
 // palette errs least (with the indices held the channels are independent). False when the
 // indices leave the system singular (every texel on one endpoint).
 bool solve_endpoints(const Block& block, const uint8_t indices[16], bool three_colour, uint16_t& c0, uint16_t& c1);
+
+// solve_endpoints for `indices`, then evaluate: false when the system is singular. Marks the fit
+// settled when the evaluated indices are the ones solved for.
+bool solve_and_evaluate(const Block& block, const uint8_t indices[16], bool three_colour, bool four_colour_only, Fit& fit);
 
 // Solves for the endpoints that minimise the error with `fit`'s indices held (the 2x2 normal
 // equations per channel), quantises them to 5:6:5 and keeps them if they evaluate lower.

@@ -66,7 +66,8 @@ std::vector<uint8_t> padded_bgra(const Rgba8Image& image, Format format, int wid
 
 }  // namespace
 
-// "production" is left out: on the default set it wrote the same blocks as "normal" in every format.
+// "production" is left out: in nvtt 2.0.8 it took the same path as "normal" (the same PSNR in a
+// bench-compress run on one image, every format).
 std::vector<std::string> quality_names() { return {"fastest", "normal", "highest"}; }
 
 std::vector<uint8_t> compress(const Rgba8Image& image, Format format, const std::string& quality) {
