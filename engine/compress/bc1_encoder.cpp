@@ -92,7 +92,8 @@ Axis principal_axis(const Block& block) {
     const float z = cov[2] * v[0] + cov[4] * v[1] + cov[5] * v[2];
     const float m = std::max(std::fabs(x), std::max(std::fabs(y), std::fabs(z)));
     if (m <= 0) break;
-    v[0] = x / m, v[1] = y / m, v[2] = z / m;
+    const float inverse = 1.0f / m;  // one division on the iteration's dependency chain, not three
+    v[0] = x * inverse, v[1] = y * inverse, v[2] = z * inverse;
   }
   float norm2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   if (norm2 < 1e-12f) v[0] = v[1] = v[2] = 1, norm2 = 3;  // no spread: any axis

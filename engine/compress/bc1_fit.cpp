@@ -51,13 +51,7 @@ int nearest_entries(const Block& block, const float palette[4][3], uint8_t indic
   return int(error);
 }
 
-#ifdef BC1_COUNT
-long g_eval=0,g_solve=0;
-#endif
 Fit evaluate(const Block& block, uint16_t c0, uint16_t c1, bool three_colour, bool four_colour_only) {
-#ifdef BC1_COUNT
-++g_eval;
-#endif
   if (three_colour ? c0 > c1 : c0 < c1) std::swap(c0, c1);
   const Bc1Palette p = bc1_palette(c0, c1, four_colour_only);
   // Equal endpoints outside BC3 decode as three-colour: entry 3 is black there, so leave it out
@@ -131,21 +125,17 @@ void best_pair(const IndexHistogram& h, int ch, int q0, int q1, bool three_colou
     error += term(2, truncate((2.0f * ea + eb + 1.0f) * (1.0f / 3.0f)));
     error += term(3, truncate((ea + 2.0f * eb + 1.0f) * (1.0f / 3.0f)));
   }
-  const bool a_top = q0 >= top, b_top = q1 >= top;
-  int best = 0;
-  for (int lane = 1; lane < 4; ++lane) {
-    if ((a_top && lane >= 2) || (b_top && (lane & 1))) continue;
-    if (error[lane] < error[best]) best = lane;
-  }
+  // The first lane of least error, without branches (their outcome is a coin toss per block).
+  const float out_a = q0 >= top ? 1e30f : 0.0f, out_b = q1 >= top ? 1e30f : 0.0f;
+  const float e0 = error[0], e1 = error[1] + out_b, e2 = error[2] + out_a, e3 = error[3] + out_a + out_b;
+  const int low = e1 < e0 ? 1 : 0, high = e3 < e2 ? 3 : 2;
+  const int best = std::min(e2, e3) < std::min(e0, e1) ? high : low;
   code0 = q0 + (best >> 1), code1 = q1 + (best & 1);
 }
 
 }  // namespace
 
 bool solve_endpoints(const Block& block, const uint8_t indices[16], bool three_colour, uint16_t& c0, uint16_t& c1) {
-#ifdef BC1_COUNT
-++g_solve;
-#endif
   // Weight of endpoint c0 in each palette entry, scaled to integers: four-colour thirds
   // (1, 0, 2/3, 1/3), three-colour halves (1, 0, 1/2).
   static constexpr int kFour[4] = {3, 0, 2, 1}, kThree[4] = {2, 0, 1, 0};

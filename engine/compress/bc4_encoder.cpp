@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstring>
 
 #include "compress/block_decoder.h"
 
@@ -16,29 +17,32 @@ struct Fit {
   int error = INT_MAX;
 };
 
-// Nearest palette entry per texel, squared error summed (the palette as the decoder builds it).
+// Nearest of the eight palette entries for all 16 texels at once, squared error summed. One
+// 16-lane vector: the clones take it in one AVX-512 register, two AVX2 ones or four SSE2 ones.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+int nearest_entries(const uint8_t values[16], const uint8_t palette[8], uint8_t indices[16]) {
+  using i16 = int32_t __attribute__((vector_size(64)));
+  using u8x16 = uint8_t __attribute__((vector_size(16)));
+  u8x16 bytes;
+  std::memcpy(&bytes, values, sizeof bytes);
+  const i16 v = __builtin_convertvector(bytes, i16);
+  i16 best = {}, index = {};
+  for (int k = 0; k < 8; ++k) {
+    const i16 d = v - int32_t(palette[k]), d2 = d * d;
+    const i16 closer = k == 0 ? (i16{} - 1) : d2 < best;
+    best = closer ? d2 : best;
+    index = closer ? (i16{} + k) : index;
+  }
+  int error = 0;
+  for (int i = 0; i < 16; ++i) error += best[i], indices[i] = uint8_t(index[i]);
+  return error;
+}
+
 Fit evaluate(const uint8_t values[16], int e0, int e1) {
   Fit fit;
   fit.e0 = uint8_t(e0), fit.e1 = uint8_t(e1);
   const auto p = bc4_palette(fit.e0, fit.e1);
-  alignas(16) int32_t best[16], index[16];
-  for (int i = 0; i < 16; ++i) {
-    const int32_t d = int32_t(values[i]) - p[0];
-    best[i] = d * d;
-    index[i] = 0;
-  }
-  for (int k = 1; k < 8; ++k) {
-    const int32_t v = p[size_t(k)];
-    for (int i = 0; i < 16; ++i) {
-      const int32_t d = int32_t(values[i]) - v, d2 = d * d;
-      const bool closer = d2 < best[i];
-      best[i] = closer ? d2 : best[i];
-      index[i] = closer ? k : index[i];
-    }
-  }
-  int error = 0;
-  for (int i = 0; i < 16; ++i) error += best[i], fit.indices[i] = uint8_t(index[i]);
-  fit.error = error;
+  fit.error = nearest_entries(values, p.data(), fit.indices);
   return fit;
 }
 
