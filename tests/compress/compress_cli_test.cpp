@@ -2,20 +2,26 @@
 // the output read back by OpenImageIO, PSNR above a block-mean image's, bad input, JSON keys.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
 
 #include "compress/dds.h"
 #include "compress/image_error.h"
 #include "support/cli.h"
+#include "support/files.h"
 #include "test_images.h"
 
 namespace sc = specula::compress;
 using specula::test_support::run_specula;
+using specula::test_support::read_text;
 
 namespace {
 
@@ -112,12 +118,54 @@ TEST(CompressCli, BadInputIsOneLineNamingTheFileAndWritesNothing) {
   }
 }
 
+// A binary PPM of noise (every block a real fit, so compressing takes seconds): written directly,
+// fast, where a PNG encoder would take longer than the compression.
+std::filesystem::path write_noise_ppm(const std::string& name, int side) {
+  const auto path = temp_path(name);
+  std::ofstream out(path, std::ios::binary);
+  out << "P6\n" << side << " " << side << "\n255\n";
+  std::mt19937 random(7);
+  std::vector<char> row(size_t(side) * 3);
+  for (int y = 0; y < side; ++y) {
+    for (auto& c : row) c = char(random() & 255);
+    out.write(row.data(), std::streamsize(row.size()));
+  }
+  return path;
+}
+
+TEST(CompressCli, SigintWhileEncodingLeavesNoFileAndExits130) {
+  const auto in = write_noise_ppm("sigint.ppm", 3072);
+  const auto out = temp_path("sigint.dds");
+  const auto child = specula::test_support::spawn_specula(
+      {"compress", in.string(), "-o", out.string(), "--format", "bc1", "--quality", "best", "--mips", "--threads", "1"});
+  ASSERT_TRUE(specula::test_support::catches_sigint_within(child.pid, std::chrono::seconds(60)));
+  // Signal once it reports progress: the image is read and the blocks are being encoded.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read_text(child.stderr_path).find("compress:") == std::string::npos && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(::kill(child.pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
+  const std::string err = read_text(child.stderr_path);
+  std::filesystem::remove(child.stderr_path);
+  EXPECT_NE(err.find("compress:"), std::string::npos) << "the signal came before encoding began: " << err;
+  EXPECT_EQ(err.find("100%"), std::string::npos) << "it finished before the signal: " << err;
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // No temporary file of the write either: nothing beside the input but what other tests wrote.
+  for (const auto& entry : std::filesystem::directory_iterator(out.parent_path()))
+    EXPECT_EQ(entry.path().string().find("sigint.dds"), std::string::npos) << entry.path();
+  std::filesystem::remove(in);
+}
+
 TEST(BenchCompressCli, PrintsEveryEncoderWithEveryKey) {
   const auto in = write_png("bench.png", 4, [](int x, int) { return x * 6; });
   const auto r = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc3", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.output();
   const auto rows = nlohmann::json::parse(r.out);
-  ASSERT_EQ(rows.size(), 2u * 7u);  // ours fast/normal/best, squish range/cluster, stb normal/highqual
+  // ours fast/normal/best, squish range/cluster, stb normal/highqual, nvtt fastest/normal/highest
+  ASSERT_EQ(rows.size(), 2u * 10u);
   for (const auto& row : rows) {
     for (const char* key : {"encoder", "quality", "format", "pooled_psnr_db", "mean_psnr_db", "mpix_s_1t", "mpix_s_all",
                             "threads_all", "images", "megapixels", "load_average", "speed_peer",

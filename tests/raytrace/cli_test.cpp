@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,8 +15,6 @@
 #include "cli_support.h"
 #include "support/cli.h"
 #include "support/files.h"
-
-extern char** environ;
 
 namespace specula::raytrace {
 namespace {
@@ -98,42 +95,25 @@ TEST(RaytraceCli, BenchTraceReportsRatesWhoseRatiosAreTheirQuotients) {
   std::filesystem::remove_all(dir);
 }
 
-// Whether process `pid` catches SIGINT (bit SIGINT - 1 of SigCgt in /proc/PID/status) within
-// `limit`.
-bool catches_sigint_within(pid_t pid, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-    for (std::string line; std::getline(status, line);)
-      if (line.starts_with("SigCgt:") && (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
-}
-
 TEST(RaytraceCli, SigintStopsATraceWithoutLeavingAFile) {
   const auto dir = test::fresh_directory("cli_sigint");
   const auto scene = test::scene_variant("cornell-mirror", dir, false);
-  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
   const std::string out = (dir / "ref.exr").string();
   // Big enough to take many seconds, so the signal lands while it traces.
-  std::vector<std::string> args = {binary, "trace", scene.string(), "-o", out, "--width", "1920", "--height", "1080",
-                                   "--spp", "64", "--threads", "1"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(::posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto child = test_support::spawn_specula(
+      {"trace", scene.string(), "-o", out, "--width", "1920", "--height", "1080", "--spp", "64", "--threads", "1"});
+  const pid_t pid = child.pid;
   // Signal only once the child has installed its SIGINT handler (the SigCgt mask of
   // /proc/PID/status), so a slow start on a loaded machine cannot turn the test into a plain
   // kill; then give it a moment to be tracing.
-  ASSERT_TRUE(catches_sigint_within(pid, std::chrono::seconds(60)));
+  ASSERT_TRUE(test_support::catches_sigint_within(pid, std::chrono::seconds(60)));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::filesystem::remove(child.stderr_path);
   EXPECT_FALSE(std::filesystem::exists(out));
   // Nothing else either: no temporary file of an interrupted write.
   for (const auto& entry : std::filesystem::directory_iterator(dir))

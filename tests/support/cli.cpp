@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 
 #include "support/files.h"
 
@@ -93,6 +96,44 @@ CliResult run_specula(const std::vector<std::string>& args, const std::vector<st
   result.err = read_text(err_path);
   std::filesystem::remove(err_path);
   return result;
+}
+
+SpeculaChild spawn_specula(const std::vector<std::string>& args) {
+  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
+  std::vector<std::string> argv_strings = {binary};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<std::string> env_strings = child_environment({});
+  const std::vector<char*> argv = c_strings(argv_strings), envp = c_strings(env_strings);
+  const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(directory);
+  std::string err_path = (directory / "specula-stderr-XXXXXX").string();
+  const int err_fd = ::mkostemp(err_path.data(), O_CLOEXEC);
+  if (err_fd < 0)
+    throw std::runtime_error("cannot create a file in " + directory.string() + ": " + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  ::posix_spawn_file_actions_init(&actions);
+  ::posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  ::posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
+  SpeculaChild child{.stderr_path = err_path};
+  const int spawned = ::posix_spawn(&child.pid, binary.c_str(), &actions, nullptr, argv.data(), envp.data());
+  ::posix_spawn_file_actions_destroy(&actions);
+  ::close(err_fd);
+  if (spawned != 0) {
+    std::filesystem::remove(err_path);
+    throw std::runtime_error("cannot run " + binary + ": " + std::strerror(spawned));
+  }
+  return child;
+}
+
+bool catches_sigint_within(pid_t pid, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < until) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.starts_with("SigCgt:") && (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 }  // namespace specula::test_support

@@ -1,5 +1,9 @@
 #pragma once
 // Running the built `specula` command line from the tests.
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,5 +21,17 @@ struct CliResult {
 // `env` holds NAME=value entries set on top of this process's environment. stderr goes to a file
 // of its own (tests of one binary run in parallel under ctest -j), read back and removed.
 CliResult run_specula(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
+
+// SPECULA_BINARY_DIR/specula started with `args` and left running (for signal tests): stdout is
+// discarded, stderr goes to `stderr_path`, which the caller removes. Wait for it with waitpid.
+struct SpeculaChild {
+  pid_t pid = -1;
+  std::filesystem::path stderr_path;
+};
+SpeculaChild spawn_specula(const std::vector<std::string>& args);
+
+// Whether process `pid` catches SIGINT (bit SIGINT - 1 of SigCgt in /proc/PID/status) within
+// `limit`: signalling before the handler is installed would be a plain kill.
+bool catches_sigint_within(pid_t pid, std::chrono::seconds limit);
 
 }  // namespace specula::test_support
