@@ -1,8 +1,12 @@
 #include "profile/gnuplot.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <fstream>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "profile/child_process.h"
 
@@ -54,6 +58,36 @@ std::string gnuplot_quote(std::string_view text) {
     else out += c;
   }
   return out + "'";
+}
+
+std::string gnuplot_terminal(const std::filesystem::path& output, int width, int height) {
+  std::string ext = output.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  // noenhanced: titles and names are shown as written (no ^ _ @ { } markup).
+  if (ext == ".png") return fmt::format("pngcairo size {},{} noenhanced font 'sans,10' background '#ffffff'", width, height);
+  if (ext == ".svg") return fmt::format("svg size {},{} noenhanced font 'sans,10' background '#ffffff'", width, height);
+  throw InputError(output.string(), "the chart must be a .png or an .svg file");
+}
+
+void write_chart_file(const std::filesystem::path& path, const std::string& text, const std::filesystem::path& output) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw InputError(output.string(), "cannot write the chart's temporary file " + path.string());
+}
+
+void finish_chart(const std::filesystem::path& script, const std::filesystem::path& chart, const std::filesystem::path& output) {
+  const std::string where = output.string();
+  run_gnuplot(script, where);
+  std::error_code ec;
+  if (std::filesystem::file_size(chart, ec) == 0 || ec) throw InputError(where, "gnuplot wrote no chart");
+  try {
+    write_atomically(output, [&](const std::filesystem::path& temp) {
+      std::filesystem::copy_file(chart, temp, std::filesystem::copy_options::overwrite_existing);
+    });
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw InputError(where, std::string("cannot write the chart: ") + e.code().message());
+  }
 }
 
 }  // namespace specula::profile

@@ -17,4 +17,16 @@ void run_gnuplot(const std::filesystem::path& script, const std::string& where);
 // characters (line breaks would end the command) become spaces.
 std::string gnuplot_quote(std::string_view text);
 
+// The terminal line for a chart file: pngcairo for .png, svg for .svg, `width` x `height` pixels
+// (or SVG user units), text as written (noenhanced). InputError naming `output` otherwise.
+std::string gnuplot_terminal(const std::filesystem::path& output, int width, int height);
+
+// Writes one of a chart's temporary files (script, data); InputError naming `output` on failure.
+void write_chart_file(const std::filesystem::path& path, const std::string& text, const std::filesystem::path& output);
+
+// Runs `script`, which writes `chart` inside a temporary directory (so the output's own name never
+// enters a script), then moves the finished chart to `output` atomically. InputError naming
+// `output` when gnuplot fails or writes nothing.
+void finish_chart(const std::filesystem::path& script, const std::filesystem::path& chart, const std::filesystem::path& output);
+
 }  // namespace specula::profile

@@ -4,10 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "profile/child_process.h"
 #include "profile/gnuplot.h"
@@ -19,27 +17,10 @@ namespace {
 constexpr int kMinSide = 64, kMaxSide = 8192;  // below: unreadable; above: pngcairo memory
 constexpr double kWideRange = 10.0;            // max / min beyond one decade: log axis
 
-// gnuplot's terminal for the output's extension.
-std::string terminal(const std::filesystem::path& output, PlotSize size) {
-  std::string ext = output.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  // noenhanced: titles and mapping names are shown as written (no ^ _ @ { } markup).
-  if (ext == ".png") return fmt::format("pngcairo size {},{} noenhanced font 'sans,10' background '#ffffff'", size.width, size.height);
-  if (ext == ".svg") return fmt::format("svg size {},{} noenhanced font 'sans,10' background '#ffffff'", size.width, size.height);
-  throw InputError(output.string(), "the chart must be a .png or an .svg file");
-}
-
 bool wide(const std::vector<MethodResult>& results, double MethodResult::*field) {
   const auto [lo, hi] = std::minmax_element(results.begin(), results.end(),
                                             [&](const MethodResult& a, const MethodResult& b) { return a.*field < b.*field; });
   return (*lo).*field > 0.0 && (*hi).*field / (*lo).*field > kWideRange;
-}
-
-void write_file(const std::filesystem::path& path, const std::string& text, const std::filesystem::path& output) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(output.string(), "cannot write the chart's temporary file " + path.string());
 }
 
 // One series: the results of one mapping with parallax on or off, in input order.
@@ -98,7 +79,7 @@ std::string script(const std::filesystem::path& dir, const std::filesystem::path
 void plot_tradeoff(const std::filesystem::path& output, const std::vector<MethodResult>& results, const std::string& title,
                    PlotSize size) {
   const std::string where = output.string();
-  const std::string term = terminal(output, size);
+  const std::string term = gnuplot_terminal(output, size.width, size.height);
   if (results.empty()) throw InputError(where, "no results to chart");
   if (size.width < kMinSide || size.width > kMaxSide || size.height < kMinSide || size.height > kMaxSide)
     throw InputError(where, fmt::format("chart size {}x{} is outside [{}, {}]", size.width, size.height, kMinSide, kMaxSide));
@@ -117,26 +98,15 @@ void plot_tradeoff(const std::filesystem::path& output, const std::vector<Method
     std::string data;
     for (size_t r : series[i].items)
       data += fmt::format("{} {} {}\n", results[r].update_ms, results[r].rmse, point_size(results[r].size));
-    write_file(dir.path() / fmt::format("series{}.dat", i), data, output);
+    write_chart_file(dir.path() / fmt::format("series{}.dat", i), data, output);
   }
   std::string front;
   for (size_t r : pareto_front(results))
     front += fmt::format("{} {} {}\n", results[r].update_ms, results[r].rmse, results[r].size);
-  write_file(dir.path() / "pareto.dat", front, output);
-  // gnuplot writes inside the temporary directory, so the output's own name never enters the
-  // script; the finished chart is then moved into place atomically.
+  write_chart_file(dir.path() / "pareto.dat", front, output);
   const std::filesystem::path chart = dir.path() / ("chart" + output.extension().string());
-  write_file(dir.path() / "chart.gp", script(dir.path(), chart, results, title, term, series), output);
-  run_gnuplot(dir.path() / "chart.gp", where);
-  std::error_code ec;
-  if (std::filesystem::file_size(chart, ec) == 0 || ec) throw InputError(where, "gnuplot wrote no chart");
-  try {
-    write_atomically(output, [&](const std::filesystem::path& temp) {
-      std::filesystem::copy_file(chart, temp, std::filesystem::copy_options::overwrite_existing);
-    });
-  } catch (const std::filesystem::filesystem_error& e) {
-    throw InputError(where, std::string("cannot write the chart: ") + e.code().message());
-  }
+  write_chart_file(dir.path() / "chart.gp", script(dir.path(), chart, results, title, term, series), output);
+  finish_chart(dir.path() / "chart.gp", chart, output);
 }
 
 }  // namespace specula::profile

@@ -1,5 +1,5 @@
-// specula bench-compress [IMAGE...] [--json] [--formats bc1,...] [--max-images N] [--threads N]:
-// our BC1/BC3/BC4/BC5 encoders at each quality against libsquish and stb_dxt on the same images
+// specula bench-compress [IMAGE...] [--json] [--chart OUT.svg] [--formats bc1,...] [--max-images N] [--threads N]:
+// our BC1/BC3/BC4/BC5 encoders at each quality against libsquish, stb_dxt and nvtt on the same images
 // (docs/commands/bench-compress.md). Every encoder's blocks are decoded by our decoder; PSNR is
 // pooled over every texel of every image; speed is encode time only, one thread and all threads.
 #include <fmt/format.h>
@@ -22,6 +22,7 @@
 #include "compress/image_set.h"
 #include "compress/peer_encoders.h"
 #include "core/error.h"
+#include "profile/compression_chart.h"
 
 namespace {
 
@@ -34,6 +35,7 @@ struct BenchOptions {
   double max_megapixels = -1;  // -1: 8 for the default set, no limit for images given
   int threads = 0;
   bool json = false;
+  std::string chart;  // .svg or .png: PSNR against speed per format
 };
 
 struct Contender {
@@ -167,6 +169,18 @@ int run_bench(const BenchOptions& o) {
                  c.encoder, c.quality, r["pooled_psnr_db"].get<double>(), r["mpix_s_1t"].get<double>());
     }
   add_peer_comparisons(rows);
+  if (!o.chart.empty()) {
+    std::vector<specula::profile::CompressionPoint> points;
+    for (const auto& r : rows) {
+      const sc::Format f = *sc::parse_format(r["format"].get<std::string>());
+      points.push_back({r["format"], r["encoder"], r["quality"], 8.0 * double(sc::block_bytes(f)) / sc::kBlockTexels,
+                        r["pooled_psnr_db"], r["mpix_s_1t"]});
+    }
+    specula::profile::plot_compression(
+        o.chart, points, fmt::format("bench-compress: {} images, {:.1f} megapixels, load average {}", images.size(),
+                                     rows[0]["megapixels"].get<double>(), rows.back()["load_average"].dump()));
+    fmt::print(stderr, "bench-compress: chart written to {}\n", o.chart);
+  }
   if (o.json) {
     fmt::print("{}\n", rows.dump(2));
     return 0;
@@ -189,7 +203,7 @@ int run_bench(const BenchOptions& o) {
 }
 
 const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish and stb_dxt");
+  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt");
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("IMAGE", o->images, "Images (default: blender-data matcaps and worlds, assimp-testmodels textures)");
   cmd->add_option("--formats", o->formats, "Comma-separated formats")->capture_default_str();
@@ -198,6 +212,7 @@ const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_co
                   "Stop adding images at this many megapixels (0: no limit; default 8 for the default set, none for images given)");
   cmd->add_option("--threads", o->threads, "Threads of the all-threads run (0: every hardware thread)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print a JSON array, one object per encoder and quality");
+  cmd->add_option("--chart", o->chart, "Also draw PSNR against speed, a panel per format (.svg or .png)");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 });
 
