@@ -4,6 +4,7 @@
 #   bash tools/docs-figures.sh           # rerun every block's command and rewrite the block
 #   bash tools/docs-figures.sh --check   # only check that every block is well formed and names
 #                                        # its command (the DocsFigures ctest runs this)
+#   bash tools/docs-figures.sh [--check] docs/compression.md ...   # only the files named
 #
 # A generated block in a Markdown file is (each marker at the start of its line; a marker quoted
 # inside a line, as in docs/architecture.md, is text)
@@ -17,7 +18,15 @@
 # temporary file and renamed, so an interrupted run leaves every document whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mode=${1:-run}
+mode=run
+if [[ "${1:-}" == "--check" ]]; then
+  mode=--check
+  shift
+fi
+# The files named, else every Markdown file under docs/.
+list_docs() {
+  if (($# > 0)); then printf '%s\0' "$@"; else find docs -name '*.md' -print0 | sort -z; fi
+}
 export SPECULA=${SPECULA:-$PWD/build/release/specula}
 
 status=0
@@ -60,7 +69,7 @@ while IFS= read -r -d '' doc; do
   done <"$doc"
   mv "$tmp" "$doc"
   trap - EXIT INT TERM
-done < <(find docs -name '*.md' -print0 | sort -z)
+done < <(list_docs "$@")
 
 echo "docs-figures: $blocks generated block(s)" >&2
 exit $status

@@ -11,8 +11,11 @@
 
 namespace specula::compress::nvtt_peer {
 
-// nvtt's quality levels that a peer run uses: "fastest", "normal", "highest".
-std::vector<std::string> quality_names();
+// nvtt's quality levels that a peer run of `format` uses: "fastest", and for BC4/BC5 also
+// "normal" and "highest". For BC1/BC3, nvtt 2.0.8's "normal" and "highest" (its cluster fit) are
+// left out: their blocks depend on uninitialised stack memory in libnvtt's copy of
+// squish::ColourFit::Compress (valgrind --track-origins=yes; two runs on one image differ).
+std::vector<std::string> quality_names(Format format);
 
 // Encodes `image` as `format` (BC1: colour only, alpha treated as opaque). The image is first
 // padded to whole blocks by repeating its edge texels, so nvtt sees the blocks every other encoder

@@ -60,7 +60,7 @@ std::vector<PeerEncoder> peer_encoders(Format format) {
     peers.push_back({"libsquish", "default", format, squish_encoder(format, 0)});
     peers.push_back({"stb_dxt", "default", format, stb_encoder(format, false)});
   }
-  for (const std::string& quality : nvtt_peer::quality_names())
+  for (const std::string& quality : nvtt_peer::quality_names(format))
     peers.push_back({"nvtt", quality, format, {},
                      [format, quality](const Rgba8Image& image) { return nvtt_peer::compress(image, format, quality); }});
   return peers;

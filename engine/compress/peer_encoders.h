@@ -1,7 +1,7 @@
 #pragma once
 // Other encoders of the same formats, to measure ours against (specula bench-compress, and the
 // tests' peer comparisons): libsquish (RangeFit, ClusterFit), stb_dxt (normal, HIGHQUAL) and
-// nvtt 2 (fastest, normal, production, highest). All are Debian packages (third_party/NOTICE.md); this target links them, specula_compress does not.
+// nvtt 2 (fastest; for BC4/BC5 also normal and highest, nvtt_peer.h says why). All are Debian packages (third_party/NOTICE.md); this target links them, specula_compress does not.
 #include <functional>
 #include <string>
 #include <vector>

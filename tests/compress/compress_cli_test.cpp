@@ -164,8 +164,8 @@ TEST(BenchCompressCli, PrintsEveryEncoderWithEveryKey) {
   const auto r = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc3", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.output();
   const auto rows = nlohmann::json::parse(r.out);
-  // ours fast/normal/best, squish range/cluster, stb normal/highqual, nvtt fastest/normal/highest
-  ASSERT_EQ(rows.size(), 2u * 10u);
+  // ours fast/normal/best, squish range/cluster, stb normal/highqual, nvtt fastest
+  ASSERT_EQ(rows.size(), 2u * 8u);
   for (const auto& row : rows) {
     for (const char* key : {"encoder", "quality", "format", "pooled_psnr_db", "mean_psnr_db", "mpix_s_1t", "mpix_s_all",
                             "threads_all", "images", "megapixels", "load_average", "speed_peer",
@@ -175,4 +175,26 @@ TEST(BenchCompressCli, PrintsEveryEncoderWithEveryKey) {
     EXPECT_EQ(row["load_average"].size(), 3u);
     EXPECT_GT(row["pooled_psnr_db"].get<double>(), 20.0) << row.dump();
   }
+}
+
+TEST(BenchCompressCli, ChartHasAPanelPerFormatAndABadNameIsRefusedFirst) {
+  const auto in = write_png("chart.png", 4, [](int x, int) { return x * 6; });
+  const auto chart = temp_path("race.svg");
+  std::filesystem::remove(chart);
+  const auto r = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc4", "--chart", chart.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const std::string svg = read_text(chart);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // gnuplot writes each panel's title as SVG text.
+  EXPECT_NE(svg.find("bc1: 4 bits per texel"), std::string::npos);
+  EXPECT_NE(svg.find("bc4: 4 bits per texel"), std::string::npos);
+  EXPECT_EQ(svg.find("bc3:"), std::string::npos);
+
+  const auto bad = temp_path("race.pdf");
+  const auto refused = run_specula({"bench-compress", in.string(), "--formats", "bc1", "--chart", bad.string()});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output();
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_NE(refused.err.find(bad.string()), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.err.find("bench-compress: bc1"), std::string::npos) << "it raced before refusing: " << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(bad));
 }

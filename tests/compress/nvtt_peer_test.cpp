@@ -45,7 +45,7 @@ TEST_P(NvttPeerOnRealImages, EveryQualityBeatsBlockMeans) {
     EXPECT_GT(psnr, block_mean.psnr_db(0, channels) + 3.0) << peer.quality;
     RecordProperty("nvtt_" + peer.quality + "_psnr_db", std::to_string(psnr));
   }
-  EXPECT_EQ(nvtt_modes, 3);
+  EXPECT_EQ(nvtt_modes, format == sc::Format::Bc1 || format == sc::Format::Bc3 ? 1 : 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, NvttPeerOnRealImages,

@@ -23,6 +23,7 @@
 #include "compress/peer_encoders.h"
 #include "core/error.h"
 #include "profile/compression_chart.h"
+#include "profile/gnuplot.h"
 
 namespace {
 
@@ -148,6 +149,8 @@ std::vector<sc::Format> parse_formats(const std::string& list) {
 
 int run_bench(const BenchOptions& o) {
   const auto formats = parse_formats(o.formats);
+  // A chart name gnuplot cannot write is refused now, not after minutes of racing.
+  if (!o.chart.empty()) (void)specula::profile::gnuplot_terminal(o.chart, 1, 1);
   std::vector<std::filesystem::path> paths(o.images.begin(), o.images.end());
   if (paths.empty()) paths = sc::default_image_paths();
   if (paths.empty()) throw specula::InputError("bench-compress", "no images given and the default set (blender-data, assimp-testmodels) is not installed");
