@@ -15,6 +15,7 @@ namespace specula::compress::nvtt_peer {
 // "normal" and "highest". For BC1/BC3, nvtt 2.0.8's "normal" and "highest" (its cluster fit) are
 // left out: their blocks depend on uninitialised stack memory in libnvtt's copy of
 // squish::ColourFit::Compress (valgrind --track-origins=yes; two runs on one image differ).
+// Under AddressSanitizer none: it refuses to load the RTLD_DEEPBIND module nvtt lives in.
 std::vector<std::string> quality_names(Format format);
 
 // Encodes `image` as `format` (BC1: colour only, alpha treated as opaque). The image is first

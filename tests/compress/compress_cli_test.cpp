@@ -164,8 +164,13 @@ TEST(BenchCompressCli, PrintsEveryEncoderWithEveryKey) {
   const auto r = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc3", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.output();
   const auto rows = nlohmann::json::parse(r.out);
-  // ours fast/normal/best, squish range/cluster, stb normal/highqual, nvtt fastest
+  // ours fast/normal/best, squish range/cluster, stb normal/highqual, nvtt fastest (not under
+  // AddressSanitizer, nvtt_peer.h)
+#if defined(__SANITIZE_ADDRESS__)
+  ASSERT_EQ(rows.size(), 2u * 7u);
+#else
   ASSERT_EQ(rows.size(), 2u * 8u);
+#endif
   for (const auto& row : rows) {
     for (const char* key : {"encoder", "quality", "format", "pooled_psnr_db", "mean_psnr_db", "mpix_s_1t", "mpix_s_all",
                             "threads_all", "images", "megapixels", "load_average", "speed_peer",

@@ -29,7 +29,7 @@ class NvttPeerOnRealImages : public ::testing::TestWithParam<sc::Format> {};
 
 TEST_P(NvttPeerOnRealImages, EveryQualityBeatsBlockMeans) {
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer cannot load the RTLD_DEEPBIND module the nvtt peer lives in";
+  GTEST_SKIP() << "AddressSanitizer cannot load the RTLD_DEEPBIND module the nvtt peer lives in (no nvtt peers)";
 #endif
   const auto images = sc::testing::small_real_images(kRealImages);
   if (images.size() < kRealImages) GTEST_SKIP() << "blender-data / assimp-testmodels not installed";
