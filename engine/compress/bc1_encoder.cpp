@@ -13,21 +13,6 @@ namespace {
 using bc1::Block;
 using bc1::Fit;
 
-Block load_block(const uint8_t rgba[64], bool punch_through) {
-  Block block;
-  for (int i = 0; i < 16; ++i) {
-    block.r[i] = rgba[4 * i + 0];
-    block.g[i] = rgba[4 * i + 1];
-    block.b[i] = rgba[4 * i + 2];
-    const bool opaque = !punch_through || rgba[4 * i + 3] >= 128;
-    block.weight[i] = opaque ? 1.0f : 0.0f;
-    block.opaque += opaque;
-    block.packed[i] = opaque ? uint64_t(rgba[4 * i]) | uint64_t(rgba[4 * i + 1]) << 16 | uint64_t(rgba[4 * i + 2]) << 32 | uint64_t(1) << 48 : 0;
-    block.packed_total += block.packed[i];
-  }
-  return block;
-}
-
 bool single_colour(const Block& block, int& first) {
   first = -1;
   for (int i = 0; i < 16; ++i) {
@@ -214,7 +199,7 @@ void write_block(const Fit& fit, uint8_t out[8]) {
 }  // namespace
 
 void encode_bc1_block(const uint8_t rgba[64], const Bc1Options& options, uint8_t out[8]) {
-  const Block block = load_block(rgba, options.punch_through_alpha && !options.four_colour_only);
+  const Block block = bc1::load_block(rgba, options.punch_through_alpha && !options.four_colour_only);
   if (block.opaque == 0) {  // all transparent: equal endpoints (three-colour), every index 3
     Fit fit;
     for (auto& index : fit.indices) index = 3;

@@ -17,6 +17,21 @@ int clamp_byte(float v) { return int(std::clamp(v, 0.0f, 255.0f) + 0.5f); }
 
 }  // namespace
 
+Block load_block(const uint8_t rgba[64], bool punch_through) {
+  Block block;
+  for (int i = 0; i < 16; ++i) {
+    block.r[i] = rgba[4 * i + 0];
+    block.g[i] = rgba[4 * i + 1];
+    block.b[i] = rgba[4 * i + 2];
+    const bool opaque = !punch_through || rgba[4 * i + 3] >= 128;
+    block.weight[i] = opaque ? 1.0f : 0.0f;
+    block.opaque += opaque;
+    block.packed[i] = opaque ? uint64_t(rgba[4 * i]) | uint64_t(rgba[4 * i + 1]) << 16 | uint64_t(rgba[4 * i + 2]) << 32 | uint64_t(1) << 48 : 0;
+    block.packed_total += block.packed[i];
+  }
+  return block;
+}
+
 uint16_t quantise(float r, float g, float b) {
   const Tables& t = tables();
   return pack565(t.nearest5[size_t(clamp_byte(r))], t.nearest6[size_t(clamp_byte(g))], t.nearest5[size_t(clamp_byte(b))]);

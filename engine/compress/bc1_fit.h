@@ -19,6 +19,9 @@ struct Block {
   uint64_t packed_total = 0;
 };
 
+// 16 RGBA texels (row-major) as a Block; `punch_through`: alpha < 128 is transparent.
+Block load_block(const uint8_t rgba[64], bool punch_through);
+
 // Endpoints in the order the block stores them, their indices and the squared RGB error.
 struct Fit {
   uint16_t c0 = 0, c1 = 0;
