@@ -13,19 +13,6 @@ namespace {
 using bc1::Block;
 using bc1::Fit;
 
-Block load_block(const uint8_t rgba[64], bool punch_through) {
-  Block block;
-  for (int i = 0; i < 16; ++i) {
-    block.r[i] = rgba[4 * i + 0];
-    block.g[i] = rgba[4 * i + 1];
-    block.b[i] = rgba[4 * i + 2];
-    const bool opaque = !punch_through || rgba[4 * i + 3] >= 128;
-    block.weight[i] = opaque ? 1.0f : 0.0f;
-    block.opaque += opaque;
-  }
-  return block;
-}
-
 bool single_colour(const Block& block, int& first) {
   first = -1;
   for (int i = 0; i < 16; ++i) {
@@ -90,7 +77,8 @@ Axis principal_axis(const Block& block) {
     const float z = cov[2] * v[0] + cov[4] * v[1] + cov[5] * v[2];
     const float m = std::max(std::fabs(x), std::max(std::fabs(y), std::fabs(z)));
     if (m <= 0) break;
-    v[0] = x / m, v[1] = y / m, v[2] = z / m;
+    const float inverse = 1.0f / m;  // one division on the iteration's dependency chain, not three
+    v[0] = x * inverse, v[1] = y * inverse, v[2] = z * inverse;
   }
   float norm2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   if (norm2 < 1e-12f) v[0] = v[1] = v[2] = 1, norm2 = 3;  // no spread: any axis
@@ -124,10 +112,7 @@ bool projected_fit(const Block& block, const Axis& axis, bool three_colour, bool
     const int bin = int(std::clamp((axis.t[i] - axis.t_min) * to_bin + 0.5f, 0.0f, float(top)));
     indices[i] = three_colour ? kThree[bin] : kFour[bin];
   }
-  uint16_t c0 = 0, c1 = 0;
-  if (!bc1::solve_endpoints(block, indices, three_colour, c0, c1)) return false;
-  fit = bc1::evaluate(block, c0, c1, three_colour, four_colour_only);
-  return true;
+  return bc1::solve_and_evaluate(block, indices, three_colour, four_colour_only, fit);
 }
 
 // The block's mean colour, fitted as a single colour: wins on nearly uniform blocks, where the
@@ -214,7 +199,7 @@ void write_block(const Fit& fit, uint8_t out[8]) {
 }  // namespace
 
 void encode_bc1_block(const uint8_t rgba[64], const Bc1Options& options, uint8_t out[8]) {
-  const Block block = load_block(rgba, options.punch_through_alpha && !options.four_colour_only);
+  const Block block = bc1::load_block(rgba, options.punch_through_alpha && !options.four_colour_only);
   if (block.opaque == 0) {  // all transparent: equal endpoints (three-colour), every index 3
     Fit fit;
     for (auto& index : fit.indices) index = 3;

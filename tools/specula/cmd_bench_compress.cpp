@@ -1,5 +1,5 @@
-// specula bench-compress [IMAGE...] [--json] [--formats bc1,...] [--max-images N] [--threads N]:
-// our BC1/BC3/BC4/BC5 encoders at each quality against libsquish and stb_dxt on the same images
+// specula bench-compress [IMAGE...] [--json] [--chart OUT.svg] [--formats bc1,...] [--max-images N] [--threads N]:
+// our BC1/BC3/BC4/BC5 encoders at each quality against libsquish, stb_dxt and nvtt on the same images
 // (docs/commands/bench-compress.md). Every encoder's blocks are decoded by our decoder; PSNR is
 // pooled over every texel of every image; speed is encode time only, one thread and all threads.
 #include <fmt/format.h>
@@ -22,6 +22,8 @@
 #include "compress/image_set.h"
 #include "compress/peer_encoders.h"
 #include "core/error.h"
+#include "profile/compression_chart.h"
+#include "profile/gnuplot.h"
 
 namespace {
 
@@ -34,11 +36,17 @@ struct BenchOptions {
   double max_megapixels = -1;  // -1: 8 for the default set, no limit for images given
   int threads = 0;
   bool json = false;
+  std::string chart;  // .svg or .png: PSNR against speed per format
 };
 
 struct Contender {
   std::string encoder, quality;
   sc::BlockEncoder encode;
+  std::function<std::vector<uint8_t>(const sc::Rgba8Image&)> encode_image;  // whole-image peers (nvtt)
+
+  std::vector<uint8_t> run(const sc::Rgba8Image& image, sc::Format format, int threads) const {
+    return encode_image ? encode_image(image) : sc::compress_image(image, format, encode, {.threads = threads});
+  }
 };
 
 // A texel-exact image would have infinite PSNR; per-image values are capped for the mean.
@@ -48,7 +56,7 @@ std::vector<Contender> contenders(sc::Format format) {
   std::vector<Contender> out;
   for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best})
     out.push_back({"specula", std::string(sc::quality_name(q)), sc::block_encoder(format, {.quality = q})});
-  for (auto& peer : sc::peer_encoders(format)) out.push_back({peer.encoder, peer.quality, std::move(peer.encode)});
+  for (auto& peer : sc::peer_encoders(format)) out.push_back({peer.encoder, peer.quality, std::move(peer.encode), std::move(peer.encode_image)});
   return out;
 }
 
@@ -86,7 +94,7 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
   double psnr_sum = 0, texels = 0, seconds_1t = 0, seconds_all = 0;
   for (const auto& named : images) {
     const double start = thread_cpu_seconds();
-    const auto blocks = sc::compress_image(named.image, format, c.encode, {.threads = 1});
+    const auto blocks = c.run(named.image, format, 1);
     seconds_1t += thread_cpu_seconds() - start;
     const auto decoded = sc::decompress_image(blocks, named.image.width, named.image.height, format);
     const sc::ErrorSums sums = sc::error_sums(named.image, decoded);
@@ -96,13 +104,13 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
   }
   for (const auto& named : images) {
     const auto start = std::chrono::steady_clock::now();
-    (void)sc::compress_image(named.image, format, c.encode, {.threads = threads});
+    (void)c.run(named.image, format, threads);
     seconds_all += seconds_since(start);
   }
   nlohmann::json row = {{"encoder", c.encoder}, {"quality", c.quality}, {"format", sc::format_name(format)},
                         {"pooled_psnr_db", pooled.psnr_db(0, channels)}, {"mean_psnr_db", psnr_sum / double(images.size())},
                         {"mpix_s_1t", texels / 1e6 / seconds_1t}, {"mpix_s_all", texels / 1e6 / seconds_all},
-                        {"threads_all", threads > 0 ? threads : int(std::thread::hardware_concurrency())},
+                        {"threads_all", c.encode_image ? 1 : threads > 0 ? threads : int(std::thread::hardware_concurrency())},
                         {"images", images.size()}, {"megapixels", texels / 1e6}, {"load_average", load_average()}};
   if (format == sc::Format::Bc3) row["alpha_pooled_psnr_db"] = pooled.psnr_db(3, 1);
   return row;
@@ -141,6 +149,8 @@ std::vector<sc::Format> parse_formats(const std::string& list) {
 
 int run_bench(const BenchOptions& o) {
   const auto formats = parse_formats(o.formats);
+  // A chart name gnuplot cannot write is refused now, not after minutes of racing.
+  if (!o.chart.empty()) (void)specula::profile::gnuplot_terminal(o.chart, 1, 1);
   std::vector<std::filesystem::path> paths(o.images.begin(), o.images.end());
   if (paths.empty()) paths = sc::default_image_paths();
   if (paths.empty()) throw specula::InputError("bench-compress", "no images given and the default set (blender-data, assimp-testmodels) is not installed");
@@ -162,6 +172,18 @@ int run_bench(const BenchOptions& o) {
                  c.encoder, c.quality, r["pooled_psnr_db"].get<double>(), r["mpix_s_1t"].get<double>());
     }
   add_peer_comparisons(rows);
+  if (!o.chart.empty()) {
+    std::vector<specula::profile::CompressionPoint> points;
+    for (const auto& r : rows) {
+      const sc::Format f = *sc::parse_format(r["format"].get<std::string>());
+      points.push_back({r["format"], r["encoder"], r["quality"], 8.0 * double(sc::block_bytes(f)) / sc::kBlockTexels,
+                        r["pooled_psnr_db"], r["mpix_s_1t"]});
+    }
+    specula::profile::plot_compression(
+        o.chart, points, fmt::format("bench-compress: {} images, {:.1f} megapixels, load average {}", images.size(),
+                                     rows[0]["megapixels"].get<double>(), rows.back()["load_average"].dump()));
+    fmt::print(stderr, "bench-compress: chart written to {}\n", o.chart);
+  }
   if (o.json) {
     fmt::print("{}\n", rows.dump(2));
     return 0;
@@ -184,7 +206,7 @@ int run_bench(const BenchOptions& o) {
 }
 
 const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish and stb_dxt");
+  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt");
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("IMAGE", o->images, "Images (default: blender-data matcaps and worlds, assimp-testmodels textures)");
   cmd->add_option("--formats", o->formats, "Comma-separated formats")->capture_default_str();
@@ -193,6 +215,7 @@ const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_co
                   "Stop adding images at this many megapixels (0: no limit; default 8 for the default set, none for images given)");
   cmd->add_option("--threads", o->threads, "Threads of the all-threads run (0: every hardware thread)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print a JSON array, one object per encoder and quality");
+  cmd->add_option("--chart", o->chart, "Also draw PSNR against speed, a panel per format (.svg or .png)");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 });
 
