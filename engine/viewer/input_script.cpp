@@ -19,7 +19,7 @@ struct Verb {
 constexpr Verb kVerbs[] = {
     {"key", 0, 1},     {"orbit", 2, 0},    {"move", 3, 0},      {"zoom", 1, 0},       {"mode", 0, 1},
     {"resize", 2, 0},  {"minimise", 0, 0}, {"restore", 0, 0},   {"panel", 0, 1},      {"probe", 1, 0},
-    {"screenshot", 0, 1},
+    {"screenshot", 0, 1}, {"batching", 0, 1},
 };
 
 struct Token {

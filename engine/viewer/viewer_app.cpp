@@ -184,6 +184,12 @@ class Viewer {
       panel_.probe = int(e.numbers[0]);
       panel_.show_map = true;
       refresh_map_ = true;
+    } else if (e.verb == "batching") {
+      try {
+        panel_.batching = render::parse_batching(e.words[0]);
+      } catch (const std::invalid_argument&) {
+        fail("batching takes none, sorted or atlas");
+      }
     } else if (e.verb == "screenshot") {
       pending_screenshot_ = e.words[0];
       screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made
@@ -226,8 +232,9 @@ class Viewer {
       fit_ = false;
     }
     camera_.apply(frame.camera);
-    const render::RenderedFrame rendered =
-        view_->renderer.render(frame, {.read_back = false, .label = source_.path().string()});
+    render::RenderOptions render_options{.read_back = false, .label = source_.path().string()};
+    render::apply_batching(panel_.batching, render_options);
+    const render::RenderedFrame rendered = view_->renderer.render(frame, render_options);
 
     gpu::CommandEncoder encoder = device().create_command_encoder({.label = "view present"});
     const gpu::TextureView target = image->create_view();

@@ -99,10 +99,16 @@ bool draw_panel(PanelState& state, const frame::FrameData& frame, const render::
     }
   }
 
-  // Batching strategy and texture compression controls go here: other engineers are building
-  // them (the renderer's batching and engine/compress in the viewer). Placeholder, no effect.
-  if (ImGui::CollapsingHeader("Batching and compression (placeholder)"))
-    ImGui::TextUnformatted("not wired yet: batching strategy and texture compression controls");
+  if (ImGui::CollapsingHeader("Batching", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (render::Batching b : {render::Batching::None, render::Batching::Sorted, render::Batching::Atlas}) {
+      if (ImGui::RadioButton(std::string(render::to_string(b)).c_str(), state.batching == b)) state.batching = b;
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    if (state.batching == render::Batching::Atlas)
+      ImGui::Text("atlas: %u pages, %.1f MiB", rendered.stats.atlas_pages, double(rendered.stats.atlas_bytes) / (1 << 20));
+  }
+  // Texture compression in scenes is not built yet (issue: textures.compression); its control goes here.
 
   ImGui::End();
   return refresh_map;

@@ -41,6 +41,7 @@ struct PanelState {
   bool show_map = false;          // a view of that probe's map (read back when asked)
   std::string error;              // the last failed reload, file:line:column first
   std::string present_mode;
+  render::Batching batching = render::Batching::Sorted;  // how the renderer batches (docs/atlases.md)
 };
 
 // Draws the panel; returns true when the user asked for a fresh view of the probe map.

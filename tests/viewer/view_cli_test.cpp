@@ -25,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kDemo = std::string(SPECULA_SOURCE_DIR) + "/scenes/demo.json";
+const std::string kGallery = std::string(SPECULA_SOURCE_DIR) + "/scenes/gallery.json";
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(SPECULA_BINARY_DIR) / "test-output" / "view";
@@ -119,6 +120,24 @@ TEST_F(ViewCli, ScreenshotThroughTheSwapchainEqualsRender) {
   ASSERT_EQ(view.height, 180);
   ASSERT_EQ(render.width, 320);
   EXPECT_LE(max_difference(view, render), 1);
+}
+
+// The panel's batching choice reaches the renderer: with `batching atlas` scripted, the swapchain
+// screenshot of the gallery (textured, where atlas and separate textures differ by more than
+// 1/255 in places) equals `specula render --batching atlas`; a strategy that does not exist is refused.
+TEST_F(ViewCli, ScriptedBatchingAtlasEqualsRenderWithAtlas) {
+  const fs::path shot = scratch("gallery-view-atlas.png"), ref = scratch("gallery-render-atlas-4.png");
+  const fs::path events = write_events("atlas.txt", "0 batching atlas\n");
+  const ViewResult v = run_view({kGallery, "--width", "320", "--height", "180", "--frames", "5", "--input", events.string(),
+                                 "--screenshot", shot.string()}, "atlas");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  ASSERT_EQ(specula::test_support::run_specula({"render", kGallery, "--width", "320", "--height", "180", "--frame", "4",
+                                                "--batching", "atlas", "-o", ref.string()}).exit_code, 0);
+  EXPECT_LE(max_difference(read_png(shot), read_png(ref)), 1);
+  const fs::path bad = write_events("bad-batching.txt", "0 batching sideways\n");
+  const ViewResult b = run_view({kDemo, "--width", "64", "--height", "36", "--frames", "2", "--input", bad.string()}, "bad-batching");
+  EXPECT_NE(b.exit_code, 0);
+  EXPECT_NE(b.err.find("batching takes none, sorted or atlas"), std::string::npos) << b.err;
 }
 
 TEST_F(ViewCli, ScriptedOrbitMovesTheCameraAndAFullTurnComesBack) {
