@@ -87,7 +87,7 @@ void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& m
         b.tile = tile.rect;
         const scene::ImportedImage& image = m.asset->images[size_t(t->first.image)];
         b.wrap = {wrap_rule(s.wrap_u), wrap_rule(s.wrap_v), image.width(), image.height()};
-        b.sampling = {s.mip_filter == scene::Filter::Linear ? 1 : 0, int(image.mips.size()) - 1, 0, 0};
+        b.sampling = {s.mip_filter == scene::Filter::Linear ? 1 : 0, int(image.mips.size()) - 1, s.use_mipmaps ? 1 : 0, 0};
         const std::vector<uint8_t> last = rgba8_texels(image.mips.back(), image.format);
         const auto& linear = srgb_byte_to_linear_table();
         b.mean = {linear[last[0]], linear[last[1]], linear[last[2]], float(last[3]) / 255.0f};

@@ -35,7 +35,8 @@ struct BatchMaterial {
   MaterialUniforms uniforms;
   glm::vec4 tile{0.0f, 0.0f, 1.0f, 1.0f};  // AtlasTile::rect
   glm::ivec4 wrap{0};                      // x, y: 0 clamp, 1 repeat, 2 mirrored repeat; zw: level-0 texels
-  glm::ivec4 sampling{1, 0, 0, 0};         // x: 1 for a linear mip filter; y: the texture's last level
+  glm::ivec4 sampling{1, 0, 1, 0};         // x: 1 for a linear mip filter; y: the texture's last level;
+                                           // z: 1 when the sampler uses mip levels at all
   glm::vec4 mean{1.0f};                    // its 1x1 level, linear: where levels past the page's tend to
 };
 struct BatchItem {

@@ -10,6 +10,7 @@ struct AtlasTile {
   vec4 rect;    // BatchMaterial::tile
   ivec4 wrap;   // BatchMaterial::wrap
   bool blend_levels;
+  bool mipmapped;    // false: the sampler reads level 0 only (glTF minFilter NEAREST or LINEAR)
   vec4 mean;         // BatchMaterial::mean: not a derivative's input, so a load in this stage is fine
   float last_level;  // the texture's own last level (1 x 1)
 };
@@ -63,8 +64,8 @@ vec4 sample_atlas(AtlasTile tile, vec2 uv) {
   // detail a level keeps of a broadband texture, so the mean's weight is 1 - 2^-(levels past),
   // and 1 at the texture's own last level.
   float page_last = float(textureQueryLevels(sampler2D(atlas_page, atlas_sampler)) - 1);
-  float past = max(query.y - page_last, 0.0);
-  float beyond = query.y >= tile.last_level ? 1.0 : 1.0 - exp2(-past);
+  float past = tile.mipmapped ? max(query.y - page_last, 0.0) : 0.0;
+  float beyond = past <= 0.0 ? 0.0 : (query.y >= tile.last_level ? 1.0 : 1.0 - exp2(-past));
   return mix(mix(a, b, t), tile.mean, beyond);
 }
 

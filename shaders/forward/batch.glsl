@@ -12,7 +12,8 @@ struct BatchMaterial {
   vec4 flags;
   vec4 tile;                   // the texture's texels in page uv: xy origin, zw extent
   ivec4 wrap;                  // x, y: 0 clamp-to-edge, 1 repeat, 2 mirrored repeat; zw: level-0 texels
-  ivec4 sampling;              // x: 1 when the sampler blends mip levels (linear mip filter); y: last level
+  ivec4 sampling;              // x: 1 when the sampler blends mip levels (linear mip filter); y: last level;
+                               // z: 1 when it uses mip levels at all (glTF minFilter *_MIPMAP_*)
   vec4 mean;                   // the texture's 1x1 level, linear
 };
 struct BatchItem {

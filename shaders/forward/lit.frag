@@ -40,7 +40,8 @@ void main() {
   vec4 base = material.base_color;
   if (material.flags.x != 0.0) {
 #ifdef BATCHED
-    AtlasTile tile = AtlasTile(v_tile_rect, v_tile_wrap, v_tile_blend != 0, material.mean, float(material.sampling.y));
+    AtlasTile tile = AtlasTile(v_tile_rect, v_tile_wrap, (v_tile_blend & 1) != 0, (v_tile_blend & 2) != 0, material.mean,
+                               float(material.sampling.y));
     base *= sample_atlas(tile, v_uv);  // v_uv is transformed
 #else
     vec3 uv1 = vec3(v_uv, 1.0);

@@ -13,7 +13,7 @@
 layout(location = 3) flat out uint v_material;
 layout(location = 4) flat out vec4 v_tile_rect;
 layout(location = 5) flat out ivec4 v_tile_wrap;
-layout(location = 6) flat out int v_tile_blend;
+layout(location = 6) flat out int v_tile_blend;  // bit 0: linear mip filter, bit 1: mipmapped
 #endif
 #ifdef PARABOLOID
 #include "forward/probe_paraboloid.glsl"
@@ -41,7 +41,7 @@ void main() {
   v_uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
   v_tile_rect = material.tile;
   v_tile_wrap = material.wrap;
-  v_tile_blend = material.sampling.x;
+  v_tile_blend = material.sampling.x | (material.sampling.z << 1);  // bit 0: linear mip filter, bit 1: mipmapped
 #else
   v_uv = uv;
 #endif

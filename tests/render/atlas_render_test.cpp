@@ -94,6 +94,23 @@ TEST_F(RenderAtlas, MirroredRepeatUpToSixAndOddSizesMatch) {
   EXPECT_GE(psnr, kMinAtlasPsnrDb);
 }
 
+// TextureTransformTest's sampler has no mipmaps (minFilter LINEAR): however far away, a separate
+// texture reads level 0, so its thin arrows alias but stay black. The atlas must not fade them
+// toward the texture's mean as it does for mipmapped textures past the page's levels.
+TEST_F(RenderAtlas, SamplersWithoutMipmapsStayAtLevelZeroFarAway) {
+  const std::filesystem::path scene = std::filesystem::path(::testing::TempDir()) / "atlas_far.json";
+  std::ofstream(scene) << R"({"version": 1,
+    "assets": {"gltf": {"transform": "/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf"}},
+    "settings": {"ambient": [0.8, 0.8, 0.8], "camera": "camera"},
+    "entities": [
+      {"name": "transform", "mesh": {"asset": "transform"}},
+      {"name": "camera", "transform": {"translation": [0, 0, 45]}, "camera": {"fov_y_degrees": 40, "near": 0.1, "far": 100}}]})";
+  const auto [separate, atlas] = separate_and_atlas(scene, 320, 180);
+  const double psnr = psnr_db(separate, atlas);
+  std::printf("TextureTransformTest far away: atlas against separate textures %.2f dB\n", psnr);
+  EXPECT_GE(psnr, kMinAtlasPsnrDb);
+}
+
 // Far away (a small image), objects sample levels >= 1. Without a gutter and with the whole
 // chain those levels mix neighbouring tiles; with the default gutter and the chain stopped where
 // it stays exact they do not, and what is left is the approximation of the levels past it.
