@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 
 #include "atlas/maxrects.h"
 #include "atlas/page_search.h"
 #include "atlas/skyline.h"
 #include "atlas/stb_rect_pack_peer.h"
+#include "core/measurement.h"
 
 namespace specula::atlas {
 
@@ -22,13 +22,7 @@ double median_pack_ms(const SinglePagePacker& packer, std::span<const Size> size
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     if (!packing) break;  // cannot happen on the side the search found; nothing to time then
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
-
-double load_average() {
-  double load[1] = {0.0};
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+  return median(ms);
 }
 
 }  // namespace
@@ -65,7 +59,7 @@ std::vector<OccupancyRow> run_occupancy_bench(const std::vector<RectSet>& sets, 
         OccupancyRow row{.set = set.name, .packer = packer.name, .gutter = gutter, .occupancy = fit.occupancy,
                          .page_side = fit.side};
         if (fit.side != 0) row.pack_ms = median_pack_ms(packer.pack_on_page, set.sizes, options, fit.side, config.timing_runs);
-        row.load_average = load_average();
+        row.load_average = load_average_1min();
         rows.push_back(row);
       }
       const double peer = rows.back().occupancy;  // the peer is the last packer

@@ -4,17 +4,11 @@
 #include <chrono>
 #include <memory>
 
+#include "core/measurement.h"
 #include "render/scene_session.h"
 
 namespace specula::profile {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Samples {
   std::vector<double> draws, pipelines, bind_groups, textures, record_ms, gpu_ms, frame_ms;

@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/measurement.h"
 #include "profile/child_process.h"
 #include "profile/gnuplot.h"
 #include "render/scene_session.h"
@@ -40,11 +39,6 @@ void write_error_map(const std::filesystem::path& path, const render::RenderedFr
       p[0] = p[1] = p[2] = std::min(1.0f, 8.0f * float(worst) / 255.0f);
     }
   save_image(path, map, Encoding::Linear);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 // Frame 0 read back, then the median time of `frames` more (GPU work waited for).
@@ -97,11 +91,7 @@ GutterSweep sweep_gutters(const gpu::Device& device, gpu::Queue& queue, const st
 }
 
 void plot_gutter_sweep(const std::filesystem::path& output, const GutterSweep& sweep, const std::string& title) {
-  const std::string where = output.string();
-  const std::string ext = output.extension().string();
-  if (ext != ".svg" && ext != ".png") throw InputError(where, "the chart must be a .png or an .svg file");
-  const std::string term = ext == ".svg" ? "svg size 800,480 noenhanced font 'sans,11' background '#ffffff'"
-                                         : "pngcairo size 800,480 noenhanced font 'sans,11' background '#ffffff'";
+  const std::string term = gnuplot_terminal(output, 800, 480);
   TempDir dir("specula-gutters-");
   std::string data;
   double bleed = 0;
@@ -112,21 +102,21 @@ void plot_gutter_sweep(const std::filesystem::path& output, const GutterSweep& s
     }
     data += fmt::format("{} {} \"{:.1f}x memory, {:.0f} ms\"\n", r.gutter, r.psnr_db, r.memory_ratio, r.frame_ms);
   }
-  std::ofstream(dir.path() / "gutters.dat") << data;
-  const std::filesystem::path chart = dir.path() / ("chart" + ext);
-  std::ofstream(dir.path() / "chart.gp") << fmt::format(
-      "set terminal {}\nset output {}\nset title {}\nset xlabel 'gutter (texels; levels kept: log2(gutter) + 1)'\n"
-      "set ylabel 'PSNR against separate textures (dB)'\nset logscale x 2\nset grid\nset key bottom right\n"
-      "set offsets graph 0.05, graph 0.25, graph 0.1, graph 0.1\n"
-      "plot {} using 1:2 with linespoints pt 7 lw 2 title 'gutter, LOD clamped', "
-      "'' using 1:2:3 with labels offset 0,1.2 notitle, "
-      "{:.3f} with lines dt 2 lw 2 title {}\n",
-      term, gnuplot_quote(chart.string()), gnuplot_quote(title), gnuplot_quote((dir.path() / "gutters.dat").string()), bleed,
-      gnuplot_quote(fmt::format("no gutter, whole chain ({:.1f} dB)", bleed)));
-  run_gnuplot(dir.path() / "chart.gp", where);
-  write_atomically(output, [&](const std::filesystem::path& temp) {
-    std::filesystem::copy_file(chart, temp, std::filesystem::copy_options::overwrite_existing);
-  });
+  write_chart_file(dir.path() / "gutters.dat", data, output);
+  const std::filesystem::path chart = dir.path() / ("chart" + output.extension().string());
+  write_chart_file(
+      dir.path() / "chart.gp",
+      fmt::format("set terminal {}\nset output {}\nset title {}\nset xlabel 'gutter (texels; levels kept: log2(gutter) + 1)'\n"
+                  "set ylabel 'PSNR against separate textures (dB)'\nset logscale x 2\nset grid\nset key bottom right\n"
+                  "set offsets graph 0.05, graph 0.25, graph 0.1, graph 0.1\n"
+                  "plot {} using 1:2 with linespoints pt 7 lw 2 title 'gutter, LOD clamped', "
+                  "'' using 1:2:3 with labels offset 0,1.2 notitle, "
+                  "{:.3f} with lines dt 2 lw 2 title {}\n",
+                  term, gnuplot_quote(chart.string()), gnuplot_quote(title),
+                  gnuplot_quote((dir.path() / "gutters.dat").string()), bleed,
+                  gnuplot_quote(fmt::format("no gutter, whole chain ({:.1f} dB)", bleed))),
+      output);
+  finish_chart(dir.path() / "chart.gp", chart, output);
 }
 
 }  // namespace specula::profile

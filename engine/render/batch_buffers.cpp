@@ -33,7 +33,12 @@ void BatchBuffers::grow(Buffer& buffer, uint64_t bytes, BufferUsage usage, const
   if (buffer && buffer.size() >= bytes) return;
   const uint64_t size = std::max<uint64_t>(bytes, buffer ? 2 * buffer.size() : 0);
   buffer = device_.create_buffer({.label = label, .size = std::max<uint64_t>(size, 16), .usage = usage | BufferUsage::CopyDst});
-  groups_.clear();  // every group holds the old buffer
+  drop_groups();  // every group holds the old buffer
+}
+
+void BatchBuffers::drop_groups() {
+  groups_.clear();
+  group_of_material_.clear();
 }
 
 const BatchBuffers::Group& BatchBuffers::group(const GroupKey& key) {
@@ -60,17 +65,22 @@ const BatchBuffers::Group& BatchBuffers::group(const GroupKey& key) {
 void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& materials, std::span<const uint32_t> material_ids,
                            std::vector<PreparedDraw>& prepared, uint32_t max_passes, const AtlasSettings& settings,
                            const std::string& where) {
-  // The atlas: every textured material's image, as its sampler wraps it.
-  std::vector<AtlasTexture> textures;
+  // The atlas: every textured material's image, as its sampler wraps it. Materials are only ever
+  // added, so a steady frame (no new material, the same settings) has nothing to collect.
   auto texture_of = [&](const GpuMaterial& m) -> std::optional<std::pair<AtlasTexture, scene::Sampler>> {
     if (!m.asset || m.texture < 0) return std::nullopt;
     const scene::Texture& t = m.asset->textures[size_t(m.texture)];
     if (t.image < 0) return std::nullopt;
     return std::pair{AtlasTexture{m.asset, t.image, t.sampler.wrap_u, t.sampler.wrap_v}, t.sampler};
   };
-  for (uint32_t id = 0; id < materials.size(); ++id)
-    if (auto t = texture_of(materials.at(id))) textures.push_back(t->first);
-  if (atlas_.prepare(textures, settings, where)) groups_.clear();
+  if (materials.size() != atlas_materials_ || !(settings == atlas_settings_)) {
+    std::vector<AtlasTexture> textures;
+    for (uint32_t id = 0; id < materials.size(); ++id)
+      if (auto t = texture_of(materials.at(id))) textures.push_back(t->first);
+    if (atlas_.prepare(textures, settings, where)) drop_groups();
+    atlas_materials_ = materials.size();
+    atlas_settings_ = settings;
+  }
 
   // The material table, remade when materials were added or the atlas moved its tiles.
   if (material_table_.size() != materials.size() || atlas_generation_ != atlas_.generation()) {
@@ -96,6 +106,7 @@ void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& m
         b.uniforms.flags.x = 0.0f;  // an image-less texture samples nothing, as white would
       }
     }
+    group_of_material_.clear();
     grow(materials_, material_table_.size() * sizeof(BatchMaterial), BufferUsage::Storage, "batch materials");
     queue_.write_buffer(materials_, 0, std::as_bytes(std::span(material_table_)));
     atlas_generation_ = atlas_.generation();
@@ -109,10 +120,13 @@ void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& m
   instance_capacity_ = uint32_t(std::max<size_t>(frame.draws.size(), 1) * std::max(max_passes, 1u));
   grow(instances_, uint64_t(instance_capacity_) * sizeof(uint32_t), BufferUsage::Storage, "batch instances");
 
+  // Each material's group, looked up once (the map's nodes stay put until the groups are dropped).
+  if (group_of_material_.size() != material_groups_.size()) group_of_material_.assign(material_groups_.size(), nullptr);
   for (size_t i = 0; i < prepared.size(); ++i) {
-    const Group& g = group(material_groups_[material_ids[i]]);
-    prepared[i].material = &g.group;
-    prepared[i].material_id = g.id;
+    const Group*& g = group_of_material_[material_ids[i]];
+    if (!g) g = &group(material_groups_[material_ids[i]]);
+    prepared[i].material = &g->group;
+    prepared[i].material_id = g->id;
   }
 }
 

@@ -11,6 +11,7 @@
 // before the frame is submitted.
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <span>
@@ -87,6 +88,7 @@ class BatchBuffers {
   };
   void grow(gpu::Buffer& buffer, uint64_t bytes, gpu::BufferUsage usage, const char* label);
   const Group& group(const GroupKey& key);
+  void drop_groups();  // the groups hold a buffer or page that is being replaced
 
   const gpu::Device& device_;
   gpu::Queue& queue_;
@@ -98,6 +100,9 @@ class BatchBuffers {
   uint64_t atlas_generation_ = 0;
   std::vector<BatchItem> item_table_;
   std::map<GroupKey, Group> groups_;
+  std::vector<const Group*> group_of_material_;  // by material id; null until looked up
+  size_t atlas_materials_ = SIZE_MAX;           // materials the atlas was last prepared for
+  AtlasSettings atlas_settings_;
   std::map<GroupKey, gpu::Sampler> samplers_;
   std::vector<uint32_t> instance_items_;  // this frame's instance list
   uint32_t instance_capacity_ = 0;

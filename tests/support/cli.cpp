@@ -44,22 +44,37 @@ std::vector<char*> c_strings(std::vector<std::string>& strings) {
   return out;
 }
 
+// What both ways of starting specula share: the binary, its argument and environment strings,
+// and a stderr file of the child's own (mkostemp names it).
+struct Launch {
+  std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
+  std::vector<std::string> argv_strings, env_strings;
+  std::string err_path;
+  int err_fd = -1;
+};
+
+Launch prepare_launch(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+  Launch l;
+  l.argv_strings = {l.binary};
+  l.argv_strings.insert(l.argv_strings.end(), args.begin(), args.end());
+  l.env_strings = child_environment(env);
+  const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(directory);
+  l.err_path = (directory / "specula-stderr-XXXXXX").string();
+  l.err_fd = ::mkostemp(l.err_path.data(), O_CLOEXEC);
+  if (l.err_fd < 0) throw std::runtime_error("cannot create a file in " + directory.string() + ": " + std::strerror(errno));
+  return l;
+}
+
 }  // namespace
 
 CliResult run_specula(const std::vector<std::string>& args, const std::vector<std::string>& env) {
-  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
-  std::vector<std::string> argv_strings = {binary};
-  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<std::string> env_strings = child_environment(env);
-  const std::vector<char*> argv = c_strings(argv_strings), envp = c_strings(env_strings);
-
-  // stderr into a file of this child's own (mkostemp names it), stdout through a pipe.
-  const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
-  std::filesystem::create_directories(directory);
-  std::string err_path = (directory / "specula-stderr-XXXXXX").string();
-  const int err_fd = ::mkostemp(err_path.data(), O_CLOEXEC);
-  if (err_fd < 0)
-    throw std::runtime_error("cannot create a file in " + directory.string() + ": " + std::strerror(errno));
+  // stderr into a file of the child's own, stdout through a pipe.
+  Launch launch = prepare_launch(args, env);
+  const std::string& binary = launch.binary;
+  const std::string& err_path = launch.err_path;
+  const int err_fd = launch.err_fd;
+  const std::vector<char*> argv = c_strings(launch.argv_strings), envp = c_strings(launch.env_strings);
   int out_pipe[2];
   if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
     ::close(err_fd);
@@ -99,17 +114,11 @@ CliResult run_specula(const std::vector<std::string>& args, const std::vector<st
 }
 
 SpeculaChild spawn_specula(const std::vector<std::string>& args) {
-  const std::string binary = std::string(SPECULA_BINARY_DIR) + "/specula";
-  std::vector<std::string> argv_strings = {binary};
-  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<std::string> env_strings = child_environment({});
-  const std::vector<char*> argv = c_strings(argv_strings), envp = c_strings(env_strings);
-  const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
-  std::filesystem::create_directories(directory);
-  std::string err_path = (directory / "specula-stderr-XXXXXX").string();
-  const int err_fd = ::mkostemp(err_path.data(), O_CLOEXEC);
-  if (err_fd < 0)
-    throw std::runtime_error("cannot create a file in " + directory.string() + ": " + std::strerror(errno));
+  Launch launch = prepare_launch(args, {});
+  const std::string& binary = launch.binary;
+  const std::string& err_path = launch.err_path;
+  const int err_fd = launch.err_fd;
+  const std::vector<char*> argv = c_strings(launch.argv_strings), envp = c_strings(launch.env_strings);
   posix_spawn_file_actions_t actions;
   ::posix_spawn_file_actions_init(&actions);
   ::posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);

@@ -5,12 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "command_registry.h"
 #include "core/atomic_file.h"
+#include "core/measurement.h"
 #include "gpu/instance.h"
 #include "profile/gutter_sweep.h"
 
@@ -46,13 +46,12 @@ int run_atlas_gutters(const GutterArgs& args) {
       device, queue, args.scene,
       {.gutters = parse_gutters(args.gutters), .width = args.width, .height = args.height, .timed_frames = args.frames,
        .output_dir = dir, .progress = [](const std::string& line) { fmt::print(stderr, "atlas-gutters: {}\n", line); }});
-  double load[1] = {0.0};
   nlohmann::json results = nlohmann::json::array();
   for (const auto& r : sweep.results)
     results.push_back({{"gutter", r.gutter}, {"clamp_lod", r.clamp_lod}, {"psnr_db", r.psnr_db}, {"memory_ratio", r.memory_ratio},
                        {"atlas_bytes", r.atlas_bytes}, {"frame_ms", r.frame_ms}, {"error_map", r.error_map.filename().string()}});
   const nlohmann::json doc = {{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
-                              {"height", args.height}, {"load_average", getloadavg(load, 1) == 1 ? load[0] : -1.0},
+                              {"height", args.height}, {"load_average", specula::load_average_1min()},
                               {"separate_frame_ms", sweep.separate_frame_ms}, {"texture_bytes", sweep.texture_bytes},
                               {"results", results}};
   specula::write_text_atomically(dir / "results.json", doc.dump(2) + "\n");

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "command_registry.h"
+#include "core/measurement.h"
 #include "gpu/instance.h"
 #include "render/scene_session.h"
 
@@ -96,10 +97,7 @@ ChildResult spawn_child(const std::vector<std::string>& extra_env, const std::ve
   return {j.at("ms_per_frame").get<double>(), j.at("minor_faults_per_frame").get<double>()};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using specula::median;
 
 int run_bench(uint32_t repeats, uint32_t frames, uint32_t width, uint32_t height, const std::string& scene, bool json) {
   const std::vector<std::string> args = {"bench-frames", "--frames", std::to_string(frames), "--width", std::to_string(width),

@@ -12,6 +12,7 @@
 
 #include "command_registry.h"
 #include "core/error.h"
+#include "core/measurement.h"
 #include "frame/probe_schedule.h"
 #include "gpu/instance.h"
 #include "render/scene_session.h"
@@ -22,6 +23,7 @@ namespace {
 
 using specula::render::ProbeFaces;
 using specula::render::RenderOptions;
+using specula::median;
 
 struct BenchProbesArgs {
   std::string scene;
@@ -38,13 +40,6 @@ struct Mode {
   std::vector<double> gpu_ms, wall_ms;
   uint64_t submitted = 0, in_range = 0;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 int run_bench_probes(const BenchProbesArgs& args) {
   specula::gpu::Instance instance;

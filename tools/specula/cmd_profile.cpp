@@ -2,11 +2,11 @@
 // draws, triangles, CPU times and GPU time, and what each probe's update did (docs/commands/profile.md).
 #include <fmt/format.h>
 
-#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "core/measurement.h"
 #include "envmap/mapping.h"
 #include "gpu/instance.h"
 #include "profile/batching_comparison.h"
@@ -80,11 +80,6 @@ nlohmann::json comparison_json(const std::vector<specula::profile::StrategyResul
   return strategies;
 }
 
-double load_average() {
-  double load[1] = {0.0};
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
-}
-
 int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& base) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
@@ -99,11 +94,11 @@ int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& b
   if (args.json) {
     fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
                                       {"height", args.height}, {"frames", args.frames},
-                                      {"load_average", load_average()}, {"strategies", strategies}}.dump(2));
+                                      {"load_average", specula::load_average_1min()}, {"strategies", strategies}}.dump(2));
     return 0;
   }
   fmt::print("{} on {}, {}x{}, medians of frames 1..{}, load average {:.2f}\n", args.scene, adapter.info().name,
-             args.width, args.height, args.frames - 1, load_average());
+             args.width, args.height, args.frames - 1, specula::load_average_1min());
   fmt::print("{:>8} {:>8} {:>9} {:>11} {:>8} {:>10} {:>8} {:>9}\n", "batching", "draws", "pipelines", "bind groups",
              "textures", "record ms", "gpu ms", "frame ms");
   for (const auto& s : strategies)
