@@ -1,7 +1,7 @@
 # Speed-against-accuracy results (names Profile*): the Pareto front against brute force, the
 # results files read back, and the gnuplot chart (needs gnuplot-nox, installed by tools/setup.sh).
 specula_test(test_profile
-  SOURCES pareto_test.cpp results_file_test.cpp tradeoff_plot_test.cpp
+  SOURCES pareto_test.cpp budget_choice_test.cpp results_file_test.cpp tradeoff_plot_test.cpp
   DEPS specula_profile specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 
 # `specula evaluate` on cornell-mirror (names ProbeEvaluate*): parallax against none, the
