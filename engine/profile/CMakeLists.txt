@@ -2,6 +2,6 @@
 # (drawn by gnuplot, a run-time tool: see third_party/NOTICE.md), and the probe-method evaluation
 # that fills them (render against trace and bake).
 specula_module(profile
-  SOURCES pareto.cpp budget_choice.cpp results_file.cpp child_process.cpp gnuplot.cpp tradeoff_plot.cpp compression_chart.cpp
+  SOURCES pareto.cpp budget_choice.cpp probe_calibration.cpp traced_probes.cpp results_file.cpp child_process.cpp gnuplot.cpp tradeoff_plot.cpp compression_chart.cpp
           probe_evaluation.cpp batching_comparison.cpp gutter_sweep.cpp
   DEPS specula_core specula_render specula_raytrace nlohmann_json::nlohmann_json fmt::fmt)

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "core/error.h"
 #include "core/image.h"
 #include "envmap/map_directions.h"
+#include "frame/probe_override.h"
 #include "frame/probe_schedule.h"
 #include "frame/scene_frames.h"
 #include "frame/shading_model.h"
@@ -18,6 +20,7 @@
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
 #include "raytrace/trace_image.h"
+#include "profile/traced_probes.h"
 #include "render/forward_renderer.h"
 
 namespace specula::profile {
@@ -90,18 +93,16 @@ void turn_camera(frame::FrameData& frame, float degrees) {
   frame.camera.view = frame.camera.view * glm::inverse(turn);
 }
 
-frame::FrameData with_method(frame::FrameData frame, const ProbeMethod& m, int size, scene::ProbeUpdate policy) {
-  for (frame::ProbeData& p : frame.probes) {
-    p.probe.mapping = m.mapping;
-    p.probe.size = size;
-    p.probe.update = {policy, 1};
-  }
-  return frame;
+frame::ProbeOverride override_of(const std::string& probe, const ProbeMethod& m, int size, scene::ProbeUpdate policy,
+                                 std::optional<bool> parallax) {
+  return {.probe = probe, .mapping = m.mapping, .size = size,
+          .render = m.traced ? scene::ProbeRender::Traced : m.direct ? scene::ProbeRender::Direct : scene::ProbeRender::FromCube,
+          .update = scene::ProbeUpdatePolicy{policy, 1}, .parallax = parallax};
 }
 
-void set_parallax(frame::FrameData& frame, bool on) {
-  for (frame::DrawItem& d : frame.draws)
-    if (d.reflective) d.reflective->box_parallax = on && d.probe >= 0 && frame.probes[size_t(d.probe)].probe.parallax_box;
+frame::FrameData with_method(frame::FrameData frame, const frame::ProbeOverride& method) {
+  frame::apply_probe_overrides(frame, std::span(&method, 1));
+  return frame;
 }
 
 // The frame as rendered, and its error map: |render - reference| in display values, x4, on the
@@ -120,10 +121,16 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
 
 }  // namespace
 
+ProbeMethod traced_method(envmap::Mapping mapping) {
+  return {.mapping = mapping, .traced = true, .name = std::string(envmap::mapping_name(mapping)) + "-traced"};
+}
+
 std::vector<ProbeMethod> all_probe_methods() {
   std::vector<ProbeMethod> methods;
-  for (envmap::Mapping m : envmap::kRobustMappings) methods.push_back({m, false, std::string(envmap::mapping_name(m))});
-  methods.push_back({envmap::Mapping::DualParaboloid, true, "dual-paraboloid-direct"});
+  for (envmap::Mapping m : envmap::kRobustMappings) methods.push_back({.mapping = m, .name = std::string(envmap::mapping_name(m))});
+  methods.push_back({.mapping = envmap::Mapping::DualParaboloid, .direct = true, .name = "dual-paraboloid-direct"});
+  methods.push_back(traced_method(envmap::Mapping::Cube));
+  methods.push_back(traced_method(envmap::Mapping::Octahedral));
   return methods;
 }
 
@@ -133,12 +140,14 @@ ProbeMethod parse_probe_method(const std::string& name) {
     if (m.name == name) return m;
     names += (names.empty() ? "" : ", ") + m.name;
   }
-  throw std::invalid_argument("unknown probe method '" + name + "' (methods: " + names + ")");
+  for (envmap::Mapping m : envmap::kRobustMappings)
+    if (traced_method(m).name == name) return traced_method(m);
+  throw std::invalid_argument("unknown probe method '" + name + "' (methods: " + names + ", or any MAPPING-traced)");
 }
 
 std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o) {
   const std::string where = o.scene.string();
-  const frame::FrameData base = frame::load_frame(o.scene, {.frame = o.frame, .width = o.width, .height = o.height});
+  const frame::FrameData base = frame::load_frame(o.scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
   if (base.probes.empty()) throw InputError(where, "the scene has no probes to evaluate");
   if (std::none_of(base.draws.begin(), base.draws.end(), [](const frame::DrawItem& d) { return d.reflective && d.probe >= 0; }))
     throw InputError(where, "no reflective surface reads a probe");
@@ -151,15 +160,19 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   const std::vector<bool> used_updating = frame::probes_in_use(base), used_shown = frame::probes_in_use(measured_view);
   size_t probe_index = base.probes.size();
   for (size_t p = 0; p < base.probes.size() && probe_index == base.probes.size(); ++p)
-    if (used_updating[p] && used_shown[p]) probe_index = p;
+    if (used_updating[p] && used_shown[p] && (o.probe.empty() || base.probes[p].name == o.probe)) probe_index = p;
+  if (!o.probe.empty() && std::none_of(base.probes.begin(), base.probes.end(),
+                                       [&](const frame::ProbeData& p) { return p.name == o.probe; }))
+    throw InputError(where, "the scene has no probe named '" + o.probe + "'");
   if (probe_index == base.probes.size())
-    throw InputError(where, fmt::format("frame {}: no probe is read by a mirror in view (camera turned {} degrees)", o.frame,
-                                        o.turn_degrees));
+    throw InputError(where, fmt::format("frame {}: {} read by a mirror in view (camera turned {} degrees)", o.frame,
+                                        o.probe.empty() ? "no probe is" : "probe '" + o.probe + "' is not", o.turn_degrees));
   if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
   const raytrace::FrameTracer tracer(measured_view);
   const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
   const Image reference_display = display_image(reference);
-  const std::vector<uint8_t> mask = raytrace::reflective_pixel_mask(tracer, o.threads);
+  const std::vector<uint8_t> mask =
+      raytrace::reflective_pixel_mask(tracer, o.threads, o.probe.empty() ? -1 : int(probe_index));
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
     throw InputError(where, fmt::format("frame {}: no mirror is in view (camera turned {} degrees)", o.frame, o.turn_degrees));
   if (!o.frames_dir.empty()) {
@@ -172,30 +185,32 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   // One renderer (its pipelines compile once): a probe whose mapping, size or method changes gets
   // new textures and a fresh schedule, so each method's first update below is a full one.
   render::ForwardRenderer renderer(device, queue);
+  TracedProbes traced(o.threads);
   std::vector<envmap::EnvMap> bakes;  // the ground truth of each mapping, size and frame baked so far
   for (const ProbeMethod& method : o.methods)
     for (int size : o.sizes) {
-      render::RenderOptions options{.read_back = false, .label = where};
-      options.paraboloid = method.direct ? render::ParaboloidMethod::Direct : render::ParaboloidMethod::FromCube;
+      render::RenderOptions options{.probe_texels = &traced, .read_back = false, .label = where};
       std::vector<double> update_ms;
       uint64_t memory = 0;
-      const frame::FrameData updating = with_method(base, method, size, scene::ProbeUpdate::EveryFrame);
+      const frame::FrameData updating =
+          with_method(base, override_of(o.probe, method, size, scene::ProbeUpdate::EveryFrame, std::nullopt));
       for (int r = 0; r < std::max(1, o.update_repeats); ++r) {
         const render::RenderedFrame f = renderer.render(updating, options);
-        update_ms.push_back(f.probes[probe_index].gpu_ms);
+        update_ms.push_back(f.probes[probe_index].gpu_ms + f.probes[probe_index].trace_ms);
         memory = f.probes[probe_index].memory_bytes;
       }
       std::sort(update_ms.begin(), update_ms.end());
 
       // The measured frames: the probe stays as updated (policy once), the camera turned.
-      frame::FrameData shown = with_method(measured_view, method, size, scene::ProbeUpdate::Once);
       std::optional<double> map_psnr;
+      if (!o.map_error) map_psnr = std::numeric_limits<double>::quiet_NaN();
       for (bool parallax : o.parallax) {
         if (o.progress)
           std::fprintf(stderr, "evaluate: %zu/%zu %s %d%s\n", results.size() + 1, total, method.name.c_str(), size,
                        parallax ? " parallax" : "");
-        set_parallax(shown, parallax);
-        const render::RenderedFrame f = renderer.render(shown, {.paraboloid = options.paraboloid, .label = where});
+        const frame::FrameData shown =
+            with_method(measured_view, override_of(o.probe, method, size, scene::ProbeUpdate::Once, parallax));
+        const render::RenderedFrame f = renderer.render(shown, {.probe_texels = &traced, .label = where});
         const FrameError e = frame_error(f, reference_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);

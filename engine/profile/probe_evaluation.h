@@ -7,8 +7,9 @@
 //   map_psnr_db     the probe's map against `specula bake` of the same mapping and size, both tone
 //                   mapped, over the texels the mapping uses (the disc of a disc map): the mapping
 //                   and resampling error alone;
-//   update_ms       the probe's full update (GPU timestamps of its passes: render, convert, mips),
-//                   the median of `update_repeats` updates;
+//   update_ms       the probe's full update (GPU timestamps of its passes: render, convert, mips;
+//                   for a traced method the tracer's CPU time and the upload plus the mips' GPU
+//                   time), the median of `update_repeats` updates;
 //   memory_bytes    its textures (map, cube it was converted from, depth).
 // Methods: the seven mappings, dual-paraboloid made from the cube, and "dual-paraboloid-direct"
 // rendered in two warped passes. Every probe of the frame gets the method; the measured frame is
@@ -29,10 +30,15 @@ namespace specula::profile {
 struct ProbeMethod {
   envmap::Mapping mapping = envmap::Mapping::Cube;
   bool direct = false;  // dual-paraboloid only: two warped passes instead of conversion from a cube
-  std::string name;     // the mapping's name, or "dual-paraboloid-direct"
+  bool traced = false;  // the texels baked by the ray tracer and uploaded ("render": "traced")
+  std::string name;     // the mapping's name, "dual-paraboloid-direct", or "MAPPING-traced"
 };
-// All methods, in a fixed order.
+// The methods evaluate measures by default, in a fixed order: the seven mappings from the cube,
+// the direct dual-paraboloid, and the traced cube and octahedral maps (a traced map of another
+// mapping is measured when named: parse_probe_method("equirect-traced")).
 std::vector<ProbeMethod> all_probe_methods();
+// The traced method of a mapping.
+ProbeMethod traced_method(envmap::Mapping mapping);
 // By name; throws std::invalid_argument naming the valid names.
 ProbeMethod parse_probe_method(const std::string& name);
 
@@ -40,6 +46,7 @@ struct EvaluationOptions {
   std::filesystem::path scene;
   uint64_t frame = 0;
   uint32_t width = 320, height = 180;
+  std::string camera;  // empty: the scene's camera
   std::vector<int> sizes = {64, 128, 256, 512};
   std::vector<ProbeMethod> methods = all_probe_methods();
   std::vector<bool> parallax = {false, true};
@@ -49,12 +56,18 @@ struct EvaluationOptions {
   int update_repeats = 3;
   int threads = 0;
   bool progress = true;                 // "evaluate: i/n ..." lines on stderr
+  // Empty: every probe of the frame gets the method, and the first probe a mirror in view reads is
+  // measured. A name: only that probe gets the method (the others stay as the scene says) and
+  // psnr_db counts only the pixels of the mirrors that read it (its accuracy budget's pixels).
+  std::string probe;
+  bool map_error = true;  // false: no bakes; map_psnr_db is NaN (the budget needs the frame only)
   // Non-empty: write reference.png there, and per result METHOD-SIZE[-parallax].png and its error
   // map METHOD-SIZE[-parallax]-error.png (|render - reference| x4 on the mirror pixels).
   std::filesystem::path frames_dir;
 };
 
-// Throws InputError for a bad scene, a scene without probes or without mirrors that read one.
+// Throws InputError for a bad scene, a scene without probes or without mirrors that read one (or
+// that read the named probe), or a named probe the scene does not have.
 std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue,
                                                  const EvaluationOptions& options);
 

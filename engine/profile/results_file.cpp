@@ -4,8 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/whole_file.h"
 #include "profile/pareto.h"
 
 namespace specula::profile {
@@ -40,6 +43,29 @@ void write_results_json(const std::filesystem::path& path, const std::vector<Met
                     {"pareto", bool(pareto[i])}});
   }
   write_text_atomically(path, rows.dump(2) + "\n");
+}
+
+std::vector<MethodResult> read_results_json(const std::filesystem::path& path) {
+  const std::string text = read_whole_file(path);
+  const nlohmann::json rows = nlohmann::json::parse(text, nullptr, false);
+  if (rows.is_discarded() || !rows.is_array()) throw InputError(path.string(), "not a JSON array of results");
+  // null is how a non-finite number was written; it reads back as +inf for a PSNR (identical
+  // images) and NaN otherwise.
+  const auto real = [](const nlohmann::json& v, double null_value) { return v.is_null() ? null_value : v.get<double>(); };
+  std::vector<MethodResult> results;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const nlohmann::json& r = rows[i];
+    try {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      results.push_back({.mapping = r.at("mapping").get<std::string>(), .size = r.at("size").get<int>(),
+                         .parallax = r.at("parallax").get<bool>(), .psnr_db = real(r.at("psnr_db"), INFINITY),
+                         .rmse = real(r.at("rmse"), nan), .map_psnr_db = real(r.at("map_psnr_db"), nan),
+                         .update_ms = real(r.at("update_ms"), nan), .memory_bytes = r.at("memory_bytes").get<uint64_t>()});
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path.string(), fmt::format("result {}: {}", i, e.what()));
+    }
+  }
+  return results;
 }
 
 void write_results_csv(const std::filesystem::path& path, const std::vector<MethodResult>& results) {

@@ -18,6 +18,10 @@ inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "ps
 // when it cannot be written.
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results);
 
+// Reads what write_results_json wrote (the "pareto" flags are recomputed, not read). Throws
+// InputError naming the file, and the element when one is malformed.
+std::vector<MethodResult> read_results_json(const std::filesystem::path& path);
+
 // CSV with RFC 4180 quoting and \n line ends: a header row of kResultKeys, one row per result in the same order. Numbers in
 // their shortest round-trip form; non-finite numbers are empty fields (as JSON's null); booleans
 // true/false; a mapping name with a comma, quote or line break is quoted. Written atomically.

@@ -10,7 +10,7 @@
 
 namespace specula::raytrace {
 
-std::vector<uint8_t> reflective_pixel_mask(const FrameTracer& frame_tracer, int threads) {
+std::vector<uint8_t> reflective_pixel_mask(const FrameTracer& frame_tracer, int threads, int probe) {
   const frame::CameraData& camera = frame_tracer.frame().camera;
   if (camera.width == 0 || camera.height == 0) throw std::invalid_argument("reflective_pixel_mask: the camera has no image size");
   const int width = int(camera.width), height = int(camera.height);
@@ -25,7 +25,8 @@ std::vector<uint8_t> reflective_pixel_mask(const FrameTracer& frame_tracer, int 
           // The footprint only matters to alpha-masked textures, as in trace_image.
           const auto visible = tracer.visible_hit(r.ray, 0.0f, r.t_far, rays.quad_footprint(x, y));
           if (!visible) continue;
-          mask[size_t(y) * size_t(width) + size_t(x)] = tracer.scene().instance(visible->hit.instance).draw.is_mirror() ? 1 : 0;
+          const frame::DrawItem& draw = tracer.scene().instance(visible->hit.instance).draw;
+          mask[size_t(y) * size_t(width) + size_t(x)] = draw.is_mirror() && (probe < 0 || draw.probe == probe) ? 1 : 0;
         }
     });
   });

@@ -1,11 +1,10 @@
 #include "render/environment_texture.h"
 
-#include <glm/gtc/packing.hpp>
-
 #include <vector>
 
 #include "core/error.h"
 #include "core/image.h"
+#include "render/half_texels.h"
 
 namespace specula::render {
 namespace {
@@ -13,14 +12,7 @@ namespace {
 using namespace specula::gpu;
 
 EnvironmentTexture upload(const Device& device, Queue& queue, const Image& image, const std::string& label, bool wrap_s) {
-  std::vector<uint16_t> halfs(size_t(image.width) * image.height * 4);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const float* p = image.at(x, y);
-      uint16_t* o = &halfs[(size_t(y) * image.width + x) * 4];
-      for (int c = 0; c < 4; ++c)
-        o[c] = glm::packHalf1x16(c < image.channels ? p[c] : (c == 3 ? 1.0f : p[0]));
-    }
+  const std::vector<uint16_t> halfs = rgba16f_texels(image);
   Texture t = device.create_texture({.label = label, .size = {uint32_t(image.width), uint32_t(image.height)},
                                      .format = TextureFormat::RGBA16Float,
                                      .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});

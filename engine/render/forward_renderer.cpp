@@ -50,6 +50,12 @@ ShaderModule shader(const Device& device, ShaderStage stage, const char* path,
 
 }  // namespace
 
+bool renders_paraboloid_directly(const scene::EnvironmentProbe& probe, ParaboloidMethod method) {
+  if (probe.mapping != envmap::Mapping::DualParaboloid) return false;
+  if (probe.render != scene::ProbeRender::Default) return probe.render == scene::ProbeRender::Direct;
+  return method == ParaboloidMethod::Direct;
+}
+
 void apply_batching(Batching batching, RenderOptions& options) {
   options.sort = batching == Batching::None ? SortMode::None : SortMode::State;
   options.materials = batching == Batching::Atlas ? MaterialBinding::Atlas : MaterialBinding::PerMaterial;
@@ -148,8 +154,7 @@ struct ForwardRenderer::Resources {
   static uint32_t max_passes(const frame::FrameData& frame, const RenderOptions& options) {
     uint32_t passes = 1;
     for (const frame::ProbeData& p : frame.probes)
-      passes += p.probe.mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct
-                    ? frame::kDualParaboloidProbeFaces
+      passes += renders_paraboloid_directly(p.probe, options.paraboloid) ? frame::kDualParaboloidProbeFaces
                     : frame::kCubeProbeFaces;
     return passes;
   }

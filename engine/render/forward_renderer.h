@@ -25,6 +25,7 @@
 #include "gpu/pass_counters.h"
 #include "gpu/queue.h"
 #include "render/batching.h"
+#include "render/probe_texel_source.h"
 #include "render/draw_list.h"
 
 namespace specula::render {
@@ -39,6 +40,10 @@ enum class ParaboloidMethod {
   Direct,    // two passes with the vertex warp of shaders/forward/probe_paraboloid.glsl
   FromCube,  // render the cube, then convert it on the GPU (as every other mapping is)
 };
+
+// Whether this probe's map is rendered with the direct paraboloid warp: a dual-paraboloid probe
+// whose scene file says "render": "direct", or says nothing and the options say Direct.
+bool renders_paraboloid_directly(const scene::EnvironmentProbe& probe, ParaboloidMethod method);
 
 // The stages of ForwardRenderer::render, in the order it runs them (docs/architecture.md).
 enum class FrameStage { Prepare, Queue, Probes, Record, Submit };
@@ -60,6 +65,9 @@ struct RenderOptions {
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
   ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
+  // Makes the maps of probes with "render": "traced" (profile/traced_probes.h); null: they are
+  // rasterized from their cube instead, and their reports say traced = false.
+  ProbeTexelSource* probe_texels = nullptr;
   // Benchmarks only: update every probe as its policy says, even one no visible mirror reads.
   bool update_unused_probes = false;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
@@ -96,6 +104,8 @@ struct ProbeReport {
   uint32_t faces_rendered = 0;        // cube faces (or paraboloid halves) rendered this frame
   uint32_t passes = 0;                // render passes recorded for them
   bool converted = false;             // the map was rebuilt from the cube (or its mips) this frame
+  bool traced = false;                // its texels came from RenderOptions::probe_texels this frame
+  double trace_ms = 0.0;              // CPU time making them (the tracer's), the upload's included
   uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
   uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
                                       // (counted on frames that render faces; 0 otherwise)

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
+#include <chrono>
 
 #include "frame/frustum.h"
 #include "frame/probe_views.h"
@@ -15,6 +16,7 @@
 #include "render/draw_recording.h"
 #include "render/forward_layouts.h"
 #include "render/frame_uniforms.h"
+#include "render/half_texels.h"
 #include "render/probe_lookup.h"
 #include "render/probe_readback.h"
 
@@ -139,35 +141,40 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
                                                            const RenderOptions& options) {
   const envmap::Mapping mapping = probe.probe.mapping;
   const int size = probe.probe.size;
-  const bool direct = mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct;
+  const bool traced = probe.probe.render == scene::ProbeRender::Traced && options.probe_texels != nullptr;
+  const bool direct = !traced && renders_paraboloid_directly(probe.probe, options.paraboloid);
   auto it = probes_.find(probe.name);
-  if (it != probes_.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
+  if (it != probes_.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct &&
+      it->second.traced == traced)
     return it->second;
   const std::string label = probe_label(probe.name);
   ProbeResources r;
   r.mapping = mapping;
   r.size = size;
   r.direct = direct;
-  if (!direct) r.cube = create_probe_texture(device_, envmap::Mapping::Cube, size, label + " cube");
+  r.traced = traced;
+  if (!direct && !traced) r.cube = create_probe_texture(device_, envmap::Mapping::Cube, size, label + " cube");
   // Only the cube is read through its mips (probe_lookup.glsl); the other maps are read at level
   // 0, so they get one level and no mip rebuild.
-  if (mapping == envmap::Mapping::Cube) {
+  if (mapping == envmap::Mapping::Cube && !traced) {
     r.map = r.cube;
   } else {
     gpu::TextureDescriptor d = probe_texture_descriptor(mapping, size, label + " map");
-    d.mip_level_count = 1;
+    if (mapping != envmap::Mapping::Cube) d.mip_level_count = 1;
+    if (traced) d.usage = d.usage | TextureUsage::CopyDst;
     r.map = device_.create_texture(d);
   }
   const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
   const uint32_t layers = direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
-  r.depth = device_.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
-                                   .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
+  if (!traced)
+    r.depth = device_.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
+                                     .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
   const envmap::LayerExtent map_extent = envmap::layer_extent(mapping, size);
   const uint64_t map_bytes = mapping == envmap::Mapping::Cube
                                  ? probe_texture_bytes(mapping, size)
                                  : uint64_t(map_extent.width) * uint64_t(map_extent.height) * uint64_t(envmap::layer_count(mapping)) * 8;
   r.memory_bytes = map_bytes + (r.cube && mapping != envmap::Mapping::Cube ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
-                   uint64_t(extent.width) * uint64_t(extent.height) * layers * 4;
+                   (traced ? 0 : uint64_t(extent.width) * uint64_t(extent.height) * layers * 4);
   r.frame_buffer = device_.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
                                          .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
   r.lookup_buffer = device_.create_buffer({.label = label + " lookup", .size = sizeof(ProbeLookupUniforms),
@@ -180,9 +187,11 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
                    {1, (cube ? r.map : empty_cube_).create_view({.dimension = TextureViewDimension::Cube})},
                    {2, (cube ? empty_layers_ : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
                    {3, wraps ? wrap_sampler_ : sampler_}}});
-  // A time-sliced probe shows faces it has not rendered yet: they start black, not undefined.
+  // A time-sliced probe shows faces it has not rendered yet: they start black, not undefined. A
+  // traced map is written whole before this frame's commands run (a queue write), so a clear
+  // recorded here would wipe it.
   const Texture& target = direct ? r.map : r.cube;
-  for (uint32_t layer = 0; layer < layers; ++layer)
+  for (uint32_t layer = 0; !traced && layer < layers; ++layer)
     encoder.begin_render_pass({.label = label + " clear " + std::to_string(layer),
                                .color_attachments = {{.view = attachment_view(target, int(layer)), .clear_value = {0, 0, 0, 1}}}});
   return probes_.insert_or_assign(probe.name, std::move(r)).first->second;
@@ -347,6 +356,26 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
 }
 
+void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
+                                ProbeTexelSource& source, ProbeReport& report) {
+  const frame::ProbeData& probe = frame.probes[size_t(p)];
+  const auto start = std::chrono::steady_clock::now();
+  const envmap::EnvMap& map = source.probe_map(frame, size_t(p));
+  for (size_t layer = 0; layer < map.layers.size(); ++layer) {
+    const Image& image = map.layers[layer];
+    const std::vector<uint16_t> texels = rgba16f_texels(image);
+    queue_.write_texture({.texture = res.map, .origin = {0, 0, uint32_t(layer)}}, std::as_bytes(std::span(texels)), {},
+                         {uint32_t(image.width), uint32_t(image.height), 1});
+  }
+  report.trace_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!pipelines_) pipelines_.emplace(Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_)});
+  if (res.mapping == envmap::Mapping::Cube) pipelines_->mips.build(encoder, res.map);
+  report.traced = report.converted = true;
+  res.converted_for_view = world_from_eye(frame);
+  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, map.world_to_map);
+  queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+}
+
 std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const frame::FrameData& frame,
                                              const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
                                              FrameBindings& bindings, BatchBuffers* batch,
@@ -363,6 +392,14 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
     if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
     ProbeResources& res = resources(encoder, probe, options);
     report.memory_bytes = res.memory_bytes;
+    if (res.traced) {
+      // Any face due is the whole map: the tracer bakes every texel at once. A hemispherical map
+      // lives in eye space and is baked again whenever the camera turned.
+      const uint32_t faces = frame::plan_probe_update(frame, p, frame::kCubeProbeFaces, true, res.schedule);
+      const bool turned = probe.probe.mapping == envmap::Mapping::Hemispherical && res.converted_for_view != world_from_eye(frame);
+      if (faces != 0 || turned) upload_traced(encoder, frame, p, res, *options.probe_texels, report);
+      continue;
+    }
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
     if (faces != 0) render_faces(encoder, frame, prepared, bindings, batch, p, res, faces, options, where, report);

@@ -34,6 +34,7 @@ struct ProbeResources {
   envmap::Mapping mapping = envmap::Mapping::Cube;
   int size = 0;
   bool direct = false;      // dual-paraboloid rendered directly (two warped passes), no cube
+  bool traced = false;      // texels from RenderOptions::probe_texels: no cube, no depth, no passes
   gpu::Texture cube;        // the rendered faces (absent when direct)
   gpu::Texture map;         // what surfaces read: the cube itself, or the converted/direct map
   gpu::Texture depth;       // one layer per face (or paraboloid half)
@@ -69,6 +70,9 @@ class ProbePasses {
   std::optional<envmap::EnvMap> read(const std::string& name) const;
 
  private:
+  // A traced probe's map from `source`, uploaded; its mips and lookup.
+  void upload_traced(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
+                     ProbeTexelSource& source, ProbeReport& report);
   // One face per pass; six faces in one pass; the direct dual-paraboloid halves.
   enum class PassKind { Face, Multiview, ParaboloidFront, ParaboloidBack };
   static constexpr size_t kPassKinds = 4;

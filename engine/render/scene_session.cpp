@@ -7,8 +7,10 @@ SceneSession::SceneSession(const gpu::Device& device, gpu::Queue& queue, const s
     : frames_(scene_file), options_(std::move(options)), renderer_(device, queue) {}
 
 frame::FrameData SceneSession::extract(uint64_t frame_index) {
-  return frames_.frame(
+  frame::FrameData frame = frames_.frame(
       {.frame = frame_index, .width = options_.width, .height = options_.height, .camera = options_.camera});
+  frame::apply_probe_overrides(frame, options_.probe_overrides);
+  return frame;
 }
 
 RenderedFrame SceneSession::render(uint64_t frame_index, RenderOptions options) {

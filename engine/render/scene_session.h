@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "frame/probe_override.h"
 #include "frame/scene_frames.h"
 #include "gpu/device.h"
 #include "gpu/queue.h"
@@ -19,6 +21,9 @@ namespace specula::render {
 struct SceneSessionOptions {
   uint32_t width = 640, height = 360;
   std::string camera;  // empty: the scene's camera (settings.camera, else the first)
+  // Applied to every frame after extraction: the methods error budgets chose
+  // (profile/probe_calibration.h).
+  std::vector<frame::ProbeOverride> probe_overrides;
 };
 
 class SceneSession {

@@ -32,6 +32,27 @@ struct ProbeUpdatePolicy {
   friend bool operator==(const ProbeUpdatePolicy&, const ProbeUpdatePolicy&) = default;
 };
 
+// How the probe's map is made (docs/probes.md). Default: the renderer's RenderOptions::paraboloid
+// decides for a dual-paraboloid map; every other mapping renders its cube and converts it.
+enum class ProbeRender {
+  Default,
+  Direct,    // dual-paraboloid only: two warped passes, no cube
+  FromCube,  // render the cube, then convert it (the only way for every mapping but the cube)
+  Traced,    // every texel baked by the ray tracer on the frame's scene, then uploaded (any mapping)
+};
+
+// An accuracy budget (docs/probes.md, "Error budgets"): the engine picks what the probe leaves to
+// it ("mapping": "auto", "size": "auto"; parallax when it has a parallax box; direct or converted
+// rendering), the cheapest by update time whose frame PSNR on this probe's mirror pixels against
+// the ray-traced reference is at least psnr_db.
+struct ProbeQuality {
+  double psnr_db = 35.0;
+  bool auto_mapping = false;  // "mapping": "auto"
+  bool auto_size = false;     // "size": "auto"
+
+  friend bool operator==(const ProbeQuality&, const ProbeQuality&) = default;
+};
+
 // Positioned by the entity's Transform (its origin; rotation and scale do not apply).
 struct EnvironmentProbe {
   envmap::Mapping mapping = envmap::Mapping::Cube;
@@ -39,6 +60,8 @@ struct EnvironmentProbe {
   float near = 0.05f;                // metres, > 0
   float far = 100.0f;                // metres, > near
   ProbeUpdatePolicy update;
+  ProbeRender render = ProbeRender::Default;
+  std::optional<ProbeQuality> quality;  // mapping and size above are then what the choice starts from
   std::optional<Box> parallax_box;   // the walls that box-parallax correction intersects
   std::optional<Box> influence_box;  // where surfaces use this probe (kept; not used yet: mirrors
                                      // name their probe)

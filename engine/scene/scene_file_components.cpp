@@ -26,6 +26,9 @@ constexpr float kMaxSpotConeDegrees = 90.0f;
 constexpr float kMinProjectorFrameSine = 1e-3f;
 
 const NumberRange kSpotConeDegrees{0.0, kMaxSpotConeDegrees};
+// A PSNR budget in dB: above 0 (any error meets less); 100 dB is an RMSE of 1e-5, beyond what an
+// 8-bit frame can show.
+const NumberRange kPsnrBudgetDb{0.0, 100.0, false, true};
 
 float read_far(const SceneFields& fields, const ObjectFields& object, float default_far, float near) {
   const auto field = object.get("far");
@@ -189,10 +192,34 @@ Environment read_environment(const SceneContext& context, const Field& field) {
 EnvironmentProbe read_probe(const SceneContext& context, const Field& field) {
   const SceneFields& f = context.fields();
   const ObjectFields object(f, field, {"mapping", "size", "near", "far", "update", "faces_per_frame",
-                                       "parallax_box", "influence_box"});
+                                       "parallax_box", "influence_box", "render", "quality"});
   EnvironmentProbe p;
-  if (const auto v = object.get("mapping")) p.mapping = read_mapping(f, *v);
-  if (const auto v = object.get("size")) p.size = f.integer(*v, 1, kMaxProbeSize);
+  ProbeQuality quality;
+  const auto is_auto = [](const Field& v) { return v.value->kind == JsonValue::Kind::String && v.value->string == "auto"; };
+  if (const auto v = object.get("mapping")) {
+    quality.auto_mapping = is_auto(*v);
+    if (!quality.auto_mapping) p.mapping = read_mapping(f, *v);
+  }
+  if (const auto v = object.get("size")) {
+    quality.auto_size = is_auto(*v);
+    if (!quality.auto_size) p.size = f.integer(*v, 1, kMaxProbeSize);
+  }
+  if (const auto v = object.get("quality")) {
+    const ObjectFields budget(f, *v, {"psnr_db"});
+    quality.psnr_db = f.number(budget.required("psnr_db"), kPsnrBudgetDb);
+    p.quality = quality;
+  } else if (quality.auto_mapping || quality.auto_size) {
+    f.fail(*object.get(quality.auto_mapping ? "mapping" : "size"),
+           "\"auto\" needs an accuracy budget: \"quality\": {\"psnr_db\": 35}");
+  }
+  if (const auto v = object.get("render")) {
+    p.render = static_cast<ProbeRender>(f.choice(*v, kProbeRenderNames));
+    if (p.render == ProbeRender::Direct && !quality.auto_mapping)
+      f.check(p.mapping == envmap::Mapping::DualParaboloid, *v, "\"direct\" renders a dual-paraboloid map only");
+    if (p.render == ProbeRender::FromCube && !quality.auto_mapping)
+      f.check(p.mapping == envmap::Mapping::DualParaboloid || p.mapping == envmap::Mapping::Cube, *v,
+              "only a dual-paraboloid map has a choice of rendering; every other mapping is made from its cube");
+  }
   if (const auto v = object.get("near")) p.near = f.number(*v, kPositive);
   p.far = read_far(f, object, p.far, p.near);
   if (const auto v = object.get("update")) p.update.kind = static_cast<ProbeUpdate>(f.choice(*v, kProbeUpdateNames));

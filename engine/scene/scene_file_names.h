@@ -15,6 +15,8 @@ namespace specula::scene {
 inline constexpr std::array<std::string_view, 3> kLightTypeNames = {"directional", "point", "spot"};
 inline constexpr std::array<std::string_view, 4> kProbeUpdateNames = {"every_frame", "once", "time_sliced",
                                                                       "on_change"};
+// In ProbeRender order.
+inline constexpr std::array<std::string_view, 4> kProbeRenderNames = {"default", "direct", "from_cube", "traced"};
 inline constexpr std::array<std::string_view, 4> kAntiProjectionNames = {"none", "reject", "clamp", "frustum"};
 // envmap::mapping_name of each of envmap::kAllMappings, in that order.
 inline const std::array<std::string_view, envmap::kAllMappings.size()>& mapping_names_table() {

@@ -11,3 +11,12 @@ specula_test(test_probe_evaluate
   SOURCES probe_evaluate_test.cpp
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_probe_evaluate specula)
+
+# Error budgets end to end (names ProbeBudget*): `specula render` of cornell-mirror and
+# probe-field with "quality" and "auto" probes, the written frame compared on the probe's mirror
+# pixels with `specula trace`'s reference, for budgets of 25 to 40 dB and an unreachable one.
+specula_test(test_probe_budget
+  SOURCES probe_budget_test.cpp
+  DEPS specula_core specula_scene specula_frame specula_raytrace specula_profile specula_test_support
+       nlohmann_json::nlohmann_json fmt::fmt)
+add_dependencies(test_probe_budget specula)

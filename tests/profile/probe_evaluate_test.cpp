@@ -25,7 +25,8 @@ struct Result {
 // Runs evaluate and returns its results by "method size parallax".
 std::map<std::string, Result> evaluate(const std::string& name, const std::vector<std::string>& args,
                                        const std::string& scene = "scenes/cornell-mirror.json") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("specula-evaluate-" + name);
+  // Under this build tree, not /tmp: another checkout's ctest may run the same test at once.
+  const std::filesystem::path dir = std::filesystem::path(SPECULA_BINARY_DIR) / "tests/profile/scratch" / ("evaluate-" + name);
   std::filesystem::remove_all(dir);
   std::vector<std::string> command = {"evaluate", fmt::format("{}/{}", SPECULA_SOURCE_DIR, scene), "-o", dir.string(),
                                       "--width", "160", "--height", "90"};
@@ -73,7 +74,10 @@ TEST(ProbeEvaluate, HemisphericalAfterACameraTurnIsWorseThanSpherical) {
 const std::map<std::string, std::pair<double, double>> kMapPsnrBound = {
     {"cylindrical", {26.5, 30.0}},     {"hemispherical", {25.0, 28.0}}, {"spherical", {25.0, 28.0}},
     {"cube", {52.0, 55.5}},            {"dual-paraboloid", {27.5, 30.0}}, {"equirect", {27.0, 31.5}},
-    {"octahedral", {25.5, 29.0}},      {"dual-paraboloid-direct", {13.0, 13.0}}};
+    {"octahedral", {25.5, 29.0}},      {"dual-paraboloid-direct", {13.0, 13.0}},
+    // Traced maps are the bake itself, so this bounds what the upload and read-back keep: the
+    // layers in order, rows the right way up, RGBA16F rounding (about 80 dB).
+    {"cube-traced", {70.0, 70.0}},     {"octahedral-traced", {70.0, 70.0}}};
 
 TEST(ProbeEvaluate, EachMethodsMapErrorStaysWithinItsDocumentedBound) {
   const auto r = evaluate("bounds", {"--sizes", "64,128", "--parallax", "off"});
@@ -83,7 +87,7 @@ TEST(ProbeEvaluate, EachMethodsMapErrorStaysWithinItsDocumentedBound) {
     EXPECT_GE(r.at(method + " 128 off").map_psnr_db, bound.second) << method;
     // Conversion from the cube converges with size; the direct warp is limited by the room's
     // 18 triangles instead (next test).
-    if (method != "dual-paraboloid-direct") {
+    if (method != "dual-paraboloid-direct" && !method.ends_with("-traced")) {
       EXPECT_GT(r.at(method + " 128 off").map_psnr_db, r.at(method + " 64 off").map_psnr_db + 1.0) << method;
     }
   }

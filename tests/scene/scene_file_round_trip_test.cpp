@@ -102,5 +102,24 @@ TEST(SceneFileRoundTrip, WorldBuiltInCodeSavesAndLoads) {
   EXPECT_EQ(loaded.world.get<Light>(child).outer_cone_degrees, 20.0f);
 }
 
+TEST(SceneFileRoundTrip, BudgetedProbeSavesAndLoads) {
+  // What the scene leaves to the engine ("auto") must stay left to it after a save, not turn into
+  // the default values the probe starts from.
+  const auto path = fresh_dir("budget") / "scene.json";
+  const LoadedScene original = load_scene_text(R"({"entities": [{"name": "p", "probe": {"mapping": "auto", "size": "auto",
+      "render": "from_cube", "quality": {"psnr_db": 32.5}}}]})", path);
+  const EnvironmentProbe& p = original.world.get<EnvironmentProbe>(find_entity(original.world, "p"));
+  ASSERT_TRUE(p.quality.has_value());
+  EXPECT_EQ(p.quality->psnr_db, 32.5);
+  EXPECT_TRUE(p.quality->auto_mapping);
+  EXPECT_TRUE(p.quality->auto_size);
+  EXPECT_EQ(p.render, ProbeRender::FromCube);
+  save_scene(original, path);
+  const std::string text = read_text(path);
+  EXPECT_NE(text.find("\"mapping\": \"auto\""), std::string::npos) << text;
+  const LoadedScene reloaded = load_scene(path);
+  EXPECT_TRUE(reloaded.world.get<EnvironmentProbe>(find_entity(reloaded.world, "p")) == p);
+}
+
 }  // namespace
 }  // namespace specula::scene

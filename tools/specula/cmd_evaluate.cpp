@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_registry.h"
+#include "probe_budget_options.h"
 #include "core/error.h"
 #include "gpu/instance.h"
 #include "profile/pareto.h"
@@ -43,13 +44,7 @@ std::vector<std::string> split(const std::string& list) {
 
 int run_evaluate(const EvaluateArgs& a) {
   profile::EvaluationOptions o{.scene = a.scene, .frame = a.frame, .width = a.width, .height = a.height};
-  o.sizes.clear();
-  for (const std::string& s : split(a.sizes)) {
-    int v = 0;
-    if (std::sscanf(s.c_str(), "%d", &v) != 1 || v < 1 || v > 4096 || fmt::format("{}", v) != s)
-      throw specula::InputError("--sizes", "'" + s + "' is not a size in 1..4096");
-    o.sizes.push_back(v);
-  }
+  o.sizes = specula::cli::parse_size_list(a.sizes, "--sizes");
   if (!a.methods.empty()) {
     o.methods.clear();
     for (const std::string& m : split(a.methods)) {
@@ -60,7 +55,6 @@ int run_evaluate(const EvaluateArgs& a) {
       }
     }
   }
-  if (o.sizes.empty()) throw specula::InputError("--sizes", "no size given");
   if (o.methods.empty()) throw specula::InputError("--methods", "no method given");
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;

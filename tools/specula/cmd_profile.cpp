@@ -6,10 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "probe_budget_options.h"
 #include "core/measurement.h"
 #include "envmap/mapping.h"
 #include "gpu/instance.h"
 #include "profile/batching_comparison.h"
+#include "profile/traced_probes.h"
 #include "render/scene_session.h"
 
 namespace {
@@ -27,6 +29,7 @@ struct ProfileArgs {
   std::string probe_culling = "on";
   bool json = false;
   uint32_t width = 960, height = 540;
+  specula::cli::BudgetArgs budget;
 };
 
 nlohmann::json counters_json(const specula::gpu::PassCounters& c) {
@@ -51,6 +54,8 @@ nlohmann::json probe_json(const specula::render::ProbeReport& p) {
           {"faces_rendered", p.faces_rendered},
           {"passes", p.passes},
           {"converted", p.converted},
+          {"traced", p.traced},
+          {"trace_ms", p.trace_ms},
           {"triangles_submitted", p.triangles_submitted},
           {"triangles_in_range", p.triangles_in_range},
           {"gpu_ms", p.gpu_ms},
@@ -123,7 +128,14 @@ int run_profile(const ProfileArgs& args) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "profile"});
-  specula::render::SceneSession session(device, queue, args.scene, {.width = args.width, .height = args.height});
+  const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
+      device, queue, {.scene = args.scene, .adapter = adapter.info().name, .width = args.width, .height = args.height},
+      args.budget);
+  specula::render::SceneSession session(device, queue, args.scene,
+                                        {.width = args.width, .height = args.height,
+                                         .probe_overrides = specula::profile::overrides_of(choices)});
+  specula::profile::TracedProbes traced_probes;  // for probes with "render": "traced"
+  options.probe_texels = &traced_probes;
 
   nlohmann::json frames = nlohmann::json::array();
   for (uint64_t f = 0; f < args.frames; ++f) {
@@ -150,9 +162,11 @@ int run_profile(const ProfileArgs& args) {
                                       {"batching", args.batching.empty() ? (args.sort == "none" ? "none" : "sorted")
                                                                          : args.batching},
                                       {"probe_faces", args.probe_faces}, {"probe_culling", args.probe_culling},
-                                      {"width", args.width}, {"height", args.height}, {"frames", frames}}.dump(2));
+                                      {"width", args.width}, {"height", args.height}, {"frames", frames},
+                                      {"probe_choices", specula::cli::choices_json(choices)}}.dump(2));
     return 0;
   }
+  specula::cli::print_choices(stdout, choices);
   fmt::print("{} on {}, sort {}, probes {} (culling {}), {}x{}\n", args.scene, adapter.info().name, args.sort,
              args.probe_faces, args.probe_culling, args.width, args.height);
   fmt::print("{:>5} {:>6} {:>6} {:>9} {:>9} {:>10} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9}\n", "frame", "draws", "culled",
@@ -195,6 +209,7 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/commands/profile.md)");
+  specula::cli::add_budget_options(cmd, args->budget);
   cmd->callback([args, &exit_code] { exit_code = run_profile(*args); });
 });
 

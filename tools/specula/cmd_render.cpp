@@ -1,8 +1,11 @@
 // specula render SCENE.json -o OUT.png: renders a scene file headless with the forward renderer
 // (docs/commands/render.md). Deterministic: frame N is the scene at N / 30 s.
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "probe_budget_options.h"
+#include "profile/traced_probes.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "gpu/instance.h"
@@ -19,6 +22,8 @@ struct RenderArgs {
   std::string camera;
   std::string batching = "sorted";
   uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
+  specula::cli::BudgetArgs budget;
+  bool json = false;
 };
 
 // out.png with several frames: out_0007.png for frame 7.
@@ -32,11 +37,21 @@ int run_render(const RenderArgs& args) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "render"});
+  const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
+      device, queue,
+      {.scene = args.scene, .adapter = adapter.info().name, .camera = args.camera, .frame = args.frame,
+       .width = args.width, .height = args.height},
+      args.budget);
+  if (!args.json) specula::cli::print_choices(stdout, choices);
   specula::render::SceneSession session(device, queue, args.scene,
-                                        {.width = args.width, .height = args.height, .camera = args.camera});
+                                        {.width = args.width, .height = args.height, .camera = args.camera,
+                                         .probe_overrides = specula::profile::overrides_of(choices)});
   specula::render::RenderOptions options;
   specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
   options.atlas.gutter = args.atlas_gutter;
+  specula::profile::TracedProbes traced_probes;  // for probes with "render": "traced"
+  options.probe_texels = &traced_probes;
+  nlohmann::json frames = nlohmann::json::array();
   for (uint64_t f = args.frame; f < args.frame + args.frames; ++f) {
     const specula::render::RenderedFrame frame = session.render(f, options);
     const std::filesystem::path out = args.frames > 1 ? numbered(args.output, f) : std::filesystem::path(args.output);
@@ -44,9 +59,16 @@ int run_render(const RenderArgs& args) {
     // The bytes are already sRGB-encoded by the sRGB target: store them as they are.
     specula::save_image(out, specula::image_from_rgba8(frame.rgba.data(), int(frame.width), int(frame.height)),
                         specula::Encoding::Linear);
-    fmt::print("{}: frame {} ({:.3f} s), {} draws, {} culled, {} triangles\n", out.string(), f,
-               specula::frame::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
+    frames.push_back({{"output", out.string()}, {"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
+                      {"draws", frame.stats.drawn}, {"culled", frame.stats.culled}, {"triangles", frame.stats.triangles}});
+    if (!args.json)
+      fmt::print("{}: frame {} ({:.3f} s), {} draws, {} culled, {} triangles\n", out.string(), f,
+                 specula::frame::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
   }
+  if (args.json)
+    fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
+                                      {"height", args.height}, {"frames", frames},
+                                      {"probe_choices", specula::cli::choices_json(choices)}}.dump(2));
   return 0;
 }
 
@@ -65,6 +87,8 @@ const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "sorted", "atlas"}))->capture_default_str();
   cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
+  specula::cli::add_budget_options(cmd, args->budget);
+  cmd->add_flag("--json", args->json, "Print JSON instead of lines: frames and probe choices (docs/commands/render.md)");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 });
 

@@ -1,0 +1,219 @@
+#include "profile/probe_calibration.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/whole_file.h"
+#include "frame/scene_frames.h"
+#include "profile/budget_choice.h"
+#include "profile/probe_evaluation.h"
+#include "profile/results_file.h"
+#include "scene/scene_file.h"
+
+namespace specula::profile {
+namespace {
+
+// Bumped whenever what a cached measurement means changes (evaluation, methods, timing).
+constexpr const char* kCalibrationVersion = "specula-calibration-1";
+
+// FNV-1a, 64 bits: a cache key, not a defence against anyone forging one.
+struct ContentHash {
+  uint64_t value = 1469598103934665603ull;
+  void add(std::string_view bytes) {
+    for (unsigned char c : bytes) value = (value ^ c) * 1099511628211ull;
+    add_separator();
+  }
+  void add_separator() { value = (value ^ 0xffu) * 1099511628211ull; }
+};
+
+// Files a .gltf names (buffers, images), so an edited .bin is a new key too.
+void add_gltf_resources(ContentHash& hash, const std::filesystem::path& gltf, const std::string& text) {
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  if (!json.is_object()) return;
+  for (const char* list : {"buffers", "images"}) {
+    if (!json.contains(list) || !json[list].is_array()) continue;
+    for (const nlohmann::json& item : json[list]) {
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+      const std::string uri = item["uri"].get<std::string>();
+      std::error_code ec;
+      if (uri.rfind("data:", 0) == 0 || !std::filesystem::is_regular_file(gltf.parent_path() / uri, ec)) continue;
+      hash.add(read_whole_file(gltf.parent_path() / uri));
+    }
+  }
+}
+
+// What the measurements depend on: the scene as saved (whitespace and key order do not matter)
+// with every budget set to 0, since the budget picks among the measurements and does not change
+// them, and the bytes of every asset it uses.
+void add_scene_content(ContentHash& hash, const std::filesystem::path& scene) {
+  scene::LoadedScene loaded = scene::load_scene(scene);
+  loaded.world.each<scene::EnvironmentProbe>([](ecs::Entity, scene::EnvironmentProbe& p) {
+    if (p.quality) p.quality->psnr_db = 0.0;
+  });
+  hash.add(scene::scene_to_json(loaded.world, loaded.description, scene));
+  for (const auto& [name, asset] : loaded.description.assets) {
+    const std::string bytes = read_whole_file(asset.path);
+    hash.add(bytes);
+    if (asset.path.extension() == ".gltf") add_gltf_resources(hash, asset.path, bytes);
+  }
+}
+
+// What the budget may choose from for this probe.
+struct Candidates {
+  std::vector<ProbeMethod> methods;
+  std::vector<int> sizes;
+  std::vector<bool> parallax;
+};
+
+bool allowed_by(scene::ProbeRender render, const ProbeMethod& m) {
+  switch (render) {
+    case scene::ProbeRender::Default: return true;
+    case scene::ProbeRender::Direct: return m.direct;
+    case scene::ProbeRender::FromCube: return !m.direct && !m.traced;
+    case scene::ProbeRender::Traced: return m.traced;
+  }
+  return true;
+}
+
+Candidates candidates_for(const scene::EnvironmentProbe& p, const CalibrationOptions& o) {
+  Candidates c;
+  std::vector<ProbeMethod> methods = all_probe_methods();
+  // A named mapping is also measured traced, whichever mapping it is.
+  if (!p.quality->auto_mapping && std::none_of(methods.begin(), methods.end(), [&](const ProbeMethod& m) {
+        return m.traced && m.mapping == p.mapping;
+      }))
+    methods.push_back(traced_method(p.mapping));
+  for (const ProbeMethod& m : methods)
+    if ((p.quality->auto_mapping || m.mapping == p.mapping) && allowed_by(p.render, m)) c.methods.push_back(m);
+  c.sizes = p.quality->auto_size ? o.sizes : std::vector<int>{p.size};
+  c.parallax = p.parallax_box ? std::vector<bool>{false, true} : std::vector<bool>{false};
+  return c;
+}
+
+std::string describe(const MethodResult& r) {
+  return fmt::format("{} {}{}: {:.1f} dB, {:.3f} ms", r.mapping, r.size, r.parallax ? " with parallax" : "", r.psnr_db,
+                     r.update_ms);
+}
+
+frame::ProbeOverride override_for(const std::string& probe, const MethodResult& r) {
+  const ProbeMethod m = parse_probe_method(r.mapping);
+  return {.probe = probe, .mapping = m.mapping, .size = r.size,
+          .render = m.traced ? scene::ProbeRender::Traced : m.direct ? scene::ProbeRender::Direct : scene::ProbeRender::FromCube,
+          .parallax = r.parallax};
+}
+
+// The safe default (docs/probes.md): what the file says, "auto" meaning a 256² cube; box parallax
+// where the probe has a box (it never makes a box room worse in the measured scenes).
+frame::ProbeOverride default_for(const frame::ProbeData& p) {
+  const scene::EnvironmentProbe& e = p.probe;
+  return {.probe = p.name, .mapping = e.quality->auto_mapping ? envmap::Mapping::Cube : e.mapping,
+          .size = e.quality->auto_size ? 256 : e.size, .render = e.render, .parallax = e.parallax_box.has_value()};
+}
+
+std::string file_stem(const std::string& probe) {
+  std::string stem;
+  for (char c : probe) stem += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return stem.substr(0, 64);
+}
+
+}  // namespace
+
+std::string_view to_string(ChoiceSource source) {
+  switch (source) {
+    case ChoiceSource::Calibrated: return "calibrated";
+    case ChoiceSource::Cache: return "cache";
+    case ChoiceSource::Default: return "default";
+  }
+  return "default";
+}
+
+std::filesystem::path default_calibration_cache() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "specula" / "calibration";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::filesystem::path(home) / ".cache" / "specula" / "calibration";
+  return {};
+}
+
+std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Queue& queue,
+                                              const std::filesystem::path& scene, const CalibrationOptions& o) {
+  const frame::FrameData base = frame::load_frame(scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
+  std::vector<ProbeChoice> choices;
+  for (const frame::ProbeData& p : base.probes) {
+    if (!p.probe.quality) continue;
+    ProbeChoice choice{.probe = p.name, .budget_db = p.probe.quality->psnr_db, .method = default_for(p)};
+    const Candidates c = candidates_for(p.probe, o);
+
+    ContentHash key;
+    key.add(kCalibrationVersion);
+    add_scene_content(key, scene);
+    key.add(p.name);
+    key.add(o.adapter);
+    key.add(fmt::format("frame {} {}x{} camera {}", o.frame, o.width, o.height, o.camera));
+    for (const ProbeMethod& m : c.methods) key.add(m.name);
+    for (int s : c.sizes) key.add(std::to_string(s));
+    key.add(fmt::format("parallax {}", c.parallax.size()));
+    if (!o.cache_dir.empty()) choice.cache_file = o.cache_dir / fmt::format("{}-{:016x}.json", file_stem(p.name), key.value);
+
+    std::vector<MethodResult> results;
+    std::error_code ec;
+    if (!choice.cache_file.empty() && !o.recalibrate && std::filesystem::is_regular_file(choice.cache_file, ec)) {
+      results = read_results_json(choice.cache_file);
+      choice.source = ChoiceSource::Cache;
+    } else if (o.calibrate) {
+      if (o.progress)
+        fmt::print(stderr, "calibrate: probe '{}' for {} dB: {} methods x {} sizes x {} parallax\n", p.name,
+                   choice.budget_db, c.methods.size(), c.sizes.size(), c.parallax.size());
+      try {
+        results = evaluate_probe_methods(device, queue,
+                                         {.scene = scene, .frame = o.frame, .width = o.width, .height = o.height,
+                                          .camera = o.camera, .sizes = c.sizes, .methods = c.methods,
+                                          .parallax = c.parallax, .threads = o.threads, .progress = o.progress,
+                                          .probe = p.name, .map_error = false});
+      } catch (const InputError& e) {
+        // The scene loaded, so this is the frame: no mirror that reads this probe is in view.
+        choice.reason = fmt::format("not calibrated ({}): the safe default {} {}{}", e.what(),
+                                    envmap::mapping_name(choice.method.mapping), choice.method.size,
+                                    *choice.method.parallax ? " with parallax" : "");
+        choices.push_back(std::move(choice));
+        continue;
+      }
+      if (!choice.cache_file.empty()) {
+        std::filesystem::create_directories(choice.cache_file.parent_path(), ec);
+        if (!ec) write_results_json(choice.cache_file, results);
+      }
+      choice.source = ChoiceSource::Calibrated;
+    }
+    choice.candidates = results.size();
+    const BudgetChoice pick = choose_for_budget(results, choice.budget_db);
+    if (pick.chosen) {
+      choice.chosen = results[*pick.chosen];
+      choice.method = override_for(p.name, *choice.chosen);
+      choice.met = pick.met;
+      if (pick.runner_up) choice.runner_up = results[*pick.runner_up];
+      choice.reason = fmt::format("{}{}{}", describe(*choice.chosen),
+                                  pick.met ? fmt::format(", the cheapest of {} meeting {} dB", results.size(), choice.budget_db)
+                                           : fmt::format(", the most accurate of {}: no method meets {} dB", results.size(),
+                                                         choice.budget_db),
+                                  choice.runner_up ? "; runner-up " + describe(*choice.runner_up) : std::string());
+    } else {
+      choice.source = ChoiceSource::Default;
+      choice.reason = fmt::format("not calibrated: the safe default {} {}{}", envmap::mapping_name(choice.method.mapping),
+                                  choice.method.size, *choice.method.parallax ? " with parallax" : "");
+    }
+    choices.push_back(std::move(choice));
+  }
+  return choices;
+}
+
+std::vector<frame::ProbeOverride> overrides_of(const std::vector<ProbeChoice>& choices) {
+  std::vector<frame::ProbeOverride> overrides;
+  for (const ProbeChoice& c : choices) overrides.push_back(c.method);
+  return overrides;
+}
+
+}  // namespace specula::profile

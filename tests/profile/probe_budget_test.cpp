@@ -1,0 +1,210 @@
+// Error budgets end to end (docs/probes.md, "Error budgets"): a probe with "quality" and
+// "mapping"/"size": "auto" is rendered by `specula render`, and the frame it writes is compared
+// here, on that probe's mirror pixels, with `specula trace`'s Embree reference of the same frame.
+// The chosen method must meet the budget there; no cheaper measured method may meet it; an
+// unreachable budget must say so and take the most accurate method. A traced probe (its texels
+// from the ray tracer) is checked the same way against a rasterized one.
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "frame/scene_frames.h"
+#include "profile/results_file.h"
+#include "raytrace/frame_tracer.h"
+#include "raytrace/reflective_mask.h"
+#include "scene/scene_file.h"
+#include "support/cli.h"
+
+namespace specula {
+namespace {
+
+using test_support::run_specula;
+
+constexpr uint32_t kWidth = 160, kHeight = 90;
+// The reference is stored as 8-bit sRGB (specula trace's PNG) where the calibration compared with
+// floats: rounding moves a measured PSNR by at most a few hundredths of a dB at these budgets.
+constexpr double kReferenceRoundingDb = 0.25;
+
+std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(SPECULA_BINARY_DIR) / "tests/profile/scratch" / name;
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A bundled scene with `edit` applied to every probe, saved as dir/NAME.json.
+template <class Edit>
+std::filesystem::path probe_copy(const std::string& scene_name, const std::filesystem::path& dir, const std::string& name,
+                                 Edit edit) {
+  scene::LoadedScene s = scene::load_scene(std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes" / (scene_name + ".json"));
+  s.world.each<scene::EnvironmentProbe>([&](ecs::Entity, scene::EnvironmentProbe& p) { edit(p); });
+  const std::filesystem::path path = dir / (name + ".json");
+  scene::save_scene(s, path);
+  return path;
+}
+
+// The scene with every probe given a budget and "auto" mapping and size.
+std::filesystem::path budgeted_copy(const std::string& scene_name, double budget, const std::filesystem::path& dir) {
+  return probe_copy(scene_name, dir, fmt::format("{}-{}", scene_name, budget), [&](scene::EnvironmentProbe& p) {
+    p.quality = scene::ProbeQuality{.psnr_db = budget, .auto_mapping = true, .auto_size = true};
+  });
+}
+
+// `specula trace` of the scene at kWidth x kHeight, as stored (display values).
+std::filesystem::path trace_reference(const std::filesystem::path& scene, const std::filesystem::path& png) {
+  const auto t = run_specula({"trace", scene.string(), "-o", png.string(), "--width", std::to_string(kWidth), "--height",
+                              std::to_string(kHeight)});
+  EXPECT_EQ(t.exit_code, 0) << t.output();
+  return png;
+}
+
+// The pixels of the mirrors that read probe 0, from the tracer's primary rays.
+std::vector<uint8_t> probe_mirror_pixels(const std::filesystem::path& scene) {
+  const frame::FrameData frame = frame::load_frame(scene, {.width = kWidth, .height = kHeight});
+  return raytrace::reflective_pixel_mask(raytrace::FrameTracer(frame), 0, 0);
+}
+
+// The stored 8-bit values as they are (display values), whatever colour space the file claims:
+// core's load_image would linearize some files and not others.
+Image display_values(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    ADD_FAILURE() << "cannot open " << path;
+    return {};
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  Image img(spec.width, spec.height, spec.nchannels);
+  std::vector<uint8_t> bytes(img.pixels.size());
+  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data())) << path;
+  for (size_t i = 0; i < bytes.size(); ++i) img.pixels[i] = float(bytes[i]) / 255.0f;
+  return img;
+}
+
+// PSNR of two 8-bit images over the mask, as the calibration measures (RGB, values in 0..1).
+double masked_psnr(const Image& a, const Image& b, const std::vector<uint8_t>& mask) {
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a.pixels[i * size_t(a.channels) + size_t(c)]) - double(b.pixels[i * size_t(b.channels) + size_t(c)]);
+      sum += d * d;
+    }
+    ++n;
+  }
+  EXPECT_GT(n, 0u);
+  const double mse = n ? sum / double(3 * n) : 0.0;
+  return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY;
+}
+
+class ProbeBudget : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
+  const std::string scene_name = GetParam();
+  const std::filesystem::path dir = scratch("budget-" + scene_name), cache = dir / "cache";
+  std::filesystem::remove_all(cache);
+  // The budgets, an unreachable one, and (once the first run has measured the methods)
+  // three inside the measured range, so that a met budget is checked at several levels even on a
+  // scene whose best method stays below 30 dB.
+  std::vector<double> budgets = {25.0, 30.0, 35.0, 40.0, 90.0};
+  for (size_t b = 0; b < budgets.size(); ++b) {
+    const double budget = budgets[b];
+    SCOPED_TRACE(fmt::format("{} at {} dB", scene_name, budget));
+    const std::filesystem::path scene = budgeted_copy(scene_name, budget, dir);
+    const std::filesystem::path frame_png = dir / fmt::format("frame-{}.png", budget);
+    const auto r = run_specula({"render", scene.string(), "-o", frame_png.string(), "--width", std::to_string(kWidth),
+                                "--height", std::to_string(kHeight), "--calibration-cache", cache.string(),
+                                "--calibration-sizes", "32,64,128", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.output();
+    const nlohmann::json choices = nlohmann::json::parse(r.out)["probe_choices"];
+    ASSERT_EQ(choices.size(), 1u) << r.out;
+    const nlohmann::json& c = choices[0];
+    // Every budget after the first reads the first one's measurements: the budget is not part of
+    // what is measured.
+    EXPECT_EQ(c["source"], b == 0 ? "calibrated" : "cache") << r.out;
+    const std::vector<profile::MethodResult> measured = profile::read_results_json(c["cache_file"].get<std::string>());
+    ASSERT_EQ(measured.size(), c["candidates"].get<size_t>());
+    const double chosen_ms = c["chosen"]["update_ms"].get<double>();
+    if (b == 0) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const profile::MethodResult& m : measured) lo = std::min(lo, m.psnr_db), hi = std::max(hi, m.psnr_db);
+      for (double f : {0.25, 0.5, 0.75}) budgets.push_back(std::round((lo + f * (hi - lo)) * 100.0) / 100.0);
+    }
+
+    // The reference, and the mirror pixels that read this probe.
+    const std::filesystem::path reference_png = dir / "reference.png";
+    if (b == 0) trace_reference(scene, reference_png);
+    const std::vector<uint8_t> mask = probe_mirror_pixels(scene);
+    const double psnr = masked_psnr(display_values(frame_png), display_values(reference_png), mask);
+
+    double best_psnr = -INFINITY;
+    for (const profile::MethodResult& m : measured) best_psnr = std::max(best_psnr, m.psnr_db);
+    if (c["met"].get<bool>()) {
+      EXPECT_GE(psnr, budget - kReferenceRoundingDb) << r.out;
+      for (const profile::MethodResult& m : measured)
+        if (m.update_ms < chosen_ms) {
+          EXPECT_LT(m.psnr_db, budget) << m.mapping << " " << m.size << " is cheaper and meets it";
+        }
+    } else {
+      // Unreachable: said so, and the most accurate method measured is the one rendered.
+      EXPECT_GT(budget, best_psnr) << r.out;
+      EXPECT_EQ(c["chosen"]["psnr_db"].get<double>(), best_psnr);
+      EXPECT_NE(c["reason"].get<std::string>().find("no method meets"), std::string::npos) << r.out;
+      EXPECT_NEAR(psnr, best_psnr, kReferenceRoundingDb);
+    }
+    // What the frame shows is what was measured for the choice.
+    EXPECT_NEAR(psnr, c["chosen"]["psnr_db"].get<double>(), kReferenceRoundingDb) << r.out;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ProbeBudget, ::testing::Values("cornell-mirror", "probe-field"));
+
+TEST(TracedProbe, RenderedFrameMatchesTheReferenceAsWellAsARasterizedProbe) {
+  // The traced texels go through the upload, the mips and the lookup of `specula render` (a
+  // first frame, where a clear recorded after the upload would leave the mirror black: 8.7 dB).
+  const std::filesystem::path dir = scratch("traced");
+  double psnr[2] = {};
+  std::filesystem::path reference;
+  for (int traced = 0; traced < 2; ++traced) {
+    const std::filesystem::path scene =
+        probe_copy("cornell-mirror", dir, traced ? "traced" : "rasterized", [&](scene::EnvironmentProbe& p) {
+          p.mapping = traced ? envmap::Mapping::Octahedral : envmap::Mapping::Cube;
+          p.size = 64;
+          p.render = traced ? scene::ProbeRender::Traced : scene::ProbeRender::Default;
+        });
+    const std::filesystem::path png = dir / (traced ? "traced.png" : "rasterized.png");
+    const auto r = run_specula({"render", scene.string(), "-o", png.string(), "--width", std::to_string(kWidth),
+                                "--height", std::to_string(kHeight)});
+    ASSERT_EQ(r.exit_code, 0) << r.output();
+    if (!traced) reference = trace_reference(scene, dir / "reference.png");
+    psnr[traced] = masked_psnr(display_values(png), display_values(reference), probe_mirror_pixels(scene));
+  }
+  // The frame's error is mostly the mirror's aliased silhouette, which both share: the traced map
+  // may not lose more than half a dB to the rasterized cube of the same size.
+  EXPECT_GE(psnr[1], psnr[0] - 0.5) << "traced " << psnr[1] << " dB, rasterized " << psnr[0] << " dB";
+}
+
+TEST(ProbeBudgetDefault, NoCalibrateTakesTheSafeDefault) {
+  const std::filesystem::path dir = scratch("budget-default");
+  std::filesystem::remove_all(dir / "cache");
+  const std::filesystem::path scene = budgeted_copy("cornell-mirror", 35.0, dir);
+  const auto r = run_specula({"render", scene.string(), "-o", (dir / "frame.png").string(), "--width", "64", "--height", "36",
+                              "--calibration-cache", (dir / "cache").string(), "--no-calibrate", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output();
+  const nlohmann::json c = nlohmann::json::parse(r.out)["probe_choices"][0];
+  EXPECT_EQ(c["source"], "default");
+  EXPECT_EQ(c["mapping"], "cube");
+  EXPECT_EQ(c["size"], 256);
+  EXPECT_EQ(c["parallax"], true);  // cornell-mirror's probe has a parallax box
+  EXPECT_FALSE(std::filesystem::exists(dir / "cache"));  // nothing measured, nothing cached
+}
+
+}  // namespace
+}  // namespace specula
