@@ -96,8 +96,8 @@ struct FrameData {
   std::optional<EnvironmentData> environment;
   std::vector<ProbeData> probes;
   std::vector<ProjectorData> projectors;
-  // The scene's settings.ambient (linear RGB), added to shading_model.h's constant kAmbient:
-  //   radiance = emissive + base * (kAmbient + ambient + sum over lights ...)
+  // The scene's settings.ambient (linear RGB), the only fill light (shading_model.h):
+  //   radiance = emissive + base * (ambient + sum over lights ...)
   glm::vec3 ambient{0.0f};
 };
 

@@ -7,7 +7,7 @@
 //   point:       E = intensity (cd) * colour / d^2 * window(d)
 //   spot:        point * smoothstep(cos(outer), cos(inner), cos(angle to axis))
 //   window(d) = clamp(1 - (d / range)^4, 0, 1)^2 when a range is set, else 1 (glTF punctual lights)
-//   ambient = kAmbient * base (a constant fill so unlit sides are not black)
+//   ambient = the scene's settings.ambient (FrameData::ambient; default 0: no light the scene does not ask for)
 // Display: exposure 1, Reinhard on luminance (c / (1 + L)), then the sRGB transfer curve.
 #include <glm/glm.hpp>
 
@@ -15,8 +15,6 @@
 #include <cmath>
 
 namespace specula::frame {
-
-inline constexpr float kAmbient = 0.08f;
 
 // The window at r = distance / range.
 inline float range_window_ratio(float r) {

@@ -39,7 +39,7 @@ glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& positio
 }
 
 glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient) {
-  glm::vec3 irradiance = glm::vec3(frame::kAmbient) + scene_ambient;
+  glm::vec3 irradiance = scene_ambient;
   for (const ShadingLight& light : lights) irradiance += light_contribution(light, surface.position, surface.normal);
   return surface.emissive + surface.base_color * irradiance;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The shading model of frame/shading_model.h evaluated at one surface point, for the CPU:
-//   radiance = emissive + base * (kAmbient + ambient + sum over lights of max(n.l, 0) * E_light)
+//   radiance = emissive + base * (ambient + sum over lights of max(n.l, 0) * E_light)
 // (ambient: the scene's settings.ambient, FrameData::ambient)
 // with E_light as that header defines it (directional lux; point and spot candela / d^2 with the
 // glTF range window; spot smoothstep between the cone cosines). No shadows: the model has none.

@@ -5,7 +5,6 @@
 
 #include "core/error.h"
 #include "frame/projector_math.h"
-#include "frame/shading_model.h"
 
 namespace specula::render {
 
@@ -21,7 +20,7 @@ FrameUniforms pack_frame_uniforms(const frame::FrameData& frame, const std::stri
   u.inverse_view_proj[0] = glm::inverse(u.view_proj[0]);
   u.camera_position = glm::vec4(frame.camera.position, 1.0f);
   u.view_forward = glm::vec4(-glm::vec3(glm::inverse(frame.camera.view)[2]), 0.0f);
-  u.ambient = glm::vec4(glm::vec3(frame::kAmbient) + frame.ambient, 0.0f);
+  u.ambient = glm::vec4(frame.ambient, 0.0f);
   if (frame.environment) {
     u.map_from_world = glm::mat4_cast(glm::conjugate(glm::normalize(frame.environment->rotation)));
     u.environment = {frame.environment->intensity, 1.0f, float(int(frame.environment->mapping)), 0.0f};

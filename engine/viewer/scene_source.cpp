@@ -41,7 +41,7 @@ std::string default_scene_text(const std::filesystem::path& model, const frame::
   if (sky) assets += fmt::format(", \"images\": {{\"sky\": {}}}", json_string(kSky));
   return fmt::format(
       R"({{"version": 1, "assets": {{{}}},
-  "settings": {{"ambient": [0.05, 0.05, 0.05], "camera": "camera"}},
+  "settings": {{"ambient": [0.13, 0.13, 0.13], "camera": "camera"}},
   "entities": [
     {}{{"name": "model", "mesh": {{"asset": "model"}}}},
     {{"name": "probe", "transform": {{"translation": [{}, {}, {}]}},

@@ -14,7 +14,7 @@ layout(set = 0, binding = 0) uniform Frame {
   vec4 camera_position;    // xyz: the eye (the camera, or the probe centre in probe passes)
   vec4 view_forward;       // xyz: the camera's forward, hemispherical's viewer at infinity
   vec4 probe_range;        // probe passes: x near, y far
-  vec4 ambient;            // rgb: kAmbient + the scene's settings.ambient
+  vec4 ambient;            // rgb: the scene's settings.ambient
   vec4 environment;        // x: intensity, y: 1 when the scene has an environment, z: its mapping
   ivec4 light_count;       // x
   ShadingLight lights[MAX_LIGHTS];

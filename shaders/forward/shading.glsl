@@ -7,12 +7,11 @@
 //   point:       E = intensity (cd) * colour / d^2 * window(d)
 //   spot:        point * smoothstep(cos(outer), cos(inner), cos(angle to axis))
 //   window(d) = clamp(1 - (d / range)^4, 0, 1)^2 when a range is set, else 1
+//   ambient = the scene's settings.ambient (frame.glsl's frame.ambient), default 0
 // Display: exposure 1, Reinhard on luminance (c / (1 + L)); the sRGB render target applies the
 // sRGB transfer curve when it stores the colour.
 #ifndef SPECULA_FORWARD_SHADING_GLSL
 #define SPECULA_FORWARD_SHADING_GLSL
-
-const float SPECULA_AMBIENT = 0.08;  // shading_model.h kAmbient
 
 const int LIGHT_DIRECTIONAL = 0;
 const int LIGHT_POINT = 1;

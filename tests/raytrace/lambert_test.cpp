@@ -12,11 +12,14 @@ namespace specula::raytrace {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+// The scene's settings.ambient on every test plane: the only fill light there is.
+constexpr float kFill = 0.08f;
 
 frame::FrameData plane_frame(const glm::vec3& base) {
   frame::FrameData frame;
   frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(50.0f)), glm::mat4(1.0f), base));
   frame.camera = test::look_at_camera({0, 3, 3}, {0, 0, 0}, 32, 24);
+  frame.ambient = glm::vec3(kFill);
   return frame;
 }
 
@@ -35,7 +38,7 @@ TEST(RaytraceLambert, DirectionalLightOnPlaneIsBaseTimesAmbientPlusCosine) {
   frame.lights.push_back(sun);
   const FrameTracer tracer(frame);
   const float cosine = glm::dot(glm::vec3(0, 1, 0), -sun.direction);
-  const glm::vec3 expected = glm::vec3(0.8f, 0.5f, 0.2f) * (frame::kAmbient + 3.0f * cosine * sun.light.color);
+  const glm::vec3 expected = glm::vec3(0.8f, 0.5f, 0.2f) * (kFill + 3.0f * cosine * sun.light.color);
 
   const Image image = trace_image(tracer);
   int hits = 0;
@@ -61,7 +64,7 @@ TEST(RaytraceLambert, PointLightFallsOffWithInverseSquareAndCosine) {
     const glm::vec3 to_light = bulb.position - point;
     const float d2 = glm::dot(to_light, to_light);
     const float cosine = to_light.y / std::sqrt(d2);
-    EXPECT_NEAR(radiance_down_at(tracer, point).g, frame::kAmbient + 10.0f / d2 * cosine, 1e-5f);
+    EXPECT_NEAR(radiance_down_at(tracer, point).g, kFill + 10.0f / d2 * cosine, 1e-5f);
   }
 }
 
@@ -78,17 +81,17 @@ TEST(RaytraceLambert, SpotConeAndRangeWindowFollowTheShadingModel) {
   frame.lights.push_back(spot);
   const FrameTracer tracer(frame);
   // Directly below: inside the inner cone, d = 2.
-  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r, frame::kAmbient + 8.0f / 4.0f * frame::range_window(2.0f, 5.0f),
+  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r, kFill + 8.0f / 4.0f * frame::range_window(2.0f, 5.0f),
               1e-5f);
   // 20 degrees off axis: halfway between the cone cosines' smoothstep.
   const float x = 2.0f * std::tan(glm::radians(20.0f));
   const float d = std::sqrt(4.0f + x * x);
-  const float expected = frame::kAmbient + 8.0f / (d * d) * (2.0f / d) * frame::range_window(d, 5.0f) *
+  const float expected = kFill + 8.0f / (d * d) * (2.0f / d) * frame::range_window(d, 5.0f) *
                                                 frame::spot_factor(2.0f / d, std::cos(glm::radians(30.0f)),
                                                                     std::cos(glm::radians(10.0f)));
   EXPECT_NEAR(radiance_down_at(tracer, {x, 0, 0}).r, expected, 1e-5f);
   // Outside the outer cone: ambient only.
-  EXPECT_NEAR(radiance_down_at(tracer, {2, 0, 0}).r, frame::kAmbient, 1e-6f);
+  EXPECT_NEAR(radiance_down_at(tracer, {2, 0, 0}).r, kFill, 1e-6f);
 }
 
 TEST(RaytraceLambert, EmissiveAddsAndBackFacesOfSingleSidedMaterialsAreCulled) {
@@ -97,12 +100,21 @@ TEST(RaytraceLambert, EmissiveAddsAndBackFacesOfSingleSidedMaterialsAreCulled) {
   const Ray from_below{.origin = {0, -5, 0}, .direction = {0, 1, 0}};
   {
     const FrameTracer tracer(frame);
-    EXPECT_NEAR(radiance_down_at(tracer, {1, 0, 1}).r, 0.25f + 0.5f * frame::kAmbient, 1e-6f);
+    EXPECT_NEAR(radiance_down_at(tracer, {1, 0, 1}).r, 0.25f + 0.5f * kFill, 1e-6f);
     EXPECT_EQ(tracer.tracer().radiance(from_below, 0.0f, kInf, {}), glm::vec3(0.0f));  // culled: the black sky
   }
   frame.draws[0].material.double_sided = true;
   const FrameTracer tracer(frame);
-  EXPECT_NEAR(tracer.tracer().radiance(from_below, 0.0f, kInf, {}).g, 0.5f * frame::kAmbient, 1e-6f);
+  EXPECT_NEAR(tracer.tracer().radiance(from_below, 0.0f, kInf, {}).g, 0.5f * kFill, 1e-6f);
+}
+
+// No hidden light: without settings.ambient and lights, only emission is seen.
+TEST(RaytraceLambert, WithoutAmbientOrLightsOnlyEmissionIsSeen) {
+  frame::FrameData frame = plane_frame({0.5f, 0.5f, 0.5f});
+  frame.ambient = glm::vec3(0.0f);
+  EXPECT_EQ(radiance_down_at(FrameTracer(frame), {1, 0, 1}), glm::vec3(0.0f));
+  frame.draws[0].material.emissive_factor = {0.0f, 0.3f, 0.0f};
+  EXPECT_EQ(radiance_down_at(FrameTracer(frame), {1, 0, 1}), glm::vec3(0.0f, 0.3f, 0.0f));
 }
 
 }  // namespace

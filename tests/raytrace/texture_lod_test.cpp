@@ -4,7 +4,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "frame/shading_model.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/texture_sampler.h"
 #include "raytrace/trace_image.h"
@@ -89,8 +88,9 @@ TEST(RaytraceTextureLod, CameraFootprintOnAFrontoParallelQuadGivesTheTexelsPerPi
     frame.draws.push_back(test::draw_of(asset, glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}), {1, 1, 1}));
     frame.draws[0].material.base_color_texture.texture = 0;
     frame.camera = test::look_at_camera({0, 0, 1}, {0, 0, 0}, 64, 64, 90.0f);
+    frame.ambient = glm::vec3(1.0f);  // the only light: radiance is the texel
     const Image image = trace_image(FrameTracer(frame));
-    const float expected = frame::kAmbient * std::max(lambda, 0.0f) * 32.0f / 255.0f;
+    const float expected = std::max(lambda, 0.0f) * 32.0f / 255.0f;
     for (auto [x, y] : {std::pair{31, 31}, {32, 32}, {10, 50}}) EXPECT_NEAR(image.at(x, y)[0], expected, 1e-5f) << size;
   }
 }

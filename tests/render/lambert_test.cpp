@@ -72,7 +72,7 @@ TEST_F(RenderLambert, DirectionalLightMatchesFormula) {
   expect_pixels(frame, [&](glm::dvec3) {
     const double n_dot_l = std::max(0.0, glm::dot(glm::dvec3(0, 0, 1), -glm::dvec3(travel)));
     const glm::dvec3 irradiance = 2.0 * glm::dvec3(1.0, 0.9, 0.8) * n_dot_l;
-    return glm::dvec3(kBase) * (0.08 + glm::dvec3(0.02, 0.03, 0.04) + irradiance);
+    return glm::dvec3(kBase) * (glm::dvec3(0.02, 0.03, 0.04) + irradiance);
   });
 }
 
@@ -105,7 +105,7 @@ TEST_F(RenderLambert, PointAndSpotLightsMatchFormula) {
     const double t = std::clamp((cos_angle - co) / (ci - co), 0.0, 1.0);
     const glm::dvec3 e_spot = 4.0 * glm::dvec3(0.7, 0.8, 1.0) / (ds * ds) * (t * t * (3.0 - 2.0 * t)) *
                               std::max(0.0, glm::dot(n, to_spot / ds));
-    return glm::dvec3(kBase) * (0.08 + e_point + e_spot);
+    return glm::dvec3(kBase) * (e_point + e_spot);
   });
 }
 

@@ -76,7 +76,7 @@ std::string scene_json(const std::string& gltf_uri) {
   return "{\n  \"version\": 1,\n  \"assets\": {\n    \"gltf\": {\"objects\": \"" + gltf_uri +
          "\", \"box\": \"assets/box.gltf\", \"sphere\": \"assets/sphere.gltf\"},\n"
          "    \"images\": {\"courtyard\": \"/usr/share/blender/datafiles/studiolights/world/courtyard.exr\"}\n  },\n"
-         "  \"settings\": {\"ambient\": [0.03, 0.03, 0.03], \"camera\": \"camera\"},\n  \"entities\": [\n" +
+         "  \"settings\": {\"ambient\": [0.11, 0.11, 0.11], \"camera\": \"camera\"},\n  \"entities\": [\n" +
          entities + "\n  ]\n}\n";
 }
 
