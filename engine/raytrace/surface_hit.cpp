@@ -22,16 +22,28 @@ FootprintBarycentrics footprint_barycentrics(const TrianglePlane& plane, const R
   return {*b, *bx, *by, true};
 }
 
-glm::vec4 sample_base_color(const LinearTexture& texture, const TriangleSetup& t, const glm::vec2& b,
-                            const FootprintBarycentrics& fb) {
-  if (!t.has_base_color_uv) return sample_texture(texture, glm::vec2(0.0f), 0.0f);
-  const glm::vec2 uv = interpolate(t.base_color_uv, b);
+// A texture at barycentrics b through its corner uvs (none: uv 0), at the footprint's LOD.
+glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv,
+                    const glm::vec2& b, const FootprintBarycentrics& fb) {
+  if (!has_uv) return sample_texture(texture, glm::vec2(0.0f), 0.0f);
+  const glm::vec2 uv = interpolate(corner_uv, b);
   float lod = 0.0f;  // no footprint: the sharpest level
   if (fb.valid) {
-    const glm::vec2 base = interpolate(t.base_color_uv, fb.base);
-    lod = texture_lod(texture, interpolate(t.base_color_uv, fb.dx) - base, interpolate(t.base_color_uv, fb.dy) - base);
+    const glm::vec2 base = interpolate(corner_uv, fb.base);
+    lod = texture_lod(texture, interpolate(corner_uv, fb.dx) - base, interpolate(corner_uv, fb.dy) - base);
   }
   return sample_texture(texture, uv, lod);
+}
+
+// The corner uvs a texture reads: its uv set, then KHR_texture_transform (affine, so transforming
+// the corners and interpolating equals interpolating and transforming). False: no such uv set.
+bool corner_uvs(const scene::Primitive& p, const uint32_t* index, const scene::TextureRef& ref, std::array<glm::vec2, 3>& out) {
+  const std::vector<glm::vec2>& set = ref.tex_coord == 1 ? p.uv1 : p.uv0;
+  if (set.empty()) return false;
+  const bool identity = ref.transform.is_identity();
+  const glm::mat3 transform = identity ? glm::mat3(1.0f) : ref.transform.matrix();
+  for (size_t k = 0; k < 3; ++k) out[k] = identity ? set[index[k]] : glm::vec2(transform * glm::vec3(set[index[k]], 1.0f));
+  return true;
 }
 
 // The unit interpolated normal at barycentrics b, or `fallback` where there is none.
@@ -60,17 +72,12 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
   t.has_normals = !p.normals.empty();
   if (t.has_normals)
     for (size_t k = 0; k < 3; ++k) t.normals[k] = instance.normal_matrix * p.normals[index[k]];
-  // The uvs the base colour texture reads: its uv set, then KHR_texture_transform (affine, so
-  // transforming the corners and interpolating equals interpolating and transforming).
-  const scene::TextureRef& ref = instance.draw.material.base_color_texture;
-  const std::vector<glm::vec2>& set = ref.tex_coord == 1 ? p.uv1 : p.uv0;
-  t.has_base_color_uv = !set.empty();
-  if (t.has_base_color_uv) {
-    const bool identity = ref.transform.is_identity();
-    const glm::mat3 transform = identity ? glm::mat3(1.0f) : ref.transform.matrix();
-    for (size_t k = 0; k < 3; ++k)
-      t.base_color_uv[k] = identity ? set[index[k]] : glm::vec2(transform * glm::vec3(set[index[k]], 1.0f));
-  }
+  const scene::Material& material = instance.draw.material;
+  t.has_base_color_uv = corner_uvs(p, index, material.base_color_texture, t.base_color_uv);
+  if (material.emissive_texture.present()) t.has_emissive_uv = corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
+  t.has_colors = !p.colors.empty();
+  if (t.has_colors)
+    for (size_t k = 0; k < 3; ++k) t.colors[k] = p.colors[index[k]];
   return t;
 }
 
@@ -96,12 +103,15 @@ SurfaceHit surface_geometry(const TriangleSetup& t, const Hit& hit, const Ray& r
 
 void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Material& m, const InstanceTextures& textures,
                      const Hit& hit, const RayFootprint& footprint) {
+  // In lit.frag's order: factor, texture, COLOR_0.
+  const glm::vec2 b(hit.u, hit.v);
+  const FootprintBarycentrics fb =
+      textures.base_color || textures.emissive ? footprint_barycentrics(t.plane, footprint) : FootprintBarycentrics{};
   s.base_color = m.base_color_factor;
-  if (textures.base_color)
-    s.base_color *= sample_base_color(*textures.base_color, t, glm::vec2(hit.u, hit.v), footprint_barycentrics(t.plane, footprint));
-  // COLOR_0 and the emissive texture are not part of the shading model (shaders/forward/lit.frag
-  // reads neither); reading them here would break parity.
+  if (textures.base_color) s.base_color *= sample_at(*textures.base_color, t.base_color_uv, t.has_base_color_uv, b, fb);
+  if (t.has_colors) s.base_color *= interpolate(t.colors, b);
   s.emissive = m.emissive_factor;
+  if (textures.emissive) s.emissive *= glm::vec3(sample_at(*textures.emissive, t.emissive_uv, t.has_emissive_uv, b, fb));
 }
 
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {

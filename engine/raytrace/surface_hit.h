@@ -1,9 +1,9 @@
 #pragma once
 // What a hit means for shading, computed as the rasterizer computes a fragment's inputs: position,
-// normal and uvs interpolated with the hit's barycentrics (the perspective-correct barycentrics a
-// rasterizer uses are exactly these), the normal transformed by the instance's normal matrix before
-// interpolation and normalised after it, and the base colour texture sampled at the LOD of the
-// ray's footprint (ray_footprint.h, texture_sampler.h).
+// normal, uvs and COLOR_0 interpolated with the hit's barycentrics (the perspective-correct
+// barycentrics a rasterizer uses are exactly these), the normal transformed by the instance's normal
+// matrix before interpolation and normalised after it, and the base colour and emissive textures
+// sampled at the LOD of the ray's footprint (ray_footprint.h, texture_sampler.h).
 //
 // The work is split in two: what every hit on one triangle of one instance shares (its world
 // corners, plane and normals: TriangleSetup) and what each hit adds. Neighbouring rays (a bake's
@@ -31,6 +31,10 @@ struct TriangleSetup {
   bool has_normals = false;               // false: the primitive has none (flat: front_normal)
   std::array<glm::vec2, 3> base_color_uv{};  // the base colour texture's corner uvs, transform applied
   bool has_base_color_uv = false;            // false: no uv set (the texture reads uv 0)
+  std::array<glm::vec2, 3> emissive_uv{};    // the emissive texture's, likewise
+  bool has_emissive_uv = false;
+  std::array<glm::vec4, 3> colors{};         // COLOR_0 at the corners
+  bool has_colors = false;                   // false: none (white)
 };
 
 TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle);
@@ -52,14 +56,14 @@ struct SurfaceHit {
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};  // unit, the front face's side
   glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};    // unit, flipped to the viewer's side for back faces
   bool front_face = true;
-  glm::vec4 base_color{1.0f};  // linear RGBA: factor * base-colour texture
-  glm::vec3 emissive{0.0f};
+  glm::vec4 base_color{1.0f};  // linear RGBA: factor * base-colour texture * COLOR_0
+  glm::vec3 emissive{0.0f};    // linear: factor (with emissive strength) * emissive texture
 };
 
 // The geometry of a hit on `triangle` (position, normals, facing; base_color and emissive left at
 // their defaults), so that a hit the rasterizer would cull is known before the texture is sampled.
 SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray);
-// Then the material: base colour with its texture at the footprint's LOD, emissive.
+// Then the material: base colour and emission with their textures at the footprint's LOD.
 void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,
                      const InstanceTextures& textures, const Hit& hit, const RayFootprint& footprint);
 

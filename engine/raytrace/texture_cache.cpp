@@ -9,6 +9,7 @@ TextureCache::TextureCache(const TraceScene& scene) {
     if (!instance.traced) continue;
     const scene::ImportedScene& asset = *instance.draw.asset;
     per_instance_[i].base_color = texture(asset, instance.draw.material.base_color_texture);
+    per_instance_[i].emissive = texture(asset, instance.draw.material.emissive_texture);
   }
 }
 

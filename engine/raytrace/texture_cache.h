@@ -1,6 +1,6 @@
 #pragma once
 // The decoded textures a frame's materials sample, shared between instances of the same asset,
-// and per instance the one the shading model reads (base colour).
+// and per instance the ones the shading model reads (base colour, emissive).
 #include <map>
 #include <utility>
 #include <vector>
@@ -12,6 +12,7 @@ namespace specula::raytrace {
 
 struct InstanceTextures {
   const LinearTexture* base_color = nullptr;  // nullptr: none (the factor alone)
+  const LinearTexture* emissive = nullptr;
 };
 
 class TextureCache {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/error.h"
 #include "core/image.h"
 #include "render/gpu_assets.h"
 
@@ -75,8 +76,15 @@ void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& m
   };
   if (materials.size() != atlas_materials_ || !(settings == atlas_settings_)) {
     std::vector<AtlasTexture> textures;
-    for (uint32_t id = 0; id < materials.size(); ++id)
+    for (uint32_t id = 0; id < materials.size(); ++id) {
+      // A material has one atlas tile; an emissive texture would need a second, possibly on
+      // another page, so such scenes are drawn unbatched rather than drawn wrong.
+      if (const GpuMaterial& m = materials.at(id); m.emissive_texture >= 0)
+        throw InputError(where, m.asset->source + " has a material with an emissive texture (texture " +
+                                    std::to_string(m.emissive_texture) +
+                                    "), which --batching atlas does not batch; use --batching sorted");
       if (auto t = texture_of(materials.at(id))) textures.push_back(t->first);
+    }
     if (atlas_.prepare(textures, settings, where)) drop_groups();
     atlas_materials_ = materials.size();
     atlas_settings_ = settings;

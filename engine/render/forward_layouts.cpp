@@ -14,7 +14,8 @@ VertexBufferLayout forward_vertex_layout() {
   return {.array_stride = sizeof(ForwardVertex),
           .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
                          {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
-                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2}}};
+                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2},
+                         {VertexFormat::Float32x4, offsetof(ForwardVertex, color), 3}}};
 }
 
 ForwardLayouts make_forward_layouts(const Device& d) {
@@ -34,7 +35,9 @@ ForwardLayouts make_forward_layouts(const Device& d) {
       {.label = "forward material",
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(MaterialUniforms)}},
                    {1, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {2, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+                   {2, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {3, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {4, ShaderStage::Fragment, SamplerBindingLayout{}}}});
   l.probe = d.create_bind_group_layout(
       {.label = "forward probe lookup",
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(ProbeLookupUniforms)}},

@@ -64,12 +64,16 @@ struct MaterialUniforms {
   glm::vec4 uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};
   // x has texture, y double-sided, z mask cutoff (< 0: none), w box-parallax correction (reflective)
   glm::vec4 flags{0.0f, 0.0f, -1.0f, 0.0f};
+  // The emissive texture's KHR_texture_transform rows, as uv_transform_s/t; the w of s is 1 when the
+  // material has an emissive texture (it multiplies emissive_reflectivity.rgb).
+  glm::vec4 emissive_uv_transform_s{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec4 emissive_uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};
 };
 
 // Throws InputError (naming `where`) when the frame has more than kMaxLights lights or more
 // than kMaxProjectors projectors.
 FrameUniforms pack_frame_uniforms(const frame::FrameData& frame, const std::string& where);
 MaterialUniforms pack_material_uniforms(const scene::Material& material, const std::optional<scene::Reflective>& reflective,
-                                        bool has_texture);
+                                        bool has_texture, bool has_emissive_texture);
 
 }  // namespace specula::render

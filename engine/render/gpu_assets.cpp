@@ -56,7 +56,8 @@ GpuAsset& GpuAssets::prepare(const std::shared_ptr<const scene::ImportedScene>& 
                           build_clusters(p, ordered)});
       for (size_t v = 0; v < p.positions.size(); ++v)
         vertices.push_back({p.positions[v], v < p.normals.size() ? p.normals[v] : glm::vec3(0, 0, 1),
-                            v < p.uv0.size() ? p.uv0[v] : glm::vec2(0.0f)});
+                            v < p.uv0.size() ? p.uv0[v] : glm::vec2(0.0f),
+                            v < p.colors.size() ? p.colors[v] : glm::vec4(1.0f)});
       indices.insert(indices.end(), ordered.begin(), ordered.end());
     }
   }

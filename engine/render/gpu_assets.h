@@ -18,7 +18,8 @@ namespace specula::render {
 struct ForwardVertex {
   glm::vec3 position;
   glm::vec3 normal;
-  glm::vec2 uv;  // TEXCOORD_0, (0, 0) when absent
+  glm::vec2 uv;     // TEXCOORD_0, (0, 0) when absent
+  glm::vec4 color;  // COLOR_0, linear RGBA; opaque white when absent (glTF: it multiplies the base colour)
 };
 
 struct GpuPrimitive {
@@ -50,7 +51,7 @@ class GpuAssets {
   gpu::TextureView texture_view(const std::shared_ptr<const scene::ImportedScene>& asset, int texture);
   // One sampler per distinct glTF wrap/filter combination.
   gpu::Sampler sampler(const scene::Sampler& sampler);
-  // A 1x1 white texture for materials without a base-colour texture.
+  // A 1x1 white texture for materials without a base-colour or emissive texture.
   const gpu::TextureView& white() const { return white_; }
 
  private:

@@ -14,15 +14,19 @@ MaterialCache::MaterialCache(const Device& device, Queue& queue, BindGroupLayout
 const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& assets) {
   const scene::Material& m = item.material;
   const bool textured = m.base_color_texture.present();
-  const MaterialUniforms u = pack_material_uniforms(m, item.reflective, textured);
-  // The key: the uniform bytes, plus which texture (asset and glTF texture index) when textured.
+  const bool emissive_textured = m.emissive_texture.present();
+  const MaterialUniforms u = pack_material_uniforms(m, item.reflective, textured, emissive_textured);
+  // The key: the uniform bytes, plus which textures (asset and glTF texture indices) when textured.
   Key key{};
   std::memcpy(key.data(), &u, sizeof(u));
-  if (textured) {
+  const int texture = textured ? m.base_color_texture.texture : -1;
+  const int emissive_texture = emissive_textured ? m.emissive_texture.texture : -1;
+  if (textured || emissive_textured) {
     const void* asset = item.asset.get();
-    const int texture = m.base_color_texture.texture;
-    std::memcpy(key.data() + sizeof(u), &asset, sizeof(asset));
-    std::memcpy(key.data() + sizeof(u) + sizeof(asset), &texture, sizeof(texture));
+    std::byte* at = key.data() + sizeof(u);
+    std::memcpy(at, &asset, sizeof(asset));
+    std::memcpy(at + sizeof(asset), &texture, sizeof(texture));
+    std::memcpy(at + sizeof(asset) + sizeof(texture), &emissive_texture, sizeof(emissive_texture));
   }
   if (auto it = materials_.find(key); it != materials_.end()) return it->second;
 
@@ -30,21 +34,21 @@ const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& as
   Buffer buffer = device_.create_buffer({.label = label + " uniforms", .size = sizeof(u),
                                          .usage = BufferUsage::Uniform | BufferUsage::CopyDst});
   queue_.write_buffer(buffer, 0, std::as_bytes(std::span(&u, 1)));
-  TextureView view = assets.white();
-  Sampler sampler;
-  if (textured) {
-    view = assets.texture_view(item.asset, m.base_color_texture.texture);
-    sampler = assets.sampler(item.asset->textures[size_t(m.base_color_texture.texture)].sampler);
-  } else {
-    sampler = assets.sampler(scene::Sampler{});
-  }
-  BindGroup group = device_.create_bind_group(
-      {.label = label, .layout = layout_, .entries = {{0, BufferBinding{buffer}}, {1, view}, {2, sampler}}});
+  // A glTF texture's view and sampler, or white through the default sampler.
+  auto bound = [&](int gltf_texture) -> std::pair<TextureView, Sampler> {
+    if (gltf_texture < 0) return {assets.white(), assets.sampler(scene::Sampler{})};
+    return {assets.texture_view(item.asset, gltf_texture), assets.sampler(item.asset->textures[size_t(gltf_texture)].sampler)};
+  };
+  const auto [view, sampler] = bound(texture);
+  const auto [emissive_view, emissive_sampler] = bound(emissive_texture);
+  BindGroup group = device_.create_bind_group({.label = label, .layout = layout_,
+                                               .entries = {{0, BufferBinding{buffer}}, {1, view}, {2, sampler},
+                                                           {3, emissive_view}, {4, emissive_sampler}}});
   const GpuMaterial& made =
       materials_
           .emplace(key, GpuMaterial{.id = uint32_t(materials_.size()), .bind_group = group, .uniforms = u,
-                                    .asset = textured ? item.asset.get() : nullptr,
-                                    .texture = textured ? m.base_color_texture.texture : -1})
+                                    .asset = textured || emissive_textured ? item.asset.get() : nullptr,
+                                    .texture = texture, .emissive_texture = emissive_texture})
           .first->second;
   by_id_.push_back(&made);
   return made;

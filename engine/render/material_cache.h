@@ -1,6 +1,6 @@
 #pragma once
-// One bind group per distinct resolved material (factors after overrides, base-colour texture and
-// sampler): draws that look the same share a bind, so sorting by material id saves binds. Ids
+// One bind group per distinct resolved material (factors after overrides, base-colour and emissive
+// textures and their samplers): draws that look the same share a bind, so sorting by material id saves binds. Ids
 // are dense, in first-use order, and go into the sort key's material field.
 #include <array>
 #include <cstddef>
@@ -18,10 +18,11 @@ struct GpuMaterial {
   uint32_t id = 0;
   gpu::BindGroup bind_group;
   // What the bind group holds, for batched passes that keep every material in one buffer
-  // (batch_buffers.h): the uniforms, and the glTF texture (texture -1: none).
+  // (batch_buffers.h): the uniforms, and the glTF textures (-1: none).
   MaterialUniforms uniforms;
   const scene::ImportedScene* asset = nullptr;
   int texture = -1;
+  int emissive_texture = -1;
 };
 
 class MaterialCache {
@@ -38,8 +39,8 @@ class MaterialCache {
   gpu::Queue& queue_;
   gpu::BindGroupLayout layout_;
   // The bytes of what the bind group holds: the uniforms, then (textured) which asset and glTF
-  // texture; fixed-size, so that looking an item's material up allocates nothing.
-  using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + sizeof(int)>;
+  // textures (base colour, emissive); fixed-size, so that looking an item's material up allocates nothing.
+  using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + 2 * sizeof(int)>;
   std::map<Key, GpuMaterial> materials_;
   std::vector<const GpuMaterial*> by_id_;  // map nodes stay where they are
 };

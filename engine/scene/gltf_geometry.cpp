@@ -130,7 +130,17 @@ std::optional<Primitive> convert_primitive(const PrimitiveSource& s) {
   }
   if (int a = attribute(primitive, "TEXCOORD_0"); a >= 0) p.uv0 = read_attribute<2>(s, a, "TEXCOORD_0", vertex_count, {2});
   if (int a = attribute(primitive, "TEXCOORD_1"); a >= 0) p.uv1 = read_attribute<2>(s, a, "TEXCOORD_1", vertex_count, {2});
-  if (int a = attribute(primitive, "COLOR_0"); a >= 0) p.colors = read_attribute<4>(s, a, "COLOR_0", vertex_count, {3, 4});
+  if (int a = attribute(primitive, "COLOR_0"); a >= 0) {
+    // glTF 2.0 section 3.7.2.1: floats, or unsigned bytes or shorts read as normalized [0, 1].
+    const auto& accessor = s.c.model.accessors[std::size_t(a)];
+    const bool unorm = accessor.normalized && (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                               accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !unorm)
+      fail_at(s.c.file, s.pointer + "/attributes/COLOR_0",
+              fmt::format("accessor {} has componentType {}{}; COLOR_0 is float or normalized unsigned byte or short", a,
+                          accessor.componentType, accessor.normalized ? " (normalized)" : ""));
+    p.colors = read_attribute<4>(s, a, "COLOR_0", vertex_count, {3, 4});
+  }
 
   std::vector<std::uint32_t> elements;
   if (primitive.indices >= 0) {

@@ -1,9 +1,10 @@
 #version 460
-// Forward pass fragment shader: Lambert lights and ambient (shading.glsl), the base-colour
-// texture, and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
+// Forward pass fragment shader: Lambert lights and ambient (shading.glsl), base colour = factor ×
+// base-colour texture × COLOR_0, emission = factor × emissive texture (glTF), and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
 // distant environment) mixed in by reflectivity. Outputs tone-mapped linear colour; the sRGB
 // target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
-// BATCHED: the material from set 1's table and the texture from its atlas tile (batch.glsl).
+// BATCHED: the material from set 1's table and the texture from its atlas tile (batch.glsl); such
+// passes never see an emissive texture (batch_buffers.cpp refuses them).
 #include "forward/frame.glsl"
 #ifdef REFLECTIVE
 #include "forward/probe_lookup.glsl"
@@ -22,13 +23,18 @@ layout(set = 1, binding = 0) uniform Material {
   vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1))
   vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque);
                                // w: box-parallax correction of the reflection
+  vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
+  vec4 emissive_uv_transform_t;
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
+layout(set = 1, binding = 3) uniform texture2D emissive_texture;
+layout(set = 1, binding = 4) uniform sampler emissive_sampler;
 #endif
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
+layout(location = 7) in vec4 v_color;
 layout(location = 0) out vec4 color;
 
 void main() {
@@ -49,11 +55,20 @@ void main() {
     base *= texture(sampler2D(base_color_texture, base_color_sampler), uv);
 #endif
   }
+  base *= v_color;
   if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;
+  vec3 emissive = material.emissive_reflectivity.rgb;
+#ifndef BATCHED
+  if (material.emissive_uv_transform_s.w != 0.0) {
+    vec3 uv1 = vec3(v_uv, 1.0);
+    vec2 uv = vec2(dot(material.emissive_uv_transform_s.xyz, uv1), dot(material.emissive_uv_transform_t.xyz, uv1));
+    emissive *= texture(sampler2D(emissive_texture, emissive_sampler), uv).rgb;
+  }
+#endif
   vec3 sum = vec3(0.0);
   for (int i = 0; i < frame.light_count.x; ++i) sum += light_contribution(frame.lights[i], v_world, n);
   for (int i = 0; i < frame.projector_count.x; ++i) sum += projector_contribution(i, v_world, n);
-  vec3 radiance = material.emissive_reflectivity.rgb + base.rgb * (frame.ambient.rgb + sum);
+  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + sum);
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
   vec3 r = reflect(v, n);

@@ -21,9 +21,11 @@ layout(location = 6) flat out int v_tile_blend;  // bit 0: linear mip filter, bi
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 color;  // COLOR_0 (white when the mesh has none)
 layout(location = 0) out vec3 v_world;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec2 v_uv;
+layout(location = 7) out vec4 v_color;
 void main() {
 #ifdef BATCHED
   BatchItem item = batch_items[batch_instance_items[gl_InstanceIndex]];
@@ -35,6 +37,7 @@ void main() {
   vec4 world = model * vec4(position, 1.0);
   v_world = world.xyz;
   v_normal = transpose(inverse(mat3(model))) * normal;
+  v_color = color;
 #ifdef BATCHED
   BatchMaterial material = batch_materials[item.material.x];
   vec3 uv1 = vec3(uv, 1.0);

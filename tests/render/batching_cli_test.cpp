@@ -41,6 +41,20 @@ TEST(BatchingCli, CompareJsonHasEveryStrategyAndItsRatios) {
                    by["none"]["draws"].get<double>() / by["atlas"]["draws"].get<double>());
 }
 
+// A material has one atlas tile, so an emissive texture cannot be batched: one line naming the
+// glTF file and exit 2, where the unbatched strategies draw it.
+TEST(BatchingCli, AtlasRefusesEmissiveTexturesInOneLine) {
+  const std::string scene = testing::source_path("scenes/emissive.json").string();
+  const auto out = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "emissive-atlas.png";
+  const CliResult sorted = run_specula({"render", scene, "-o", out.string(), "--width", "64", "--height", "36"});
+  EXPECT_EQ(sorted.exit_code, 0) << sorted.output();
+  const CliResult atlas = run_specula({"render", scene, "-o", out.string(), "--width", "64", "--height", "36", "--batching", "atlas"});
+  EXPECT_EQ(atlas.exit_code, 2) << atlas.output();
+  EXPECT_EQ(atlas.output().find('\n'), atlas.output().size() - 1) << atlas.output();
+  EXPECT_NE(atlas.output().find("emissive.gltf"), std::string::npos) << atlas.output();
+  EXPECT_NE(atlas.output().find("--batching sorted"), std::string::npos) << atlas.output();
+}
+
 TEST(BatchingCli, AtlasGuttersWritesResultsChartAndErrorMaps) {
   const auto dir = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "atlas-gutters";
   std::filesystem::remove_all(dir);
