@@ -44,6 +44,11 @@ CameraData extract_camera(const ecs::World& world, ecs::Entity e, const WorldTra
   return c;
 }
 
+// A light placed by `world`: at its origin, shining down its -Z (scene entities and glTF nodes alike).
+LightData light_data(const scene::Light& light, const glm::mat4& world) {
+  return {light, glm::vec3(world[3]), glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)))};
+}
+
 // The node and its descendants, depth first in child order.
 void visit_subtree(const scene::ImportedScene& asset, int node, const std::function<void(int)>& fn) {
   fn(node);
@@ -90,10 +95,7 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
     }
 
   for (ecs::Entity e : entities) {
-    if (const auto* light = world.try_get<scene::Light>(e)) {
-      const glm::mat4 m = world_of(e);
-      frame.lights.push_back({*light, glm::vec3(m[3]), glm::normalize(glm::vec3(m * glm::vec4(0, 0, -1, 0)))});
-    }
+    if (const auto* light = world.try_get<scene::Light>(e)) frame.lights.push_back(light_data(*light, world_of(e)));
     if (const auto* env = world.try_get<scene::Environment>(e); env && !frame.environment)
       frame.environment = EnvironmentData{env->image_path, env->mapping, env->intensity, env->rotation};
     if (const auto* projector = world.try_get<scene::Projector>(e))
@@ -109,8 +111,9 @@ FrameData extract_frame(const ecs::World& world, const scene::SceneDescription& 
 
     auto add_node = [&](int n) {
       const scene::Node& node = asset->nodes[size_t(n)];
-      if (node.mesh < 0) return;
       const glm::mat4 world_matrix = entity_world * node.world;
+      if (node.light >= 0 && instance->lights) frame.lights.push_back(light_data(asset->lights[size_t(node.light)], world_matrix));
+      if (node.mesh < 0) return;
       const scene::Mesh& mesh = asset->meshes[size_t(node.mesh)];
       for (uint32_t p = 0; p < mesh.primitives.size(); ++p) {
         DrawItem d;

@@ -7,6 +7,7 @@ specula_module(scene
     gltf_import.cpp
     gltf_json_check.cpp
     gltf_json_fields.cpp
+    gltf_lights.cpp
     gltf_materials.cpp
     gltf_model.cpp
     gltf_nodes.cpp

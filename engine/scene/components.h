@@ -28,6 +28,7 @@ struct MeshInstance {
   std::string asset;                // name of a glTF asset of the scene
   std::filesystem::path asset_path; // that asset's file, resolved against the scene file
   std::string node;                 // glTF node name; empty: the whole default scene
+  bool lights = true;               // the file's KHR_lights_punctual lights, placed by their nodes
 
   friend bool operator==(const MeshInstance&, const MeshInstance&) = default;
 };

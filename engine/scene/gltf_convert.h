@@ -21,6 +21,9 @@ std::vector<Mesh> convert_meshes(const ConvertContext& context);          // glt
 std::vector<Material> convert_materials(const ConvertContext& context);   // gltf_materials.cpp
 std::vector<Texture> convert_textures(const ConvertContext& context);     // gltf_materials.cpp
 std::vector<Camera> convert_cameras(const ConvertContext& context);       // gltf_nodes.cpp
+std::vector<Light> convert_lights(const ConvertContext& context);         // gltf_lights.cpp
+// The KHR_lights_punctual light a node places, or -1.
+int node_light(const tinygltf::Node& node);                               // gltf_lights.cpp
 // Fills scene.nodes (with world transforms) and scene.root_nodes.
 void convert_nodes(const ConvertContext& context, ImportedScene& scene);  // gltf_nodes.cpp
 // color_spaces[i] says how /images/i is used (sRGB colour or linear data).

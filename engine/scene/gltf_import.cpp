@@ -48,8 +48,8 @@ std::vector<ColorSpace> image_color_spaces(const std::vector<Material>& material
 
 // Extensions whose data the importer reads. Other required extensions give a warning, not an error:
 // the validator accepts such files, and `specula info` must still count them.
-constexpr std::array<std::string_view, 3> kSupportedExtensions = {"KHR_texture_transform", "KHR_materials_emissive_strength",
-                                                                   "KHR_mesh_quantization"};
+constexpr std::array<std::string_view, 4> kSupportedExtensions = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                                                                   "KHR_mesh_quantization", "KHR_lights_punctual"};
 
 void warn_about_required_extensions(const nlohmann::json& document, ImportedScene& scene) {
   auto required = document.find("extensionsRequired");
@@ -76,6 +76,7 @@ ImportedScene import_gltf_source(const detail::GltfSource& source, const GltfImp
   scene.materials = detail::convert_materials(context);
   scene.textures = detail::convert_textures(context);
   scene.cameras = detail::convert_cameras(context);
+  scene.lights = detail::convert_lights(context);
   detail::convert_nodes(context, scene);
   scene.images = detail::decode_images(context, loaded, image_color_spaces(scene.materials, scene.textures, loaded.model.images.size()), options);
   return scene;

@@ -45,6 +45,7 @@ class DocumentCheck {
     for_each("images", [&](const json& image, const std::string& p) { check_image(image, p); });
     for_each("samplers", [&](const json& sampler, const std::string& p) { check_sampler(sampler, p); });
     for_each("cameras", [&](const json& camera, const std::string& p) { check_camera(camera, p); });
+    check_lights();
   }
 
  private:
@@ -97,6 +98,65 @@ class DocumentCheck {
     f_.number_array_member(node, "rotation", child(p, "rotation"), 4);
     f_.number_array_member(node, "scale", child(p, "scale"), 3);
     f_.number_array_member(node, "weights", child(p, "weights"), 0);
+    if (const auto* extensions = f_.object_member(node, "extensions", child(p, "extensions"))) {
+      const std::string lp = child(child(p, "extensions"), "KHR_lights_punctual");
+      if (const auto* placed = f_.object_member(*extensions, "KHR_lights_punctual", lp)) {
+        const std::string ip = child(lp, "light");
+        const auto index = f_.required(f_.uint_member(*placed, "light", ip), ip);
+        if (index >= light_count())
+          f_.fail(ip, fmt::format("light {} does not exist: /extensions/KHR_lights_punctual/lights has {}", index, light_count()));
+      }
+    }
+  }
+
+  // The document's KHR_lights_punctual lights, nullptr when it has none.
+  const json* lights() const {
+    const auto* extensions = JsonFields::find(doc_, "extensions");
+    const auto* punctual = extensions && extensions->is_object() ? JsonFields::find(*extensions, "KHR_lights_punctual") : nullptr;
+    return punctual && punctual->is_object() ? JsonFields::find(*punctual, "lights") : nullptr;
+  }
+  std::uint64_t light_count() const {
+    const auto* l = lights();
+    return l && l->is_array() ? l->size() : 0;
+  }
+
+  // KHR_lights_punctual's schema (light.schema.json, light.spot.schema.json): the type, colour in
+  // [0, 1], intensity >= 0, range > 0, and 0 <= innerConeAngle < outerConeAngle <= pi / 2.
+  void check_lights() {
+    const auto* extensions = f_.object_member(doc_, "extensions", "/extensions");
+    if (!extensions) return;
+    const auto* punctual = f_.object_member(*extensions, "KHR_lights_punctual", "/extensions/KHR_lights_punctual");
+    if (!punctual) return;
+    const auto* list = f_.object_array(*punctual, "lights", "/extensions/KHR_lights_punctual/lights");
+    if (!list) f_.fail("/extensions/KHR_lights_punctual/lights", "required property is missing");
+    for (std::size_t i = 0; i < list->size(); ++i) check_light((*list)[i], child("/extensions/KHR_lights_punctual/lights", i));
+  }
+
+  void check_light(const json& light, const std::string& p) {
+    f_.string_member(light, "name", child(p, "name"));
+    const auto type = f_.required(f_.string_member(light, "type", child(p, "type")), child(p, "type"));
+    if (type != "directional" && type != "point" && type != "spot")
+      f_.fail(child(p, "type"), fmt::format("invalid light type '{}' (directional, point or spot)", type));
+    f_.number_array_member(light, "color", child(p, "color"), 3);
+    if (const auto* color = JsonFields::find(light, "color"))
+      for (std::size_t k = 0; k < 3; ++k)
+        if (const double c = (*color)[k].get<double>(); !(c >= 0.0 && c <= 1.0))
+          f_.fail(child(child(p, "color"), k), fmt::format("{} is outside [0, 1]", c));
+    if (const auto intensity = f_.number_member(light, "intensity", child(p, "intensity")); intensity && !(*intensity >= 0.0))
+      f_.fail(child(p, "intensity"), fmt::format("{} is negative", *intensity));
+    if (const auto range = f_.number_member(light, "range", child(p, "range")); range && !(*range > 0.0))
+      f_.fail(child(p, "range"), fmt::format("{} is not greater than 0", *range));
+    const std::string sp = child(p, "spot");
+    const auto* spot = f_.object_member(light, "spot", sp);
+    if (type != "spot") return;
+    if (!spot) f_.fail(sp, "required property is missing for a spot light");
+    constexpr double kRightAngle = 1.5707963267948966;
+    const double inner = f_.number_member(*spot, "innerConeAngle", child(sp, "innerConeAngle")).value_or(0.0);
+    const double outer = f_.number_member(*spot, "outerConeAngle", child(sp, "outerConeAngle")).value_or(kRightAngle / 2.0);
+    if (!(outer > 0.0 && outer <= kRightAngle))
+      f_.fail(child(sp, "outerConeAngle"), fmt::format("{} is outside (0, pi/2]", outer));
+    if (!(inner >= 0.0 && inner < outer))
+      f_.fail(child(sp, "innerConeAngle"), fmt::format("{} is outside [0, outerConeAngle = {})", inner, outer));
   }
 
   // Every node has at most one parent and following parents never loops (NODE_LOOP,

@@ -29,6 +29,7 @@ Node node_of(const tinygltf::Node& n) {
   out.name = n.name;
   out.mesh = n.mesh;
   out.camera = n.camera;
+  out.light = node_light(n);
   out.children = n.children;
   if (n.matrix.size() == 16) {
     double m[16];

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "scene/gltf_stats.h"
+#include "scene/light.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 
@@ -64,6 +65,7 @@ struct Node {
   glm::mat4 world{1.0f};  // parent's world * local
   int mesh = -1;          // index into ImportedScene::meshes
   int camera = -1;        // index into ImportedScene::cameras
+  int light = -1;         // index into ImportedScene::lights (KHR_lights_punctual)
 };
 
 struct ImportedScene {
@@ -73,6 +75,8 @@ struct ImportedScene {
   std::vector<Texture> textures;
   std::vector<ImportedImage> images;
   std::vector<Camera> cameras;
+  // KHR_lights_punctual, in the extension's units (lux, candela); a node's light shines down its -Z.
+  std::vector<Light> lights;
   std::vector<Node> nodes;
   std::vector<int> root_nodes;  // roots of the default scene (or of scene 0, or every parentless node)
   GltfStats stats;              // counts with the glTF-Validator's meaning

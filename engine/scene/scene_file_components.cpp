@@ -102,12 +102,13 @@ Transform read_transform(const SceneContext& context, const Field& field) {
 
 MeshInstance read_mesh_instance(const SceneContext& context, const Field& field) {
   const SceneFields& f = context.fields();
-  const ObjectFields object(f, field, {"asset", "node"});
+  const ObjectFields object(f, field, {"asset", "node", "lights"});
   MeshInstance m;
   const Field asset = object.required("asset");
   m.asset = f.string(asset);
   m.asset_path = context.asset(asset, AssetKind::Gltf).path;
   if (const auto v = object.get("node")) m.node = f.non_empty_string(*v);
+  if (const auto v = object.get("lights")) m.lights = f.boolean(*v);
   return m;
 }
 

@@ -52,6 +52,7 @@ Json transform(const ecs::World& world, const Transform& t) {
 Json mesh(const MeshInstance& m) {
   Json j{{"asset", m.asset}};
   if (!m.node.empty()) j["node"] = m.node;
+  if (!m.lights) j["lights"] = false;
   return j;
 }
 

@@ -181,5 +181,45 @@ TEST(GltfImport, MaterialDefaultsAndEmissiveStrength) {
   EXPECT_TRUE(scene.materials[1].double_sided);
 }
 
+// KHR_lights_punctual keeps its units (lux, candela: the shading model's), converts the cone
+// angles from radians, leaves an absent range infinite, and a node places its light.
+TEST(GltfImport, PunctualLightsKeepTheExtensionsUnits) {
+  const auto scene = import_text("lights", R"("nodes":[{"translation":[0,2,0],"extensions":{"KHR_lights_punctual":{"light":2}}},{}],
+      "extensions":{"KHR_lights_punctual":{"lights":[{"type":"directional","color":[0.5,0.6,0.7],"intensity":3},
+        {"type":"point","intensity":8,"range":5},{"type":"spot","spot":{"innerConeAngle":0.2,"outerConeAngle":0.6}}]}})");
+  ASSERT_EQ(scene.lights.size(), 3u);
+  EXPECT_EQ(scene.lights[0].type, LightType::Directional);
+  EXPECT_EQ(scene.lights[0].color, glm::vec3(0.5f, 0.6f, 0.7f));
+  EXPECT_EQ(scene.lights[0].intensity, 3.0f);
+  EXPECT_EQ(scene.lights[1].type, LightType::Point);
+  EXPECT_EQ(scene.lights[1].color, glm::vec3(1.0f));  // the extension's default
+  EXPECT_EQ(scene.lights[1].intensity, 8.0f);
+  EXPECT_EQ(scene.lights[1].range, 5.0f);
+  EXPECT_EQ(scene.lights[2].type, LightType::Spot);
+  EXPECT_EQ(scene.lights[2].intensity, 1.0f);
+  EXPECT_FALSE(scene.lights[2].range.has_value());
+  EXPECT_NEAR(scene.lights[2].inner_cone_degrees, 0.2 * 180.0 / 3.14159265358979, 1e-4);
+  EXPECT_NEAR(scene.lights[2].outer_cone_degrees, 0.6 * 180.0 / 3.14159265358979, 1e-4);
+  ASSERT_EQ(scene.nodes.size(), 2u);
+  EXPECT_EQ(scene.nodes[0].light, 2);
+  EXPECT_EQ(scene.nodes[1].light, -1);
+}
+
+// COLOR_0 as normalized integers, read from the triangle buffer's bytes at offset 12: the float
+// 1.0 there is 00 00 80 3F, so unsigned bytes give (0, 0, 128, 63) / 255 and unsigned shorts
+// (0, 0x3F80, 0, 0) / 65535 for the first vertex; the second vertex's bytes are all zero.
+TEST(GltfImport, VertexColoursDecodeNormalizedIntegers) {
+  for (const auto& [component, expected] : {std::pair{5121, glm::vec4(0, 0, 128 / 255.0f, 63 / 255.0f)},
+                                            std::pair{5123, glm::vec4(0, 0x3F80 / 65535.0f, 0, 0)}}) {
+    const auto scene = import_text("colors", R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+        {"bufferView":0,"byteOffset":12,"componentType":)" + std::to_string(component) + R"(,"normalized":true,"count":3,"type":"VEC4"}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0,"COLOR_0":1}}]}])");
+    const auto& colors = scene.meshes.at(0).primitives.at(0).colors;
+    ASSERT_EQ(colors.size(), 3u);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(colors[0][k], expected[k], 1e-6f) << component;
+    EXPECT_EQ(colors[1], glm::vec4(0.0f));
+  }
+}
+
 }  // namespace
 }  // namespace specula::scene::test

@@ -125,6 +125,40 @@ TEST(GltfRejection, GeneratedBrokenFilesAreRejectedAtTheirPointer) {
   }
 }
 
+// KHR_lights_punctual's schema and COLOR_0's encodings: each break names the property.
+TEST(GltfRejection, BadLightAndVertexColourDataIsRejectedAtItsPointer) {
+  const std::string accessors =
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},{"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}])";
+  auto lights = [&](const std::string& list, const std::string& nodes = R"([{"extensions":{"KHR_lights_punctual":{"light":0}}}])") {
+    return with_triangle(accessors + R"(,"nodes":)" + nodes + R"(,"extensions":{"KHR_lights_punctual":{"lights":[)" + list + "]}}");
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {lights(R"({"type":"area"})"), "/extensions/KHR_lights_punctual/lights/0/type"},
+      {lights(R"({"intensity":2})"), "/extensions/KHR_lights_punctual/lights/0/type"},
+      {lights(R"({"type":"point","intensity":-1})"), "/extensions/KHR_lights_punctual/lights/0/intensity"},
+      {lights(R"({"type":"point","range":0})"), "/extensions/KHR_lights_punctual/lights/0/range"},
+      {lights(R"({"type":"point","color":[1,2,1]})"), "/extensions/KHR_lights_punctual/lights/0/color/1"},
+      {lights(R"({"type":"spot"})"), "/extensions/KHR_lights_punctual/lights/0/spot"},
+      {lights(R"({"type":"spot","spot":{"outerConeAngle":2}})"), "/extensions/KHR_lights_punctual/lights/0/spot/outerConeAngle"},
+      {lights(R"({"type":"spot","spot":{"innerConeAngle":0.5,"outerConeAngle":0.4}})"),
+       "/extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle"},
+      {lights(R"({"type":"point"})", R"([{"extensions":{"KHR_lights_punctual":{"light":1}}}])"),
+       "/nodes/0/extensions/KHR_lights_punctual/light"},
+      // COLOR_0 as unsigned bytes that are not normalized
+      {with_triangle(R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},{"bufferView":0,"componentType":5121,"count":3,"type":"VEC4"}],
+          "meshes":[{"primitives":[{"attributes":{"POSITION":0,"COLOR_0":1}}]}])"),
+       "/meshes/0/primitives/0/attributes/COLOR_0"},
+  };
+  const auto dir = fresh_temp_dir("generated-lights");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto file = (dir / ("case" + std::to_string(i) + ".gltf")).string();
+    write_text(file, cases[i].first);
+    const auto run = run_specula({"info", file});
+    expect_one_line_rejection(run, file, "case " + std::to_string(i));
+    EXPECT_EQ(pointer_in(run.output(), file), cases[i].second) << "case " << i << ": " << run.output();
+  }
+}
+
 TEST(GltfRejection, MissingImageIsAnIoErrorAtItsUri) {
   ASSERT_EQ(missing_data_message(), "");
   const auto dir = fresh_temp_dir("missing-image");
