@@ -6,7 +6,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -32,16 +35,23 @@ struct Comparison {
   int interior_pixels = 0;
 };
 
-Comparison compare_renders(const std::filesystem::path& scene, const std::filesystem::path& dir, int frame) {
-  const auto raster = dir / "raster.png", traced = dir / "traced.png";
-  const std::vector<std::string> size = {"--width", "240", "--height", "136", "--frame", std::to_string(frame)};
+// `specula render` of the scene to `raster` and `specula trace` to `traced`, both with `options`;
+// false (with a failure) unless both succeed.
+bool render_and_trace(const std::filesystem::path& scene, const std::filesystem::path& raster, const std::filesystem::path& traced,
+                      const std::vector<std::string>& options) {
   std::vector<std::string> render_args = {"render", scene.string(), "-o", raster.string()};
   std::vector<std::string> trace_args = {"trace", scene.string(), "-o", traced.string()};
-  render_args.insert(render_args.end(), size.begin(), size.end());
-  trace_args.insert(trace_args.end(), size.begin(), size.end());
+  render_args.insert(render_args.end(), options.begin(), options.end());
+  trace_args.insert(trace_args.end(), options.begin(), options.end());
   const test_support::CliResult r = test_support::run_specula(render_args), t = test_support::run_specula(trace_args);
   EXPECT_EQ(r.exit_code, 0) << r.output();
   EXPECT_EQ(t.exit_code, 0) << t.output();
+  return r.exit_code == 0 && t.exit_code == 0;
+}
+
+Comparison compare_renders(const std::filesystem::path& scene, const std::filesystem::path& dir, int frame) {
+  const auto raster = dir / "raster.png", traced = dir / "traced.png";
+  render_and_trace(scene, raster, traced, {"--width", "240", "--height", "136", "--frame", std::to_string(frame)});
   OIIO::ImageBuf a(raster.string()), b(traced.string());
   a.read(0, 0, true, OIIO::TypeDesc::FLOAT);
   b.read(0, 0, true, OIIO::TypeDesc::FLOAT);
@@ -154,7 +164,7 @@ constexpr const char* kInside = R"({"translation": [0.2, 1.4, 1.7], "rotation": 
 
 void expect_parity(const std::filesystem::path& scene, const std::filesystem::path& dir) {
   const Comparison c = compare_renders(scene, dir, 0);
-  EXPECT_GT(c.mean, 0.05) << "the room must be in view and lit";
+  EXPECT_GT(c.mean, 0.05) << "the scene must be in view and lit (or emitting)";
   EXPECT_GE(c.psnr_db, kMinPsnrDb);
   EXPECT_GT(c.interior_pixels, 240 * 136 / 3);
   EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
@@ -173,6 +183,144 @@ TEST(RaytraceParity, MirroredClosedRoomSeenFromInsideKeepsItsWalls) {
 TEST(RaytraceParity, DoubleSidedClosedRoomSeenFromOutsideShowsItsWalls) {
   const auto dir = fresh_directory("parity_room_double_sided");
   expect_parity(room_scene(dir, "outside", kOutside, "1", true), dir);
+}
+
+// glTF materials and lights as authored (docs/materials.md): emission as the only light (emissive
+// texture x factor x KHR_materials_emissive_strength), and the file's KHR_lights_punctual lights
+// on COLOR_0 in every encoding glTF allows.
+TEST(RaytraceParity, EmissiveMaterialsAsTheOnlyLight) {
+  const auto dir = fresh_directory("parity_emissive");
+  expect_parity(scene_variant("emissive", dir, false), dir);
+}
+
+TEST(RaytraceParity, PunctualLightsAndVertexColoursOfTheGltfFile) {
+  const auto dir = fresh_directory("parity_lamps");
+  expect_parity(scene_variant("lamps", dir, false), dir);
+}
+
+// The analytic checks below look at the centre pixel of a 65 x 65 image, whose ray is the camera's axis.
+constexpr int kCentreSize = 65;
+
+double srgb_encode(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+// The display value of linear radiance, from the formulas (Reinhard on luminance, the sRGB curve).
+std::array<double, 3> display(const std::array<double, 3>& radiance) {
+  const double luminance = 0.2126 * radiance[0] + 0.7152 * radiance[1] + 0.0722 * radiance[2];
+  std::array<double, 3> out;
+  for (int c = 0; c < 3; ++c) out[size_t(c)] = srgb_encode(radiance[size_t(c)] / (1.0 + luminance));
+  return out;
+}
+
+std::array<float, 3> centre_pixel(const std::filesystem::path& image) {
+  OIIO::ImageBuf buffer(image.string());
+  buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  float v[4] = {};
+  buffer.getpixel(kCentreSize / 2, kCentreSize / 2, v, 4);
+  return {v[0], v[1], v[2]};
+}
+
+// `specula render` (PNG) and `specula trace` (EXR: linear radiance) of the scene's centre pixel
+// against the radiance expected there.
+void expect_centre(const std::filesystem::path& scene, const std::filesystem::path& dir, const std::array<double, 3>& radiance) {
+  const auto raster = dir / "centre.png", traced = dir / "centre.exr";
+  if (!render_and_trace(scene, raster, traced, {"--width", std::to_string(kCentreSize), "--height", std::to_string(kCentreSize)}))
+    return;
+  const std::array<float, 3> linear = centre_pixel(traced), shown = centre_pixel(raster);
+  const std::array<double, 3> want = display(radiance);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(linear[size_t(c)], radiance[size_t(c)], 1e-4 * std::max(1.0, radiance[size_t(c)])) << scene << " channel " << c;
+    EXPECT_NEAR(shown[size_t(c)], want[size_t(c)], 1.0 / 255.0) << scene << " channel " << c;
+  }
+}
+
+// A camera on +Z looking down -Z at `target`, 1.2 m away.
+std::string camera_facing(const std::array<float, 3>& target) {
+  return "[" + std::to_string(target[0]) + ", " + std::to_string(target[1]) + ", " + std::to_string(target[2] + 1.2f) + "]";
+}
+
+// The emissive cubes' front faces, nothing else lighting them: the pixel is emissiveFactor x
+// emissiveStrength as the file states them, (0.2, 0.5, 1.0) at strengths 1, 2 and 4.
+TEST(RaytraceParity, AnEmissiveOnlyFramesPixelIsItsEmission) {
+  const auto dir = fresh_directory("emissive_centre");
+  const std::filesystem::path asset = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes/assets/emissive.gltf";
+  const nlohmann::json gltf = nlohmann::json::parse(std::ifstream(asset));
+  for (int cube = 0; cube < 3; ++cube) {
+    const nlohmann::json& node = gltf["nodes"][size_t(cube)];
+    const nlohmann::json& material = gltf["materials"][size_t(gltf["meshes"][size_t(node["mesh"].get<int>())]["primitives"][0]["material"].get<int>())];
+    const nlohmann::json strength_json = material.value("/extensions/KHR_materials_emissive_strength/emissiveStrength"_json_pointer, nlohmann::json(1.0));
+    const double strength = strength_json.get<double>();
+    std::array<double, 3> emission;
+    for (int c = 0; c < 3; ++c) emission[size_t(c)] = material["emissiveFactor"][size_t(c)].get<double>() * strength;
+    // The front face of a 0.5 m cube at the node's translation.
+    const std::array<float, 3> face = {node["translation"][0].get<float>(), node["translation"][1].get<float>(),
+                                       node["translation"][2].get<float>() + 0.25f};
+    const auto scene = dir / ("cube" + std::to_string(cube) + ".json");
+    std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"emissive": ")" << asset.string() << R"("}},
+  "entities": [
+    {"name": "emissive", "mesh": {"asset": "emissive"}},
+    {"name": "camera", "transform": {"translation": )" << camera_facing(face) << R"(}, "camera": {"fov_y_degrees": 30, "near": 0.05, "far": 50}}
+  ]})";
+    expect_centre(scene, dir, emission);
+  }
+}
+
+// A floor quad (base colour 0.5) and, in the glTF file, a point light of 8 cd with range 5 placed
+// 2 m above the floor's centre by a child node (parent and child each translate 1 m), and a
+// directional light of 0.6 lux shining straight down. Below the point: E = 8 / 2^2 x window(2 / 5),
+// window(r) = (1 - r^4)^2, plus 0.6 (n.l = 1 for both).
+std::filesystem::path write_lit_floor(const std::filesystem::path& dir) {
+  // Positions, normals (+Y), then u16 indices: the quad [-5, 5]^2 at y = 0, facing +Y.
+  const float vertices[] = {-5, 0, -5, 5, 0, -5, 5, 0, 5, -5, 0, 5, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+  const uint16_t indices[] = {0, 2, 1, 0, 3, 2};
+  {
+    std::ofstream bin(dir / "floor.bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(vertices), sizeof(vertices));
+    bin.write(reinterpret_cast<const char*>(indices), sizeof(indices));
+  }
+  const auto file = dir / "lit-floor.gltf";
+  std::ofstream(file) << R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_lights_punctual"],
+  "buffers": [{"uri": "floor.bin", "byteLength": 108}],
+  "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48}, {"buffer": 0, "byteOffset": 96, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-5, 0, -5], "max": [5, 0, 5]},
+                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+  "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.5, 0.5, 1], "metallicFactor": 0}}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+  "nodes": [{"mesh": 0}, {"translation": [0, 1, 0], "children": [2]},
+            {"translation": [0, 1, 0], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+            {"rotation": [-0.7071068, 0, 0, 0.7071068], "extensions": {"KHR_lights_punctual": {"light": 1}}}],
+  "scenes": [{"nodes": [0, 1, 3]}], "scene": 0,
+  "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "intensity": 8, "range": 5},
+                                                    {"type": "directional", "intensity": 0.6}]}}})";
+  return file;
+}
+
+std::filesystem::path lit_floor_scene(const std::filesystem::path& dir, const std::filesystem::path& gltf, const std::string& name,
+                                      const std::string& mesh_extra, const std::string& extra_entities) {
+  const auto scene = dir / (name + ".json");
+  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"floor": ")" << gltf.string() << R"("}},
+  "entities": [
+    {"name": "floor", "mesh": {"asset": "floor")" << mesh_extra << R"(}},)" << extra_entities << R"(
+    {"name": "camera", "transform": {"translation": [0, 4, 0], "rotation": [-0.7071068, 0, 0, 0.7071068]},
+     "camera": {"fov_y_degrees": 40, "near": 0.05, "far": 50}}
+  ]})";
+  return scene;
+}
+
+TEST(RaytraceParity, PunctualLightsOfTheGltfFileLightAtTheirDistance) {
+  const auto dir = fresh_directory("lit_floor");
+  const auto gltf = write_lit_floor(dir);
+  const double window = std::pow(1.0 - std::pow(2.0 / 5.0, 4.0), 2.0);
+  const double irradiance = 8.0 / 4.0 * window + 0.6;
+  expect_centre(lit_floor_scene(dir, gltf, "file-lights", "", ""), dir, {0.5 * irradiance, 0.5 * irradiance, 0.5 * irradiance});
+  // The scene file can replace them: without the file's lights, only its own 0.7 lux sun.
+  expect_centre(lit_floor_scene(dir, gltf, "scene-lights", R"(, "lights": false)",
+                                R"(
+    {"name": "sun", "transform": {"rotation": [-0.7071068, 0, 0, 0.7071068]}, "light": {"type": "directional", "intensity": 0.7}},)"),
+                dir, {0.35, 0.35, 0.35});
 }
 
 }  // namespace

@@ -77,6 +77,8 @@ TEST_F(SceneFileLoad, TransformsResolveParentsAndUniformScale) {
 TEST_F(SceneFileLoad, MeshInstanceNamesANodeOrTheWholeScene) {
   EXPECT_EQ(world().get<MeshInstance>(entity("mirror_ball")).node, "Triangle");
   EXPECT_EQ(world().get<MeshInstance>(entity("room")).node, "");
+  EXPECT_FALSE(world().get<MeshInstance>(entity("mirror_ball")).lights);  // the file's KHR_lights_punctual lights off
+  EXPECT_TRUE(world().get<MeshInstance>(entity("room")).lights);
 }
 
 TEST_F(SceneFileLoad, ReflectiveOverrideReadsItsProbe) {

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -98,7 +100,7 @@ int GltfWriter::add_accessor(const void* data, size_t bytes, int component, int 
   return int(model_.accessors.size() - 1);
 }
 
-int GltfWriter::add_geometry(const MeshData& m) {
+int GltfWriter::add_geometry(const MeshData& m, ColorEncoding encoding) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   Geometry g;
@@ -110,6 +112,27 @@ int GltfWriter::add_geometry(const MeshData& m) {
                        TINYGLTF_TARGET_ARRAY_BUFFER);
   g.indices = add_accessor(m.indices.data(), m.indices.size() * 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                            TINYGLTF_TYPE_SCALAR, m.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  if (!m.colors.empty()) {
+    const size_t n = m.colors.size();
+    if (encoding == ColorEncoding::FloatRgba) {
+      g.colors = add_accessor(m.colors.data(), n * 16, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, n, TINYGLTF_TARGET_ARRAY_BUFFER);
+    } else if (encoding == ColorEncoding::Unorm8Rgb) {
+      std::vector<uint8_t> packed;  // 3 bytes per colour, each element padded to 4 (glTF vertex alignment)
+      for (const glm::vec4& c : m.colors)
+        packed.insert(packed.end(), {uint8_t(std::lround(c.r * 255.0f)), uint8_t(std::lround(c.g * 255.0f)),
+                                     uint8_t(std::lround(c.b * 255.0f)), 0});
+      g.colors = add_accessor(packed.data(), packed.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC3, n,
+                              TINYGLTF_TARGET_ARRAY_BUFFER);
+      model_.bufferViews.back().byteStride = 4;
+    } else {
+      std::vector<uint16_t> packed;
+      for (const glm::vec4& c : m.colors)
+        for (int k = 0; k < 4; ++k) packed.push_back(uint16_t(std::lround(c[k] * 65535.0f)));
+      g.colors = add_accessor(packed.data(), packed.size() * 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, n,
+                              TINYGLTF_TARGET_ARRAY_BUFFER);
+    }
+    if (encoding != ColorEncoding::FloatRgba) model_.accessors.back().normalized = true;
+  }
   geometries_.push_back(g);
   return int(geometries_.size() - 1);
 }
@@ -149,10 +172,43 @@ void GltfWriter::set_alpha_mask(int material, double cutoff) {
   m.alphaCutoff = cutoff;
 }
 
+void GltfWriter::set_emission(int material, glm::vec3 factor, int texture, float strength) {
+  tinygltf::Material& m = model_.materials.at(size_t(material));
+  m.emissiveFactor = {factor.r, factor.g, factor.b};
+  m.emissiveTexture.index = texture;
+  if (strength == 1.0f) return;
+  m.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(tinygltf::Value::Object{{"emissiveStrength", tinygltf::Value(double(strength))}});
+  const std::string used = "KHR_materials_emissive_strength";
+  if (std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), used) == model_.extensionsUsed.end())
+    model_.extensionsUsed.push_back(used);
+}
+
+int GltfWriter::add_light(const LightSpec& spec, glm::vec3 t, glm::quat r) {
+  tinygltf::Light light;
+  light.name = spec.name;
+  light.type = spec.type;
+  light.color = {spec.color.r, spec.color.g, spec.color.b};
+  light.intensity = spec.intensity;
+  light.range = spec.range;
+  light.spot.innerConeAngle = spec.inner_cone;
+  light.spot.outerConeAngle = spec.outer_cone;
+  model_.lights.push_back(light);
+  tinygltf::Node n;
+  n.name = spec.name;
+  n.translation = {t.x, t.y, t.z};
+  if (r != glm::quat(1.0f, 0.0f, 0.0f, 0.0f)) n.rotation = {r.x, r.y, r.z, r.w};
+  n.extensions["KHR_lights_punctual"] = tinygltf::Value(tinygltf::Value::Object{{"light", tinygltf::Value(int(model_.lights.size() - 1))}});
+  model_.nodes.push_back(n);
+  const int index = int(model_.nodes.size() - 1);
+  model_.scenes[0].nodes.push_back(index);
+  return index;
+}
+
 int GltfWriter::add_mesh(const std::string& name, int geometry, int material) {
   const Geometry& g = geometries_[size_t(geometry)];
   tinygltf::Primitive p;
   p.attributes = {{"POSITION", g.positions}, {"NORMAL", g.normals}, {"TEXCOORD_0", g.uvs}};
+  if (g.colors >= 0) p.attributes["COLOR_0"] = g.colors;
   p.indices = g.indices;
   p.material = material;
   p.mode = TINYGLTF_MODE_TRIANGLES;

@@ -1,10 +1,11 @@
 #pragma once
 // A small builder over tinygltf::Model for generated assets: triangle meshes with positions,
-// normals and uvs, metallic-roughness materials, one optional texture, nodes; written as .gltf
-// with a .bin beside it.
+// normals, uvs and optional vertex colours, metallic-roughness materials with one optional texture
+// and emission, KHR_lights_punctual lights, nodes; written as .gltf with a .bin beside it.
 #include <tiny_gltf.h>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -16,6 +17,7 @@ namespace specula::tools {
 struct MeshData {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
+  std::vector<glm::vec4> colors;  // COLOR_0, linear RGBA; empty: none (quads and boxes leave it empty)
   std::vector<uint32_t> indices;
 
   // A planar quad at `corner` spanned by `u` and `v`, facing cross(u, v); uvs run 0..uv_scale.
@@ -28,6 +30,20 @@ struct MeshData {
 MeshData make_box(glm::vec3 half_extent, glm::vec2 uv_scale = {1, 1});
 MeshData make_sphere(float radius, int rings, int segments);
 
+// How COLOR_0 is stored: the encodings glTF allows (floats, normalized unsigned bytes or shorts),
+// RGB drops alpha.
+enum class ColorEncoding { FloatRgba, Unorm8Rgb, Unorm16Rgba };
+
+// A KHR_lights_punctual light: type "directional", "point" or "spot"; range 0: infinite; cone
+// angles in radians (spot only).
+struct LightSpec {
+  std::string name, type;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  float range = 0.0f;
+  float inner_cone = 0.0f, outer_cone = 0.7853982f;
+};
+
 class GltfWriter {
  public:
   GltfWriter();
@@ -37,10 +53,14 @@ class GltfWriter {
                    float roughness = 1.0f);
   // glTF alphaMode MASK with `cutoff` on a material made by add_material.
   void set_alpha_mask(int material, double cutoff);
+  // emissiveFactor, emissiveTexture (-1: none) and, unless 1, KHR_materials_emissive_strength.
+  void set_emission(int material, glm::vec3 factor, int texture = -1, float strength = 1.0f);
   // Geometry buffers of `mesh` (accessors shared by every glTF mesh made from it).
-  int add_geometry(const MeshData& mesh);
+  int add_geometry(const MeshData& mesh, ColorEncoding colors = ColorEncoding::FloatRgba);
   int add_mesh(const std::string& name, int geometry, int material);
   int add_node(const std::string& name, int mesh, glm::vec3 translation = glm::vec3(0.0f), glm::vec3 scale = glm::vec3(1.0f));
+  // A root node placing a new light (it shines down the node's -Z).
+  int add_light(const LightSpec& light, glm::vec3 translation, glm::quat rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
   // Writes `file` (.gltf) and `file` with .bin; throws std::runtime_error on failure.
   void write(const std::filesystem::path& file);
 
@@ -49,6 +69,7 @@ class GltfWriter {
                    std::vector<double> min = {}, std::vector<double> max = {});
   struct Geometry {
     int positions, normals, uvs, indices;
+    int colors = -1;
   };
   tinygltf::Model model_;
   std::vector<unsigned char> bytes_;

@@ -9,6 +9,8 @@
 //   swatches.gltf  64 small boxes on an 8 x 8 grid with 16 materials in turn (many-material scene)
 //   many-materials.gltf, many-materials/  1,000 objects, 100 textured materials, and the scene
 //                  file that uses them, OUT_DIR/../many-materials.json (many_materials.h)
+//   glow.png, emissive.gltf, lamps.gltf  emission, vertex colours and KHR_lights_punctual
+//                  (material_assets.h)
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "core/image.h"
 #include "gltf_writer.h"
 #include "many_materials.h"
+#include "material_assets.h"
 
 namespace {
 
@@ -115,6 +118,7 @@ int main(int argc, char** argv) {
     write_single(out / "box.gltf", "box", specula::tools::make_box(glm::vec3(0.5f)), {1, 1, 1, 1}, 1);
     write_swatches(out / "swatches.gltf");
     specula::tools::write_many_materials(out, out.parent_path() / "many-materials.json");
+    specula::tools::write_material_assets(out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
