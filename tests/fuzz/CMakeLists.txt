@@ -1,9 +1,10 @@
 # libFuzzer targets (names Fuzz.*, label fuzz), built by the "fuzz" preset only: clang with ASan
 # and UBSan, and coverage from -fsanitize=fuzzer-no-link on every target of that build. Each runs
-# SPECULA_FUZZ_SECONDS on a corpus seeded from the tests' data and assimp-testmodels
-# (docs/robustness.md). A finding becomes a regression test in the module it concerns.
+# SPECULA_FUZZ_SECONDS on a corpus seeded from the tests' data, assimp-testmodels and the bundled
+# assets (whose lamps.gltf and emissive.gltf carry KHR_lights_punctual, emissive strength and
+# normalized COLOR_0, which assimp-testmodels lacks; docs/robustness.md). A finding becomes a regression test in the module it concerns.
 set(SPECULA_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under ctest")
-set(gltf_seeds "/usr/share/assimp/models/glTF2 ${PROJECT_SOURCE_DIR}/tests/scene/data")
+set(gltf_seeds "/usr/share/assimp/models/glTF2 ${PROJECT_SOURCE_DIR}/tests/scene/data ${PROJECT_SOURCE_DIR}/scenes/assets")
 
 function(specula_fuzz_target name)
   cmake_parse_arguments(F "" "SEEDS" "DEPS" ${ARGN})
