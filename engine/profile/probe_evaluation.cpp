@@ -122,14 +122,16 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
 
 std::vector<ProbeMethod> all_probe_methods() {
   std::vector<ProbeMethod> methods;
-  for (envmap::Mapping m : envmap::kRobustMappings) methods.push_back({m, false, std::string(envmap::mapping_name(m))});
-  methods.push_back({envmap::Mapping::DualParaboloid, true, "dual-paraboloid-direct"});
+  for (envmap::Mapping m : envmap::kRobustMappings) methods.push_back({m, false, false, std::string(envmap::mapping_name(m))});
+  methods.push_back({envmap::Mapping::DualParaboloid, true, false, "dual-paraboloid-direct"});
   return methods;
 }
 
 ProbeMethod parse_probe_method(const std::string& name) {
   std::string names;
-  for (const ProbeMethod& m : all_probe_methods()) {
+  std::vector<ProbeMethod> methods = all_probe_methods();
+  methods.push_back({envmap::Mapping::DualParaboloid, true, true, "dual-paraboloid-auto"});
+  for (const ProbeMethod& m : methods) {
     if (m.name == name) return m;
     names += (names.empty() ? "" : ", ") + m.name;
   }
@@ -176,7 +178,9 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   for (const ProbeMethod& method : o.methods)
     for (int size : o.sizes) {
       render::RenderOptions options{.read_back = false, .label = where};
-      options.paraboloid = method.direct ? render::ParaboloidMethod::Direct : render::ParaboloidMethod::FromCube;
+      options.paraboloid = !method.direct   ? render::ParaboloidMethod::FromCube
+                           : method.checked ? render::ParaboloidMethod::Direct
+                                            : render::ParaboloidMethod::DirectAlways;
       std::vector<double> update_ms;
       uint64_t memory = 0;
       const frame::FrameData updating = with_method(base, method, size, scene::ProbeUpdate::EveryFrame);

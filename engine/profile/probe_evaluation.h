@@ -11,7 +11,8 @@
 //                   the median of `update_repeats` updates;
 //   memory_bytes    its textures (map, cube it was converted from, depth).
 // Methods: the seven mappings, dual-paraboloid made from the cube, and "dual-paraboloid-direct"
-// rendered in two warped passes. Every probe of the frame gets the method; the measured frame is
+// rendered in two warped passes whatever the warp's error; on request also "dual-paraboloid-auto",
+// the renderer's default (the warp while its error bound allows, else from the cube). Every probe of the frame gets the method; the measured frame is
 // rendered after the probe update with the camera turned by `turn_degrees` (yaw), so a
 // view-dependent map (hemispherical) is shown to a camera other than the one it was first made for.
 #include <cstdint>
@@ -29,11 +30,13 @@ namespace specula::profile {
 struct ProbeMethod {
   envmap::Mapping mapping = envmap::Mapping::Cube;
   bool direct = false;  // dual-paraboloid only: two warped passes instead of conversion from a cube
-  std::string name;     // the mapping's name, or "dual-paraboloid-direct"
+  bool checked = false; // direct only: ... while the warp's error bound allows, else from the cube
+  std::string name;     // the mapping's name, "dual-paraboloid-direct" or "dual-paraboloid-auto"
 };
-// All methods, in a fixed order.
+// All methods, in a fixed order (dual-paraboloid-auto is not among them: it is one of the others
+// on each frame).
 std::vector<ProbeMethod> all_probe_methods();
-// By name; throws std::invalid_argument naming the valid names.
+// By name, dual-paraboloid-auto included; throws std::invalid_argument naming the valid names.
 ProbeMethod parse_probe_method(const std::string& name);
 
 struct EvaluationOptions {

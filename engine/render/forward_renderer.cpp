@@ -148,7 +148,7 @@ struct ForwardRenderer::Resources {
   static uint32_t max_passes(const frame::FrameData& frame, const RenderOptions& options) {
     uint32_t passes = 1;
     for (const frame::ProbeData& p : frame.probes)
-      passes += p.probe.mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct
+      passes += p.probe.mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::DirectAlways
                     ? frame::kDualParaboloidProbeFaces
                     : frame::kCubeProbeFaces;
     return passes;

@@ -21,6 +21,7 @@
 #include "envmap/env_map.h"
 #include "frame/face_culling.h"
 #include "frame/frame_data.h"
+#include "frame/paraboloid_warp.h"
 #include "gpu/device.h"
 #include "gpu/pass_counters.h"
 #include "gpu/queue.h"
@@ -34,10 +35,11 @@ enum class ProbeFaces {
   PerFace,    // one pass per face, each culled against its own frustum (and mesh clusters)
   Multiview,  // all six faces in one multiview pass; culled only by the probe's far distance
 };
-// How dual-paraboloid probes are made.
+// How dual-paraboloid probes are made (docs/probes.md).
 enum class ParaboloidMethod {
-  Direct,    // two passes with the vertex warp of shaders/forward/probe_paraboloid.glsl
-  FromCube,  // render the cube, then convert it on the GPU (as every other mapping is)
+  Direct,        // the warp below while its error bound (frame/paraboloid_warp.h) allows, else FromCube
+  DirectAlways,  // two passes with the vertex warp of shaders/forward/probe_paraboloid.glsl, whatever its error
+  FromCube,      // render the cube, then convert it on the GPU (as every other mapping is)
 };
 
 // The stages of ForwardRenderer::render, in the order it runs them (docs/architecture.md).
@@ -60,6 +62,8 @@ struct RenderOptions {
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
   ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
+  // What probe texels no draw covers hold (tests clear them to a sentinel to count them).
+  gpu::Color probe_clear = {0, 0, 0, 1};
   // Benchmarks only: update every probe as its policy says, even one no visible mirror reads.
   bool update_unused_probes = false;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
@@ -100,6 +104,11 @@ struct ProbeReport {
   uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
                                       // (counted on frames that render faces; 0 otherwise)
   uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
+  // Dual-paraboloid: made by the direct warp (else converted from the cube), and the warp's error
+  // bound that chose, where the method asked for it (Direct, DirectAlways; computed every frame
+  // the probe is used, from its cache when nothing it sees moved).
+  bool paraboloid_direct = false;
+  std::optional<frame::ParaboloidWarpBound> paraboloid_bound;
   double gpu_ms = 0.0;                // GPU time of its passes (clears, render, conversion, mips)
   double render_gpu_ms = 0.0;         // ... of its render passes alone (faces, and a new texture's clears)
   size_t first_pass = 0, pass_end = 0;  // its passes: RenderedFrame::passes[first_pass, pass_end)

@@ -135,11 +135,10 @@ ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind, bool batched)
   return *(slot = std::move(pair));
 }
 
-ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::ProbeData& probe,
-                                                           const RenderOptions& options) {
+ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::ProbeData& probe, bool direct,
+                                       const RenderOptions& options) {
   const envmap::Mapping mapping = probe.probe.mapping;
   const int size = probe.probe.size;
-  const bool direct = mapping == envmap::Mapping::DualParaboloid && options.paraboloid == ParaboloidMethod::Direct;
   auto it = probes_.find(probe.name);
   if (it != probes_.end() && it->second.mapping == mapping && it->second.size == size && it->second.direct == direct)
     return it->second;
@@ -184,7 +183,7 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
   const Texture& target = direct ? r.map : r.cube;
   for (uint32_t layer = 0; layer < layers; ++layer)
     encoder.begin_render_pass({.label = label + " clear " + std::to_string(layer),
-                               .color_attachments = {{.view = attachment_view(target, int(layer)), .clear_value = {0, 0, 0, 1}}}});
+                               .color_attachments = {{.view = attachment_view(target, int(layer)), .clear_value = options.probe_clear}}});
   return probes_.insert_or_assign(probe.name, std::move(r)).first->second;
 }
 
@@ -298,7 +297,7 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
     FrameStats stats;
     RenderPass pass = encoder.begin_render_pass(
         {.label = pass_label,
-         .color_attachments = {{.view = attachment_view(target, layer), .clear_value = {0, 0, 0, 1}}},
+         .color_attachments = {{.view = attachment_view(target, layer), .clear_value = options.probe_clear}},
          .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = attachment_view(res.depth, layer)},
          .view_mask = view_mask});
     if (batch)
@@ -347,6 +346,14 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
 }
 
+bool ProbePasses::warps_directly(const frame::FrameData& frame, int p, const RenderOptions& options, ProbeReport& report) {
+  const frame::ProbeData& probe = frame.probes[size_t(p)];
+  if (probe.probe.mapping != envmap::Mapping::DualParaboloid || options.paraboloid == ParaboloidMethod::FromCube) return false;
+  const auto check = warp_checks_.try_emplace(probe.name).first;
+  report.paraboloid_bound = check->second.bound(frame, p);
+  return options.paraboloid == ParaboloidMethod::DirectAlways || report.paraboloid_bound->direct();
+}
+
 std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const frame::FrameData& frame,
                                              const std::vector<PreparedDraw>& prepared, const std::vector<bool>& used,
                                              FrameBindings& bindings, BatchBuffers* batch,
@@ -361,7 +368,8 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
     report.mapping = probe.probe.mapping;
     report.size = probe.probe.size;
     if (!used[size_t(p)]) continue;  // nothing visible reads it: not even its textures are made
-    ProbeResources& res = resources(encoder, probe, options);
+    report.paraboloid_direct = warps_directly(frame, p, options, report);
+    ProbeResources& res = resources(encoder, probe, report.paraboloid_direct, options);
     report.memory_bytes = res.memory_bytes;
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
@@ -371,9 +379,11 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
   for (size_t i = 0; i < reports.size(); ++i)
     reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();
   // Probes no longer in the scene (despawned, renamed) give their textures back.
-  std::erase_if(probes_, [&](const auto& entry) {
+  auto gone = [&](const auto& entry) {
     return std::none_of(frame.probes.begin(), frame.probes.end(), [&](const frame::ProbeData& p) { return p.name == entry.first; });
-  });
+  };
+  std::erase_if(probes_, gone);
+  std::erase_if(warp_checks_, gone);
   return reports;
 }
 

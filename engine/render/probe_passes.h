@@ -14,6 +14,7 @@
 
 #include "envmap/env_map.h"
 #include "frame/frame_data.h"
+#include "frame/paraboloid_warp.h"
 #include "frame/probe_schedule.h"
 #include "gpu/command_encoder.h"
 #include "gpu/device.h"
@@ -94,8 +95,11 @@ class ProbePasses {
   void convert(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
                ProbeResources& res, uint32_t faces, ProbeReport& report);
   // The probe's resources, made (and their render targets cleared through `encoder`) when it is
-  // first used or its mapping, size or method changed.
-  ProbeResources& resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, const RenderOptions& options);
+  // first used or its mapping, size or method (`direct`: the dual-paraboloid warp) changed.
+  ProbeResources& resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, bool direct,
+                            const RenderOptions& options);
+  // Whether dual-paraboloid probe `p` is warped directly this frame, its bound in `report`.
+  bool warps_directly(const frame::FrameData& frame, int p, const RenderOptions& options, ProbeReport& report);
 
   const gpu::Device& device_;
   gpu::Queue& queue_;
@@ -105,6 +109,9 @@ class ProbePasses {
   gpu::BindGroup environment_lookup_;
   std::optional<Pipelines> pipelines_;
   std::map<std::string, ProbeResources> probes_;  // by probe name
+  // The direct warp's error bound of each dual-paraboloid probe, kept apart from its resources,
+  // which its outcome replaces.
+  std::map<std::string, frame::ParaboloidWarpCheck> warp_checks_;
   // Lists reused by every update, so that a steady frame allocates nothing that grows with the scene.
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;

@@ -1,8 +1,9 @@
 # engine/frame without a GPU (names ProbeSchedule*, ProjectorMath*): probe update scheduling over
 # animated frames against each policy's definition, which probes a visible mirror reads;
-# projector texture matrices, uv of known points, anti-projection modes; glTF face culling (FaceCulling*).
+# projector texture matrices, uv of known points, anti-projection modes; glTF face culling (FaceCulling*);
+# the direct dual-paraboloid warp's error bound against warped edges (ParaboloidWarpBound*).
 specula_test(test_frame
-  SOURCES probe_schedule_test.cpp projector_math_test.cpp face_culling_test.cpp
+  SOURCES probe_schedule_test.cpp projector_math_test.cpp face_culling_test.cpp paraboloid_warp_test.cpp
   DEPS specula_frame fmt::fmt)
 
 # The layers of docs/architecture.md, checked on the build itself: the frame links neither the GPU

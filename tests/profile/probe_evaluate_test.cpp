@@ -102,6 +102,17 @@ TEST(ProbeEvaluate, DirectDualParaboloidErrorIsTheMeshTessellation) {
   EXPECT_GT(fine_direct, fine.at("dual-paraboloid 128 off").map_psnr_db - 2.0);
 }
 
+TEST(ProbeEvaluate, DirectDualParaboloidWithItsBoundCheckedStaysWithinTheConvertedBound) {
+  // What the renderer does by default (dual-paraboloid-auto): on both rooms the direct warp's error
+  // bound at size 128 exceeds half a texel (docs/probes.md, "The direct warp's error bound"), so
+  // the probe is converted from the cube, and its map error is held to the converted method's bound.
+  const std::vector<std::string> args = {"--methods", "dual-paraboloid-auto", "--sizes", "128", "--parallax", "off"};
+  for (const char* scene : {"scenes/cornell-mirror.json", "scenes/cornell-mirror-fine.json"}) {
+    const auto r = evaluate("dp-auto", args, scene);
+    EXPECT_GE(r.at("dual-paraboloid-auto 128 off").map_psnr_db, kMapPsnrBound.at("dual-paraboloid").second) << scene;
+  }
+}
+
 // cornell-mirror with every room material double-sided (as most glTF sample models are): a cube
 // face is a mirror image of a camera view, so a probe pass that took the camera's winding would
 // see the walls' back faces and flip their normals away from the lights.

@@ -14,6 +14,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -311,7 +313,7 @@ TEST_F(ProbeRender, DualParaboloidDirectIsTwoPassesFromCubeIsSixAndAConversion) 
   std::unique_ptr<SceneSession> session =
       cornell(device, queue, {.kind = scene::ProbeUpdate::EveryFrame}, envmap::Mapping::DualParaboloid);
   for (uint64_t f = 0; f < 2; ++f) {
-    const RenderedFrame frame = session->render(f, {.paraboloid = ParaboloidMethod::Direct, .read_back = false});
+    const RenderedFrame frame = session->render(f, {.paraboloid = ParaboloidMethod::DirectAlways, .read_back = false});
     const ProbeReport& r = report_of(frame, "room_probe");
     EXPECT_EQ(r.faces_rendered, 2u);
     EXPECT_EQ(r.passes, 2u);
@@ -544,6 +546,31 @@ TEST(ProbeRenderCli, ProfileJsonReportsEachProbePerFrame) {
     }
   }
   EXPECT_EQ(run_specula({"profile", kCornell, "--probe-faces", "sideways"}).exit_code, 2);
+}
+
+TEST(ProbeRenderCli, ProfileJsonSaysHowADualParaboloidProbeWasMade) {
+  // cornell-mirror with its probe made a dual-paraboloid (assets by absolute path, so the copy can
+  // live anywhere): two triangles per wall are far above the direct warp's bound.
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(kCornell));
+  for (auto& [name, path] : scene["assets"]["gltf"].items())
+    path = testing::source_path("scenes/" + path.get<std::string>()).string();
+  for (auto& e : scene["entities"])
+    if (e.contains("probe")) e["probe"]["mapping"] = "dual-paraboloid";
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "specula-paraboloid-cornell.json";
+  std::ofstream(file) << scene.dump();
+  const CliResult r = run_specula({"profile", file.string(), "--frames", "1", "--json", "--width", "48", "--height", "27"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& p = j["frames"][0]["probes"][0];
+  ASSERT_TRUE(p.contains("paraboloid")) << p.dump();
+  EXPECT_EQ(p["paraboloid"]["method"], "from_cube");
+  EXPECT_EQ(p["faces_rendered"], 6);
+  EXPECT_EQ(p["paraboloid"]["tolerance_texels"].get<double>(), 0.5);
+  const auto& bound = p["paraboloid"]["error_bound_texels"];
+  EXPECT_TRUE(bound.is_null() || bound.get<double>() > 0.5) << bound;
+  // A wall quad seen from 0.6 m subtends far more than the bound allows at size 128.
+  EXPECT_GT(p["paraboloid"]["largest_edge_degrees"].get<double>(), 45.0);
+  std::filesystem::remove(file);
 }
 
 TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {

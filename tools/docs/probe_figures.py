@@ -8,6 +8,8 @@ prints is read from its input files, none is typed here.
     probe_figures.py bounds CSV TEST.cpp             the map-error bounds (read from the test) and
                                                      the measured map PSNR at sizes 64 and 128
     probe_figures.py tessellation LABEL=CSV ...      direct against converted dual-paraboloid, size 128
+                                                     (and the checked default where the runs have it)
+    probe_figures.py warp < ctest -V output          ParaboloidWarp*'s uncovered texels and bounds
     probe_figures.py culling LABEL=JSON ...          bench-probes --json of several scenes
     probe_figures.py conversion < ctest -V output    ProbeConversionToMapping's errors per size
     probe_figures.py prefilter < ctest -V output     DownsizingPrefiltersInsteadOfAliasing's RMSEs
@@ -170,18 +172,51 @@ def bounds(args):
 
 
 def tessellation(args):
-    print(f"| scene | direct | converted from the cube | update ms direct / converted |")
-    print("|---|---|---|---|")
+    rows = []
     for item in args.runs:
         label, _, path = item.partition("=")
         r = read_results(path)
-        d = [x for x in r.values() if x["mapping"] == "dual-paraboloid-direct" and x["size"] == args.size]
-        c = [x for x in r.values() if x["mapping"] == "dual-paraboloid" and x["size"] == args.size]
+        def pick(mapping):
+            found = [x for x in r.values() if x["mapping"] == mapping and x["size"] == args.size]
+            return min(found, key=lambda x: x["parallax"]) if found else None
+        d, c, a = pick("dual-paraboloid-direct"), pick("dual-paraboloid"), pick("dual-paraboloid-auto")
         if not d or not c:
             fail(f"{path}: needs dual-paraboloid-direct and dual-paraboloid at size {args.size}")
-        d, c = min(d, key=lambda x: x["parallax"]), min(c, key=lambda x: x["parallax"])
-        print(f"| {label} | {d['map_psnr_db']:.1f} dB | {c['map_psnr_db']:.1f} dB | "
-              f"{d['update_ms']:.1f} / {c['update_ms']:.1f} |")
+        rows.append((label, d, c, a))
+    checked = all(a for _, _, _, a in rows)
+    if checked:
+        print("| scene | direct | converted from the cube | checked (the default) | update ms direct / converted / checked |")
+        print("|---|---|---|---|---|")
+    else:
+        print("| scene | direct | converted from the cube | update ms direct / converted |")
+        print("|---|---|---|---|")
+    for label, d, c, a in rows:
+        cells = [f"{d['map_psnr_db']:.1f} dB", f"{c['map_psnr_db']:.1f} dB"] + ([f"{a['map_psnr_db']:.1f} dB"] if checked else [])
+        times = [d, c] + ([a] if checked else [])
+        print(f"| {label} | " + " | ".join(cells) + " | " + " / ".join(f"{x['update_ms']:.1f}" for x in times) + " |")
+
+
+def texels(bound):
+    return "none (an edge of 90° or more)" if bound == "inf" else f"{float(bound):.3g} texels"
+
+
+def warp(args):
+    text = sys.stdin.read()
+    forced = re.search(r"cornell-mirror, size (\d+): (\d+) of (\d+) texels inside the disc uncovered by the forced warp; "
+                       r"largest edge ([0-9.]+) degrees, bound ([0-9.e+]+|inf) texels", text)
+    centre = re.search(r"from the centre, size (\d+): split room bound ([0-9.e+-]+) texels \(largest edge ([0-9.]+) degrees\), "
+                       r"(\d+) uncovered; two-triangle room bound ([0-9.e+]+|inf) texels, (\d+) uncovered", text)
+    edges = re.search(r"(\d+) edges \((\d+) crossing the rim\): largest measured deviation ([0-9.]+) of the bound", text)
+    if not forced or not centre or not edges:
+        fail("no ParaboloidWarp lines on stdin (ctest -V output of test_paraboloid_warp and test_frame)")
+    print(f"- `cornell-mirror.json` at size {forced[1]}: the largest edge subtends {float(forced[4]):.0f}°, bound: "
+          f"{texels(forced[5])}; warped anyway, {forced[2]} of the {forced[3]} texels inside the discs stay "
+          f"uncovered; checked, the probe is converted from the cube and none do.")
+    print(f"- From the room's centre at size {centre[1]}: the split room's largest edge subtends {float(centre[3]):.1f}°, "
+          f"bound {float(centre[2]):.2f} texels, so it is warped, with {centre[4]} uncovered texels; the two-triangle "
+          f"room there has the bound {texels(centre[5])} and, warped anyway, {centre[6]} uncovered texels.")
+    print(f"- {edges[1]} random edges ({edges[2]} crossing the rim), warped as the shader does and their true images "
+          f"sampled: the largest deviation is {float(edges[3]):.2f} of the bound.")
 
 
 def culling(args):
@@ -266,6 +301,8 @@ def main():
     s.set_defaults(run=conversion)
     s = sub.add_parser("prefilter")
     s.set_defaults(run=prefilter)
+    s = sub.add_parser("warp")
+    s.set_defaults(run=warp)
     args = p.parse_args()
     args.run(args)
 

@@ -106,7 +106,7 @@ const specula::cli::SpeculaCommand kEvaluate([](CLI::App& app, int& exit_code) {
   cmd->add_option("--frame", a->frame, "Frame index (animation time = frame / 30 s)")->capture_default_str();
   cmd->add_option("--sizes", a->sizes, "Probe sizes N, comma separated")->capture_default_str();
   cmd->add_option("--methods", a->methods, "Methods, comma separated (default: all: the seven mappings and "
-                                           "dual-paraboloid-direct)");
+                                           "dual-paraboloid-direct; also dual-paraboloid-auto)");
   cmd->add_option("--parallax", a->parallax, "Box parallax: off, on or both")
       ->check(CLI::IsMember({"off", "on", "both"}))->capture_default_str();
   cmd->add_option("--turn", a->turn_degrees, "Camera yaw in degrees after the probe update (view dependence)")

@@ -2,12 +2,14 @@
 // draws, triangles, CPU times and GPU time, and what each probe's update did (docs/commands/profile.md).
 #include <fmt/format.h>
 
-
 #include <nlohmann/json.hpp>
+
+#include <cmath>
 
 #include "command_registry.h"
 #include "core/measurement.h"
 #include "envmap/mapping.h"
+#include "frame/paraboloid_warp.h"
 #include "gpu/instance.h"
 #include "profile/batching_comparison.h"
 #include "render/scene_session.h"
@@ -44,8 +46,11 @@ nlohmann::json counters_json(const specula::gpu::PassCounters& c) {
           {"redundant_index_buffer_binds", c.redundant_index_buffer_binds}};
 }
 
+// The direct warp's bound: null where it has no bound (an edge at 90 degrees or more).
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json probe_json(const specula::render::ProbeReport& p) {
-  return {{"name", p.name},
+  nlohmann::json j = {{"name", p.name},
           {"mapping", std::string(specula::envmap::mapping_name(p.mapping))},
           {"size", p.size},
           {"faces_rendered", p.faces_rendered},
@@ -55,6 +60,16 @@ nlohmann::json probe_json(const specula::render::ProbeReport& p) {
           {"triangles_in_range", p.triangles_in_range},
           {"gpu_ms", p.gpu_ms},
           {"memory_bytes", p.memory_bytes}};
+  if (p.mapping == specula::envmap::Mapping::DualParaboloid && (p.paraboloid_direct || p.paraboloid_bound)) {
+    nlohmann::json dp = {{"method", p.paraboloid_direct ? "direct" : "from_cube"}};
+    if (p.paraboloid_bound) {
+      dp["largest_edge_degrees"] = p.paraboloid_bound->edge_radians * 180.0 / M_PI;
+      dp["error_bound_texels"] = finite_or_null(p.paraboloid_bound->error_texels);
+      dp["tolerance_texels"] = specula::frame::kParaboloidWarpToleranceTexels;
+    }
+    j["paraboloid"] = dp;
+  }
+  return j;
 }
 
 nlohmann::json comparison_json(const std::vector<specula::profile::StrategyResult>& results) {
