@@ -196,8 +196,8 @@ def tessellation(args):
         print(f"| {label} | " + " | ".join(cells) + " | " + " / ".join(f"{x['update_ms']:.1f}" for x in times) + " |")
 
 
-def texels(bound):
-    return "none (an edge of 90° or more)" if bound == "inf" else f"{float(bound):.3g} texels"
+def bound_text(bound):
+    return "the warp has no bound (an edge of 90° or more)" if bound == "inf" else f"the bound is {float(bound):.3g} texels"
 
 
 def warp(args):
@@ -209,12 +209,12 @@ def warp(args):
     edges = re.search(r"(\d+) edges \((\d+) crossing the rim\): largest measured deviation ([0-9.]+) of the bound", text)
     if not forced or not centre or not edges:
         fail("no ParaboloidWarp lines on stdin (ctest -V output of test_paraboloid_warp and test_frame)")
-    print(f"- `cornell-mirror.json` at size {forced[1]}: the largest edge subtends {float(forced[4]):.0f}°, bound: "
-          f"{texels(forced[5])}; warped anyway, {forced[2]} of the {forced[3]} texels inside the discs stay "
+    print(f"- `cornell-mirror.json` at size {forced[1]}: its largest edge subtends {float(forced[4]):.0f}°, so "
+          f"{bound_text(forced[5])}; warped anyway, {forced[2]} of the {forced[3]} texels inside the discs stay "
           f"uncovered; checked, the probe is converted from the cube and none do.")
-    print(f"- From the room's centre at size {centre[1]}: the split room's largest edge subtends {float(centre[3]):.1f}°, "
-          f"bound {float(centre[2]):.2f} texels, so it is warped, with {centre[4]} uncovered texels; the two-triangle "
-          f"room there has the bound {texels(centre[5])} and, warped anyway, {centre[6]} uncovered texels.")
+    print(f"- From the room's centre at size {centre[1]}: the split room's largest edge subtends {float(centre[3]):.1f}° "
+          f"and {bound_text(centre[2])}, so it is warped, with {centre[4]} uncovered texels; in the two-triangle "
+          f"room {bound_text(centre[5])}, and warped anyway it leaves {centre[6]} texels uncovered.")
     print(f"- {edges[1]} random edges ({edges[2]} crossing the rim), warped as the shader does and their true images "
           f"sampled: the largest deviation is {float(edges[3]):.2f} of the bound.")
 
