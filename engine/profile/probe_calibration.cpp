@@ -103,8 +103,7 @@ std::string describe(const MethodResult& r) {
 frame::ProbeOverride override_for(const std::string& probe, const MethodResult& r) {
   const ProbeMethod m = parse_probe_method(r.mapping);
   return {.probe = probe, .mapping = m.mapping, .size = r.size,
-          .render = m.traced ? scene::ProbeRender::Traced : m.direct ? scene::ProbeRender::Direct : scene::ProbeRender::FromCube,
-          .parallax = r.parallax};
+          .render = render_of(m), .parallax = r.parallax};
 }
 
 // The safe default (docs/probes.md): what the file says, "auto" meaning a 256² cube; box parallax

@@ -96,7 +96,7 @@ void turn_camera(frame::FrameData& frame, float degrees) {
 frame::ProbeOverride override_of(const std::string& probe, const ProbeMethod& m, int size, scene::ProbeUpdate policy,
                                  std::optional<bool> parallax) {
   return {.probe = probe, .mapping = m.mapping, .size = size,
-          .render = m.traced ? scene::ProbeRender::Traced : m.direct ? scene::ProbeRender::Direct : scene::ProbeRender::FromCube,
+          .render = render_of(m),
           .update = scene::ProbeUpdatePolicy{policy, 1}, .parallax = parallax};
 }
 
@@ -121,6 +121,12 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
 
 }  // namespace
 
+scene::ProbeRender render_of(const ProbeMethod& m) {
+  if (m.traced) return scene::ProbeRender::Traced;
+  if (m.checked) return scene::ProbeRender::Default;
+  return m.direct ? scene::ProbeRender::Direct : scene::ProbeRender::FromCube;
+}
+
 ProbeMethod traced_method(envmap::Mapping mapping) {
   return {.mapping = mapping, .traced = true, .name = std::string(envmap::mapping_name(mapping)) + "-traced"};
 }
@@ -136,7 +142,9 @@ std::vector<ProbeMethod> all_probe_methods() {
 
 ProbeMethod parse_probe_method(const std::string& name) {
   std::string names;
-  for (const ProbeMethod& m : all_probe_methods()) {
+  std::vector<ProbeMethod> methods = all_probe_methods();
+  methods.push_back({.mapping = envmap::Mapping::DualParaboloid, .direct = true, .checked = true, .name = "dual-paraboloid-auto"});
+  for (const ProbeMethod& m : methods) {
     if (m.name == name) return m;
     names += (names.empty() ? "" : ", ") + m.name;
   }
@@ -189,6 +197,8 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   std::vector<envmap::EnvMap> bakes;  // the ground truth of each mapping, size and frame baked so far
   for (const ProbeMethod& method : o.methods)
     for (int size : o.sizes) {
+      // A method's rendering is its probe's "render" (override_of); the options' Direct is what
+      // "render": "default" means, the warp checked against its bound (dual-paraboloid-auto).
       render::RenderOptions options{.probe_texels = &traced, .read_back = false, .label = where};
       std::vector<double> update_ms;
       uint64_t memory = 0;

@@ -12,7 +12,8 @@
 //                   time), the median of `update_repeats` updates;
 //   memory_bytes    its textures (map, cube it was converted from, depth).
 // Methods: the seven mappings, dual-paraboloid made from the cube, and "dual-paraboloid-direct"
-// rendered in two warped passes. Every probe of the frame gets the method; the measured frame is
+// rendered in two warped passes whatever the warp's error; on request also "dual-paraboloid-auto",
+// the renderer's default (the warp while its error bound allows, else from the cube). Every probe of the frame gets the method; the measured frame is
 // rendered after the probe update with the camera turned by `turn_degrees` (yaw), so a
 // view-dependent map (hemispherical) is shown to a camera other than the one it was first made for.
 #include <cstdint>
@@ -24,22 +25,28 @@
 #include "gpu/device.h"
 #include "gpu/queue.h"
 #include "profile/method_result.h"
+#include "scene/probe.h"
 
 namespace specula::profile {
 
 struct ProbeMethod {
   envmap::Mapping mapping = envmap::Mapping::Cube;
   bool direct = false;  // dual-paraboloid only: two warped passes instead of conversion from a cube
+  bool checked = false; // direct only: ... while the warp's error bound allows, else from the cube
   bool traced = false;  // the texels baked by the ray tracer and uploaded ("render": "traced")
-  std::string name;     // the mapping's name, "dual-paraboloid-direct", or "MAPPING-traced"
+  std::string name;     // the mapping's name, "dual-paraboloid-direct", "dual-paraboloid-auto" or "MAPPING-traced"
 };
 // The methods evaluate measures by default, in a fixed order: the seven mappings from the cube,
-// the direct dual-paraboloid, and the traced cube and octahedral maps (a traced map of another
-// mapping is measured when named: parse_probe_method("equirect-traced")).
+// the direct dual-paraboloid, and the traced cube and octahedral maps. Not among them, but
+// measured when named: dual-paraboloid-auto (one of the others on each frame) and the traced map
+// of any other mapping (parse_probe_method("equirect-traced")).
 std::vector<ProbeMethod> all_probe_methods();
 // The traced method of a mapping.
 ProbeMethod traced_method(envmap::Mapping mapping);
-// By name; throws std::invalid_argument naming the valid names.
+// The probe's "render" that makes the method (with RenderOptions::paraboloid left at Direct).
+scene::ProbeRender render_of(const ProbeMethod& method);
+// By name, dual-paraboloid-auto and every MAPPING-traced included; throws std::invalid_argument
+// naming the valid names.
 ProbeMethod parse_probe_method(const std::string& name);
 
 struct EvaluationOptions {

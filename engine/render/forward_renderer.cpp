@@ -50,10 +50,15 @@ ShaderModule shader(const Device& device, ShaderStage stage, const char* path,
 
 }  // namespace
 
-bool renders_paraboloid_directly(const scene::EnvironmentProbe& probe, ParaboloidMethod method) {
-  if (probe.mapping != envmap::Mapping::DualParaboloid) return false;
-  if (probe.render != scene::ProbeRender::Default) return probe.render == scene::ProbeRender::Direct;
-  return method == ParaboloidMethod::Direct;
+ParaboloidMethod paraboloid_method_of(const scene::EnvironmentProbe& probe, ParaboloidMethod option) {
+  if (probe.mapping != envmap::Mapping::DualParaboloid) return ParaboloidMethod::FromCube;
+  switch (probe.render) {
+    case scene::ProbeRender::Default: return option;
+    case scene::ProbeRender::Direct: return ParaboloidMethod::DirectAlways;
+    case scene::ProbeRender::FromCube:
+    case scene::ProbeRender::Traced: return ParaboloidMethod::FromCube;
+  }
+  return option;
 }
 
 void apply_batching(Batching batching, RenderOptions& options) {
@@ -154,7 +159,8 @@ struct ForwardRenderer::Resources {
   static uint32_t max_passes(const frame::FrameData& frame, const RenderOptions& options) {
     uint32_t passes = 1;
     for (const frame::ProbeData& p : frame.probes)
-      passes += renders_paraboloid_directly(p.probe, options.paraboloid) ? frame::kDualParaboloidProbeFaces
+      passes += paraboloid_method_of(p.probe, options.paraboloid) == ParaboloidMethod::DirectAlways
+                    ? frame::kDualParaboloidProbeFaces
                     : frame::kCubeProbeFaces;
     return passes;
   }
