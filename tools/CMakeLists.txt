@@ -1,7 +1,8 @@
 # The `specula` command line. Each subcommand lives in its own tools/specula/cmd_*.cpp file and
 # registers itself with the registry (command_registry.h); adding a file adds a subcommand.
 file(GLOB SPECULA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specula/cmd_*.cpp)
-add_executable(specula specula/main.cpp specula/command_registry.cpp ${SPECULA_COMMAND_SOURCES})
+# evaluation_args.cpp: the options and run that `evaluate` and `report` share.
+add_executable(specula specula/main.cpp specula/command_registry.cpp specula/evaluation_args.cpp ${SPECULA_COMMAND_SOURCES})
 target_link_libraries(specula PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json specula_warnings)
 foreach(module core gpu envmap ecs scene frame raytrace render atlas compress compress_peers profile viewer)
   if(TARGET specula_${module})

@@ -127,6 +127,10 @@ std::vector<ProbeMethod> all_probe_methods() {
   return methods;
 }
 
+std::string frame_file_stem(const std::string& method, int size, bool parallax) {
+  return fmt::format("{}-{}{}", method, size, parallax ? "-parallax" : "");
+}
+
 ProbeMethod parse_probe_method(const std::string& name) {
   std::string names;
   for (const ProbeMethod& m : all_probe_methods()) {
@@ -165,6 +169,9 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
     save_image(o.frames_dir / "reference.png", reference_display, Encoding::Linear);
+    Image mask_image(int(o.width), int(o.height), 1);
+    for (size_t i = 0; i < mask.size(); ++i) mask_image.pixels[i] = mask[i] ? 1.0f : 0.0f;
+    save_image(o.frames_dir / "mirror-mask.png", mask_image, Encoding::Linear);
   }
 
   std::vector<MethodResult> results;
@@ -217,7 +224,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                            .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())
-          save_frame(o.frames_dir / fmt::format("{}-{}{}", method.name, size, parallax ? "-parallax" : ""), f, reference_display, mask);
+          save_frame(o.frames_dir / frame_file_stem(method.name, size, parallax), f, reference_display, mask);
       }
     }
   return results;

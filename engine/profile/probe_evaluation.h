@@ -49,10 +49,14 @@ struct EvaluationOptions {
   int update_repeats = 3;
   int threads = 0;
   bool progress = true;                 // "evaluate: i/n ..." lines on stderr
-  // Non-empty: write reference.png there, and per result METHOD-SIZE[-parallax].png and its error
-  // map METHOD-SIZE[-parallax]-error.png (|render - reference| x4 on the mirror pixels).
+  // Non-empty: write reference.png there, mirror-mask.png (white on the pixels measured), and per
+  // result frame_file_stem(...).png and its error map ...-error.png (|render - reference| x4 on
+  // the mirror pixels).
   std::filesystem::path frames_dir;
 };
+
+// The name, without extension, of a result's frame in frames_dir: METHOD-SIZE[-parallax].
+std::string frame_file_stem(const std::string& method, int size, bool parallax);
 
 // Throws InputError for a bad scene, a scene without probes or without mirrors that read one.
 std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue,

@@ -4,8 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <limits>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "profile/pareto.h"
 
 namespace specula::profile {
@@ -27,7 +30,56 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
+// The number under `key` of entry `row`; null reads as `if_null`.
+double read_number(const nlohmann::json& row, const char* key, double if_null, const std::string& where) {
+  const auto it = row.find(key);
+  if (it == row.end()) throw InputError(where, fmt::format("no \"{}\"", key));
+  if (it->is_null()) return if_null;
+  if (!it->is_number()) throw InputError(where, fmt::format("\"{}\" is not a number", key));
+  return it->get<double>();
+}
+
 }  // namespace
+
+std::vector<MethodResult> read_results_json(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot read the results file");
+  nlohmann::json rows;
+  try {
+    rows = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}:byte {}", path.string(), e.byte), "not valid JSON");
+  }
+  if (!rows.is_array()) throw InputError(path.string(), "expected an array of results");
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
+  std::vector<MethodResult> results;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const nlohmann::json& row = rows[i];
+    const std::string where = fmt::format("{}:[{}]", path.string(), i);
+    if (!row.is_object()) throw InputError(where, "expected an object");
+    MethodResult r;
+    const auto mapping = row.find("mapping");
+    if (mapping == row.end() || !mapping->is_string()) throw InputError(where, "\"mapping\" is not a string");
+    r.mapping = mapping->get<std::string>();
+    const auto parallax = row.find("parallax");
+    if (parallax == row.end() || !parallax->is_boolean()) throw InputError(where, "\"parallax\" is not true or false");
+    r.parallax = parallax->get<bool>();
+    for (const char* key : {"size", "memory_bytes"}) {
+      const auto it = row.find(key);
+      if (it == row.end() || !it->is_number_unsigned()) throw InputError(where, fmt::format("\"{}\" is not a count", key));
+    }
+    const uint64_t size = row["size"].get<uint64_t>();
+    if (size < 1 || size > 4096) throw InputError(where, "\"size\" is outside 1..4096");
+    r.size = int(size);
+    r.memory_bytes = row["memory_bytes"].get<uint64_t>();
+    r.psnr_db = read_number(row, "psnr_db", kInf, where);
+    r.rmse = read_number(row, "rmse", kNaN, where);
+    r.map_psnr_db = read_number(row, "map_psnr_db", kInf, where);
+    r.update_ms = read_number(row, "update_ms", kNaN, where);
+    results.push_back(std::move(r));
+  }
+  return results;
+}
 
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results) {
   const std::vector<bool> pareto = pareto_flags(results);

@@ -18,6 +18,12 @@ inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "ps
 // when it cannot be written.
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results);
 
+// Reads a file write_results_json wrote (for `specula report` to reuse it). A null PSNR reads as
+// +infinity (identical images, the only non-finite PSNR), any other null as NaN; "pareto" is
+// recomputed by whoever needs it. Throws InputError naming the path and the place (the byte,
+// counted from 1, or the entry and key) when it is not such a file.
+std::vector<MethodResult> read_results_json(const std::filesystem::path& path);
+
 // CSV with RFC 4180 quoting and \n line ends: a header row of kResultKeys, one row per result in the same order. Numbers in
 // their shortest round-trip form; non-finite numbers are empty fields (as JSON's null); booleans
 // true/false; a mapping name with a comma, quote or line break is quoted. Written atomically.

@@ -1,7 +1,8 @@
 # Speed-against-accuracy results (names Profile*): the Pareto front against brute force, the
-# results files read back, and the gnuplot chart (needs gnuplot-nox, installed by tools/setup.sh).
+# results files read back, the gnuplot chart (needs gnuplot-nox, installed by tools/setup.sh), and
+# the report's manifest, failure table and page text.
 specula_test(test_profile
-  SOURCES pareto_test.cpp budget_choice_test.cpp results_file_test.cpp tradeoff_plot_test.cpp
+  SOURCES pareto_test.cpp budget_choice_test.cpp results_file_test.cpp tradeoff_plot_test.cpp report_page_test.cpp
   DEPS specula_profile specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 
 # `specula evaluate` on cornell-mirror (names ProbeEvaluate*): parallax against none, the
@@ -11,3 +12,4 @@ specula_test(test_probe_evaluate
   SOURCES probe_evaluate_test.cpp
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_probe_evaluate specula)
+

@@ -41,7 +41,9 @@ TEST(ProfileBudgetChoice, NoCheaperResultMeetsTheBudget) {
       if (!std::isfinite(x.update_ms) || std::isnan(x.psnr_db)) continue;
       if (c.met) {
         EXPECT_GE(chosen.psnr_db, budget);
-        if (x.psnr_db >= budget) EXPECT_LE(chosen.update_ms, x.update_ms) << "trial " << trial;
+        if (x.psnr_db >= budget) {
+          EXPECT_LE(chosen.update_ms, x.update_ms) << "trial " << trial;
+        }
       } else {
         EXPECT_GE(chosen.psnr_db, x.psnr_db) << "trial " << trial;
       }

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/error.h"
 #include "profile/pareto.h"
 #include "profile/results_file.h"
 #include "profile_test_support.h"
@@ -103,6 +104,36 @@ TEST(ProfileResultsFile, UnwritablePathNamesTheFile) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
   }
+}
+
+TEST(ProfileResultsFile, JsonReadsBackAsWritten) {
+  std::vector<MethodResult> results = testing::sample_results();
+  results[1].psnr_db = std::numeric_limits<double>::infinity();  // identical images: null in the file
+  const auto path = testing::scratch_dir("read") / "results.json";
+  write_results_json(path, results);
+  EXPECT_EQ(read_results_json(path), results);
+}
+
+TEST(ProfileResultsFile, ReadingABadFileNamesItAndThePlace) {
+  const auto dir = testing::scratch_dir("read-bad");
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(dir / "results.json", std::ios::binary) << text;
+    try {
+      read_results_json(dir / "results.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string file = (dir / "results.json").string();
+  EXPECT_EQ(error_of("[1, }"), file + ":byte 5: not valid JSON");  // the '}', counted from 1
+  const std::string row = R"({"mapping": "cube", "size": 64, "parallax": true, "psnr_db": 20, "rmse": 0.1,
+                             "map_psnr_db": 50, "update_ms": 3, "memory_bytes": 10})";
+  EXPECT_EQ(error_of("[" + row + ", {}]"), file + ":[1]: \"mapping\" is not a string");
+  std::string bad_size = row;
+  bad_size.replace(bad_size.find("64"), 2, "-64");
+  EXPECT_EQ(error_of("[" + row + ", " + bad_size + "]"), file + ":[1]: \"size\" is not a count");
+  EXPECT_EQ(error_of("{}"), file + ": expected an array of results");
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+#include "evaluation_args.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.h"
+#include "gpu/instance.h"
+#include "profile/evaluation_manifest.h"
+#include "profile/results_file.h"
+#include "profile/tradeoff_plot.h"
+
+namespace specula::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+}  // namespace
+
+void add_evaluation_options(CLI::App* cmd, EvaluationArgs& a, const std::string& outputs) {
+  cmd->add_option("SCENE", a.scene, "Scene file with a probe and a mirror that reads it")->required();
+  cmd->add_option("-o,--output", a.out, "Output directory (" + outputs + ")")->required();
+  cmd->add_option("--frame", a.frame, "Frame index (animation time = frame / 30 s)")->capture_default_str();
+  cmd->add_option("--sizes", a.sizes, "Probe sizes N, comma separated")->capture_default_str();
+  cmd->add_option("--methods", a.methods, "Methods, comma separated (default: all: the seven mappings and "
+                                          "dual-paraboloid-direct)");
+  cmd->add_option("--parallax", a.parallax, "Box parallax: off, on or both")
+      ->check(CLI::IsMember({"off", "on", "both"}))->capture_default_str();
+  cmd->add_option("--turn", a.turn_degrees, "Camera yaw in degrees after the probe update (view dependence)")
+      ->check(CLI::Range(-180.0f, 180.0f))->capture_default_str();
+  cmd->add_option("--width", a.width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
+  cmd->add_option("--height", a.height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
+  cmd->add_option("--trace-spp", a.trace_spp, "Reference rays per pixel")->check(CLI::Range(1u, 1024u))->capture_default_str();
+  cmd->add_option("--bake-spp", a.bake_spp, "Bake rays S (S x S per texel)")->check(CLI::Range(1u, 64u))->capture_default_str();
+  cmd->add_option("--threads", a.threads, "Ray-tracing threads (0: all)")->check(CLI::Range(0, 1024))->capture_default_str();
+}
+
+profile::EvaluationOptions evaluation_options(const EvaluationArgs& a) {
+  profile::EvaluationOptions o{.scene = a.scene, .frame = a.frame, .width = a.width, .height = a.height};
+  o.sizes.clear();
+  for (const std::string& s : split(a.sizes)) {
+    int v = 0;
+    if (std::sscanf(s.c_str(), "%d", &v) != 1 || v < 1 || v > 4096 || fmt::format("{}", v) != s)
+      throw InputError("--sizes", "'" + s + "' is not a size in 1..4096");
+    o.sizes.push_back(v);
+  }
+  if (!a.methods.empty()) {
+    o.methods.clear();
+    for (const std::string& m : split(a.methods)) {
+      try {
+        o.methods.push_back(profile::parse_probe_method(m));
+      } catch (const std::invalid_argument& e) {
+        throw InputError("--methods", e.what());
+      }
+    }
+  }
+  if (o.sizes.empty()) throw InputError("--sizes", "no size given");
+  if (o.methods.empty()) throw InputError("--methods", "no method given");
+  o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
+  o.turn_degrees = a.turn_degrees;
+  o.trace_spp = a.trace_spp;
+  o.bake_spp = a.bake_spp;
+  o.threads = a.threads;
+  return o;
+}
+
+std::filesystem::path output_directory(const std::string& out) {
+  const std::filesystem::path dir = out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir.string(), "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
+  return dir;
+}
+
+std::vector<profile::MethodResult> evaluate_and_write(const profile::EvaluationOptions& o, const std::filesystem::path& out,
+                                                      const std::string& scene_label) {
+  // Read before anything is removed: an unreadable scene leaves the directory as it was.
+  const std::string manifest = profile::evaluation_manifest(o);
+  profile::remove_manifest(out);
+  gpu::Instance instance;
+  const gpu::Adapter adapter = instance.request_adapter();
+  auto [device, queue] = adapter.request_device({.label = "evaluate"});
+  const std::vector<profile::MethodResult> results = profile::evaluate_probe_methods(device, queue, o);
+  profile::write_results_json(out / "results.json", results);
+  profile::write_results_csv(out / "results.csv", results);
+  profile::plot_tradeoff(out / "tradeoff.png", results,
+                         fmt::format("{} frame {}: reflection error against probe update time", scene_label, o.frame));
+  profile::write_manifest(out, manifest);
+  return results;
+}
+
+}  // namespace specula::cli
