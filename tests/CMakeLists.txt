@@ -22,13 +22,14 @@ function(specula_test name)
                ENVIRONMENT "SPECULA_VALIDATION=1;SPECULA_SHADER_DIR=${SPECULA_SHADER_DIR}")
 endfunction()
 
-# Helpers every test directory shares (tests/support): running the built `specula` (cli.h) and
-# reading files back (files.h). The header-only frame_queries.h needs only the engine library of
+# Helpers every test directory shares (tests/support): running the built `specula` (cli.h),
+# reading files back (files.h) and checking a page in headless Chromium (headless_browser.h).
+# The header-only frame_queries.h needs only the engine library of
 # the test that includes it.
-add_library(specula_test_support STATIC support/cli.cpp support/files.cpp)
+add_library(specula_test_support STATIC support/cli.cpp support/files.cpp support/headless_browser.cpp)
 target_include_directories(specula_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(specula_test_support PRIVATE SPECULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(specula_test_support PRIVATE specula_warnings)
+target_link_libraries(specula_test_support PUBLIC nlohmann_json::nlohmann_json PRIVATE specula_warnings)
 
 foreach(module core gpu envmap ecs scene frame raytrace render atlas compress profile viewer tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -35,10 +35,13 @@ fuzz_packages=(clang-14 libclang-rt-14-dev libfuzzer-14-dev llvm-14)
 # Real data: glTF sample and broken files; CC0 HDR environments and matcaps. The bundled scenes
 # read blender-data's environments (cornell-mirror's window) and assimp-testmodels (gallery).
 data_packages=(assimp-testmodels blender-data)
+# Headless Chromium opens the page `specula report` writes in its test (tests/profile/report_test.cpp:
+# no console error, every image decoded) and takes its screenshot; nothing links it.
+browser_packages=(chromium)
 
 case "$mode" in
   demo) packages+=("${data_packages[@]}") ;;
-  test) packages+=("${data_packages[@]}" "${fuzz_packages[@]}") ;;
+  test) packages+=("${data_packages[@]}" "${fuzz_packages[@]}" "${browser_packages[@]}") ;;
   *) echo "usage: bash tools/setup.sh demo|test" >&2; exit 2 ;;
 esac
 

@@ -13,3 +13,12 @@ specula_test(test_probe_evaluate
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_probe_evaluate specula)
 
+# `specula report` end to end (names Report*): the page opened in headless Chromium (needs the
+# chromium package, a test dependency of tools/setup.sh) with no console error and every image
+# decoded, its budget choices against a brute force over results.json, reuse of an evaluation
+# only for the same scene and options, bad input and Ctrl-C.
+specula_test(test_report
+  SOURCES report_test.cpp
+  DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
+  TIMEOUT 300)
+add_dependencies(test_report specula)
