@@ -172,6 +172,11 @@ TEST_F(ReportCli, ReusesAnEvaluationOnlyForTheSameSceneAndOptions) {
   again = report(dir, {"--turn", "5"});
   EXPECT_TRUE(evaluated(again)) << again.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "frames/cube-32-parallax-error.png"));
+  // A results.json that does not parse: evaluated again, saying why.
+  std::ofstream(dir / "results.json") << "[";
+  again = report(dir, {"--turn", "5"});
+  EXPECT_TRUE(evaluated(again)) << again.err;
+  EXPECT_NE(again.err.find("results.json:byte 2: not valid JSON: evaluating again"), std::string::npos) << again.err;
   // --fresh: evaluated whatever the manifest says.
   again = report(dir, {"--turn", "5", "--fresh"});
   EXPECT_TRUE(evaluated(again)) << again.err;
