@@ -68,10 +68,14 @@ struct EvaluationOptions {
   // psnr_db counts only the pixels of the mirrors that read it (its accuracy budget's pixels).
   std::string probe;
   bool map_error = true;  // false: no bakes; map_psnr_db is NaN (the budget needs the frame only)
-  // Non-empty: write reference.png there, and per result METHOD-SIZE[-parallax].png and its error
-  // map METHOD-SIZE[-parallax]-error.png (|render - reference| x4 on the mirror pixels).
+  // Non-empty: write reference.png there, mirror-mask.png (white on the pixels measured), and per
+  // result frame_file_stem(...).png and its error map ...-error.png (|render - reference| x4 on
+  // the mirror pixels).
   std::filesystem::path frames_dir;
 };
+
+// The name, without extension, of a result's frame in frames_dir: METHOD-SIZE[-parallax].
+std::string frame_file_stem(const std::string& method, int size, bool parallax);
 
 // Throws InputError for a bad scene, a scene without probes or without mirrors that read one (or
 // that read the named probe), or a named probe the scene does not have.

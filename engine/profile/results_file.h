@@ -18,8 +18,10 @@ inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "ps
 // when it cannot be written.
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results);
 
-// Reads what write_results_json wrote (the "pareto" flags are recomputed, not read). Throws
-// InputError naming the file, and the element when one is malformed.
+// Reads a file write_results_json wrote (for `specula report` to reuse it). A null PSNR reads as
+// +infinity (identical images, the only non-finite PSNR), any other null as NaN; "pareto" is
+// recomputed by whoever needs it. Throws InputError naming the path and the place (the byte,
+// counted from 1, or the entry and key) when it is not such a file.
 std::vector<MethodResult> read_results_json(const std::filesystem::path& path);
 
 // CSV with RFC 4180 quoting and \n line ends: a header row of kResultKeys, one row per result in the same order. Numbers in
