@@ -22,6 +22,8 @@ packages=(
   libsquish-dev
   # libnvtt-dev: NVIDIA Texture Tools 2, a third peer of engine/compress (bench-compress).
   libnvtt-dev
+  # libmeshoptimizer-dev: the simplifier behind probe passes' levels of detail (engine/render/mesh_lods.h).
+  libmeshoptimizer-dev
   # gnuplot draws the speed-against-accuracy charts (engine/profile runs it as a child process;
   # nothing links it); -nox: the PNG (cairo) and SVG terminals without X11.
   gnuplot-nox

@@ -48,4 +48,15 @@ MeshData make_uv_sphere(uint32_t rings, uint32_t segments) {
   return m;
 }
 
+scene::Primitive to_primitive(const MeshData& mesh) {
+  scene::Primitive p;
+  for (const MeshVertex& v : mesh.vertices) {
+    p.positions.push_back(v.position);
+    p.normals.push_back(v.normal);
+    p.uv0.push_back(v.uv);
+  }
+  p.indices = mesh.indices;
+  return p;
+}
+
 }  // namespace specula::frame

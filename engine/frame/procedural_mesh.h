@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "scene/mesh.h"
+
 namespace specula::frame {
 
 struct MeshVertex {
@@ -23,5 +25,7 @@ struct MeshData {
 MeshData make_cube();
 // Unit sphere with `rings` latitude bands and `segments` longitude segments (both >= 3).
 MeshData make_uv_sphere(uint32_t rings, uint32_t segments);
+// The mesh as an imported primitive (positions, normals, TEXCOORD_0, indices; no material).
+scene::Primitive to_primitive(const MeshData& mesh);
 
 }  // namespace specula::frame

@@ -3,5 +3,5 @@
 # that fills them (render against trace and bake).
 specula_module(profile
   SOURCES pareto.cpp budget_choice.cpp results_file.cpp child_process.cpp gnuplot.cpp tradeoff_plot.cpp compression_chart.cpp
-          probe_evaluation.cpp batching_comparison.cpp gutter_sweep.cpp
+          probe_evaluation.cpp map_error.cpp batching_comparison.cpp gutter_sweep.cpp
   DEPS specula_core specula_render specula_raytrace nlohmann_json::nlohmann_json fmt::fmt)

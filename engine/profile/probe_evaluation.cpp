@@ -14,6 +14,7 @@
 #include "frame/probe_schedule.h"
 #include "frame/scene_frames.h"
 #include "frame/shading_model.h"
+#include "profile/map_error.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/reflective_mask.h"
@@ -22,8 +23,6 @@
 
 namespace specula::profile {
 namespace {
-
-double psnr_of(double mse) { return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY; }
 
 // The traced reference in display values (tone map, sRGB curve), as the rasterizer writes its
 // pixels: made once, every rendered frame is compared with it.
@@ -58,27 +57,6 @@ FrameError frame_error(const render::RenderedFrame& f, const Image& reference_di
   }
   e.mse = e.pixels ? sum / double(3 * e.pixels) : 0.0;
   return e;
-}
-
-// Tone-mapped squared error of a probe map against its bake over the texels the mapping uses.
-double map_mse(const envmap::EnvMap& probe, const envmap::EnvMap& bake) {
-  double sum = 0.0;
-  size_t n = 0;
-  for (size_t l = 0; l < probe.layers.size(); ++l) {
-    const Image& a = probe.layers[l];
-    const Image& b = bake.layers[l];
-    for (int y = 0; y < a.height; ++y)
-      for (int x = 0; x < a.width; ++x) {
-        if (!envmap::uv_in_use(probe.mapping, {(x + 0.5) / a.width, (y + 0.5) / a.height})) continue;
-        const float* pa = a.at(x, y);
-        const float* pb = b.at(x, y);
-        const glm::vec3 da = frame::tone_map({pa[0], pa[1], pa[2]});
-        const glm::vec3 db = frame::tone_map({pb[0], pb[1], pb[2]});
-        for (int c = 0; c < 3; ++c) sum += double(da[c] - db[c]) * double(da[c] - db[c]);
-        ++n;
-      }
-  }
-  return n ? sum / double(3 * n) : 0.0;
 }
 
 void turn_camera(frame::FrameData& frame, float degrees) {
@@ -211,9 +189,9 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
           });
           if (baked == bakes.end())
             baked = bakes.insert(bakes.end(), raytrace::bake_probe(tracer.tracer(), raytrace::placement_of(shown, probe_index), bake));
-          map_psnr = psnr_of(map_mse(probe_map, *baked));
+          map_psnr = psnr_db(map_mse(probe_map, *baked));
         }
-        results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_of(e.mse),
+        results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_db(e.mse),
                            .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())

@@ -59,6 +59,9 @@ struct RenderOptions {
   bool frustum_culling = true;
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
+  // Probe passes draw each item at the coarsest level of detail its probe cannot tell apart
+  // (mesh_lods.h); false: full detail, as the camera's pass always draws.
+  bool probe_lod = true;
   ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
   // Benchmarks only: update every probe as its policy says, even one no visible mirror reads.
   bool update_unused_probes = false;

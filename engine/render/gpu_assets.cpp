@@ -52,12 +52,21 @@ GpuAsset& GpuAssets::prepare(const std::shared_ptr<const scene::ImportedScene>& 
     auto& per_mesh = g.primitives.emplace_back();
     for (const scene::Primitive& p : mesh.primitives) {
       const std::vector<uint32_t> ordered = spatially_ordered_indices(p);  // compact clusters (mesh_clusters.h)
-      per_mesh.push_back({uint32_t(indices.size()), uint32_t(p.indices.size()), int32_t(vertices.size()),
-                          build_clusters(p, ordered)});
+      GpuPrimitive& prim = per_mesh.emplace_back(GpuPrimitive{uint32_t(indices.size()), uint32_t(p.indices.size()),
+                                                              int32_t(vertices.size()), build_clusters(p, ordered)});
       for (size_t v = 0; v < p.positions.size(); ++v)
         vertices.push_back({p.positions[v], v < p.normals.size() ? p.normals[v] : glm::vec3(0, 0, 1),
                             v < p.uv0.size() ? p.uv0[v] : glm::vec2(0.0f)});
       indices.insert(indices.end(), ordered.begin(), ordered.end());
+      // Levels of detail for probe passes, after the primitive's own indices, clustered the same way.
+      for (const SimplifiedLevel& level : simplify_levels(p)) {
+        const std::vector<uint32_t> level_ordered = spatially_ordered_indices(p, level.indices);
+        MeshLod lod{uint32_t(indices.size()) - prim.first_index, uint32_t(level_ordered.size()), level.error,
+                    build_clusters(p, level_ordered)};
+        for (MeshCluster& c : lod.clusters) c.first_index += lod.first_index;
+        prim.lods.push_back(std::move(lod));
+        indices.insert(indices.end(), level_ordered.begin(), level_ordered.end());
+      }
     }
   }
   // Zero-sized buffers are invalid: an asset without triangles still gets one element.

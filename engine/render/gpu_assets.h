@@ -1,7 +1,7 @@
 #pragma once
 // Prepare: GPU copies of imported glTF assets, made once per asset and kept across frames. Each
 // asset gets one vertex buffer and one index buffer holding all its primitives (so draws of one
-// asset share their buffer binds), and a texture per base-colour image with its whole mip chain.
+// asset share their buffer binds; a primitive's simplified levels follow its own indices), and a texture per base-colour image with its whole mip chain.
 #include <map>
 #include <memory>
 #include <tuple>
@@ -10,6 +10,7 @@
 #include "gpu/device.h"
 #include "gpu/queue.h"
 #include "render/mesh_clusters.h"
+#include "render/mesh_lods.h"
 #include "scene/gltf_scene.h"
 
 namespace specula::render {
@@ -26,6 +27,7 @@ struct GpuPrimitive {
   uint32_t index_count = 0;
   int32_t base_vertex = 0;
   std::vector<MeshCluster> clusters;  // for culling parts of the primitive (probe faces)
+  std::vector<MeshLod> lods;          // coarser levels for probe passes (mesh_lods.h), finest first
 };
 
 struct GpuAsset {

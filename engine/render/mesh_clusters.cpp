@@ -21,7 +21,10 @@ uint32_t spread_bits(uint32_t v) {
 }  // namespace
 
 std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitive) {
-  const std::vector<uint32_t>& in = primitive.indices;
+  return spatially_ordered_indices(primitive, primitive.indices);
+}
+
+std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitive, const std::vector<uint32_t>& in) {
   const size_t triangles = in.size() / 3;
   if (triangles < 2) return in;
   std::vector<glm::vec3> centroids(triangles);

@@ -28,6 +28,8 @@ struct MeshCluster {
 // grids would otherwise reach every cube face). Each triangle keeps its own vertex order
 // (winding); the order of triangles does not change what an opaque depth-tested pass draws.
 std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitive);
+// The same for other triangles over the primitive's vertices (a simplified level's).
+std::vector<uint32_t> spatially_ordered_indices(const scene::Primitive& primitive, const std::vector<uint32_t>& indices);
 
 // Consecutive runs of `triangles_per_cluster` triangles of `indices` (the primitive's, or a
 // reordering of them; the last run may be shorter).

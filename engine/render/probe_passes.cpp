@@ -15,6 +15,7 @@
 #include "render/draw_recording.h"
 #include "render/forward_layouts.h"
 #include "render/frame_uniforms.h"
+#include "render/mesh_lods.h"
 #include "render/probe_lookup.h"
 #include "render/probe_readback.h"
 
@@ -41,13 +42,14 @@ Texture empty_texture(const Device& device, const char* label, uint32_t layers) 
 }
 
 // An item the probe can see at all, with what every face pass needs of it, found once per
-// update: its sort key (the distance is to the probe, whatever the face), its primitive and
-// where its clusters' world boxes start.
+// update: its sort key (the distance is to the probe, whatever the face), the level of detail
+// drawn (its index range and clusters) and where its clusters' world boxes start.
 struct InRange {
   uint32_t item;
   uint64_t key;
   frame::FaceCulling culling;
-  const GpuPrimitive* primitive;
+  uint32_t first_index, index_count;         // of the level; 0, 0: the whole primitive at full detail
+  const std::vector<MeshCluster>* clusters;  // the level's
   size_t first_box;  // its clusters' boxes in ProbeItems::cluster_boxes (none with one cluster)
 };
 struct ProbeItems {
@@ -190,8 +192,9 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
 
 namespace {
 
+// `texel_angle` > 0: each item at the coarsest level of detail within it (mesh_lods.h).
 void items_in_range(const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared, int p, uint32_t face_count,
-                    bool cull_clusters, ProbeItems& out) {
+                    bool cull_clusters, float texel_angle, ProbeItems& out) {
   const frame::ProbeData& probe = frame.probes[size_t(p)];
   out.in_range.clear();
   out.cluster_boxes.clear();
@@ -205,9 +208,15 @@ void items_in_range(const frame::FrameData& frame, const std::vector<PreparedDra
     const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
                                           .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index()),
                                           .material = d.material_id, .depth = glm::distance(centre, probe.position)});
-    out.in_range.push_back({i, key, d.culling, &prim, out.cluster_boxes.size()});
-    if (cull_clusters && prim.clusters.size() > 1)
-      for (const MeshCluster& c : prim.clusters) out.cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
+    const int level = texel_angle > 0.0f && !prim.lods.empty()
+                          ? choose_lod(prim.lods, max_scale(item.world), item.world_bounds, probe.position, texel_angle)
+                          : -1;
+    const MeshLod* lod = level >= 0 ? &prim.lods[size_t(level)] : nullptr;
+    const std::vector<MeshCluster>& clusters = lod ? lod->clusters : prim.clusters;
+    out.in_range.push_back({i, key, d.culling, lod ? lod->first_index : 0u, lod ? lod->index_count : 0u, &clusters,
+                            out.cluster_boxes.size()});
+    if (cull_clusters && clusters.size() > 1)
+      for (const MeshCluster& c : clusters) out.cluster_boxes.push_back(frame::transform_aabb(item.world, c.bounds));
     out.triangles += prim.index_count / 3;
   }
 }
@@ -247,9 +256,10 @@ void queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& 
     if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
     const RenderPipeline* pipeline = &lit.prepare(candidate.culling);
     const PreparedDraw* draw = &prepared[i];
-    const std::vector<MeshCluster>& clusters = candidate.primitive->clusters;
+    const std::vector<MeshCluster>& clusters = *candidate.clusters;
     if (!frustum || !cull_clusters || clusters.size() <= 1) {
-      list.push_back({.key = candidate.key, .item = i, .pipeline = pipeline, .draw = draw});
+      list.push_back({.key = candidate.key, .item = i, .first_index = candidate.first_index,
+                      .index_count = candidate.index_count, .pipeline = pipeline, .draw = draw});
       continue;
     }
     for (size_t k = 0; k < clusters.size(); ++k) {  // runs of visible clusters become one draw each
@@ -279,7 +289,9 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
   const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
   // Only when it renders: an unchanged probe costs no walk over the scene.
   const ProbeItems& items = scratch_->items;
-  items_in_range(frame, prepared, p, face_count, options.probe_culling, scratch_->items);
+  // Cube faces only: a direct paraboloid's warp needs the full tessellation (mesh_lods.h).
+  const float texel_angle = options.probe_lod && !res.direct ? probe_texel_angle(res.size) : 0.0f;
+  items_in_range(frame, prepared, p, face_count, options.probe_culling, texel_angle, scratch_->items);
   report.triangles_in_range += items.triangles;
   const FrameUniforms u = probe_views(frame, probe, where);
   queue_.write_buffer(res.frame_buffer, 0, std::as_bytes(std::span(&u, 1)));

@@ -10,15 +10,8 @@ namespace specula::raytrace::test {
 
 std::shared_ptr<scene::ImportedScene> asset_from_mesh(const frame::MeshData& mesh) {
   auto asset = std::make_shared<scene::ImportedScene>();
-  scene::Primitive p;
-  for (const frame::MeshVertex& v : mesh.vertices) {
-    p.positions.push_back(v.position);
-    p.normals.push_back(v.normal);
-    p.uv0.push_back(v.uv);
-  }
-  p.indices = mesh.indices;
   scene::Mesh m;
-  m.primitives.push_back(std::move(p));
+  m.primitives.push_back(frame::to_primitive(mesh));
   asset->meshes.push_back(std::move(m));
   return asset;
 }

@@ -2,7 +2,7 @@
 # frustum culling by counter, sort keys, extract, and the render/profile commands.
 specula_test(test_render
   SOURCES sort_key_test.cpp extract_test.cpp lambert_test.cpp culling_test.cpp sort_state_test.cpp cli_test.cpp
-          mesh_clusters_test.cpp surface_pipelines_test.cpp batching_cli_test.cpp
+          mesh_clusters_test.cpp mesh_lods_test.cpp surface_pipelines_test.cpp batching_cli_test.cpp
           render_test_support.cpp
   DEPS specula_render specula_test_support fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET specula)

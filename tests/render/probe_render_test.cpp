@@ -343,9 +343,11 @@ TEST_F(ProbeRender, PerFaceCullingSubmitsLittleMoreThanTheTrianglesInRange) {
     const char* name;
     RenderOptions options;
   };
-  const Mode modes[] = {{"culled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = true, .read_back = false}},
-                        {"unculled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = false, .read_back = false}},
-                        {"multiview", {.probe_faces = ProbeFaces::Multiview, .read_back = false}}};
+  // Full detail: levels of detail (tested below) would submit fewer triangles than are in range.
+  const Mode modes[] = {
+      {"culled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = true, .probe_lod = false, .read_back = false}},
+      {"unculled", {.probe_faces = ProbeFaces::PerFace, .probe_culling = false, .probe_lod = false, .read_back = false}},
+      {"multiview", {.probe_faces = ProbeFaces::Multiview, .probe_lod = false, .read_back = false}}};
   for (const Mode& mode : modes) {
     const RenderedFrame frame = session.render(0, mode.options);
     const ProbeReport& r = report_of(frame, "field_probe");
@@ -362,6 +364,38 @@ TEST_F(ProbeRender, PerFaceCullingSubmitsLittleMoreThanTheTrianglesInRange) {
       EXPECT_EQ(r.triangles_submitted, 6 * r.triangles_in_range) << mode.name;  // the 6.0 baseline, exactly
     }
   }
+}
+
+// Levels of detail (render/mesh_lods.h) on the field of spheres: the probe's faces get fewer
+// triangles than at full detail, counted by the renderer; the camera's pass draws the same
+// triangles either way (it always draws full detail).
+TEST_F(ProbeRender, LevelsOfDetailSubmitFewerProbeTrianglesAndLeaveTheCameraAtFullDetail) {
+  SceneSession session(device, queue, testing::source_path("scenes/probe-field.json"), {.width = kWidth, .height = kHeight});
+  probe_component(session, "field_probe").size = kProbeSize;
+  const RenderedFrame full = session.render(0, {.probe_lod = false, .read_back = false});
+  const RenderedFrame lod = session.render(0, {.probe_lod = true, .read_back = false});
+  const ProbeReport &f = report_of(full, "field_probe"), &l = report_of(lod, "field_probe");
+  ASSERT_EQ(f.faces_rendered, 6u);
+  ASSERT_EQ(l.faces_rendered, 6u);
+  EXPECT_EQ(l.triangles_in_range, f.triangles_in_range);
+  std::printf("probe triangles submitted: full detail %llu, levels of detail %llu (%.2fx fewer)\n",
+              (unsigned long long)f.triangles_submitted, (unsigned long long)l.triangles_submitted,
+              double(f.triangles_submitted) / double(std::max<uint64_t>(l.triangles_submitted, 1)));
+  EXPECT_LT(l.triangles_submitted, f.triangles_submitted);
+  EXPECT_GT(l.triangles_submitted, 0u);
+  // The camera's pass is the last one; its triangle count is the frame's stats.
+  EXPECT_EQ(lod.stats.triangles, full.stats.triangles);
+  EXPECT_EQ(lod.passes.back().counters.triangles, full.passes.back().counters.triangles);
+
+  // A direct dual-paraboloid's warp needs the full tessellation: its passes ignore levels of
+  // detail, while the same probe made from its cube uses them.
+  probe_component(session, "field_probe").mapping = envmap::Mapping::DualParaboloid;
+  auto submitted = [&](ParaboloidMethod method, bool probe_lod) {
+    return report_of(session.render(0, {.probe_lod = probe_lod, .paraboloid = method, .read_back = false}), "field_probe")
+        .triangles_submitted;
+  };
+  EXPECT_EQ(submitted(ParaboloidMethod::Direct, true), submitted(ParaboloidMethod::Direct, false));
+  EXPECT_LT(submitted(ParaboloidMethod::FromCube, true), submitted(ParaboloidMethod::FromCube, false));
 }
 
 // ---- 4. Probe content -----------------------------------------------------------------------
@@ -557,6 +591,31 @@ TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {
   EXPECT_DOUBLE_EQ(j["multiview_ratio"].get<double>(), 6.0);
   EXPECT_LT(j["culled_ratio"].get<double>(), 6.0);
   EXPECT_NE(r.err.find("bench-probes"), std::string::npos) << "progress goes to stderr";
+}
+
+// Levels of detail against full detail on the two scenes they are for, each probe map against the
+// Embree bake of the same frame: at most 0.5 dB of map PSNR lost, fewer triangles submitted.
+TEST(ProbeRenderCli, BenchProbesLodLosesAtMostHalfADecibelOfMapPsnr) {
+  for (const char* scene : {"scenes/probe-field.json", "scenes/cornell-mirror-fine.json"}) {
+    // The bake is each texel's mean (4 x 4 rays), what the map's texel stands for (docs/probes.md).
+    const CliResult r = run_specula({"bench-probes", testing::source_path(scene).string(), "--lod", "--frames", "1",
+                                     "--size", "128", "--bake-spp", "4", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["modes"].size(), 2u);
+    const nlohmann::json &full = j["modes"][0], &lod = j["modes"][1];
+    ASSERT_EQ(full["mode"], "full");
+    ASSERT_EQ(lod["mode"], "lod");
+    const double full_psnr = full["map_psnr_db"].get<double>(), lod_psnr = lod["map_psnr_db"].get<double>();
+    std::printf("%s: map PSNR %.2f dB full, %.2f dB lod; triangles %llu / %llu\n", scene, full_psnr, lod_psnr,
+                (unsigned long long)full["triangles_submitted"].get<uint64_t>(),
+                (unsigned long long)lod["triangles_submitted"].get<uint64_t>());
+    EXPECT_GT(full_psnr, 25.0) << scene << ": the bake and the render disagree at full detail";
+    EXPECT_GE(lod_psnr, full_psnr - 0.5) << scene;
+    EXPECT_NEAR(j["map_psnr_loss_db"].get<double>(), full_psnr - lod_psnr, 1e-9);
+    EXPECT_LT(lod["triangles_submitted"].get<uint64_t>(), full["triangles_submitted"].get<uint64_t>()) << scene;
+    EXPECT_EQ(lod["triangles_in_range"], full["triangles_in_range"]) << scene;
+  }
 }
 
 TEST(ProbeRenderCli, BenchProbesErrorsAreOneLineNamingTheFile) {

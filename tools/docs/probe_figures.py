@@ -9,6 +9,9 @@ prints is read from its input files, none is typed here.
                                                      the measured map PSNR at sizes 64 and 128
     probe_figures.py tessellation LABEL=CSV ...      direct against converted dual-paraboloid, size 128
     probe_figures.py culling LABEL=JSON ...          bench-probes --json of several scenes
+    probe_figures.py lod LABEL=JSON ...              bench-probes --lod --json of several scenes
+    probe_figures.py clusters LABEL=JSON ...         bench-probes --clusters --json of several scenes
+    probe_figures.py lod-errors < ctest -V output    MeshLods' reported against measured level errors
     probe_figures.py conversion < ctest -V output    ProbeConversionToMapping's errors per size
     probe_figures.py prefilter < ctest -V output     DownsizingPrefiltersInsteadOfAliasing's RMSEs
 
@@ -202,6 +205,65 @@ def culling(args):
               f"{c['update_ms']:.1f} / {u['update_ms']:.1f} / {v['update_ms']:.1f} | {j['speedup']:.2f}× |")
 
 
+def lod(args):
+    print("| scene | triangles submitted, full / LOD | fewer | update ms full / LOD | speedup "
+          "| map PSNR full / LOD | loss | load average |")
+    print("|---|---|---|---|---|---|---|---|")
+    for item in args.runs:
+        label, _, path = item.partition("=")
+        j = json.load(open(path))
+        modes = {m["mode"]: m for m in j["modes"]}
+        f, l = modes["full"], modes["lod"]
+
+        def count(n):
+            return f"{n:,}".replace(",", " ")
+
+        print(f"| {label} | {count(f['triangles_submitted'])} / {count(l['triangles_submitted'])} | "
+              f"**{j['triangle_ratio']:.1f}×** | {f['update_ms']:.1f} / {l['update_ms']:.1f} | {j['speedup']:.2f}× | "
+              f"{f['map_psnr_db']:.2f} / {l['map_psnr_db']:.2f} dB | **{j['map_psnr_loss_db']:.2f} dB** | "
+              f"{j['load_average']:.2f} |")
+
+
+def clusters(args):
+    runs = []
+    for item in args.runs:
+        label, _, path = item.partition("=")
+        runs.append((label, json.load(open(path))))
+    names = [v["clusters"] for v in runs[0][1]["variants"]]
+    print("| clusters | " + " | ".join(f"{label}: submitted (ratio)" for label, _ in runs) + " |")
+    print("|---|" + "---|" * len(runs))
+
+    def count(n):
+        return f"{n:,}".replace(",", " ")
+
+    for i, name in enumerate(names):
+        cells = []
+        for _, j in runs:
+            v = j["variants"][i]
+            if v["clusters"] != name:
+                fail(f"variants differ between runs: {v['clusters']} against {name}")
+            cells.append(f"{count(v['triangles_submitted'])} ({v['ratio']:.2f})")
+        print(f"| {name} | " + " | ".join(cells) + " |")
+    print("| in range; renderer's count for ours | " +
+          " | ".join(f"{count(j['triangles_in_range'])}; {count(j['renderer_triangles_submitted'])}" for _, j in runs) + " |")
+    print("| clusters of ours / meshlets | " + " | ".join(f"{count(j['our_clusters'])} / {count(j['meshlets'])}" for _, j in runs) + " |")
+
+
+def lod_errors(args):
+    # "281: level of 1535 triangles: reported error 0.00673, measured 0.02438 (ratio 0.28)"
+    rows = []
+    for line in sys.stdin:
+        m = re.search(r"level of (\d+) triangles: reported error ([0-9.e+-]+), measured ([0-9.e+-]+)", line)
+        if m:
+            rows.append((int(m.group(1)), float(m.group(2)), float(m.group(3))))
+    if not rows:
+        fail("no MeshLods level lines on stdin (ctest -V output)")
+    print("| level of the test's unit UV sphere (48 rings × 64 segments) | reported error | measured deviation | reported / measured |")
+    print("|---|---|---|---|")
+    for n, reported, measured in rows:
+        print(f"| {n} triangles | {reported:.4f} | {measured:.4f} | {reported / measured:.2f} |")
+
+
 def conversion(args):
     # "294: cylindrical        32 |    max bound rmse rms-bound ratio | (the same against the CPU)"
     rows = {}
@@ -262,6 +324,14 @@ def main():
     s.add_argument("runs", nargs="+", metavar="LABEL=JSON")
     s.add_argument("--size", type=int, default=128, help="the --size the runs used (for the header; 0: the labels name it)")
     s.set_defaults(run=culling)
+    s = sub.add_parser("lod")
+    s.add_argument("runs", nargs="+", metavar="LABEL=JSON")
+    s.set_defaults(run=lod)
+    s = sub.add_parser("clusters")
+    s.add_argument("runs", nargs="+", metavar="LABEL=JSON")
+    s.set_defaults(run=clusters)
+    s = sub.add_parser("lod-errors")
+    s.set_defaults(run=lod_errors)
     s = sub.add_parser("conversion")
     s.set_defaults(run=conversion)
     s = sub.add_parser("prefilter")

@@ -25,6 +25,7 @@ struct ProfileArgs {
   bool compare = false;
   std::string probe_faces = "per-face";
   std::string probe_culling = "on";
+  std::string probe_lod = "on";
   bool json = false;
   uint32_t width = 960, height = 540;
 };
@@ -116,6 +117,7 @@ int run_profile(const ProfileArgs& args) {
       .probe_faces = args.probe_faces == "multiview" ? specula::render::ProbeFaces::Multiview
                                                      : specula::render::ProbeFaces::PerFace,
       .probe_culling = args.probe_culling == "on",
+      .probe_lod = args.probe_lod == "on",
       .read_back = false};
   if (args.compare) return run_compare(args, options);
   if (!args.batching.empty()) specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
@@ -150,11 +152,12 @@ int run_profile(const ProfileArgs& args) {
                                       {"batching", args.batching.empty() ? (args.sort == "none" ? "none" : "sorted")
                                                                          : args.batching},
                                       {"probe_faces", args.probe_faces}, {"probe_culling", args.probe_culling},
+                                      {"probe_lod", args.probe_lod},
                                       {"width", args.width}, {"height", args.height}, {"frames", frames}}.dump(2));
     return 0;
   }
-  fmt::print("{} on {}, sort {}, probes {} (culling {}), {}x{}\n", args.scene, adapter.info().name, args.sort,
-             args.probe_faces, args.probe_culling, args.width, args.height);
+  fmt::print("{} on {}, sort {}, probes {} (culling {}, lod {}), {}x{}\n", args.scene, adapter.info().name, args.sort,
+             args.probe_faces, args.probe_culling, args.probe_lod, args.width, args.height);
   fmt::print("{:>5} {:>6} {:>6} {:>9} {:>9} {:>10} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9}\n", "frame", "draws", "culled",
              "triangles", "pipelines", "bindgroups", "textures", "vbuffers", "record ms", "gpu ms", "probe faces",
              "probe ms");
@@ -191,6 +194,8 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
   cmd->add_option("--probe-faces", args->probe_faces, "Cube probe faces: per-face (one pass each) or multiview (one pass)")
       ->check(CLI::IsMember({"per-face", "multiview"}))->capture_default_str();
   cmd->add_option("--probe-culling", args->probe_culling, "Per-face frustum and cluster culling of probe passes")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--probe-lod", args->probe_lod, "Levels of detail in probe passes (off: full detail, to compare)")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
