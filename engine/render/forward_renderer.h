@@ -100,7 +100,7 @@ struct ProbeReport {
   uint32_t passes = 0;                // render passes recorded for them
   bool converted = false;             // the map was rebuilt from the cube (or its mips) this frame
   uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
-  uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
+  uint64_t triangles_in_range = 0;    // full-detail triangles of the items within far, its readers excluded
                                       // (counted on frames that render faces; 0 otherwise)
   uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
   double gpu_ms = 0.0;                // GPU time of its passes (clears, render, conversion, mips)

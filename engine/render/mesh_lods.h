@@ -2,8 +2,8 @@
 // Coarser levels of detail of a primitive for probe passes, made once at asset upload by
 // meshoptimizer's simplifier, and the rule that picks one per probe pass (docs/probes.md, "Levels
 // of detail"): a level is drawn only when its geometric error, seen from the probe as an angle,
-// is no larger than the angle of one texel of the map the pass renders. A 128² cube face cannot
-// show a 3,000-triangle sphere 5 m away; rasterizing it costs per triangle (lavapipe.md).
+// is no larger than the angle of one texel of the map the pass renders: a 128² cube face cannot
+// show the detail of a sphere of thousands of triangles metres away, and each triangle costs.
 #include <glm/glm.hpp>
 
 #include <cstdint>

@@ -220,7 +220,7 @@ def lod(args):
 
         print(f"| {label} | {count(f['triangles_submitted'])} / {count(l['triangles_submitted'])} | "
               f"**{j['triangle_ratio']:.1f}×** | {f['update_ms']:.1f} / {l['update_ms']:.1f} | {j['speedup']:.2f}× | "
-              f"{f['map_psnr_db']:.2f} / {l['map_psnr_db']:.2f} dB | **{j['map_psnr_loss_db']:.2f} dB** | "
+              f"{f['map_psnr_db']:.2f} / {l['map_psnr_db']:.2f} dB | **{round(j['map_psnr_loss_db'], 2) + 0.0:.2f} dB** | "
               f"{j['load_average']:.2f} |")
 
 
