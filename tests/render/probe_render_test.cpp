@@ -593,6 +593,22 @@ TEST(ProbeRenderCli, BenchProbesReportsTheThreeModes) {
   EXPECT_NE(r.err.find("bench-probes"), std::string::npos) << "progress goes to stderr";
 }
 
+// The cluster comparison counts on the CPU what the renderer culls: its first row (our clusters)
+// equals the renderer's own count, and each tighter test keeps no more than the looser one.
+TEST(ProbeRenderCli, BenchProbesClustersCountsWhatTheRendererSubmits) {
+  const CliResult r = run_specula({"bench-probes", testing::source_path("scenes/probe-field.json").string(), "--clusters",
+                                   "--size", "32", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["variants"].size(), 5u);
+  auto submitted = [&](int v) { return j["variants"][v]["triangles_submitted"].get<uint64_t>(); };
+  EXPECT_EQ(submitted(0), j["renderer_triangles_submitted"].get<uint64_t>());
+  EXPECT_LE(submitted(3), submitted(2));  // meshlets: cones drop clusters their spheres kept
+  EXPECT_LE(submitted(4), submitted(0));  // ours: likewise with cones
+  EXPECT_GT(j["triangles_in_range"].get<uint64_t>(), 0u);
+  EXPECT_EQ(run_specula({"bench-probes", kCornell, "--clusters", "--lod"}).exit_code, 2) << "the two are exclusive";
+}
+
 // Levels of detail against full detail on the two scenes they are for, each probe map against the
 // Embree bake of the same frame: at most 0.5 dB of map PSNR lost, fewer triangles submitted.
 TEST(ProbeRenderCli, BenchProbesLodLosesAtMostHalfADecibelOfMapPsnr) {
