@@ -67,6 +67,9 @@ struct RenderOptions {
   bool frustum_culling = true;
   ProbeFaces probe_faces = ProbeFaces::PerFace;
   bool probe_culling = true;   // false: every item in range goes to every face (the 6.0 baseline)
+  // Probe passes draw each item at the coarsest level of detail its probe cannot tell apart
+  // (mesh_lods.h); false: full detail, as the camera's pass always draws.
+  bool probe_lod = true;
   ParaboloidMethod paraboloid = ParaboloidMethod::Direct;
   // Makes the maps of probes with "render": "traced" (profile/traced_probes.h); null: they are
   // rasterized from their cube instead, and their reports say traced = false.
@@ -112,7 +115,7 @@ struct ProbeReport {
   bool traced = false;                // its texels came from RenderOptions::probe_texels this frame
   double trace_ms = 0.0;              // CPU time making them (the tracer's), the upload's included
   uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
-  uint64_t triangles_in_range = 0;    // triangles of the items within far, the probe's readers excluded
+  uint64_t triangles_in_range = 0;    // full-detail triangles of the items within far, its readers excluded
                                       // (counted on frames that render faces; 0 otherwise)
   uint64_t memory_bytes = 0;          // its textures: map, cube, depth, all levels
   // Dual-paraboloid: made by the direct warp (else converted from the cube), and the warp's error
