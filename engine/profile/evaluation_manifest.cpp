@@ -5,28 +5,17 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/content_hash.h"
 #include "core/error.h"
+#include "core/whole_file.h"
 
 namespace specula::profile {
 
-uint64_t content_hash(std::string_view bytes) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (char c : bytes) {
-    h ^= uint64_t(static_cast<unsigned char>(c));
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
 std::string evaluation_manifest(const EvaluationOptions& o) {
-  std::ifstream in(o.scene, std::ios::binary);
-  if (!in) throw InputError(o.scene.string(), "cannot read the scene file");
-  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-  if (in.bad()) throw InputError(o.scene.string(), "cannot read the scene file");
+  const std::string bytes = read_whole_file(o.scene);
   std::error_code ec;
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(o.scene, ec);
   nlohmann::ordered_json m;

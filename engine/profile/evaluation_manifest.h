@@ -13,9 +13,6 @@ namespace specula::profile {
 // The manifest's file name inside an evaluation's output directory.
 inline constexpr const char* kManifestName = "evaluation-manifest.json";
 
-// FNV-1a, 64 bits, of `bytes`: a content hash to notice an edited scene, not a cryptographic one.
-uint64_t content_hash(std::string_view bytes);
-
 // The manifest of evaluating `options` (the scene file's bytes are read and hashed), as JSON text.
 // The thread count is left out: it changes only how fast the results come. InputError naming the
 // scene when it cannot be read.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/atomic_file.h"
+#include "core/content_hash.h"
 #include "core/error.h"
 #include "core/whole_file.h"
 #include "frame/scene_frames.h"
@@ -21,18 +22,16 @@ namespace {
 // Bumped whenever what a cached measurement means changes (evaluation, methods, timing).
 constexpr const char* kCalibrationVersion = "specula-calibration-1";
 
-// FNV-1a, 64 bits: a cache key, not a defence against anyone forging one.
-struct ContentHash {
-  uint64_t value = 1469598103934665603ull;
-  void add(std::string_view bytes) {
-    for (unsigned char c : bytes) value = (value ^ c) * 1099511628211ull;
-    add_separator();
-  }
-  void add_separator() { value = (value ^ 0xffu) * 1099511628211ull; }
-};
+// Appends a piece of key text with its length, so that pieces cannot run into each other.
+void add_piece(std::string& key, std::string_view piece) {
+  key += std::to_string(piece.size());
+  key += ':';
+  key += piece;
+}
 
-// Files a .gltf names (buffers, images), so an edited .bin is a new key too.
-void add_gltf_resources(ContentHash& hash, const std::filesystem::path& gltf, const std::string& text) {
+// Files a .gltf names (buffers, images), so an edited .bin is a new key too. The uris are taken
+// as written (percent-encoded names are not decoded: such a file is left out of the key).
+void add_gltf_resources(std::string& key, const std::filesystem::path& gltf, const std::string& text) {
   const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
   if (!json.is_object()) return;
   for (const char* list : {"buffers", "images"}) {
@@ -42,25 +41,27 @@ void add_gltf_resources(ContentHash& hash, const std::filesystem::path& gltf, co
       const std::string uri = item["uri"].get<std::string>();
       std::error_code ec;
       if (uri.rfind("data:", 0) == 0 || !std::filesystem::is_regular_file(gltf.parent_path() / uri, ec)) continue;
-      hash.add(read_whole_file(gltf.parent_path() / uri));
+      add_piece(key, read_whole_file(gltf.parent_path() / uri));
     }
   }
 }
 
 // What the measurements depend on: the scene as saved (whitespace and key order do not matter)
 // with every budget set to 0, since the budget picks among the measurements and does not change
-// them, and the bytes of every asset it uses.
-void add_scene_content(ContentHash& hash, const std::filesystem::path& scene) {
+// them, and the bytes of every asset it uses. Hashed once per command, then keyed per probe.
+uint64_t scene_content_hash(const std::filesystem::path& scene) {
   scene::LoadedScene loaded = scene::load_scene(scene);
   loaded.world.each<scene::EnvironmentProbe>([](ecs::Entity, scene::EnvironmentProbe& p) {
     if (p.quality) p.quality->psnr_db = 0.0;
   });
-  hash.add(scene::scene_to_json(loaded.world, loaded.description, scene));
+  std::string content;
+  add_piece(content, scene::scene_to_json(loaded.world, loaded.description, scene));
   for (const auto& [name, asset] : loaded.description.assets) {
     const std::string bytes = read_whole_file(asset.path);
-    hash.add(bytes);
-    if (asset.path.extension() == ".gltf") add_gltf_resources(hash, asset.path, bytes);
+    add_piece(content, bytes);
+    if (asset.path.extension() == ".gltf") add_gltf_resources(content, asset.path, bytes);
   }
+  return content_hash(content);
 }
 
 // What the budget may choose from for this probe.
@@ -110,8 +111,33 @@ frame::ProbeOverride override_for(const std::string& probe, const MethodResult& 
 // where the probe has a box (it never makes a box room worse in the measured scenes).
 frame::ProbeOverride default_for(const frame::ProbeData& p) {
   const scene::EnvironmentProbe& e = p.probe;
-  return {.probe = p.name, .mapping = e.quality->auto_mapping ? envmap::Mapping::Cube : e.mapping,
+  // "render": "direct" is a dual-paraboloid method, so with "auto" it decides the mapping.
+  const envmap::Mapping automatic =
+      e.render == scene::ProbeRender::Direct ? envmap::Mapping::DualParaboloid : envmap::Mapping::Cube;
+  return {.probe = p.name, .mapping = e.quality->auto_mapping ? automatic : e.mapping,
           .size = e.quality->auto_size ? 256 : e.size, .render = e.render, .parallax = e.parallax_box.has_value()};
+}
+
+std::string default_reason(const frame::ProbeOverride& m, const std::string& why) {
+  return fmt::format("not calibrated ({}): the safe default {} {}{}", why, envmap::mapping_name(m.mapping), m.size,
+                     m.parallax.value_or(false) ? " with parallax" : "");
+}
+
+// The cached measurements, or nothing when the file is absent, unreadable or from a build that
+// named its methods otherwise: then they are measured again.
+std::optional<std::vector<MethodResult>> read_cache(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (file.empty() || !std::filesystem::is_regular_file(file, ec)) return std::nullopt;
+  try {
+    std::vector<MethodResult> results = read_results_json(file);
+    for (const MethodResult& r : results) parse_probe_method(r.mapping);
+    return results;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "calibrate: ignoring {}\n", e.what());
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "calibrate: ignoring {}: {}\n", file.string(), e.what());
+  }
+  return std::nullopt;
 }
 
 std::string file_stem(const std::string& probe) {
@@ -142,26 +168,25 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
                                               const std::filesystem::path& scene, const CalibrationOptions& o) {
   const frame::FrameData base = frame::load_frame(scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
   std::vector<ProbeChoice> choices;
+  std::optional<uint64_t> content;
   for (const frame::ProbeData& p : base.probes) {
     if (!p.probe.quality) continue;
     ProbeChoice choice{.probe = p.name, .budget_db = p.probe.quality->psnr_db, .method = default_for(p)};
     const Candidates c = candidates_for(p.probe, o);
 
-    ContentHash key;
-    key.add(kCalibrationVersion);
-    add_scene_content(key, scene);
-    key.add(p.name);
-    key.add(o.adapter);
-    key.add(fmt::format("frame {} {}x{} camera {}", o.frame, o.width, o.height, o.camera));
-    for (const ProbeMethod& m : c.methods) key.add(m.name);
-    for (int s : c.sizes) key.add(std::to_string(s));
-    key.add(fmt::format("parallax {}", c.parallax.size()));
-    if (!o.cache_dir.empty()) choice.cache_file = o.cache_dir / fmt::format("{}-{:016x}.json", file_stem(p.name), key.value);
+    if (!content) content = scene_content_hash(scene);
+    std::string key = fmt::format("{} {:016x}", kCalibrationVersion, *content);
+    for (const std::string& piece : {p.name, o.adapter, fmt::format("frame {} {}x{} camera {}", o.frame, o.width, o.height, o.camera),
+                                     fmt::format("parallax {}", c.parallax.size())})
+      add_piece(key, piece);
+    for (const ProbeMethod& m : c.methods) add_piece(key, m.name);
+    for (int size : c.sizes) add_piece(key, std::to_string(size));
+    if (!o.cache_dir.empty())
+      choice.cache_file = o.cache_dir / fmt::format("{}-{:016x}.json", file_stem(p.name), content_hash(key));
 
     std::vector<MethodResult> results;
-    std::error_code ec;
-    if (!choice.cache_file.empty() && !o.recalibrate && std::filesystem::is_regular_file(choice.cache_file, ec)) {
-      results = read_results_json(choice.cache_file);
+    if (std::optional<std::vector<MethodResult>> cached = o.recalibrate ? std::nullopt : read_cache(choice.cache_file)) {
+      results = std::move(*cached);
       choice.source = ChoiceSource::Cache;
     } else if (o.calibrate) {
       if (o.progress)
@@ -175,13 +200,12 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
                                           .probe = p.name, .map_error = false});
       } catch (const InputError& e) {
         // The scene loaded, so this is the frame: no mirror that reads this probe is in view.
-        choice.reason = fmt::format("not calibrated ({}): the safe default {} {}{}", e.what(),
-                                    envmap::mapping_name(choice.method.mapping), choice.method.size,
-                                    *choice.method.parallax ? " with parallax" : "");
+        choice.reason = default_reason(choice.method, e.what());
         choices.push_back(std::move(choice));
         continue;
       }
       if (!choice.cache_file.empty()) {
+        std::error_code ec;
         std::filesystem::create_directories(choice.cache_file.parent_path(), ec);
         if (!ec) write_results_json(choice.cache_file, results);
       }
@@ -201,8 +225,7 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
                                   choice.runner_up ? "; runner-up " + describe(*choice.runner_up) : std::string());
     } else {
       choice.source = ChoiceSource::Default;
-      choice.reason = fmt::format("not calibrated: the safe default {} {}{}", envmap::mapping_name(choice.method.mapping),
-                                  choice.method.size, *choice.method.parallax ? " with parallax" : "");
+      choice.reason = default_reason(choice.method, o.calibrate ? "nothing measured" : "--no-calibrate");
     }
     choices.push_back(std::move(choice));
   }

@@ -74,7 +74,7 @@ std::vector<MethodResult> read_results_json(const std::filesystem::path& path) {
     r.memory_bytes = row["memory_bytes"].get<uint64_t>();
     r.psnr_db = read_number(row, "psnr_db", kInf, where);
     r.rmse = read_number(row, "rmse", kNaN, where);
-    r.map_psnr_db = read_number(row, "map_psnr_db", kInf, where);
+    r.map_psnr_db = read_number(row, "map_psnr_db", kNaN, where);  // null: not measured (a calibration's)
     r.update_ms = read_number(row, "update_ms", kNaN, where);
     results.push_back(std::move(r));
   }

@@ -18,8 +18,9 @@ inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "ps
 // when it cannot be written.
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results);
 
-// Reads a file write_results_json wrote (for `specula report` to reuse it). A null PSNR reads as
-// +infinity (identical images, the only non-finite PSNR), any other null as NaN; "pareto" is
+// Reads a file write_results_json wrote (for `specula report` and calibration caches to reuse
+// it). A null psnr_db reads as +infinity (identical frames, the only non-finite frame PSNR), any
+// other null as NaN (a map_psnr_db that was not measured, as in a calibration's); "pareto" is
 // recomputed by whoever needs it. Throws InputError naming the path and the place (the byte,
 // counted from 1, or the entry and key) when it is not such a file.
 std::vector<MethodResult> read_results_json(const std::filesystem::path& path);

@@ -18,9 +18,11 @@ class TracedProbes final : public render::ProbeTexelSource {
  public:
   explicit TracedProbes(int threads = 0) : threads_(threads) {}
 
-  // The tracer's scene is rebuilt only when the frame's geometry moved since the last call (a
-  // draw's changed_tick, or the number of draws): a static scene builds its BVH once. The rays of
-  // each probe's mapping and size are kept between calls, and so is its map's memory.
+  // The tracer is rebuilt only when what it copies from the frame changed since the last call: a
+  // transform (a draw's changed_tick), the number of draws, lights, projectors, the ambient term,
+  // the environment, material factors. A static scene builds its BVH and loads its environment
+  // once. The rays of each probe's mapping and size are kept between calls, and so is its map's
+  // memory.
   const envmap::EnvMap& probe_map(const frame::FrameData& frame, size_t probe) override;
 
  private:
@@ -30,7 +32,7 @@ class TracedProbes final : public render::ProbeTexelSource {
   };
   int threads_ = 0;
   std::unique_ptr<raytrace::FrameTracer> tracer_;
-  uint64_t geometry_key_ = 0;
+  uint64_t scene_key_ = 0;
   std::map<std::string, Baked> probes_;
 };
 

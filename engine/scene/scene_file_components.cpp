@@ -217,9 +217,6 @@ EnvironmentProbe read_probe(const SceneContext& context, const Field& field) {
     p.render = static_cast<ProbeRender>(f.choice(*v, kProbeRenderNames));
     if (p.render == ProbeRender::Direct && !quality.auto_mapping)
       f.check(p.mapping == envmap::Mapping::DualParaboloid, *v, "\"direct\" renders a dual-paraboloid map only");
-    if (p.render == ProbeRender::FromCube && !quality.auto_mapping)
-      f.check(p.mapping == envmap::Mapping::DualParaboloid || p.mapping == envmap::Mapping::Cube, *v,
-              "only a dual-paraboloid map has a choice of rendering; every other mapping is made from its cube");
   }
   if (const auto v = object.get("near")) p.near = f.number(*v, kPositive);
   p.far = read_far(f, object, p.far, p.near);

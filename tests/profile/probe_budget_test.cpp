@@ -185,6 +185,15 @@ TEST(TracedProbe, RenderedFrameMatchesTheReferenceAsWellAsARasterizedProbe) {
     ASSERT_EQ(r.exit_code, 0) << r.output();
     if (!traced) reference = trace_reference(scene, dir / "reference.png");
     psnr[traced] = masked_psnr(display_values(png), display_values(reference), probe_mirror_pixels(scene));
+    // And the probe really was traced (a command without a tracer would rasterize it instead).
+    const auto profile = run_specula({"profile", scene.string(), "--frames", "1", "--width", std::to_string(kWidth),
+                                      "--height", std::to_string(kHeight), "--json"});
+    ASSERT_EQ(profile.exit_code, 0) << profile.output();
+    const nlohmann::json probe = nlohmann::json::parse(profile.out)["frames"][0]["probes"][0];
+    EXPECT_EQ(probe["traced"].get<bool>(), bool(traced)) << probe.dump();
+    if (traced) {
+      EXPECT_GT(probe["trace_ms"].get<double>(), 0.0) << probe.dump();
+    }
   }
   // The frame's error is mostly the mirror's aliased silhouette, which both share: the traced map
   // may not lose more than half a dB to the rasterized cube of the same size.

@@ -109,9 +109,14 @@ TEST(ProfileResultsFile, UnwritablePathNamesTheFile) {
 TEST(ProfileResultsFile, JsonReadsBackAsWritten) {
   std::vector<MethodResult> results = testing::sample_results();
   results[1].psnr_db = std::numeric_limits<double>::infinity();  // identical images: null in the file
+  results[2].map_psnr_db = std::numeric_limits<double>::quiet_NaN();  // not measured: null as well
   const auto path = testing::scratch_dir("read") / "results.json";
   write_results_json(path, results);
-  EXPECT_EQ(read_results_json(path), results);
+  std::vector<MethodResult> read = read_results_json(path);
+  ASSERT_EQ(read.size(), results.size());
+  EXPECT_TRUE(std::isnan(read[2].map_psnr_db));
+  read[2].map_psnr_db = results[2].map_psnr_db = 0.0;  // NaN equals nothing, itself included
+  EXPECT_EQ(read, results);
 }
 
 TEST(ProfileResultsFile, ReadingABadFileNamesItAndThePlace) {

@@ -30,10 +30,15 @@ def budgeted_copy(scene, budget, out_dir):
     return path
 
 
+def number(v, digits, unit):
+    # null is how the JSON says "not finite": an exact frame's PSNR, a time not measured.
+    return f"{v:.{digits}f} {unit}" if v is not None else f"— {unit}"
+
+
 def describe(r):
     if r is None:
         return "—"
-    return f"{r['method']} {r['size']}{' parallax' if r['parallax'] else ''}: {r['psnr_db']:.1f} dB, {r['update_ms']:.2f} ms"
+    return f"{r['method']} {r['size']}{' parallax' if r['parallax'] else ''}: {number(r['psnr_db'], 1, 'dB')}, {number(r['update_ms'], 2, 'ms')}"
 
 
 def main():
