@@ -396,7 +396,9 @@ TEST_F(ProbeRender, LevelsOfDetailSubmitFewerProbeTrianglesAndLeaveTheCameraAtFu
     return report_of(session.render(0, {.probe_lod = probe_lod, .paraboloid = method, .read_back = false}), "field_probe")
         .triangles_submitted;
   };
-  EXPECT_EQ(submitted(ParaboloidMethod::Direct, true), submitted(ParaboloidMethod::Direct, false));
+  // DirectAlways: the checked Direct converts this field from its cube (its warp's error bound is
+  // exceeded), and then levels of detail apply as for any cube.
+  EXPECT_EQ(submitted(ParaboloidMethod::DirectAlways, true), submitted(ParaboloidMethod::DirectAlways, false));
   EXPECT_LT(submitted(ParaboloidMethod::FromCube, true), submitted(ParaboloidMethod::FromCube, false));
 }
 
