@@ -5,11 +5,13 @@ for the scene's probe, as its --json reports it. Every number printed is read fr
     budget_figures.py SPECULA SCENE OUT_DIR BUDGET... [--width W --height H --sizes LIST]
 
 Writes OUT_DIR/SCENE-B.json (the scene with every probe given "quality": {"psnr_db": B} and
-"mapping"/"size": "auto", asset paths made absolute) and calibrates into OUT_DIR/cache.
+"mapping"/"size": "auto", asset paths made absolute) and calibrates into OUT_DIR/cache, emptied
+first so that the first budget measures and the others reuse its measurements.
 """
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -52,6 +54,11 @@ def main():
     p.add_argument("--sizes", default="32,64,128,256,512")
     a = p.parse_args()
     os.makedirs(a.out_dir, exist_ok=True)
+    # A fresh cache: the first budget measures, the others read its measurements.
+    shutil.rmtree(os.path.join(a.out_dir, "cache"), ignore_errors=True)
+    with open("/proc/loadavg") as f:
+        print(f"Load average {' '.join(f.read().split()[:3])} when generated (update times are lavapipe's on the CPU).")
+    print()
     print("| budget | chosen | met | runner-up | methods measured | source |")
     print("|---|---|---|---|---|---|")
     for budget in a.budgets:
