@@ -10,7 +10,6 @@
 #include "core/content_hash.h"
 #include "core/error.h"
 #include "core/whole_file.h"
-#include "frame/scene_frames.h"
 #include "profile/budget_choice.h"
 #include "profile/probe_evaluation.h"
 #include "profile/results_file.h"
@@ -49,8 +48,8 @@ void add_gltf_resources(std::string& key, const std::filesystem::path& gltf, con
 // What the measurements depend on: the scene as saved (whitespace and key order do not matter)
 // with every budget set to 0, since the budget picks among the measurements and does not change
 // them, and the bytes of every asset it uses. Hashed once per command, then keyed per probe.
-uint64_t scene_content_hash(const std::filesystem::path& scene) {
-  scene::LoadedScene loaded = scene::load_scene(scene);
+// Zeroes the loaded scene's budgets.
+uint64_t scene_content_hash(scene::LoadedScene& loaded, const std::filesystem::path& scene) {
   loaded.world.each<scene::EnvironmentProbe>([](ecs::Entity, scene::EnvironmentProbe& p) {
     if (p.quality) p.quality->psnr_db = 0.0;
   });
@@ -109,7 +108,14 @@ frame::ProbeOverride override_for(const std::string& probe, const MethodResult& 
 
 // The safe default (docs/probes.md): what the file says, "auto" meaning a 256² cube; box parallax
 // where the probe has a box (it never makes a box room worse in the measured scenes).
-frame::ProbeOverride default_for(const frame::ProbeData& p) {
+// A probe of the scene file with a budget, in file order.
+struct BudgetedProbe {
+  uint32_t entity = 0;
+  std::string name;
+  scene::EnvironmentProbe probe;
+};
+
+frame::ProbeOverride default_for(const BudgetedProbe& p) {
   const scene::EnvironmentProbe& e = p.probe;
   // "render": "direct" is a dual-paraboloid method, so with "auto" it decides the mapping.
   const envmap::Mapping automatic =
@@ -166,16 +172,23 @@ std::filesystem::path default_calibration_cache() {
 
 std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Queue& queue,
                                               const std::filesystem::path& scene, const CalibrationOptions& o) {
-  const frame::FrameData base = frame::load_frame(scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
+  // The scene file alone, no glTF imported: most scenes have no budget, and then this is all the
+  // start-up this costs a command.
+  scene::LoadedScene loaded = scene::load_scene(scene);
+  std::vector<BudgetedProbe> budgeted;
+  loaded.world.each<const scene::Name, const scene::EnvironmentProbe>(
+      [&](ecs::Entity e, const scene::Name& name, const scene::EnvironmentProbe& probe) {
+        if (probe.quality) budgeted.push_back({e.index, name.value, probe});
+      });
+  std::sort(budgeted.begin(), budgeted.end(), [](const BudgetedProbe& x, const BudgetedProbe& y) { return x.entity < y.entity; });
   std::vector<ProbeChoice> choices;
-  std::optional<uint64_t> content;
-  for (const frame::ProbeData& p : base.probes) {
-    if (!p.probe.quality) continue;
+  if (budgeted.empty()) return choices;
+  const uint64_t content = scene_content_hash(loaded, scene);
+  for (const BudgetedProbe& p : budgeted) {
     ProbeChoice choice{.probe = p.name, .budget_db = p.probe.quality->psnr_db, .method = default_for(p)};
     const Candidates c = candidates_for(p.probe, o);
 
-    if (!content) content = scene_content_hash(scene);
-    std::string key = fmt::format("{} {:016x}", kCalibrationVersion, *content);
+    std::string key = fmt::format("{} {:016x}", kCalibrationVersion, content);
     for (const std::string& piece : {p.name, o.adapter, fmt::format("frame {} {}x{} camera {}", o.frame, o.width, o.height, o.camera),
                                      fmt::format("parallax {}", c.parallax.size())})
       add_piece(key, piece);
@@ -199,7 +212,8 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
                                           .parallax = c.parallax, .threads = o.threads, .progress = o.progress,
                                           .probe = p.name, .map_error = false});
       } catch (const InputError& e) {
-        // The scene loaded, so this is the frame: no mirror that reads this probe is in view.
+        // The scene file parsed, so this is its frame (no mirror that reads this probe is in view)
+        // or an asset; a bad asset fails the command again when its frames are rendered.
         choice.reason = default_reason(choice.method, e.what());
         choices.push_back(std::move(choice));
         continue;

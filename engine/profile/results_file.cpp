@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "profile/json_number.h"
 #include "profile/pareto.h"
 
 namespace specula::profile {
@@ -20,7 +21,6 @@ std::vector<bool> pareto_flags(const std::vector<MethodResult>& results) {
   return flags;
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 
 std::string csv_text(const std::string& s) {
@@ -86,9 +86,9 @@ void write_results_json(const std::filesystem::path& path, const std::vector<Met
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
-    rows.push_back({{"mapping", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", number(r.psnr_db)},
-                    {"rmse", number(r.rmse)}, {"map_psnr_db", number(r.map_psnr_db)},
-                    {"update_ms", number(r.update_ms)}, {"memory_bytes", r.memory_bytes},
+    rows.push_back({{"mapping", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", finite_or_null(r.psnr_db)},
+                    {"rmse", finite_or_null(r.rmse)}, {"map_psnr_db", finite_or_null(r.map_psnr_db)},
+                    {"update_ms", finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes},
                     {"pareto", bool(pareto[i])}});
   }
   write_text_atomically(path, rows.dump(2) + "\n");

@@ -114,6 +114,9 @@ TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
   // three inside the measured range, so that a met budget is checked at several levels even on a
   // scene whose best method stays below 30 dB.
   std::vector<double> budgets = {25.0, 30.0, 35.0, 40.0, 90.0};
+  // The copies differ only in their budgets: one reference and one set of mirror pixels for all.
+  const std::filesystem::path reference_png = dir / "reference.png";
+  std::vector<uint8_t> mask;
   for (size_t b = 0; b < budgets.size(); ++b) {
     const double budget = budgets[b];
     SCOPED_TRACE(fmt::format("{} at {} dB", scene_name, budget));
@@ -139,9 +142,10 @@ TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
     }
 
     // The reference, and the mirror pixels that read this probe.
-    const std::filesystem::path reference_png = dir / "reference.png";
-    if (b == 0) trace_reference(scene, reference_png);
-    const std::vector<uint8_t> mask = probe_mirror_pixels(scene);
+    if (b == 0) {
+      trace_reference(scene, reference_png);
+      mask = probe_mirror_pixels(scene);
+    }
     const double psnr = masked_psnr(display_values(frame_png), display_values(reference_png), mask);
 
     double best_psnr = -INFINITY;

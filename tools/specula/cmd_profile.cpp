@@ -13,6 +13,7 @@
 #include "frame/paraboloid_warp.h"
 #include "gpu/instance.h"
 #include "profile/batching_comparison.h"
+#include "profile/json_number.h"
 #include "profile/traced_probes.h"
 #include "render/scene_session.h"
 
@@ -51,7 +52,6 @@ nlohmann::json counters_json(const specula::gpu::PassCounters& c) {
 }
 
 // The direct warp's bound: null where it has no bound (an edge at 90 degrees or more).
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json probe_json(const specula::render::ProbeReport& p) {
   nlohmann::json j = {{"name", p.name},
@@ -70,7 +70,7 @@ nlohmann::json probe_json(const specula::render::ProbeReport& p) {
     nlohmann::json dp = {{"method", p.paraboloid_direct ? "direct" : "from_cube"}};
     if (p.paraboloid_bound) {
       dp["largest_edge_degrees"] = p.paraboloid_bound->edge_radians * 180.0 / M_PI;
-      dp["error_bound_texels"] = finite_or_null(p.paraboloid_bound->error_texels);
+      dp["error_bound_texels"] = specula::profile::finite_or_null(p.paraboloid_bound->error_texels);
       dp["tolerance_texels"] = specula::frame::kParaboloidWarpToleranceTexels;
     }
     j["paraboloid"] = dp;

@@ -7,16 +7,15 @@
 
 #include "core/error.h"
 #include "envmap/mapping.h"
+#include "profile/json_number.h"
 #include "scene/scene_file_names.h"
 
 namespace specula::cli {
 namespace {
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 nlohmann::json result_json(const profile::MethodResult& r) {
-  return {{"method", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", number(r.psnr_db)},
-          {"update_ms", number(r.update_ms)}, {"memory_bytes", r.memory_bytes}};
+  return {{"method", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", profile::finite_or_null(r.psnr_db)},
+          {"update_ms", profile::finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes}};
 }
 
 }  // namespace
