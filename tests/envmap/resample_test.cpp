@@ -12,6 +12,7 @@
 #include "envmap/reference_pattern.h"
 #include "envmap/resample.h"
 #include "envmap/sweep.h"
+#include "support/files.h"
 
 namespace specula::envmap {
 namespace {
@@ -89,7 +90,7 @@ TEST(Envmap, EquirectRoundTripThroughEachMappingStaysUnderTheDocumentedBound) {
 
 TEST(Envmap, CubeMapsSurviveEveryFileLayout) {
   const EnvMap cube = resample(reference_pattern, 3, Mapping::Cube, 8);
-  const auto dir = std::filesystem::temp_directory_path() / "specula_envmap_layouts";
+  const auto dir = test_support::scratch_path("envmap-layouts");
   std::filesystem::create_directories(dir);
   const struct {
     const char* file;
@@ -105,7 +106,7 @@ TEST(Envmap, CubeMapsSurviveEveryFileLayout) {
 }
 
 TEST(Envmap, AMalformedCubeFileIsRejectedWithItsName) {
-  const auto path = std::filesystem::temp_directory_path() / "specula_envmap_not_a_cube.exr";
+  const auto path = test_support::scratch_path("envmap-not-a-cube.exr");
   save_image(path, Image(10, 7, 3));
   try {
     load_envmap(path, Mapping::Cube);

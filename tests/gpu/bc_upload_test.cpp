@@ -7,6 +7,7 @@
 
 #include "dds_file.h"
 #include "gpu_test_fixture.h"
+#include "support/files.h"
 
 namespace specula::gpu::testing {
 namespace {
@@ -82,7 +83,7 @@ class BcUploadTest : public GpuTest {
   }
 
   std::vector<uint8_t> decode_with_oiio(const char* fourcc, const std::vector<uint8_t>& blocks) {
-    const auto path = std::filesystem::temp_directory_path() / (std::string("specula_bc_") + fourcc + ".dds");
+    const auto path = test_support::scratch_path(std::string("bc-") + fourcc + ".dds");
     write_dds(path, kSize, kSize, fourcc, blocks);
     auto in = OIIO::ImageInput::open(path.string());
     EXPECT_TRUE(in) << OIIO::geterror();

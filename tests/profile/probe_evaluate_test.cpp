@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/cli.h"
+#include "support/files.h"
 
 namespace {
 
@@ -121,7 +122,7 @@ TEST(ProbeEvaluate, DirectDualParaboloidWithItsBoundCheckedStaysWithinTheConvert
 // face is a mirror image of a camera view, so a probe pass that took the camera's winding would
 // see the walls' back faces and flip their normals away from the lights.
 std::filesystem::path double_sided_cornell() {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "specula-double-sided-cornell";
+  const std::filesystem::path dir = specula::test_support::scratch_path("double-sided-cornell");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "assets");
   const std::filesystem::path src = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes";
@@ -146,10 +147,10 @@ TEST(ProbeEvaluate, DoubleSidedWallsAreLitFromTheirFrontInProbePasses) {
 }
 
 TEST(ProbeEvaluate, ASceneWithoutProbesIsAnError) {
-  const auto r = run_specula(
-      {"evaluate", fmt::format("{}/scenes/gallery.json", SPECULA_SOURCE_DIR), "-o", "/tmp/specula-evaluate-none"});
+  const std::filesystem::path out = specula::test_support::scratch_path("evaluate-none");
+  const auto r = run_specula({"evaluate", fmt::format("{}/scenes/gallery.json", SPECULA_SOURCE_DIR), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_FALSE(std::filesystem::exists("/tmp/specula-evaluate-none/results.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "results.json"));
 }
 
 }  // namespace

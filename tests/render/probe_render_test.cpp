@@ -35,6 +35,7 @@
 #include "scene/transform.h"
 #include "support/cli.h"
 #include "support/frame_queries.h"
+#include "support/files.h"
 
 namespace specula::render {
 namespace {
@@ -592,7 +593,7 @@ TEST(ProbeRenderCli, ProfileJsonSaysHowADualParaboloidProbeWasMade) {
     path = testing::source_path("scenes/" + path.get<std::string>()).string();
   for (auto& e : scene["entities"])
     if (e.contains("probe")) e["probe"]["mapping"] = "dual-paraboloid";
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "specula-paraboloid-cornell.json";
+  const std::filesystem::path file = test_support::scratch_path("paraboloid-cornell.json");
   std::ofstream(file) << scene.dump();
   const CliResult r = run_specula({"profile", file.string(), "--frames", "1", "--json", "--width", "48", "--height", "27"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/cli.h"
+#include "support/files.h"
 
 namespace {
 
@@ -32,7 +33,7 @@ TEST(SceneFileCli, ValidSceneSummaryCountsComponents) {
 }
 
 TEST(SceneFileCli, BadSceneExitsTwoWithOneErrorLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "specula_scene_file_cli";
+  const auto dir = specula::test_support::scratch_path("scene-file-cli");
   std::filesystem::create_directories(dir);
   const auto file = dir / "bad.json";
   std::ofstream(file) << "{\n  \"entities\": [{\"name\": \"p\", \"probe\": {\"size\": -4}}]\n}\n";

@@ -16,7 +16,7 @@ const std::filesystem::path kFullScene =
     std::filesystem::path(SPECULA_SOURCE_DIR) / "tests/scene/data/scene_files/full.json";
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("specula_scene_file_" + name);
+  const auto dir = test_support::scratch_path("scene-file-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
