@@ -176,8 +176,9 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
   // start-up this costs a command.
   scene::LoadedScene loaded = scene::load_scene(scene);
   std::vector<BudgetedProbe> budgeted;
-  loaded.world.each<const scene::Name, const scene::EnvironmentProbe>(
-      [&](ecs::Entity e, const scene::Name& name, const scene::EnvironmentProbe& probe) {
+  loaded.world.each<const scene::Name, scene::EnvironmentProbe>(
+      [&](ecs::Entity e, const scene::Name& name, scene::EnvironmentProbe& probe) {
+        if (const auto edit = o.probe_edits.find(name.value); edit != o.probe_edits.end()) probe = edit->second;
         if (probe.quality) budgeted.push_back({e.index, name.value, probe});
       });
   std::sort(budgeted.begin(), budgeted.end(), [](const BudgetedProbe& x, const BudgetedProbe& y) { return x.entity < y.entity; });

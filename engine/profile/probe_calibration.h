@@ -7,6 +7,7 @@
 // (probe_evaluation.h), cached under a hash of the scene's content, the probe and the device.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "gpu/device.h"
 #include "gpu/queue.h"
 #include "profile/method_result.h"
+#include "scene/probe.h"
 
 namespace specula::profile {
 
@@ -29,6 +31,9 @@ struct CalibrationOptions {
   bool progress = true;                  // evaluate's lines on stderr
   int threads = 0;
   std::string adapter;                   // the device's name: timings are its own, so it keys the cache
+  // Probes as the caller edited them (`specula view`'s panel), by name, in place of the file's:
+  // chosen, measured and cached as if the scene file said so (the file is not rewritten).
+  std::map<std::string, scene::EnvironmentProbe> probe_edits;
 };
 
 enum class ChoiceSource { Calibrated, Cache, Default };

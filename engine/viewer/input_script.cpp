@@ -13,14 +13,20 @@ namespace {
 
 struct Verb {
   std::string_view name;
-  size_t numbers;  // arguments that must be numbers
-  size_t words;    // arguments that are words
+  std::string_view args;  // one letter an argument: n a number, w a word
 };
 constexpr Verb kVerbs[] = {
-    {"key", 0, 1},     {"orbit", 2, 0},    {"move", 3, 0},      {"zoom", 1, 0},       {"mode", 0, 1},
-    {"resize", 2, 0},  {"minimise", 0, 0}, {"restore", 0, 0},   {"panel", 0, 1},      {"probe", 1, 0},
-    {"screenshot", 0, 1}, {"batching", 0, 1},
+    {"key", "w"},        {"orbit", "nn"},    {"move", "nnn"},      {"zoom", "n"},       {"mode", "w"},
+    {"resize", "nn"},    {"minimise", ""},   {"restore", ""},      {"panel", "w"},      {"probe", "n"},
+    {"screenshot", "w"}, {"batching", "w"},  {"probe-set", "nww"}, {"boxes", "w"},      {"faces", "w"},
+    {"save-faces", "w"},
 };
+
+std::string verb_names() {
+  std::string names;
+  for (const Verb& v : kVerbs) names += (names.empty() ? "" : ", ") + std::string(v.name);
+  return names;
+}
 
 struct Token {
   std::string_view text;
@@ -73,16 +79,15 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::fil
     for (const Verb& v : kVerbs)
       if (v.name == tokens[1].text) verb = &v;
     if (!verb)
-      throw InputError(where(tokens[1].column),
-                       fmt::format("unknown verb '{}' (key, orbit, move, zoom, mode, resize, minimise, restore, panel, "
-                                   "probe, screenshot)", tokens[1].text));
+      throw InputError(where(tokens[1].column), fmt::format("unknown verb '{}' ({})", tokens[1].text, verb_names()));
     e.verb = std::string(verb->name);
     const size_t args = tokens.size() - 2;
-    if (args != verb->numbers + verb->words)
+    if (args != verb->args.size())
       throw InputError(where(tokens[1].column), fmt::format("'{}' takes {} argument(s), found {}", verb->name,
-                                                            verb->numbers + verb->words, args));
+                                                            verb->args.size(), args));
     for (size_t i = 2; i < tokens.size(); ++i) {
-      if (verb->numbers) {
+      e.arg_where.push_back(where(tokens[i].column));
+      if (verb->args[i - 2] == 'n') {
         float value = 0;
         if (!parse_number(tokens[i].text, value))
           throw InputError(where(tokens[i].column), fmt::format("expected a number, found '{}'", tokens[i].text));

@@ -12,10 +12,15 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "gpu/gpu.h"
+#include "profile/traced_probes.h"
+#include "viewer/box_overlay.h"
 #include "viewer/camera_controller.h"
+#include "viewer/cube_faces.h"
 #include "viewer/imgui_renderer.h"
 #include "viewer/input_script.h"
 #include "viewer/present_pass.h"
+#include "viewer/probe_edits.h"
+#include "viewer/probe_methods.h"
 #include "viewer/scene_source.h"
 #include "viewer/viewer_panel.h"
 #include "viewer/window.h"
@@ -36,17 +41,15 @@ void save_screenshot(const std::filesystem::path& path, std::span<const std::byt
   std::fprintf(stderr, "view: screenshot %s (%ux%u)\n", path.string().c_str(), width, height);
 }
 
-// A probe map's first layer as sRGB-encoded bytes (clamped), for the panel's view of it.
-std::vector<std::byte> map_bytes(const Image& layer) {
-  std::vector<std::byte> out(size_t(layer.width) * layer.height * 4);
-  for (int y = 0; y < layer.height; ++y)
-    for (int x = 0; x < layer.width; ++x)
-      for (int c = 0; c < 4; ++c) {
-        const float v = c < layer.channels ? layer.at(x, y)[c] : 1.0f;
-        const float e = c == 3 ? 1.0f : linear_to_srgb(std::clamp(v, 0.0f, 1.0f));
-        out[(size_t(y) * layer.width + x) * 4 + c] = std::byte(uint8_t(e * 255.0f + 0.5f));
-      }
-  return out;
+// The options a budget is measured with: the viewer's first frame at its window's size, keyed by
+// the adapter as `specula render` keys it, so the two share cached measurements.
+profile::CalibrationOptions calibration_for(const ViewerOptions& o, const gpu::Adapter& adapter) {
+  profile::CalibrationOptions c = o.calibration;
+  c.adapter = adapter.info().name;
+  c.frame = o.first_frame;
+  c.width = o.width;
+  c.height = o.height;
+  return c;
 }
 
 class Viewer {
@@ -56,7 +59,7 @@ class Viewer {
         instance_({.label = "view", .extensions = window_.required_instance_extensions()}),
         adapter_(instance_.request_adapter()), device_queue_(adapter_.request_device({.label = "view", .swapchain = true})),
         surface_(std::make_shared<gpu::Surface>(instance_, [this](VkInstance i) { return window_.create_surface(i); })),
-        source_(o.scene) {
+        source_(o.scene), methods_(calibration_for(o, adapter_)) {
     if (!o.input.empty()) events_ = load_input_script(o.input);
     uint32_t w = 0, h = 0;
     window_.framebuffer_size(w, h);
@@ -68,6 +71,8 @@ class Viewer {
     show_panel_ = o.panel;
     // Orbit and fly start from the scene camera's pose, orbiting the scene's centre's distance ahead.
     const frame::FrameData first = view_->frames.frame({.frame = o.first_frame, .width = w, .height = h});
+    file_probes_ = first.probes;
+    methods_.update(device(), queue(), file_probes_, budget_scene());
     const frame::Aabb bounds = scene_bounds(first);
     camera_.reset(first.camera, glm::length(first.camera.position - 0.5f * (bounds.min + bounds.max)));
     ImGui::CreateContext();
@@ -103,11 +108,24 @@ class Viewer {
   const gpu::Device& device() const { return device_queue_.first; }
   gpu::Queue& queue() { return device_queue_.second; }
 
+  // The file budgets are measured on; none for a glTF model's default scene.
+  std::filesystem::path budget_scene() const { return is_gltf(source_.path()) ? std::filesystem::path() : source_.path(); }
+
   void reload() {
     try {
       std::unique_ptr<LoadedView> fresh = source_.load(device(), queue());
+      std::vector<frame::ProbeData> probes = fresh->frames.frame({.frame = panel_.scene_frame, .width = 16, .height = 16}).probes;
+      try {
+        methods_.update(device(), queue(), probes, budget_scene());  // the edits of probes that still exist
+        panel_.probe_error.clear();
+      } catch (const std::invalid_argument& e) {
+        panel_.probe_error = e.what();  // the last good edits stay
+      }
       device().poll(true);
       view_ = std::move(fresh);
+      file_probes_ = std::move(probes);
+      traced_ = std::make_unique<profile::TracedProbes>();
+      refresh_views_ = true;
       panel_.error.clear();
       std::fprintf(stderr, "view: reloaded %s\n", source_.path().string().c_str());
     } catch (const InputError& e) {
@@ -183,7 +201,24 @@ class Viewer {
     } else if (e.verb == "probe") {
       panel_.probe = int(e.numbers[0]);
       panel_.show_map = true;
-      refresh_map_ = true;
+      refresh_views_ = true;
+    } else if (e.verb == "probe-set") {
+      const int index = int(e.numbers[0]);
+      if (e.numbers[0] != float(index) || index < 0 || size_t(index) >= file_probes_.size())
+        throw InputError(e.arg_where[0], fmt::format("no probe {} (the scene has {})", e.numbers[0], file_probes_.size()));
+      const std::vector<std::string_view>& keys = probe_edit_keys();
+      if (std::find(keys.begin(), keys.end(), e.words[0]) == keys.end()) {
+        std::string names;
+        for (std::string_view k : keys) names += (names.empty() ? "" : ", ") + std::string(k);
+        throw InputError(e.arg_where[1], fmt::format("unknown probe key '{}' ({})", e.words[0], names));
+      }
+      if (const std::string error = set_probe(index, e.words[0], e.words[1]); !error.empty()) throw InputError(e.arg_where[2], error);
+    } else if (e.verb == "boxes" || e.verb == "faces") {
+      if (e.words[0] != "show" && e.words[0] != "hide") fail(e.verb + " takes show or hide");
+      (e.verb == "boxes" ? panel_.show_boxes : panel_.show_faces) = e.words[0] == "show";
+      refresh_views_ = true;
+    } else if (e.verb == "save-faces") {
+      save_faces(e.words[0], e.where);
     } else if (e.verb == "batching") {
       try {
         panel_.batching = render::parse_batching(e.words[0]);
@@ -194,6 +229,44 @@ class Viewer {
       pending_screenshot_ = e.words[0];
       screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made
     }
+  }
+
+  // Sets KEY of probe INDEX as `probe-set` writes it and chooses its method again. Returns why the
+  // edit was refused (it is undone then), or nothing.
+  std::string set_probe(int index, const std::string& key, const std::string& value) {
+    const std::string& name = file_probes_[size_t(index)].name;
+    const ProbeEdit before = methods_.edit(name);
+    try {
+      set_probe_field(methods_.edit(name), key, value);
+      methods_.update(device(), queue(), file_probes_, budget_scene());
+    } catch (const std::invalid_argument& e) {
+      methods_.edit(name) = before;
+      return e.what();
+    } catch (const InputError& e) {
+      methods_.edit(name) = before;
+      return e.what();
+    }
+    refresh_views_ = true;
+    return {};
+  }
+
+  // The selected probe as last drawn, read back; empty before it was drawn.
+  std::optional<envmap::EnvMap> read_selected_probe() const {
+    if (panel_.probe < 0 || size_t(panel_.probe) >= file_probes_.size()) return std::nullopt;
+    std::optional<envmap::EnvMap> map = view_->renderer.read_probe(file_probes_[size_t(panel_.probe)].name);
+    if (map && map->layers.empty()) return std::nullopt;
+    return map;
+  }
+
+  // The cube faces view of the selected probe, as the panel shows it, saved as a PNG.
+  void save_faces(const std::filesystem::path& path, const std::string& where) {
+    const std::optional<envmap::EnvMap> map = read_selected_probe();
+    if (!map) throw InputError(where, fmt::format("probe {} has not been drawn yet", panel_.probe));
+    const Image strip = cube_faces_strip(*map);
+    const std::vector<std::byte> bytes = srgb_bytes(strip);
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    save_image(path, image_from_rgba8(bytes.data(), strip.width, strip.height), Encoding::Linear);
+    std::fprintf(stderr, "view: cube faces %s (%dx%d)\n", path.string().c_str(), strip.width, strip.height);
   }
 
   void on_mouse(const MouseInput& m) {
@@ -227,6 +300,7 @@ class Viewer {
     const uint32_t sw = image->width(), sh = image->height();
     const auto start = Clock::now();
     frame::FrameData frame = view_->frames.frame({.frame = panel_.scene_frame, .width = sw, .height = sh});
+    frame::apply_probe_overrides(frame, methods_.overrides());  // the panel's edits and budgets' choices
     if (fit_) {
       camera_.frame_to_fit(scene_bounds(frame), frame.camera.lens, frame.camera.aspect);
       fit_ = false;
@@ -234,12 +308,14 @@ class Viewer {
     camera_.apply(frame.camera);
     render::RenderOptions render_options{.read_back = false, .label = source_.path().string()};
     render::apply_batching(panel_.batching, render_options);
+    render_options.probe_texels = traced_.get();  // "render": "traced" probes, as `specula render` traces them
     const render::RenderedFrame rendered = view_->renderer.render(frame, render_options);
 
     gpu::CommandEncoder encoder = device().create_command_encoder({.label = "view present"});
     const gpu::TextureView target = image->create_view();
     present_->draw(encoder, view_->renderer.color_target(), target);
-    const bool overlays = (screenshot.empty() || with_overlays) && (show_panel_ || help_ || !panel_.error.empty());
+    const bool overlays =
+        (screenshot.empty() || with_overlays) && (show_panel_ || help_ || panel_.show_boxes || !panel_.error.empty());
     const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     counters_ = count_frame(rendered, cpu_ms);
     history_.push(counters_);
@@ -268,9 +344,13 @@ class Viewer {
     panel_.camera = camera_.mode();
     panel_.present_mode = gpu::present_mode_name(swapchain_->present_mode());
     ImGui::NewFrame();
+    if (panel_.show_boxes) draw_probe_boxes(*ImGui::GetBackgroundDrawList(), frame, panel_.probe);
     if (show_panel_) {
-      if (refresh_map_ && panel_.show_map) update_probe_map(frame);
-      refresh_map_ = draw_panel(panel_, frame, rendered, counters_, history_, probe_map_id_);
+      if (refresh_views_ && (panel_.show_map || panel_.show_faces)) update_probe_views();
+      const PanelActions actions = draw_panel(panel_, frame, rendered, counters_, history_, methods_,
+                                              {.map = probe_map_id_, .faces = probe_faces_id_});
+      refresh_views_ = refresh_views_ || actions.refresh_views;
+      if (actions.edit) panel_.probe_error = set_probe(panel_.probe, actions.edit->first, actions.edit->second);
     }
     if (help_) draw_help();
     if (!panel_.error.empty()) draw_error(panel_.error);
@@ -278,20 +358,22 @@ class Viewer {
     ui_->draw(encoder, target, ImGui::GetDrawData());
   }
 
-  void update_probe_map(const frame::FrameData& frame) {
-    refresh_map_ = false;
-    probe_map_id_ = nullptr;
+  // The selected probe's map and cube faces, read back for the panel.
+  void update_probe_views() {
+    refresh_views_ = false;
+    probe_map_id_ = probe_faces_id_ = nullptr;
     ui_->clear_textures();
-    if (panel_.probe < 0 || size_t(panel_.probe) >= frame.probes.size()) return;
-    const std::optional<envmap::EnvMap> map = view_->renderer.read_probe(frame.probes[panel_.probe].name);
-    if (!map || map->layers.empty()) return;
-    const Image& layer = map->layers[0];
-    probe_map_ = device().create_texture({.label = "probe map view", .size = {uint32_t(layer.width), uint32_t(layer.height)},
-                                          .format = gpu::TextureFormat::RGBA8Unorm,
-                                          .usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::CopyDst});
-    const std::vector<std::byte> bytes = map_bytes(layer);
-    queue().write_texture({.texture = probe_map_}, bytes, {}, {uint32_t(layer.width), uint32_t(layer.height), 1});
-    probe_map_id_ = ui_->add_texture(probe_map_.create_view());
+    const std::optional<envmap::EnvMap> map = read_selected_probe();
+    if (!map) return;
+    const auto upload = [&](const Image& image, gpu::Texture& texture, const char* label) {
+      texture = device().create_texture({.label = label, .size = {uint32_t(image.width), uint32_t(image.height)},
+                                         .format = gpu::TextureFormat::RGBA8Unorm,
+                                         .usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::CopyDst});
+      queue().write_texture({.texture = texture}, srgb_bytes(image), {}, {uint32_t(image.width), uint32_t(image.height), 1});
+      return ui_->add_texture(texture.create_view());
+    };
+    if (panel_.show_map) probe_map_id_ = upload(map->layers[0], probe_map_, "probe map view");
+    if (panel_.show_faces) probe_faces_id_ = upload(cube_faces_strip(*map), probe_faces_, "probe faces view");
   }
 
   ViewerOptions options_;
@@ -302,7 +384,10 @@ class Viewer {
   std::shared_ptr<gpu::Surface> surface_;
   std::unique_ptr<gpu::Swapchain> swapchain_;
   SceneSource source_;
+  ProbeMethods methods_;
   std::unique_ptr<LoadedView> view_;
+  std::vector<frame::ProbeData> file_probes_;  // the probes as the file says, for the edits
+  std::unique_ptr<profile::TracedProbes> traced_ = std::make_unique<profile::TracedProbes>();
   std::unique_ptr<PresentPass> present_;
   std::unique_ptr<ImGuiRenderer> ui_;
   std::vector<InputEvent> events_;
@@ -312,12 +397,12 @@ class Viewer {
   PanelState panel_;
   FrameCounters counters_;
   CounterHistory history_;
-  bool show_panel_ = true, help_ = false, fit_ = false, quit_ = false, minimised_ = false, refresh_map_ = false;
+  bool show_panel_ = true, help_ = false, fit_ = false, quit_ = false, minimised_ = false, refresh_views_ = false;
   bool screenshot_overlays_ = false;
   std::filesystem::path pending_screenshot_;
   int screenshots_ = 0;
-  gpu::Texture probe_map_;
-  ImTextureID probe_map_id_ = nullptr;
+  gpu::Texture probe_map_, probe_faces_;
+  ImTextureID probe_map_id_ = nullptr, probe_faces_id_ = nullptr;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gpu/swapchain.h"
+#include "profile/probe_calibration.h"
 
 namespace specula::viewer {
 
@@ -19,6 +20,10 @@ struct ViewerOptions {
   std::filesystem::path input;            // scripted events (input_script.h)
   bool panel = true;
   gpu::PresentMode present_mode = gpu::PresentMode::Fifo;
+  // How probes with a quality budget are chosen for (cache, --no-calibrate, --recalibrate, sizes);
+  // the viewer measures them on its first frame at the window's size, as `specula render` would
+  // (frame, size and adapter are the viewer's own).
+  profile::CalibrationOptions calibration;
 };
 
 // Returns the exit code. Throws InputError for a bad scene at start or a bad input script;

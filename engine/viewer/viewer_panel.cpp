@@ -57,9 +57,10 @@ const std::vector<KeyHelp>& key_help() {
   return keys;
 }
 
-bool draw_panel(PanelState& state, const frame::FrameData& frame, const render::RenderedFrame& rendered,
-                const FrameCounters& counters, const CounterHistory& history, void* probe_map_texture) {
-  bool refresh_map = false;
+PanelActions draw_panel(PanelState& state, const frame::FrameData& frame, const render::RenderedFrame& rendered,
+                        const FrameCounters& counters, const CounterHistory& history, const ProbeMethods& methods,
+                        const PanelTextures& textures) {
+  PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("specula view");
@@ -86,16 +87,30 @@ bool draw_panel(PanelState& state, const frame::FrameData& frame, const render::
       const frame::ProbeData& p = frame.probes[i];
       const uint32_t faces = i < rendered.probes.size() ? rendered.probes[i].faces_rendered : 0;
       ImGui::PushID(int(i));
-      if (ImGui::RadioButton(p.name.c_str(), state.probe == int(i))) state.probe = int(i);
+      if (ImGui::RadioButton(p.name.c_str(), state.probe == int(i)) && state.probe != int(i)) {
+        state.probe = int(i);
+        actions.refresh_views = true;
+      }
       ImGui::Text("  %s %d, update %s, parallax %s, faces %u", std::string(envmap::mapping_name(p.probe.mapping)).c_str(),
                   p.probe.size, update_name(p.probe.update.kind), p.probe.parallax_box ? "box" : "none", faces);
       ImGui::PopID();
     }
     if (!frame.probes.empty()) {
-      if (ImGui::Checkbox("view map", &state.show_map) && state.show_map) refresh_map = true;
+      actions.edit = draw_probe_controls(frame, state.probe, methods);
+      if (!state.probe_error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", state.probe_error.c_str());
+        ImGui::PopStyleColor();
+      }
+      if (ImGui::Checkbox("view map", &state.show_map) && state.show_map) actions.refresh_views = true;
       ImGui::SameLine();
-      if (ImGui::Button("refresh")) refresh_map = true;
-      if (state.show_map && probe_map_texture) ImGui::Image(probe_map_texture, ImVec2(300, 150));
+      if (ImGui::Checkbox("cube faces", &state.show_faces) && state.show_faces) actions.refresh_views = true;
+      ImGui::SameLine();
+      ImGui::Checkbox("boxes", &state.show_boxes);
+      ImGui::SameLine();
+      if (ImGui::Button("refresh")) actions.refresh_views = true;
+      if (state.show_map && textures.map) ImGui::Image(textures.map, ImVec2(300, 150));
+      if (state.show_faces && textures.faces) ImGui::Image(textures.faces, ImVec2(300, 50));
     }
   }
 
@@ -111,7 +126,7 @@ bool draw_panel(PanelState& state, const frame::FrameData& frame, const render::
   // Texture compression in scenes is not built yet (issue: textures.compression); its control goes here.
 
   ImGui::End();
-  return refresh_map;
+  return actions;
 }
 
 void draw_help() {

@@ -1,14 +1,17 @@
 #pragma once
-// The viewer's Dear ImGui windows: the panel (scene, camera, probes, live counters with a short
-// history graph), the help overlay listing the keys, and the last reload error.
+// The viewer's Dear ImGui windows: the panel (scene, camera, probes and their controls, live
+// counters with a short history graph), the help overlay listing the keys, and the last reload error.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "frame/frame_data.h"
 #include "render/forward_renderer.h"
 #include "viewer/camera_controller.h"
+#include "viewer/probe_methods.h"
+#include "viewer/probe_panel.h"
 
 namespace specula::viewer {
 
@@ -37,16 +40,27 @@ struct PanelState {
   uint64_t scene_frame = 0;       // animation frame
   bool playing = true;
   CameraMode camera = CameraMode::Scene;
-  int probe = 0;                  // the probe whose map is shown
+  int probe = 0;                  // the probe selected: its controls, map, faces and boxes
   bool show_map = false;          // a view of that probe's map (read back when asked)
+  bool show_faces = false;        // a view of its six cube faces (read back with the map)
+  bool show_boxes = false;        // its parallax and influence boxes as lines over the 3D view
+  std::string probe_error;        // why the last edit was refused
   std::string error;              // the last failed reload, file:line:column first
   std::string present_mode;
   render::Batching batching = render::Batching::Sorted;  // how the renderer batches (docs/atlases.md)
 };
 
-// Draws the panel; returns true when the user asked for a fresh view of the probe map.
-bool draw_panel(PanelState& state, const frame::FrameData& frame, const render::RenderedFrame& rendered,
-                const FrameCounters& counters, const CounterHistory& history, void* probe_map_texture);
+struct PanelActions {
+  bool refresh_views = false;        // read the selected probe back again (map and faces)
+  std::optional<ProbeSetting> edit;  // a control of the selected probe changed
+};
+struct PanelTextures {
+  void* map = nullptr;    // the selected probe's map, and its cube faces (ImGui texture ids)
+  void* faces = nullptr;
+};
+PanelActions draw_panel(PanelState& state, const frame::FrameData& frame, const render::RenderedFrame& rendered,
+                        const FrameCounters& counters, const CounterHistory& history, const ProbeMethods& methods,
+                        const PanelTextures& textures);
 void draw_help();
 void draw_error(const std::string& error);
 

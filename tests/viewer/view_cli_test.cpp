@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +17,7 @@
 
 #include "support/cli.h"
 #include "support/files.h"
+#include "view_support.h"
 
 namespace {
 
@@ -27,66 +26,14 @@ namespace fs = std::filesystem;
 const std::string kDemo = std::string(SPECULA_SOURCE_DIR) + "/scenes/demo.json";
 const std::string kGallery = std::string(SPECULA_SOURCE_DIR) + "/scenes/gallery.json";
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(SPECULA_BINARY_DIR) / "test-output" / "view";
-  fs::create_directories(dir);
-  return dir / name;
-}
+using specula::test_support::max_difference;
+using specula::test_support::Pixels;
+using specula::test_support::read_png;
+using specula::test_support::run_view;
+using specula::test_support::ViewResult;
+using specula::test_support::write_events;
 
-struct ViewResult {
-  int exit_code = -1;
-  std::string err;
-};
-
-// specula view ARGS in a fresh Xvfb server (xvfb-run -a picks a free display), never an existing DISPLAY.
-// With `pid_file`, specula's process id is written there first (so a test can stop it).
-ViewResult run_view(const std::vector<std::string>& args, const std::string& name, const fs::path& pid_file = {}) {
-  const fs::path err = scratch(name + ".stderr");
-  fs::remove(err);
-  const std::string pid = pid_file.empty() ? "" : "sh -c 'echo $$ > \"$0\"; exec \"$@\"' '" + pid_file.string() + "' ";
-  // Each run starts its search for a free display at its own number: two tests that start Xvfb at
-  // the same moment (ctest -j) would otherwise race for the same one.
-  const std::string first_display = std::to_string(100 + std::hash<std::string>{}(name) % 800);
-  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -n " + first_display +
-                    " -s '-screen 0 1280x1024x24' " + pid + "'" +
-                    std::string(SPECULA_BINARY_DIR) + "/specula' view";
-  for (const std::string& a : args) cmd += " '" + a + "'";
-  cmd += " > /dev/null 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), specula::test_support::read_text(err)};
-}
-
-struct Pixels {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-};
-
-Pixels read_png(const fs::path& path) {
-  OIIO::ImageBuf buf(path.string());
-  Pixels p;
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) return p;
-  const OIIO::ImageSpec& spec = buf.spec();
-  p.width = spec.width;
-  p.height = spec.height;
-  p.rgba.resize(size_t(p.width) * p.height * 4);
-  buf.get_pixels(OIIO::ROI(0, p.width, 0, p.height, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, p.rgba.data());
-  return p;
-}
-
-// The largest difference of any channel, in 1/255 steps, inside [x0, x1) x [y0, y1) or outside it.
-int max_difference(const Pixels& a, const Pixels& b, bool inside = false, int x0 = 0, int y0 = 0, int x1 = 0, int y1 = 0) {
-  int worst = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 0; x < a.width; ++x) {
-      const bool in = x >= x0 && x < x1 && y >= y0 && y < y1;
-      if (in != inside) continue;
-      for (int c = 0; c < 4; ++c) {
-        const size_t i = (size_t(y) * a.width + x) * 4 + c;
-        worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
-      }
-    }
-  return worst;
-}
+fs::path scratch(const std::string& name) { return specula::test_support::view_scratch(name); }
 
 class ViewCli : public ::testing::Test {
  protected:
@@ -102,12 +49,6 @@ fs::path render_reference(uint64_t frame, const std::string& name) {
       {"render", kDemo, "--width", "320", "--height", "180", "--frame", std::to_string(frame), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 0) << r.output();
   return out;
-}
-
-fs::path write_events(const std::string& name, const std::string& text) {
-  const fs::path p = scratch(name);
-  std::ofstream(p) << text;
-  return p;
 }
 
 TEST_F(ViewCli, ScreenshotThroughTheSwapchainEqualsRender) {
@@ -194,11 +135,8 @@ bool wait_for(const fs::path& file, const std::string& text) {
 }
 
 TEST_F(ViewCli, HotReloadShowsABadEditAndTakesTheNextGoodOne) {
-  const fs::path scene = scratch("hot.json");
-  std::string text = specula::test_support::read_text(kDemo);
-  for (size_t at = 0; (at = text.find("\"assets/", at)) != std::string::npos;)  // the copy lives elsewhere
-    text.replace(at, 8, "\"" + std::string(SPECULA_SOURCE_DIR) + "/scenes/assets/");
-  std::ofstream(scene) << text;
+  const fs::path scene = specula::test_support::copy_scene(kDemo, "hot.json");
+  const std::string text = specula::test_support::read_text(scene);
   ViewResult v;
   const fs::path pid_file = scratch("hot.pid"), err = scratch("hot.stderr");
   fs::remove(pid_file);

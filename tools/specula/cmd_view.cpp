@@ -2,6 +2,7 @@
 // --frames N --screenshot OUT.png renders N frames through the window's swapchain and saves the
 // last one, the panel hidden: what tests compare with `specula render`.
 #include "command_registry.h"
+#include "probe_budget_options.h"
 #include "viewer/viewer_app.h"
 
 namespace {
@@ -23,12 +24,15 @@ const specula::cli::SpeculaCommand kView([](CLI::App& app, int& exit_code) {
   cmd->add_option("--present-mode", *present, "fifo, fifo-relaxed, mailbox or immediate (fifo when unsupported)")
       ->check(CLI::IsMember({"fifo", "fifo-relaxed", "mailbox", "immediate"}))->capture_default_str();
   cmd->add_flag("--no-panel", *no_panel, "Start with the panel hidden (Tab shows it)");
+  auto budget = std::make_shared<specula::cli::BudgetArgs>();
+  specula::cli::add_budget_options(cmd, *budget);
   cmd->callback([=, &exit_code] {
     opts->scene = *scene;
     opts->screenshot = *screenshot;
     opts->input = *input;
     opts->panel = !*no_panel;
     if (*frames) opts->frames = *frames;
+    opts->calibration = specula::cli::calibration_options({}, *budget);  // the viewer sets the frame and adapter
     if (!opts->screenshot.empty() && !opts->frames) throw CLI::ValidationError("--screenshot", "needs --frames N");
     for (auto m : {specula::gpu::PresentMode::Fifo, specula::gpu::PresentMode::FifoRelaxed,
                    specula::gpu::PresentMode::Mailbox, specula::gpu::PresentMode::Immediate})

@@ -44,15 +44,19 @@ std::vector<int> parse_size_list(const std::string& list, const std::string& opt
   return sizes;
 }
 
-std::vector<profile::ProbeChoice> choose_budgeted_probes(const gpu::Device& device, gpu::Queue& queue,
-                                                         const BudgetFrame& frame, const BudgetArgs& args) {
+profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args) {
   profile::CalibrationOptions o{.frame = frame.frame, .width = frame.width, .height = frame.height,
                                 .camera = frame.camera, .sizes = parse_size_list(args.sizes, "--calibration-sizes"),
                                 .calibrate = !args.no_calibrate, .recalibrate = args.recalibrate,
                                 .adapter = frame.adapter};
   o.cache_dir = args.cache.empty() ? profile::default_calibration_cache()
                 : args.cache == "none" ? std::filesystem::path() : std::filesystem::path(args.cache);
-  return profile::choose_probe_methods(device, queue, frame.scene, o);
+  return o;
+}
+
+std::vector<profile::ProbeChoice> choose_budgeted_probes(const gpu::Device& device, gpu::Queue& queue,
+                                                         const BudgetFrame& frame, const BudgetArgs& args) {
+  return profile::choose_probe_methods(device, queue, frame.scene, calibration_options(frame, args));
 }
 
 void print_choices(std::FILE* out, const std::vector<profile::ProbeChoice>& choices) {

@@ -32,6 +32,8 @@ struct BudgetFrame {  // the frame the budget is measured on: the first one the 
   uint64_t frame = 0;
   uint32_t width = 0, height = 0;
 };
+// The calibration options of `args` for that frame (what choose_budgeted_probes measures with).
+profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args);
 std::vector<profile::ProbeChoice> choose_budgeted_probes(const gpu::Device& device, gpu::Queue& queue,
                                                          const BudgetFrame& frame, const BudgetArgs& args);
 
