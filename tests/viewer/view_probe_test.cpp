@@ -140,31 +140,44 @@ TEST_F(ViewProbes, TracedProbeIsTracedAsRenderTracesIt) {
   for (int face = 0; face < 6; ++face) EXPECT_LE(face_difference(strip, face, baked_face(baked, face)), 1) << "face " << face;
 }
 
+// The reason printed after "budget B dB: " up to the source in brackets.
+std::string reason_in(const std::string& text, const std::string& budget) {
+  const size_t start = text.find(budget);
+  if (start == std::string::npos) return "(no choice printed)";
+  const size_t end = text.find(" (", start + budget.size());
+  return text.substr(start + budget.size(), end - start - budget.size());
+}
+
 // A budget set in the viewer is chosen for as `specula render` chooses it for the file with that
-// budget: the same measurements, keyed alike (render finds the viewer's in the cache), and the
-// same picture.
+// budget: the same measurements, keyed alike (render finds the viewer's in the cache), the same
+// choice and reason, and the same picture, which is not the file's own 128 cube.
 TEST_F(ViewProbes, BudgetEditIsChosenAsRenderChoosesIt) {
   const fs::path cache = view_scratch("calibration-cache");
   fs::remove_all(cache);
   // Both files in one folder with the same assets: the measurements' key is the scene's content.
   const fs::path plain = copy_scene(kCornell, "cornell-plain.json");
   const fs::path shot = view_scratch("edit-budget.png");
-  const ViewResult v = run_view({plain.string(), "--width", "320", "--height", "180", "--frame", "4", "--frames", "1",
-                                 "--calibration-cache", cache.string(), "--input",
-                                 write_events("budget.events", "0 probe-set 0 psnr_db 30\n").string(), "--screenshot",
-                                 shot.string()}, "budget");
+  const std::vector<std::string> budget_options = {"--calibration-cache", cache.string(), "--calibration-sizes", "16,128"};
+  std::vector<std::string> args = {plain.string(), "--width", "320", "--height", "180", "--frame", "4", "--frames", "1",
+                                   "--input", write_events("budget.events", "0 probe-set 0 size auto\n0 probe-set 0 psnr_db 15\n").string(),
+                                   "--screenshot", shot.string()};
+  args.insert(args.end(), budget_options.begin(), budget_options.end());
+  const ViewResult v = run_view(args, "budget");
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_NE(v.err.find("view: probe 'room_probe': budget 30 dB: "), std::string::npos) << v.err;
   EXPECT_NE(v.err.find("(calibrated)"), std::string::npos) << v.err;
   const fs::path budgeted = copy_scene(kCornell, "cornell-budget.json",
-                                       {{"\"size\": 128", "\"size\": 128, \"quality\": {\"psnr_db\": 30}"}});
+                                       {{"\"size\": 128", "\"size\": \"auto\", \"quality\": {\"psnr_db\": 15}"}});
   const fs::path ref = view_scratch("cornell-budget-4.png");
-  const CliResult r = run_specula({"render", budgeted.string(), "--width", "320", "--height", "180", "--frame", "4",
-                                   "--calibration-cache", cache.string(), "-o", ref.string()});
+  std::vector<std::string> render_args = {"render", budgeted.string(), "--width", "320", "--height", "180", "--frame", "4",
+                                          "-o", ref.string()};
+  render_args.insert(render_args.end(), budget_options.begin(), budget_options.end());
+  const CliResult r = run_specula(render_args);
   ASSERT_EQ(r.exit_code, 0) << r.output();
-  EXPECT_NE(r.out.find("probe 'room_probe': budget 30 dB: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(cache, "), std::string::npos) << r.out;
+  const std::string budget = "probe 'room_probe': budget 15 dB: ";
+  EXPECT_EQ(reason_in(v.err, budget), reason_in(r.out, budget));
   EXPECT_LE(max_difference(read_png(shot), read_png(ref)), 1);
+  EXPECT_GT(max_difference(read_png(ref), read_png(render(kCornell, "cornell-budget-unedited-4.png"))), 8);
 }
 
 TEST_F(ViewProbes, BadProbeSettingNamesFileLineAndColumn) {
