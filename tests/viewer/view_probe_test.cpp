@@ -59,10 +59,13 @@ fs::path view(const fs::path& scene, const std::string& name, const std::string&
 }
 
 // mapping octahedral, size 64 and parallax off, edited in the viewer, draw what the scene file
-// saying so draws; the edit changes the picture (the file's own settings draw another one).
+// saying so draws, and still do after a reload (R); the edit changes the picture (the file's own
+// settings draw another one).
 TEST_F(ViewProbes, ScriptedEditEqualsRenderOfTheFileWithThatSetting) {
   const fs::path shot = view(kCornell, "edit-octahedral",
-                             "0 probe-set 0 mapping octahedral\n1 probe-set 0 size 64\n2 probe-set 0 parallax off\n");
+                             "0 probe-set 0 mapping octahedral\n1 probe-set 0 size 64\n2 probe-set 0 parallax off\n"
+                             "3 key R\n");
+  EXPECT_NE(read_text(view_scratch("edit-octahedral.stderr")).find("view: reloaded"), std::string::npos);
   const fs::path edited = copy_scene(kCornell, "cornell-octahedral.json",
                                      {{"\"mapping\": \"cube\", \"size\": 128", "\"mapping\": \"octahedral\", \"size\": 64"},
                                       {"\"box_parallax\": true", "\"box_parallax\": false"}});
