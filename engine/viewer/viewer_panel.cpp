@@ -62,8 +62,10 @@ PanelActions draw_panel(PanelState& state, const frame::FrameData& frame, const 
                         const PanelTextures& textures) {
   PanelActions actions;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("specula view");
+  // 330 wide, as tall as its content up to the window's height (the probe controls and views
+  // grow and shrink with the selection).
+  ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, std::max(ImGui::GetIO().DisplaySize.y - 16.0f, 100.0f)));
+  ImGui::Begin("specula view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::TextUnformatted(state.scene.c_str());
   ImGui::Text("frame %llu (%.2f s)  %s", static_cast<unsigned long long>(state.scene_frame), frame.time_seconds,
               state.playing ? "playing" : "paused");
