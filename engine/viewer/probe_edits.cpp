@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
@@ -39,6 +40,17 @@ bool ProbeEdit::empty() const {
 const std::vector<std::string_view>& probe_edit_keys() {
   static const std::vector<std::string_view> keys = {"mapping", "size", "update", "parallax", "render", "psnr_db"};
   return keys;
+}
+
+bool is_probe_edit_key(std::string_view key) {
+  const std::vector<std::string_view>& keys = probe_edit_keys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+std::string unknown_key_message(std::string_view key) {
+  std::string keys;
+  for (std::string_view k : probe_edit_keys()) keys += (keys.empty() ? "" : ", ") + std::string(k);
+  return fmt::format("unknown probe key '{}' ({})", key, keys);
 }
 
 void set_probe_field(ProbeEdit& edit, std::string_view key, std::string_view value) {
@@ -87,9 +99,7 @@ void set_probe_field(ProbeEdit& edit, std::string_view key, std::string_view val
       throw std::invalid_argument(fmt::format("psnr_db takes a budget in (0, 100] dB or none, found '{}'", value));
     }
   } else {
-    std::string keys;
-    for (std::string_view k : probe_edit_keys()) keys += (keys.empty() ? "" : ", ") + std::string(k);
-    throw std::invalid_argument(fmt::format("unknown probe key '{}' ({})", key, keys));
+    throw std::invalid_argument(unknown_key_message(key));
   }
 }
 

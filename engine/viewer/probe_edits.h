@@ -27,8 +27,10 @@ struct ProbeEdit {
   bool empty() const;
 };
 
-// The keys `probe-set` takes, in the order the docs list them.
+// The keys `probe-set` takes, in the order the docs list them, and them all for a message.
 const std::vector<std::string_view>& probe_edit_keys();
+bool is_probe_edit_key(std::string_view key);
+std::string unknown_key_message(std::string_view key);  // "unknown probe key 'K' (mapping, size, ...)"
 
 // Sets KEY from VALUE as a scene file would write it: mapping (a mapping name, or auto), size
 // (1..4096, or auto), update (every_frame, once, on_change, time_sliced or time_sliced:N for N

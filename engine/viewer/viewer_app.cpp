@@ -206,12 +206,7 @@ class Viewer {
       const int index = int(e.numbers[0]);
       if (e.numbers[0] != float(index) || index < 0 || size_t(index) >= file_probes_.size())
         throw InputError(e.arg_where[0], fmt::format("no probe {} (the scene has {})", e.numbers[0], file_probes_.size()));
-      const std::vector<std::string_view>& keys = probe_edit_keys();
-      if (std::find(keys.begin(), keys.end(), e.words[0]) == keys.end()) {
-        std::string names;
-        for (std::string_view k : keys) names += (names.empty() ? "" : ", ") + std::string(k);
-        throw InputError(e.arg_where[1], fmt::format("unknown probe key '{}' ({})", e.words[0], names));
-      }
+      if (!is_probe_edit_key(e.words[0])) throw InputError(e.arg_where[1], unknown_key_message(e.words[0]));
       if (const std::string error = set_probe(index, e.words[0], e.words[1]); !error.empty()) throw InputError(e.arg_where[2], error);
     } else if (e.verb == "boxes" || e.verb == "faces") {
       if (e.words[0] != "show" && e.words[0] != "hide") fail(e.verb + " takes show or hide");
