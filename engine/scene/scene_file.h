@@ -17,6 +17,7 @@
 
 #include "ecs/world.h"
 #include "scene/components.h"
+#include "scene/texture_settings.h"
 
 namespace specula::scene {
 
@@ -36,6 +37,7 @@ struct Asset {
 struct SceneSettings {
   glm::vec3 ambient{0.0f};   // linear RGB ambient term added to Lambert diffuse, each >= 0
   std::string camera;        // name of the entity to render from; empty: the first camera
+  TextureSettings textures;  // block compression of the glTF textures at load
 
   friend bool operator==(const SceneSettings&, const SceneSettings&) = default;
 };

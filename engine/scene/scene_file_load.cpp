@@ -15,6 +15,7 @@
 #include "scene/json_parser.h"
 #include "scene/scene_file.h"
 #include "scene/scene_file_components.h"
+#include "scene/scene_file_names.h"
 
 namespace specula::scene {
 
@@ -102,11 +103,26 @@ void check_probe_references(const SceneFields& f, const ecs::World& world, const
   }
 }
 
+TextureSettings read_texture_settings(const SceneFields& f, const Field& field) {
+  const ObjectFields object(f, field, {"compression", "psnr_db", "quality"});
+  TextureSettings t;
+  if (const auto v = object.get("compression")) {
+    const std::size_t i = f.choice(*v, kTextureCompressionNames);
+    f.check(kTextureCompressionNames[i] != "bc7", *v,
+            "bc7 is not encoded yet (docs/compression.md); use auto, bc1 or bc3");
+    t.compression = static_cast<TextureCompression>(i);
+  }
+  if (const auto v = object.get("psnr_db")) t.psnr_db = f.number(*v, {0.0, 100.0, false, true});
+  if (const auto v = object.get("quality")) t.quality = static_cast<TextureQuality>(f.choice(*v, kTextureQualityNames));
+  return t;
+}
+
 void read_settings(const SceneContext& context, const Field& field, const ecs::World& world,
                    SceneSettings& settings) {
   const SceneFields& f = context.fields();
-  const ObjectFields object(f, field, {"ambient", "camera"});
+  const ObjectFields object(f, field, {"ambient", "camera", "textures"});
   if (const auto v = object.get("ambient")) settings.ambient = f.vec3(*v, kNonNegative);
+  if (const auto v = object.get("textures")) settings.textures = read_texture_settings(f, *v);
   if (const auto v = object.get("camera")) {
     const ecs::Entity camera = context.entity(*v);
     f.check(world.has<PerspectiveCamera>(camera), *v, fmt::format("entity \"{}\" has no camera", v->value->string));

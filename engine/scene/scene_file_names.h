@@ -9,6 +9,7 @@
 #include "scene/light.h"
 #include "scene/probe.h"
 #include "scene/projector.h"
+#include "scene/texture_settings.h"
 
 namespace specula::scene {
 
@@ -18,6 +19,10 @@ inline constexpr std::array<std::string_view, 4> kProbeUpdateNames = {"every_fra
 // In ProbeRender order.
 inline constexpr std::array<std::string_view, 4> kProbeRenderNames = {"default", "direct", "from_cube", "traced"};
 inline constexpr std::array<std::string_view, 4> kAntiProjectionNames = {"none", "reject", "clamp", "frustum"};
+// In TextureCompression order, then "bc7", which files may name but this build cannot encode.
+inline constexpr std::array<std::string_view, 7> kTextureCompressionNames = {"none", "auto", "bc1", "bc3",
+                                                                             "bc4", "bc5", "bc7"};
+inline constexpr std::array<std::string_view, 3> kTextureQualityNames = {"fast", "normal", "best"};
 // envmap::mapping_name of each of envmap::kAllMappings, in that order.
 inline const std::array<std::string_view, envmap::kAllMappings.size()>& mapping_names_table() {
   static const auto table = [] {

@@ -165,6 +165,9 @@ std::string scene_to_json(const ecs::World& world, const SceneDescription& descr
     (asset.kind == AssetKind::Gltf ? gltf : images)[name] = asset_path(asset.path, scene_dir);
   Json settings{{"ambient", vec3(description.settings.ambient)}};
   if (!description.settings.camera.empty()) settings["camera"] = description.settings.camera;
+  if (const TextureSettings& t = description.settings.textures; t != TextureSettings{})
+    settings["textures"] = {{"compression", name_of(kTextureCompressionNames, t.compression)},
+                            {"psnr_db", number(t.psnr_db)}, {"quality", name_of(kTextureQualityNames, t.quality)}};
   Json entities = Json::array();
   for (const ecs::Entity e : world.entities()) entities.push_back(entity(world, e));
   const Json root{{"version", kSceneFormatVersion}, {"assets", {{"gltf", gltf}, {"images", images}}}, {"settings", settings},

@@ -103,7 +103,25 @@ TEST(SceneFileErrors, UnknownKeySuggestsTheClosestKey) {
 
 TEST(SceneFileErrors, UnknownKeyFarFromAnyListsTheAllowedKeys) {
   EXPECT_EQ(load_error(R"({"settings": {"background": 1}})"),
-            kFile.string() + ":1:15: /settings/background: unknown key \"background\" (allowed: ambient, camera)");
+            kFile.string() + ":1:15: /settings/background: unknown key \"background\" (allowed: ambient, camera, textures)");
+}
+
+TEST(SceneFileErrors, TextureCompressionBc7IsRefusedUntilItIsEncoded) {
+  EXPECT_EQ(load_error(R"({"settings": {"textures": {"compression": "bc7"}}})"),
+            kFile.string() + ":1:43: /settings/textures/compression: bc7 is not encoded yet (docs/compression.md); "
+                             "use auto, bc1 or bc3");
+}
+
+TEST(SceneFileErrors, TextureSettingsNameTheirPlace) {
+  EXPECT_EQ(load_error(R"({"settings": {"textures": {"compression": "bc2"}}})"),
+            kFile.string() + ":1:43: /settings/textures/compression: unknown value \"bc2\"; did you mean \"bc1\"? "
+                             "(one of: none, auto, bc1, bc3, bc4, bc5, bc7)");
+  EXPECT_EQ(load_error(R"({"settings": {"textures": {"psnr_db": 0}}})"),
+            kFile.string() + ":1:39: /settings/textures/psnr_db: must be in (0, 100], got 0");
+  EXPECT_EQ(load_error(R"({"settings": {"textures": {"qualty": "best"}}})"),
+            kFile.string() + ":1:28: /settings/textures/qualty: unknown key \"qualty\"; did you mean \"quality\"?");
+  EXPECT_EQ(load_error(R"({"settings": {"textures": {"quality": "fastest"}}})"),
+            kFile.string() + ":1:39: /settings/textures/quality: unknown value \"fastest\" (one of: fast, normal, best)");
 }
 
 TEST(SceneFileErrors, UnknownEnumValueSuggests) {

@@ -49,6 +49,8 @@ TEST_F(SceneFileLoad, AssetsResolveAgainstTheSceneFile) {
 TEST_F(SceneFileLoad, SettingsAreInTheDescription) {
   EXPECT_EQ(scene_->description.settings.ambient, glm::vec3(0.03f, 0.03f, 0.04f));
   EXPECT_EQ(scene_->description.settings.camera, "main_camera");
+  EXPECT_EQ(scene_->description.settings.textures,
+            (TextureSettings{.compression = TextureCompression::Auto, .psnr_db = 38.0f, .quality = TextureQuality::Fast}));
 }
 
 TEST_F(SceneFileLoad, RenderCameraIsTheSettingsCameraElseTheFirst) {
