@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "core/atomic_file.h"
+#include "core/cache_folder.h"
 #include "core/content_hash.h"
 #include "core/error.h"
 #include "core/whole_file.h"
@@ -163,12 +164,7 @@ std::string_view to_string(ChoiceSource source) {
   return "default";
 }
 
-std::filesystem::path default_calibration_cache() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "specula" / "calibration";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".cache" / "specula" / "calibration";
-  return {};
-}
+std::filesystem::path default_calibration_cache() { return user_cache_folder("calibration"); }
 
 std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Queue& queue,
                                               const std::filesystem::path& scene, const CalibrationOptions& o) {
