@@ -2,6 +2,7 @@
 specula_module(compress
   SOURCES bc_format.cpp block_decoder.cpp bc1_tables.cpp bc1_fit.cpp bc1_encoder.cpp bc4_encoder.cpp
           rgba8_image.cpp image_codec.cpp image_error.cpp image_set.cpp dds.cpp mip_chain.cpp auto_format.cpp
+          texture_encoding.cpp texture_cache.cpp
   DEPS specula::core OpenImageIO::OpenImageIO TBB::tbb fmt::fmt)
 
 # The peers we measure against (bench-compress, tests): libsquish and stb_dxt. Kept out of

@@ -20,3 +20,6 @@ set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIM
 
 # DDS files through the GPU: uploaded blocks read back unchanged (Vulkan, validation layer on).
 specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp DEPS specula_compress specula_gpu)
+
+# The engine's per-texture encoding: auto's choices on each side of its rule (TextureEncoding.*).
+specula_test(test_texture_encoding SOURCES texture_encoding_test.cpp DEPS specula_compress specula_compress_peers)
