@@ -3,5 +3,5 @@
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 specula_module(render
   SOURCES ${render_sources}
-  DEPS specula_frame specula_atlas specula_gpu specula_core specula_scene specula_envmap specula_ecs glm::glm
+  DEPS specula_frame specula_atlas specula_compress specula_gpu specula_core specula_scene specula_envmap specula_ecs glm::glm
        meshoptimizer::meshoptimizer)

@@ -86,8 +86,8 @@ struct ForwardRenderer::Resources {
   std::vector<bool> probes_used;       // per FrameData::probes: read by a mirror the camera sees
   std::vector<uint32_t> material_ids;  // per FrameData::draws: its MaterialCache id (batched frames)
 
-  Resources(const Device& d, Queue& q, ForwardLayouts l)
-      : device(d), queue(q), layouts(std::move(l)), assets(d, q), materials(d, q, layouts.material),
+  Resources(const Device& d, Queue& q, ForwardLayouts l, TextureCompressionOptions textures)
+      : device(d), queue(q), layouts(std::move(l)), assets(d, q, std::move(textures)), materials(d, q, layouts.material),
         bindings(d, q, layouts.frame),
         lit(camera_surface(d, "forward lit", layouts.surface, shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
                            shader(d, ShaderStage::Fragment, "forward/lit.frag"))),
@@ -209,14 +209,16 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
   if (options.update_unused_probes) probes_used.assign(probes_used.size(), true);
 }
 
-ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue)
-    : r_(std::make_unique<Resources>(device, queue, make_forward_layouts(device))) {}
+ForwardRenderer::ForwardRenderer(const Device& device, Queue& queue, TextureCompressionOptions textures)
+    : r_(std::make_unique<Resources>(device, queue, make_forward_layouts(device), std::move(textures))) {}
 
 ForwardRenderer::~ForwardRenderer() = default;
 
 std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& name) const { return r_->probes.read(name); }
 
 const Texture& ForwardRenderer::color_target() const { return r_->color; }
+
+const TextureCompressionStats& ForwardRenderer::texture_compression() const { return r_->assets.compression_stats(); }
 
 RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const RenderOptions& options) {
   Resources& r = *r_;
@@ -235,6 +237,7 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
     return ms;
   };
   out.stats.cpu_prepare_ms = stage(FrameStage::Prepare, [&] { r.prepare(frame, options); });
+  out.stats.texture_bytes = r.assets.texture_bytes();
   out.stats.cpu_queue_ms = stage(FrameStage::Queue, [&] { r.queue_camera(frame, options, out.stats); });
 
   const bool batched = options.materials == MaterialBinding::Atlas;

@@ -27,6 +27,7 @@
 #include "gpu/queue.h"
 #include "render/batching.h"
 #include "render/probe_texel_source.h"
+#include "render/texture_compression.h"
 #include "render/draw_list.h"
 
 namespace specula::render {
@@ -96,6 +97,7 @@ struct FrameStats {
   uint32_t atlas_pages = 0;     // MaterialBinding::Atlas: pages, and their bytes (every level)
   uint64_t atlas_bytes = 0;
   uint64_t atlas_texture_bytes = 0;  // ... what its textures take as separate textures
+  uint64_t texture_bytes = 0;   // every level of every glTF texture uploaded so far (compressed or RGBA8)
 };
 
 // The sort mode and material binding of a batching strategy (batching.h).
@@ -148,7 +150,8 @@ enum class ForwardPass : uint32_t { Opaque = 0, Background = 1 };
 
 class ForwardRenderer {
  public:
-  ForwardRenderer(const gpu::Device& device, gpu::Queue& queue);
+  // `textures`: how glTF textures are compressed when first prepared (texture_compression.h).
+  ForwardRenderer(const gpu::Device& device, gpu::Queue& queue, TextureCompressionOptions textures = {});
   ~ForwardRenderer();
   ForwardRenderer(const ForwardRenderer&) = delete;
   ForwardRenderer& operator=(const ForwardRenderer&) = delete;
@@ -161,6 +164,8 @@ class ForwardRenderer {
   // The colour target of the last frame (RGBA8UnormSrgb, the camera's size), for a caller that
   // shows it without a read-back (`specula view` draws it into a window); empty before one.
   const gpu::Texture& color_target() const;
+  // What texture compression did so far: textures encoded or read from the cache, and its time.
+  const TextureCompressionStats& texture_compression() const;
 
  private:
   struct Resources;

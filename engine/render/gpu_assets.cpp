@@ -20,6 +20,16 @@ FilterMode filter_mode(scene::Filter f) { return f == scene::Filter::Nearest ? F
 
 }  // namespace
 
+TextureFormat block_texture_format(compress::Format format, bool srgb) {
+  switch (format) {
+    case compress::Format::Bc1: return srgb ? TextureFormat::Bc1RgbaUnormSrgb : TextureFormat::Bc1RgbaUnorm;
+    case compress::Format::Bc3: return srgb ? TextureFormat::Bc3RgbaUnormSrgb : TextureFormat::Bc3RgbaUnorm;
+    case compress::Format::Bc4: return TextureFormat::Bc4RUnorm;
+    case compress::Format::Bc5: return TextureFormat::Bc5RgUnorm;
+  }
+  return TextureFormat::Undefined;
+}
+
 std::vector<uint8_t> rgba8_texels(const scene::MipLevel& level, scene::PixelFormat format) {
   if (format == scene::PixelFormat::Rgba8) return level.rgba8;
   std::vector<uint8_t> out(level.rgba32f.size());
@@ -35,7 +45,8 @@ SamplerDescriptor sampler_descriptor(const scene::Sampler& s) {
           .mipmap_filter = filter_mode(s.mip_filter), .lod_max_clamp = s.use_mipmaps ? 32.0f : 0.0f};
 }
 
-GpuAssets::GpuAssets(const Device& device, Queue& queue) : device_(device), queue_(queue) {
+GpuAssets::GpuAssets(const Device& device, Queue& queue, TextureCompressionOptions compression)
+    : device_(device), queue_(queue), compressor_(std::move(compression)) {
   Texture white = device.create_texture({.label = "white", .size = {1, 1}, .format = TextureFormat::RGBA8UnormSrgb,
                                          .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
   const uint8_t texel[4] = {255, 255, 255, 255};
@@ -80,6 +91,7 @@ GpuAsset& GpuAssets::prepare(const std::shared_ptr<const scene::ImportedScene>& 
                                      .usage = BufferUsage::Index | BufferUsage::CopyDst});
   queue_.write_buffer(g.vertices, 0, std::as_bytes(std::span(vertices)));
   queue_.write_buffer(g.indices, 0, std::as_bytes(std::span(indices)));
+  g.encoded = compressor_.compress(*asset);
   return assets_.emplace(asset.get(), std::pair{asset, std::move(g)}).first->second.second;
 }
 
@@ -90,15 +102,20 @@ TextureView GpuAssets::texture_view(const std::shared_ptr<const scene::ImportedS
   auto it = g.images.find(image_index);
   if (it == g.images.end()) {
     const scene::ImportedImage& image = asset->images[size_t(image_index)];
-    const TextureFormat format =
-        image.color_space == scene::ColorSpace::Srgb ? TextureFormat::RGBA8UnormSrgb : TextureFormat::RGBA8Unorm;
+    const bool srgb = image.color_space == scene::ColorSpace::Srgb;
+    const auto encoded = g.encoded.find(image_index);
+    const compress::EncodedTexture* blocks =
+        encoded != g.encoded.end() && encoded->second.format ? &encoded->second : nullptr;
+    const TextureFormat format = blocks ? block_texture_format(*blocks->format, srgb)
+                                 : srgb ? TextureFormat::RGBA8UnormSrgb : TextureFormat::RGBA8Unorm;
     Texture t = device_.create_texture({.label = asset->source + ": " + image.name,
                                         .size = {uint32_t(image.width()), uint32_t(image.height())},
                                         .mip_level_count = uint32_t(image.mips.size()), .format = format,
                                         .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
     for (uint32_t level = 0; level < image.mips.size(); ++level) {
       const scene::MipLevel& m = image.mips[level];
-      const std::vector<uint8_t> texels = rgba8_texels(m, image.format);
+      const std::vector<uint8_t> texels = blocks ? blocks->levels[level] : rgba8_texels(m, image.format);
+      texture_bytes_ += texels.size();
       queue_.write_texture({.texture = t, .mip_level = level}, std::as_bytes(std::span(texels)), {},
                            {uint32_t(m.width), uint32_t(m.height), 1});
     }

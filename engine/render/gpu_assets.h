@@ -1,7 +1,8 @@
 #pragma once
 // Prepare: GPU copies of imported glTF assets, made once per asset and kept across frames. Each
 // asset gets one vertex buffer and one index buffer holding all its primitives (so draws of one
-// asset share their buffer binds; a primitive's simplified levels follow its own indices), and a texture per base-colour image with its whole mip chain.
+// asset share their buffer binds; a primitive's simplified levels follow its own indices), and a texture per base-colour image with its whole mip chain,
+// block-compressed when the scene's textures setting asks (texture_compression.h).
 #include <map>
 #include <memory>
 #include <tuple>
@@ -11,6 +12,7 @@
 #include "gpu/queue.h"
 #include "render/mesh_clusters.h"
 #include "render/mesh_lods.h"
+#include "render/texture_compression.h"
 #include "scene/gltf_scene.h"
 
 namespace specula::render {
@@ -35,26 +37,32 @@ struct GpuAsset {
   gpu::Buffer vertices, indices;
   std::vector<std::vector<GpuPrimitive>> primitives;  // [mesh][primitive]
   std::map<int, gpu::Texture> images;                 // by image index, uploaded on first use
+  std::map<int, compress::EncodedTexture> encoded;    // by image index, made when the asset is first prepared
 };
 
 // 8-bit texels of an imported level; 16-bit sources (imported as floats in the same encoding) are rounded.
 std::vector<uint8_t> rgba8_texels(const scene::MipLevel& level, scene::PixelFormat format);
+// The device format of a block format (BC4 and BC5 have no sRGB form).
+gpu::TextureFormat block_texture_format(compress::Format format, bool srgb);
 // The sampler description of a glTF sampler (isotropic; the mip rule of docs/rendering.md).
 gpu::SamplerDescriptor sampler_descriptor(const scene::Sampler& sampler);
 
 class GpuAssets {
  public:
-  GpuAssets(const gpu::Device& device, gpu::Queue& queue);
+  GpuAssets(const gpu::Device& device, gpu::Queue& queue, TextureCompressionOptions compression = {});
 
   // The asset's buffers, uploading them on first use. The cache keeps `asset` alive.
   GpuAsset& prepare(const std::shared_ptr<const scene::ImportedScene>& asset);
   // A view of the image behind glTF texture `texture` of the asset: RGBA8UnormSrgb for colour
-  // images, every mip level of the import.
+  // images (the BC format of its encoding when compressed, sRGB for colour), every mip level of the import.
   gpu::TextureView texture_view(const std::shared_ptr<const scene::ImportedScene>& asset, int texture);
   // One sampler per distinct glTF wrap/filter combination.
   gpu::Sampler sampler(const scene::Sampler& sampler);
   // A 1x1 white texture for materials without a base-colour or emissive texture.
   const gpu::TextureView& white() const { return white_; }
+  // Bytes of every level of every glTF texture uploaded so far (block bytes when compressed).
+  uint64_t texture_bytes() const { return texture_bytes_; }
+  const TextureCompressionStats& compression_stats() const { return compressor_.stats(); }
 
  private:
   const gpu::Device& device_;
@@ -62,6 +70,8 @@ class GpuAssets {
   std::map<const scene::ImportedScene*, std::pair<std::shared_ptr<const scene::ImportedScene>, GpuAsset>> assets_;
   std::map<std::tuple<int, int, int, int, int, bool>, gpu::Sampler> samplers_;
   gpu::TextureView white_;
+  TextureCompressor compressor_;
+  uint64_t texture_bytes_ = 0;
 };
 
 }  // namespace specula::render

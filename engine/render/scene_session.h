@@ -7,6 +7,8 @@
 //   render::RenderedFrame f = session.render(12);   // animation at frame::frame_time(12)
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,11 @@ struct SceneSessionOptions {
   // Applied to every frame after extraction: the methods error budgets chose
   // (profile/probe_calibration.h).
   std::vector<frame::ProbeOverride> probe_overrides;
+  // Replaces the scene file's settings.textures (how glTF textures are compressed at load):
+  // `specula profile --texture-compression`, and a viewer that switches it.
+  std::optional<scene::TextureSettings> texture_compression;
+  // Where encoded textures are cached; empty: render::default_texture_cache().
+  std::filesystem::path texture_cache;
 };
 
 class SceneSession {
@@ -37,12 +44,21 @@ class SceneSession {
   RenderedFrame render(uint64_t frame_index, RenderOptions options = {});
 
   scene::LoadedScene& scene() { return frames_.scene(); }
-  ForwardRenderer& renderer() { return renderer_; }
+  ForwardRenderer& renderer() { return *renderer_; }
+  // The texture compression in effect: the override, else the scene file's setting.
+  scene::TextureSettings texture_compression() const;
+  // Switches it: the renderer is made anew, so the textures are prepared again (from the cache
+  // where an earlier load encoded them). Nothing happens when it is the one in effect.
+  void set_texture_compression(const scene::TextureSettings& settings);
 
  private:
+  TextureCompressionOptions texture_options() const;
+
+  const gpu::Device& device_;
+  gpu::Queue& queue_;
   frame::SceneFrames frames_;
   SceneSessionOptions options_;
-  ForwardRenderer renderer_;
+  std::unique_ptr<ForwardRenderer> renderer_;
 };
 
 }  // namespace specula::render

@@ -1,0 +1,140 @@
+#include "render/texture_compression.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <limits>
+
+#include "compress/texture_cache.h"
+#include "core/cache_folder.h"
+#include "render/gpu_assets.h"
+
+namespace specula::render {
+
+namespace {
+
+compress::Quality quality_of(scene::TextureQuality q) {
+  switch (q) {
+    case scene::TextureQuality::Fast: return compress::Quality::Fast;
+    case scene::TextureQuality::Normal: return compress::Quality::Normal;
+    case scene::TextureQuality::Best: return compress::Quality::Best;
+  }
+  return compress::Quality::Normal;
+}
+
+}  // namespace
+
+std::filesystem::path default_texture_cache() {
+  if (const char* folder = std::getenv("SPECULA_TEXTURE_CACHE"); folder && *folder) return folder;
+  return user_cache_folder("textures");
+}
+
+std::vector<std::optional<compress::TextureRole>> sampled_image_roles(const scene::ImportedScene& asset) {
+  std::vector<std::optional<compress::TextureRole>> roles(asset.images.size());
+  const auto mark = [&](const scene::TextureRef& ref, compress::TextureRole role) {
+    if (!ref.present()) return;
+    const int image = asset.textures[size_t(ref.texture)].image;
+    if (image < 0) return;
+    auto& r = roles[size_t(image)];
+    // Alpha read by any material that uses the image decides: it must then be kept.
+    if (!r || role == compress::TextureRole::ColourWithAlpha) r = role;
+  };
+  for (const scene::Material& m : asset.materials) {
+    mark(m.base_color_texture, m.alpha_mode == scene::AlphaMode::Opaque ? compress::TextureRole::Colour
+                                                                         : compress::TextureRole::ColourWithAlpha);
+    mark(m.emissive_texture, compress::TextureRole::Colour);
+  }
+  return roles;
+}
+
+std::optional<compress::TextureRequest> texture_request(const scene::TextureSettings& s) {
+  compress::TextureRequest r{.psnr_db = s.psnr_db, .quality = quality_of(s.quality)};
+  switch (s.compression) {
+    case scene::TextureCompression::None: return std::nullopt;
+    case scene::TextureCompression::Auto: break;
+    case scene::TextureCompression::Bc1: r.format = compress::Format::Bc1; break;
+    case scene::TextureCompression::Bc3: r.format = compress::Format::Bc3; break;
+    case scene::TextureCompression::Bc4: r.format = compress::Format::Bc4; break;
+    case scene::TextureCompression::Bc5: r.format = compress::Format::Bc5; break;
+  }
+  return r;
+}
+
+std::vector<compress::Rgba8Image> rgba8_mips(const scene::ImportedImage& image) {
+  std::vector<compress::Rgba8Image> mips;
+  for (const scene::MipLevel& level : image.mips) {
+    compress::Rgba8Image m;
+    m.width = level.width;
+    m.height = level.height;
+    m.texels = rgba8_texels(level, image.format);
+    mips.push_back(std::move(m));
+  }
+  return mips;
+}
+
+TextureCompressor::TextureCompressor(TextureCompressionOptions options)
+    : options_(std::move(options)), request_(texture_request(options_.settings)) {}
+
+std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene::ImportedScene& asset) {
+  std::map<int, compress::EncodedTexture> out;
+  if (!request_) return out;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::optional<compress::TextureRole>> roles = sampled_image_roles(asset);
+  std::vector<int> images;
+  for (size_t i = 0; i < roles.size(); ++i)
+    if (roles[i] && !asset.images[i].mips.empty()) images.push_back(int(i));
+  struct Result {
+    compress::EncodedTexture texture;
+    bool cached = false;
+  };
+  std::vector<Result> results(images.size());
+  const std::optional<compress::TextureCache> cache =
+      options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));
+  compress::EncoderCalls calls;
+  // The GPU layer keeps WebGPU's rule that a block-compressed texture's size is whole blocks
+  // (Vulkan would allow a partial last block; WebGPU and so engine/gpu do not).
+  const auto whole_blocks = [](const scene::ImportedImage& image) {
+    return image.width() % compress::kBlockSide == 0 && image.height() % compress::kBlockSide == 0;
+  };
+  // One task per texture; compress_image splits each further into block rows.
+  tbb::parallel_for(size_t(0), images.size(), [&](size_t k) {
+    const scene::ImportedImage& image = asset.images[size_t(images[k])];
+    const compress::TextureRole role = *roles[size_t(images[k])];
+    if (!whole_blocks(image)) {
+      results[k].texture.psnr_db = std::numeric_limits<double>::infinity();
+      results[k].texture.note = fmt::format("kept uncompressed: {}x{} is not a multiple of 4x4 blocks, which GPU "
+                                            "textures in BC formats must be", image.width(), image.height());
+      return;
+    }
+    const std::vector<compress::Rgba8Image> mips = rgba8_mips(image);
+    const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
+    if (cache) {
+      if (auto hit = cache->read(key, mips.size())) {
+        results[k] = {std::move(*hit), true};
+        return;
+      }
+    }
+    results[k].texture = compress::encode_texture(mips, role, *request_, &calls);
+    if (cache) cache->write(key, results[k].texture);
+  });
+  for (size_t k = 0; k < images.size(); ++k) {
+    Result& r = results[k];
+    ++(r.cached ? stats_.cache_hits : stats_.textures_encoded);
+    if (r.texture.format) stats_.lowest_psnr_db = std::min(stats_.lowest_psnr_db, r.texture.psnr_db);
+    if (!r.texture.format) {
+      ++stats_.kept_uncompressed;
+      if (!r.texture.note.empty())
+        stats_.notes.push_back(fmt::format("{}: texture \"{}\": {}", asset.source, asset.images[size_t(images[k])].name,
+                                           r.texture.note));
+    }
+    out.emplace(images[k], std::move(r.texture));
+  }
+  stats_.blocks_encoded += calls.blocks.load();
+  stats_.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace specula::render
