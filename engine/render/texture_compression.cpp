@@ -88,7 +88,7 @@ std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene:
     if (roles[i] && !asset.images[i].mips.empty()) images.push_back(int(i));
   struct Result {
     compress::EncodedTexture texture;
-    bool cached = false;
+    enum class Source { Encoded, Cached, Unencodable } source = Source::Encoded;
   };
   std::vector<Result> results(images.size());
   const std::optional<compress::TextureCache> cache =
@@ -104,6 +104,7 @@ std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene:
     const scene::ImportedImage& image = asset.images[size_t(images[k])];
     const compress::TextureRole role = *roles[size_t(images[k])];
     if (!whole_blocks(image)) {
+      results[k].source = Result::Source::Unencodable;
       results[k].texture.psnr_db = std::numeric_limits<double>::infinity();
       results[k].texture.note = fmt::format("kept uncompressed: {}x{} is not a multiple of 4x4 blocks, which GPU "
                                             "textures in BC formats must be", image.width(), image.height());
@@ -113,7 +114,7 @@ std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene:
     const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
     if (cache) {
       if (auto hit = cache->read(key, mips.size())) {
-        results[k] = {std::move(*hit), true};
+        results[k] = {std::move(*hit), Result::Source::Cached};
         return;
       }
     }
@@ -122,7 +123,8 @@ std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene:
   });
   for (size_t k = 0; k < images.size(); ++k) {
     Result& r = results[k];
-    ++(r.cached ? stats_.cache_hits : stats_.textures_encoded);
+    if (r.source == Result::Source::Cached) ++stats_.cache_hits;
+    if (r.source == Result::Source::Encoded) ++stats_.textures_encoded;
     if (r.texture.format) stats_.lowest_psnr_db = std::min(stats_.lowest_psnr_db, r.texture.psnr_db);
     if (!r.texture.format) {
       ++stats_.kept_uncompressed;

@@ -26,7 +26,7 @@ struct TextureCompressionStats {
   uint64_t blocks_encoded = 0;     // block encoder calls (auto counts every candidate it tried)
   uint32_t textures_encoded = 0;   // textures that went through the encoders
   uint32_t cache_hits = 0;         // textures read from the cache instead
-  uint32_t kept_uncompressed = 0;  // textures no allowed format stores within the budget
+  uint32_t kept_uncompressed = 0;  // textures no allowed format stores (within the budget), or not whole 4x4 blocks
   double ms = 0.0;                 // wall time of the encoding and cache reads
   double lowest_psnr_db = 0.0;     // of the textures stored compressed (infinity: none was)
   std::vector<std::string> notes;  // one line per texture kept uncompressed, naming it
