@@ -14,8 +14,10 @@
 #include "gpu/instance.h"
 #include "profile/batching_comparison.h"
 #include "profile/json_number.h"
+#include "profile/texture_comparison.h"
 #include "profile/traced_probes.h"
 #include "render/scene_session.h"
+#include "scene/scene_file_names.h"
 
 namespace {
 
@@ -28,6 +30,8 @@ struct ProfileArgs {
   std::string batching;  // none | sorted | atlas; overrides --sort
   uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
   bool compare = false;
+  std::vector<std::string> texture_compression;  // compare these settings (docs/compression.md)
+  std::string texture_cache;                      // their cache; empty: a fresh temporary folder
   std::string probe_faces = "per-face";
   std::string probe_culling = "on";
   std::string probe_lod = "on";
@@ -130,6 +134,55 @@ int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& b
   return 0;
 }
 
+specula::scene::TextureCompression parse_texture_compression(const std::string& name) {
+  using specula::scene::TextureCompression;
+  for (const auto c : {TextureCompression::None, TextureCompression::Auto, TextureCompression::Bc1, TextureCompression::Bc3,
+                       TextureCompression::Bc4, TextureCompression::Bc5})
+    if (specula::scene::name_of(specula::scene::kTextureCompressionNames, c) == name) return c;
+  throw CLI::ValidationError("--texture-compression", "unknown setting " + name);
+}
+
+int run_texture_comparison(const ProfileArgs& args, const specula::render::RenderOptions& options) {
+  specula::gpu::Instance instance;
+  const specula::gpu::Adapter adapter = instance.request_adapter();
+  auto [device, queue] = adapter.request_device({.label = "profile"});
+  specula::profile::TextureComparisonOptions o{.frames = args.frames, .width = args.width, .height = args.height,
+                                               .base = options, .settings = {}, .cache_folder = args.texture_cache,
+                                               .progress = [](const std::string& line) {
+                                                 fmt::print(stderr, "profile --texture-compression: {}\n", line);
+                                               }};
+  for (const std::string& name : args.texture_compression) o.settings.push_back(parse_texture_compression(name));
+  const auto results = specula::profile::compare_texture_compression(device, queue, args.scene, o);
+  nlohmann::json settings = nlohmann::json::array();
+  for (const auto& r : results) {
+    for (const std::string& note : r.notes) fmt::print(stderr, "profile --texture-compression: {}\n", note);
+    settings.push_back({{"compression", std::string(specula::scene::name_of(specula::scene::kTextureCompressionNames, r.compression))},
+                        {"texture_bytes", r.texture_bytes}, {"gpu_ms", r.gpu_ms}, {"frame_ms", r.frame_ms},
+                        {"psnr_db", specula::profile::finite_or_null(r.psnr_db)},
+                        {"first_load_ms", r.first_load_ms}, {"second_load_ms", r.second_load_ms},
+                        {"textures_encoded", r.textures_encoded}, {"cache_hits", r.cache_hits},
+                        {"kept_uncompressed", r.kept_uncompressed}, {"second_load_encoded", r.second_load_encoded}});
+  }
+  if (args.json) {
+    fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
+                                      {"height", args.height}, {"frames", args.frames},
+                                      {"load_average", specula::load_average_1min()},
+                                      {"texture_compression", settings}}.dump(2));
+    return 0;
+  }
+  fmt::print("{} on {}, {}x{}, medians of frames 1..{}, load average {:.2f}\n", args.scene, adapter.info().name,
+             args.width, args.height, args.frames - 1, specula::load_average_1min());
+  fmt::print("{:>11} {:>13} {:>8} {:>9} {:>9} {:>13} {:>14} {:>9} {:>12} {:>14}\n", "compression", "texture bytes",
+             "gpu ms", "frame ms", "PSNR dB", "first load ms", "second load ms", "encoded", "uncompressed",
+             "second encoded");
+  for (const auto& r : results)
+    fmt::print("{:>11} {:>13} {:>8.3f} {:>9.3f} {:>9.2f} {:>13.1f} {:>14.1f} {:>9} {:>12} {:>14}\n",
+               specula::scene::name_of(specula::scene::kTextureCompressionNames, r.compression), r.texture_bytes, r.gpu_ms,
+               r.frame_ms, r.psnr_db, r.first_load_ms, r.second_load_ms, r.textures_encoded, r.kept_uncompressed,
+               r.second_load_encoded);
+  return 0;
+}
+
 int run_profile(const ProfileArgs& args) {
   const SortMode sort = specula::render::parse_sort_mode(args.sort);
   specula::render::RenderOptions options{
@@ -142,6 +195,7 @@ int run_profile(const ProfileArgs& args) {
   if (args.compare) return run_compare(args, options);
   if (!args.batching.empty()) specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
   options.atlas.gutter = args.atlas_gutter;
+  if (!args.texture_compression.empty()) return run_texture_comparison(args, options);
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "profile"});
@@ -169,6 +223,7 @@ int run_profile(const ProfileArgs& args) {
     frames.push_back({{"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
                       {"draw_items", s.draw_items}, {"culled", s.culled}, {"draws", s.drawn}, {"triangles", s.triangles},
                       {"materials", s.materials}, {"atlas_pages", s.atlas_pages}, {"atlas_bytes", s.atlas_bytes},
+                      {"texture_bytes", s.texture_bytes},
                       {"prepare_ms", s.cpu_prepare_ms}, {"queue_ms", s.cpu_queue_ms},
                       {"probes_ms", s.cpu_probes_ms}, {"record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms},
                       {"passes", passes},
@@ -220,6 +275,12 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
   cmd->add_flag("--compare", args->compare,
                 "Run every batching strategy on the same frames and print each one's medians (docs/atlases.md)");
+  cmd->add_option("--texture-compression", args->texture_compression,
+                  "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5; comma-separated, the first "
+                  "is the PSNR reference) on the same frames (docs/compression.md)")
+      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5"}));
+  cmd->add_option("--texture-cache", args->texture_cache,
+                  "With --texture-compression: the encoded-texture cache (default: a fresh temporary folder)");
   cmd->add_option("--probe-faces", args->probe_faces, "Cube probe faces: per-face (one pass each) or multiview (one pass)")
       ->check(CLI::IsMember({"per-face", "multiview"}))->capture_default_str();
   cmd->add_option("--probe-culling", args->probe_culling, "Per-face frustum and cluster culling of probe passes")
