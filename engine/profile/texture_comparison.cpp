@@ -76,6 +76,7 @@ std::vector<TextureCompressionResult> compare_texture_compression(const gpu::Dev
       device.poll(true);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       results[s].texture_bytes = frame.stats.texture_bytes;
+      results[s].atlas_bytes = frame.stats.atlas_bytes;
       if (f == 0) continue;
       double gpu = 0;
       for (const gpu::PassReport& p : frame.passes) gpu += std::max(0.0, p.gpu_time_ms);

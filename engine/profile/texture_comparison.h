@@ -21,6 +21,7 @@ namespace specula::profile {
 struct TextureCompressionResult {
   scene::TextureCompression compression = scene::TextureCompression::None;
   uint64_t texture_bytes = 0;
+  uint64_t atlas_bytes = 0;         // with --batching atlas: the pages (compressed as the textures are)
   double gpu_ms = 0, frame_ms = 0;  // medians over frames 1 .. N-1
   double psnr_db = 0;               // last frame against the first setting's last frame (infinity: equal)
   double first_load_ms = 0;         // texture encoding (or cache reads) of the first session

@@ -26,8 +26,8 @@ int wrap_rule(scene::Wrap w) {
 
 }  // namespace
 
-BatchBuffers::BatchBuffers(const Device& device, Queue& queue, BindGroupLayout layout)
-    : device_(device), queue_(queue), layout_(std::move(layout)), atlas_(device, queue),
+BatchBuffers::BatchBuffers(const Device& device, Queue& queue, BindGroupLayout layout, TextureCompressionOptions textures)
+    : device_(device), queue_(queue), layout_(std::move(layout)), atlas_(device, queue, std::move(textures)),
       multi_draw_(device.features().multi_draw_indirect && device.features().draw_indirect_first_instance) {}
 
 void BatchBuffers::grow(Buffer& buffer, uint64_t bytes, BufferUsage usage, const char* label) {

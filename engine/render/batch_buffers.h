@@ -56,7 +56,9 @@ static_assert(sizeof(IndirectDraw) == 20);
 
 class BatchBuffers {
  public:
-  BatchBuffers(const gpu::Device& device, gpu::Queue& queue, gpu::BindGroupLayout layout);
+  // `textures`: how the atlas pages are compressed (the scene's textures setting).
+  BatchBuffers(const gpu::Device& device, gpu::Queue& queue, gpu::BindGroupLayout layout,
+               TextureCompressionOptions textures = {});
 
   // Prepare: the atlas of every textured material so far, the material table, this frame's
   // items, room for `max_passes` passes' instances; then each prepared draw's set-1 group and

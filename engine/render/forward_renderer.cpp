@@ -87,14 +87,14 @@ struct ForwardRenderer::Resources {
   std::vector<uint32_t> material_ids;  // per FrameData::draws: its MaterialCache id (batched frames)
 
   Resources(const Device& d, Queue& q, ForwardLayouts l, TextureCompressionOptions textures)
-      : device(d), queue(q), layouts(std::move(l)), assets(d, q, std::move(textures)), materials(d, q, layouts.material),
+      : device(d), queue(q), layouts(std::move(l)), assets(d, q, textures), materials(d, q, layouts.material),
         bindings(d, q, layouts.frame),
         lit(camera_surface(d, "forward lit", layouts.surface, shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
                            shader(d, ShaderStage::Fragment, "forward/lit.frag"))),
         reflective(camera_surface(d, "forward reflective", layouts.reflective,
                                   shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
                                   shader(d, ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}))),
-        batch(d, q, layouts.batch),
+        batch(d, q, layouts.batch, std::move(textures)),
         background(d.create_render_pipeline(
             {.label = "forward background", .layout = layouts.background,
              .vertex = {.module = shader(d, ShaderStage::Vertex, "forward/sky.vert")},
@@ -219,6 +219,8 @@ std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& nam
 const Texture& ForwardRenderer::color_target() const { return r_->color; }
 
 const TextureCompressionStats& ForwardRenderer::texture_compression() const { return r_->assets.compression_stats(); }
+
+const TextureCompressionStats& ForwardRenderer::atlas_compression() const { return r_->batch.atlas().compression_stats(); }
 
 RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const RenderOptions& options) {
   Resources& r = *r_;

@@ -166,6 +166,8 @@ class ForwardRenderer {
   const gpu::Texture& color_target() const;
   // What texture compression did so far: textures encoded or read from the cache, and its time.
   const TextureCompressionStats& texture_compression() const;
+  // The same for the atlas pages of batched frames (MaterialBinding::Atlas).
+  const TextureCompressionStats& atlas_compression() const;
 
  private:
   struct Resources;

@@ -23,7 +23,8 @@ atlas::EdgeRule edge_rule(scene::Wrap wrap) {
 
 }  // namespace
 
-TextureAtlas::TextureAtlas(const Device& device, Queue& queue) : device_(device), queue_(queue) {}
+TextureAtlas::TextureAtlas(const Device& device, Queue& queue, TextureCompressionOptions compression)
+    : device_(device), queue_(queue), compressor_(std::move(compression)) {}
 
 bool TextureAtlas::prepare(std::span<const AtlasTexture> textures, const AtlasSettings& settings, const std::string& where) {
   std::vector<AtlasTexture> wanted(textures.begin(), textures.end());
@@ -63,13 +64,17 @@ bool TextureAtlas::prepare(std::span<const AtlasTexture> textures, const AtlasSe
   bytes_ = 0;
   for (size_t p = 0; p < composed.pages.size(); ++p) {
     const atlas::ComposedPage& page = composed.pages[p];
+    const compress::EncodedTexture encoded = compress_page(page, composed.level_count, "atlas page " + std::to_string(p));
+    const TextureFormat format =
+        encoded.format ? block_texture_format(*encoded.format, true) : TextureFormat::RGBA8UnormSrgb;
     Texture t = device_.create_texture({.label = "atlas page " + std::to_string(p), .size = {page.side, page.side},
-                                        .mip_level_count = composed.level_count, .format = TextureFormat::RGBA8UnormSrgb,
+                                        .mip_level_count = composed.level_count, .format = format,
                                         .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
     for (uint32_t l = 0; l < composed.level_count; ++l) {
       const uint32_t side = std::max(1u, page.side >> l);
-      queue_.write_texture({.texture = t, .mip_level = l}, std::as_bytes(std::span(page.levels[l])), {}, {side, side, 1});
-      bytes_ += page.levels[l].size();
+      const std::vector<uint8_t>& data = encoded.format ? encoded.levels[l] : page.levels[l];
+      queue_.write_texture({.texture = t, .mip_level = l}, std::as_bytes(std::span(data)), {}, {side, side, 1});
+      bytes_ += data.size();
     }
     page_views_.push_back(t.create_view());
     pages_.push_back(std::move(t));
@@ -88,6 +93,23 @@ bool TextureAtlas::prepare(std::span<const AtlasTexture> textures, const AtlasSe
   settings_ = settings;
   ++generation_;
   return true;
+}
+
+compress::EncodedTexture TextureAtlas::compress_page(const atlas::ComposedPage& page, uint32_t level_count,
+                                                    const std::string& name) {
+  if (!compressor_.enabled()) return {};
+  std::vector<compress::Rgba8Image> mips;
+  for (uint32_t l = 0; l < level_count; ++l) {
+    compress::Rgba8Image m;
+    m.width = m.height = int(std::max(1u, page.side >> l));
+    m.texels = page.levels[l];
+    mips.push_back(std::move(m));
+  }
+  // Alpha is read where the batched shader cuts out or blends; keep it wherever a page has any.
+  bool opaque = true;
+  for (size_t i = 3; i < mips[0].texels.size() && opaque; i += 4) opaque = mips[0].texels[i] == 255;
+  return compressor_.compress_chain(mips, opaque ? compress::TextureRole::Colour : compress::TextureRole::ColourWithAlpha,
+                                    name);
 }
 
 const AtlasTile& TextureAtlas::tile(const AtlasTexture& texture) const {

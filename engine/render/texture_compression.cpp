@@ -78,6 +78,38 @@ std::vector<compress::Rgba8Image> rgba8_mips(const scene::ImportedImage& image) 
 TextureCompressor::TextureCompressor(TextureCompressionOptions options)
     : options_(std::move(options)), request_(texture_request(options_.settings)) {}
 
+TextureCompressor::Result TextureCompressor::encode_or_read(const std::vector<compress::Rgba8Image>& mips,
+                                                            compress::TextureRole role,
+                                                            compress::EncoderCalls& calls) const {
+  // The GPU layer keeps WebGPU's rule that a block-compressed texture's size is whole blocks
+  // (Vulkan would allow a partial last block; WebGPU and so engine/gpu do not).
+  if (mips[0].width % compress::kBlockSide != 0 || mips[0].height % compress::kBlockSide != 0) {
+    Result r{.source = Source::Unencodable};
+    r.texture.psnr_db = std::numeric_limits<double>::infinity();
+    r.texture.note = fmt::format("kept uncompressed: {}x{} is not a multiple of 4x4 blocks, which GPU textures in BC "
+                                 "formats must be", mips[0].width, mips[0].height);
+    return r;
+  }
+  const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
+  const std::optional<compress::TextureCache> cache =
+      options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));
+  if (cache)
+    if (auto hit = cache->read(key, mips.size())) return {std::move(*hit), Source::Cached};
+  Result r{compress::encode_texture(mips, role, *request_, &calls), Source::Encoded};
+  if (cache) cache->write(key, r.texture);
+  return r;
+}
+
+void TextureCompressor::count(const Result& r, const std::string& name) {
+  if (r.source == Source::Cached) ++stats_.cache_hits;
+  if (r.source == Source::Encoded) ++stats_.textures_encoded;
+  if (r.texture.format) stats_.lowest_psnr_db = std::min(stats_.lowest_psnr_db, r.texture.psnr_db);
+  if (!r.texture.format) {
+    ++stats_.kept_uncompressed;
+    if (!r.texture.note.empty()) stats_.notes.push_back(fmt::format("{}: {}", name, r.texture.note));
+  }
+}
+
 std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene::ImportedScene& asset) {
   std::map<int, compress::EncodedTexture> out;
   if (!request_) return out;
@@ -86,57 +118,31 @@ std::map<int, compress::EncodedTexture> TextureCompressor::compress(const scene:
   std::vector<int> images;
   for (size_t i = 0; i < roles.size(); ++i)
     if (roles[i] && !asset.images[i].mips.empty()) images.push_back(int(i));
-  struct Result {
-    compress::EncodedTexture texture;
-    enum class Source { Encoded, Cached, Unencodable } source = Source::Encoded;
-  };
   std::vector<Result> results(images.size());
-  const std::optional<compress::TextureCache> cache =
-      options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));
   compress::EncoderCalls calls;
-  // The GPU layer keeps WebGPU's rule that a block-compressed texture's size is whole blocks
-  // (Vulkan would allow a partial last block; WebGPU and so engine/gpu do not).
-  const auto whole_blocks = [](const scene::ImportedImage& image) {
-    return image.width() % compress::kBlockSide == 0 && image.height() % compress::kBlockSide == 0;
-  };
   // One task per texture; compress_image splits each further into block rows.
   tbb::parallel_for(size_t(0), images.size(), [&](size_t k) {
-    const scene::ImportedImage& image = asset.images[size_t(images[k])];
-    const compress::TextureRole role = *roles[size_t(images[k])];
-    if (!whole_blocks(image)) {
-      results[k].source = Result::Source::Unencodable;
-      results[k].texture.psnr_db = std::numeric_limits<double>::infinity();
-      results[k].texture.note = fmt::format("kept uncompressed: {}x{} is not a multiple of 4x4 blocks, which GPU "
-                                            "textures in BC formats must be", image.width(), image.height());
-      return;
-    }
-    const std::vector<compress::Rgba8Image> mips = rgba8_mips(image);
-    const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
-    if (cache) {
-      if (auto hit = cache->read(key, mips.size())) {
-        results[k] = {std::move(*hit), Result::Source::Cached};
-        return;
-      }
-    }
-    results[k].texture = compress::encode_texture(mips, role, *request_, &calls);
-    if (cache) cache->write(key, results[k].texture);
+    results[k] = encode_or_read(rgba8_mips(asset.images[size_t(images[k])]), *roles[size_t(images[k])], calls);
   });
   for (size_t k = 0; k < images.size(); ++k) {
-    Result& r = results[k];
-    if (r.source == Result::Source::Cached) ++stats_.cache_hits;
-    if (r.source == Result::Source::Encoded) ++stats_.textures_encoded;
-    if (r.texture.format) stats_.lowest_psnr_db = std::min(stats_.lowest_psnr_db, r.texture.psnr_db);
-    if (!r.texture.format) {
-      ++stats_.kept_uncompressed;
-      if (!r.texture.note.empty())
-        stats_.notes.push_back(fmt::format("{}: texture \"{}\": {}", asset.source, asset.images[size_t(images[k])].name,
-                                           r.texture.note));
-    }
-    out.emplace(images[k], std::move(r.texture));
+    count(results[k], fmt::format("{}: texture \"{}\"", asset.source, asset.images[size_t(images[k])].name));
+    out.emplace(images[k], std::move(results[k].texture));
   }
   stats_.blocks_encoded += calls.blocks.load();
   stats_.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+compress::EncodedTexture TextureCompressor::compress_chain(const std::vector<compress::Rgba8Image>& mips,
+                                                           compress::TextureRole role, const std::string& name) {
+  if (!request_ || mips.empty()) return {.psnr_db = std::numeric_limits<double>::infinity()};
+  const auto start = std::chrono::steady_clock::now();
+  compress::EncoderCalls calls;
+  Result r = encode_or_read(mips, role, calls);
+  count(r, name);
+  stats_.blocks_encoded += calls.blocks.load();
+  stats_.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::move(r.texture);
 }
 
 }  // namespace specula::render

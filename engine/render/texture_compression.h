@@ -53,9 +53,23 @@ class TextureCompressor {
   const TextureCompressionOptions& options() const { return options_; }
   // The encoding of each sampled image of `asset`, by image index (nothing when disabled).
   std::map<int, compress::EncodedTexture> compress(const scene::ImportedScene& asset);
+  // One mip chain (an atlas page's levels), cached like the images; `name` for its log line.
+  // Disabled: uncompressed.
+  compress::EncodedTexture compress_chain(const std::vector<compress::Rgba8Image>& mips, compress::TextureRole role,
+                                          const std::string& name);
   const TextureCompressionStats& stats() const { return stats_; }
 
  private:
+  enum class Source { Encoded, Cached, Unencodable };
+  struct Result {
+    compress::EncodedTexture texture;
+    Source source = Source::Encoded;
+  };
+  // Thread-safe: reads and writes only its own cache file; `calls` is atomic.
+  Result encode_or_read(const std::vector<compress::Rgba8Image>& mips, compress::TextureRole role,
+                        compress::EncoderCalls& calls) const;
+  void count(const Result& result, const std::string& name);
+
   TextureCompressionOptions options_;
   std::optional<compress::TextureRequest> request_;
   TextureCompressionStats stats_{.lowest_psnr_db = std::numeric_limits<double>::infinity()};

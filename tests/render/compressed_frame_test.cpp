@@ -81,6 +81,31 @@ TEST_F(CompressedFrame, StaysWithinTheBoundTheTexturesPsnrGives) {
   }
 }
 
+// Atlas pages (--batching atlas) are compressed as a whole, each page's levels one chain: the same
+// bound, from the pages' PSNR, against the uncompressed atlas frame.
+TEST_F(CompressedFrame, AtlasPagesStayWithinTheBoundTheirPsnrGives) {
+  const auto scene = box_scene("compressed_atlas", "");
+  RenderOptions atlas;
+  apply_batching(Batching::Atlas, atlas);
+  SceneSession plain(device, queue, scene, {.width = 320, .height = 180});
+  const RenderedFrame reference = plain.render(0, atlas);
+  SceneSession compressed(device, queue, scene,
+                          {.width = 320, .height = 180,
+                           .texture_compression = scene::TextureSettings{.compression = scene::TextureCompression::Bc3},
+                           .texture_cache = fresh_cache("atlas")});
+  const RenderedFrame frame = compressed.render(0, atlas);
+  const TextureCompressionStats& stats = compressed.renderer().atlas_compression();
+  ASSERT_EQ(stats.textures_encoded + stats.cache_hits, frame.stats.atlas_pages);
+  ASSERT_EQ(stats.kept_uncompressed, 0u);
+  const double frame_psnr = surface_psnr_db(reference, frame);
+  std::printf("TextureTransformTest atlas, BC3 pages: pages %.2f dB, frame %.2f dB, %llu bytes against %llu\n",
+              stats.lowest_psnr_db, frame_psnr, (unsigned long long)frame.stats.atlas_bytes,
+              (unsigned long long)reference.stats.atlas_bytes);
+  EXPECT_GE(frame_psnr, stats.lowest_psnr_db - kCoverageSlackDb);
+  EXPECT_LT(frame_psnr, 100.0);
+  EXPECT_NEAR(double(frame.stats.atlas_bytes) / double(reference.stats.atlas_bytes), 8.0 / 32.0, 0.02);
+}
+
 TEST_F(CompressedFrame, TheSceneFileSettingAppliesAndTheSessionSwitchesIt) {
   const auto scene = box_scene("auto_box", R"({"compression": "auto", "psnr_db": 20})");
   const auto cache = fresh_cache("switch");

@@ -29,7 +29,7 @@ TEST(TextureCompressionCli, ComparesSettingsOnTheSameFrames) {
   ASSERT_EQ(j["texture_compression"].size(), 2u);
   std::map<std::string, nlohmann::json> by;
   for (const auto& s : j["texture_compression"]) {
-    for (const char* key : {"compression", "texture_bytes", "gpu_ms", "frame_ms", "psnr_db", "first_load_ms", "second_load_ms",
+    for (const char* key : {"compression", "texture_bytes", "atlas_bytes", "gpu_ms", "frame_ms", "psnr_db", "first_load_ms", "second_load_ms",
                             "textures_encoded", "cache_hits", "kept_uncompressed", "second_load_encoded"})
       EXPECT_TRUE(s.contains(key)) << key;
     by[s["compression"].get<std::string>()] = s;

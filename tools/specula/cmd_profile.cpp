@@ -157,7 +157,7 @@ int run_texture_comparison(const ProfileArgs& args, const specula::render::Rende
   for (const auto& r : results) {
     for (const std::string& note : r.notes) fmt::print(stderr, "profile --texture-compression: {}\n", note);
     settings.push_back({{"compression", std::string(specula::scene::name_of(specula::scene::kTextureCompressionNames, r.compression))},
-                        {"texture_bytes", r.texture_bytes}, {"gpu_ms", r.gpu_ms}, {"frame_ms", r.frame_ms},
+                        {"texture_bytes", r.texture_bytes}, {"atlas_bytes", r.atlas_bytes}, {"gpu_ms", r.gpu_ms}, {"frame_ms", r.frame_ms},
                         {"psnr_db", specula::profile::finite_or_null(r.psnr_db)},
                         {"first_load_ms", r.first_load_ms}, {"second_load_ms", r.second_load_ms},
                         {"textures_encoded", r.textures_encoded}, {"cache_hits", r.cache_hits},
