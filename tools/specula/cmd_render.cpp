@@ -65,6 +65,9 @@ int run_render(const RenderArgs& args) {
       fmt::print("{}: frame {} ({:.3f} s), {} draws, {} culled, {} triangles\n", out.string(), f,
                  specula::frame::frame_time(f), frame.stats.drawn, frame.stats.culled, frame.stats.triangles);
   }
+  // The scene's textures setting kept these uncompressed (docs/compression.md, "In the engine").
+  for (const auto* stats : {&session.renderer().texture_compression(), &session.renderer().atlas_compression()})
+    for (const std::string& note : stats->notes) fmt::print(stderr, "specula render: {}\n", note);
   if (args.json)
     fmt::print("{}\n", nlohmann::json{{"scene", args.scene}, {"adapter", adapter.info().name}, {"width", args.width},
                                       {"height", args.height}, {"frames", frames},
