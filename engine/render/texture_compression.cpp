@@ -93,8 +93,14 @@ TextureCompressor::Result TextureCompressor::encode_or_read(const std::vector<co
   const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
   const std::optional<compress::TextureCache> cache =
       options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));
+  // A cached encoding is used only if every level has the size its format gives the level.
+  const auto fits = [&](const compress::EncodedTexture& t) {
+    for (size_t l = 0; t.format && l < mips.size(); ++l)
+      if (t.levels[l].size() != compress::compressed_size(*t.format, mips[l].width, mips[l].height)) return false;
+    return true;
+  };
   if (cache)
-    if (auto hit = cache->read(key, mips.size())) return {std::move(*hit), Source::Cached};
+    if (auto hit = cache->read(key, mips.size()); hit && fits(*hit)) return {std::move(*hit), Source::Cached};
   Result r{compress::encode_texture(mips, role, *request_, &calls), Source::Encoded};
   if (cache) cache->write(key, r.texture);
   return r;
