@@ -22,6 +22,12 @@ target_compile_options(specula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # unless SPECULA_SHADER_DIR is set in the environment.
 set(SPECULA_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders")
 
+# `cmake --install` puts the binary in PREFIX/bin and the data it reads at run time in
+# PREFIX/share/specula; the binary finds that folder from its own location (core/data_directory.h),
+# so the path between the two is compiled in, never the prefix.
+include(GNUInstallDirs)
+file(RELATIVE_PATH SPECULA_DATA_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/specula")
+
 enable_testing()
 add_subdirectory(engine)
 add_subdirectory(tools)

@@ -5,6 +5,7 @@
 #   bash tools/setup.sh demo   # install, build (release) and render scenes/cornell-mirror.json to out/demo.png
 #   bash tools/setup.sh test   # install, build (release) and run every test with ctest -j2, then
 #                              # the fuzz targets for 30 s each (build/fuzz, clang + sanitizers)
+#   bash tools/setup.sh image  # only install what `demo` needs, build nothing (the Containerfile)
 #
 # SPECULA_PRESET=debug|asan-ubsan picks another CMake preset (default: release).
 set -euo pipefail
@@ -42,9 +43,9 @@ data_packages=(assimp-testmodels blender-data)
 browser_packages=(chromium)
 
 case "$mode" in
-  demo) packages+=("${data_packages[@]}") ;;
+  demo | image) packages+=("${data_packages[@]}") ;;
   test) packages+=("${data_packages[@]}" "${fuzz_packages[@]}" "${browser_packages[@]}") ;;
-  *) echo "usage: bash tools/setup.sh demo|test" >&2; exit 2 ;;
+  *) echo "usage: bash tools/setup.sh demo|test|image" >&2; exit 2 ;;
 esac
 
 missing=()
@@ -57,6 +58,8 @@ if ((${#missing[@]})); then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+
+[[ "$mode" == image ]] && exit 0
 
 preset=${SPECULA_PRESET:-release}
 cmake --preset "$preset" >/dev/null

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "core/data_directory.h"
 #include "gpu/error.h"
 
 #ifndef SPECULA_SHADER_DIR_DEFAULT
@@ -82,7 +83,7 @@ std::once_flag g_glslang_init;
 
 std::filesystem::path shader_directory() {
   if (const char* env = std::getenv("SPECULA_SHADER_DIR"); env && *env) return env;
-  return SPECULA_SHADER_DIR_DEFAULT;
+  return data_directory("shaders", SPECULA_SHADER_DIR_DEFAULT);
 }
 
 std::vector<uint32_t> compile_glsl(const ShaderSource& source) {

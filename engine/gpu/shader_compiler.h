@@ -19,7 +19,8 @@ struct ShaderSource {
   std::vector<std::pair<std::string, std::string>> defines;
 };
 
-// The folder holding the GLSL sources: $SPECULA_SHADER_DIR, else the one the build was made from.
+// The folder holding the GLSL sources: $SPECULA_SHADER_DIR, else an installed tree's copy beside the
+// executable, else the one the build was made from (core/data_directory.h).
 std::filesystem::path shader_directory();
 
 // Throws Error(ShaderCompilation) whose message lists every "file:line: message".

@@ -22,15 +22,18 @@ namespace {
 
 std::string_view variable_name(std::string_view entry) { return entry.substr(0, entry.find('=')); }
 
-// This process's environment with the entries of `overrides` (NAME=value) set.
-std::vector<std::string> child_environment(const std::vector<std::string>& overrides) {
+// This process's environment less the variables named in `unset`, with the entries of `overrides`
+// (NAME=value) set.
+std::vector<std::string> child_environment(const std::vector<std::string>& overrides,
+                                           const std::vector<std::string>& unset = {}) {
   std::vector<std::string> out;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
     const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](const std::string& o) {
       return variable_name(o) == variable_name(entry);
     });
-    if (!overridden) out.emplace_back(entry);
+    const bool removed = std::find(unset.begin(), unset.end(), variable_name(entry)) != unset.end();
+    if (!overridden && !removed) out.emplace_back(entry);
   }
   out.insert(out.end(), overrides.begin(), overrides.end());
   return out;
@@ -53,11 +56,13 @@ struct Launch {
   int err_fd = -1;
 };
 
-Launch prepare_launch(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+Launch prepare_launch(const std::vector<std::string>& args, const std::vector<std::string>& env,
+                      const Program* program = nullptr) {
   Launch l;
+  if (program) l.binary = program->binary.string();
   l.argv_strings = {l.binary};
   l.argv_strings.insert(l.argv_strings.end(), args.begin(), args.end());
-  l.env_strings = child_environment(env);
+  l.env_strings = child_environment(env, program ? program->unset : std::vector<std::string>{});
   const std::filesystem::path directory = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
   std::filesystem::create_directories(directory);
   l.err_path = (directory / "specula-stderr-XXXXXX").string();
@@ -69,8 +74,12 @@ Launch prepare_launch(const std::vector<std::string>& args, const std::vector<st
 }  // namespace
 
 CliResult run_specula(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+  return run_program({.binary = std::string(SPECULA_BINARY_DIR) + "/specula", .args = args, .env = env});
+}
+
+CliResult run_program(const Program& program) {
   // stderr into a file of the child's own, stdout through a pipe.
-  Launch launch = prepare_launch(args, env);
+  Launch launch = prepare_launch(program.args, program.env, &program);
   const std::string& binary = launch.binary;
   const std::string& err_path = launch.err_path;
   const int err_fd = launch.err_fd;
@@ -85,6 +94,7 @@ CliResult run_specula(const std::vector<std::string>& args, const std::vector<st
   ::posix_spawn_file_actions_init(&actions);
   ::posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   ::posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
+  if (!program.directory.empty()) ::posix_spawn_file_actions_addchdir_np(&actions, program.directory.c_str());
   pid_t pid = 0;
   const int spawned = ::posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), envp.data());
   ::posix_spawn_file_actions_destroy(&actions);

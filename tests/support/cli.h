@@ -22,6 +22,18 @@ struct CliResult {
 // of its own (tests of one binary run in parallel under ctest -j), read back and removed.
 CliResult run_specula(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
 
+// Any program, as run_specula runs the built one: `binary` with `args`, started in `directory`
+// (empty: this process's), with the variables named in `unset` removed from its environment and
+// `env` (NAME=value) set on top. For tests of an installed `specula` (no SPECULA_SHADER_DIR).
+struct Program {
+  std::filesystem::path binary;
+  std::vector<std::string> args;
+  std::vector<std::string> env = {};
+  std::vector<std::string> unset = {};
+  std::filesystem::path directory = {};
+};
+CliResult run_program(const Program& program);
+
 // SPECULA_BINARY_DIR/specula started with `args` and left running (for signal tests): stdout is
 // discarded, stderr goes to `stderr_path`, which the caller removes. Wait for it with waitpid.
 struct SpeculaChild {

@@ -14,6 +14,7 @@
 #include "atlas/occupancy_bench.h"
 #include "atlas/rect_list_file.h"
 #include "atlas/seeded_sets.h"
+#include "bundled_scenes.h"
 #include "command_registry.h"
 #include "core/error.h"
 #include "scene/gltf_import.h"
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 // of those scenes would put in an atlas.
 atlas::RectSet scene_textures_set() {
   std::vector<fs::path> scene_files;
-  for (const auto& entry : fs::directory_iterator(SPECULA_SCENE_DIR_DEFAULT))
+  for (const auto& entry : fs::directory_iterator(bundled_scenes()))
     if (entry.path().extension() == ".json") scene_files.push_back(entry.path());
   std::sort(scene_files.begin(), scene_files.end());
   std::map<fs::path, bool> gltf_files;  // sorted, each once

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bundled_scenes.h"
 #include "command_registry.h"
 #include "core/measurement.h"
 #include "gpu/instance.h"
@@ -31,7 +32,7 @@ namespace {
 
 // The heaviest bundled scene (71k triangles in view, a probe of 166k triangles per update): the
 // large per-frame blocks lavapipe allocates for it are what the tuning is about.
-const std::string kDefaultScene = std::string(SPECULA_SCENE_DIR_DEFAULT) + "/probe-field.json";
+const std::string kDefaultScene = (bundled_scenes() / "probe-field.json").string();
 constexpr const char* kTunables =
     "GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824:glibc.malloc.arena_max=1";
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bundled_scenes.h"
 #include "command_registry.h"
 #include "core/image.h"
 #include "gpu/instance.h"
@@ -14,7 +15,7 @@
 namespace {
 
 struct DemoArgs {
-  std::string scene = std::string(SPECULA_SCENE_DIR_DEFAULT) + "/demo.json";
+  std::string scene = (bundled_scenes() / "demo.json").string();
   std::string output = "out/demo.png";
   uint32_t width = 960, height = 540;
   uint64_t frame = 18;  // 0.6 s: the cube turned a little, so the mirror shows two of its faces
