@@ -48,6 +48,14 @@ fs::path working_engine(std::string& why) {
   return {};
 }
 
+// The image the Containerfile starts FROM.
+std::string base_image() {
+  std::ifstream file(SPECULA_SOURCE_DIR "/Containerfile");
+  for (std::string line; std::getline(file, line);)
+    if (line.starts_with("FROM ")) return line.substr(5);
+  return {};
+}
+
 constexpr const char* kScene = "/usr/local/share/specula/scenes/cornell-mirror.json";
 const std::vector<std::string> kRenderArgs = {"--width", "96", "--height", "54", "--no-calibrate"};
 
@@ -56,6 +64,14 @@ TEST(Container, ImageRendersAsTheBuildTreeDoes) {
   const fs::path engine = working_engine(why);
   if (engine.empty()) GTEST_SKIP() << "no working podman or docker: " << why;
   const bool podman = engine.filename() == "podman";
+  // A machine that has not the base image and cannot pull it (no registry) cannot build any image:
+  // that is not the Containerfile's fault.
+  const std::string base = base_image();
+  ASSERT_FALSE(base.empty()) << "no FROM line in the Containerfile";
+  if (run_program({.binary = engine, .args = {"image", "inspect", base}}).exit_code != 0) {
+    const CliResult pulled = run_program({.binary = engine, .args = {"pull", base}});
+    if (pulled.exit_code != 0) GTEST_SKIP() << "no " << base << " image, and pulling it failed: " << pulled.err.substr(0, 300);
+  }
   const fs::path work = fs::temp_directory_path() / ("specula_container_" + std::to_string(::getpid()));
   fs::remove_all(work);
   fs::create_directories(work);
