@@ -3,7 +3,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "frame/shading_model.h"
+#include <algorithm>
+#include <cmath>
+
 #include "raytrace/frame_tracer.h"
 #include "raytrace/trace_image.h"
 #include "test_scenes.h"
@@ -21,6 +23,17 @@ frame::FrameData plane_frame(const glm::vec3& base) {
   frame.camera = test::look_at_camera({0, 3, 3}, {0, 0, 0}, 32, 24);
   frame.ambient = glm::vec3(kFill);
   return frame;
+}
+
+// The point light's range window and the spot's cone, written out here from the model's formulas
+// (the header of frame/shading_model.h) rather than taken from that file: they are what this checks.
+float window_by_hand(float d, float range) {
+  const float w = std::clamp(1.0f - std::pow(d / range, 4.0f), 0.0f, 1.0f);
+  return w * w;
+}
+float cone_by_hand(float cos_angle, float cos_outer, float cos_inner) {
+  const float t = std::clamp((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);  // smoothstep
 }
 
 glm::vec3 radiance_down_at(const FrameTracer& t, const glm::vec3& point) {
@@ -81,14 +94,14 @@ TEST(RaytraceLambert, SpotConeAndRangeWindowFollowTheShadingModel) {
   frame.lights.push_back(spot);
   const FrameTracer tracer(frame);
   // Directly below: inside the inner cone, d = 2.
-  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r, kFill + 8.0f / 4.0f * frame::range_window(2.0f, 5.0f),
+  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r, kFill + 8.0f / 4.0f * window_by_hand(2.0f, 5.0f),
               1e-5f);
   // 20 degrees off axis: halfway between the cone cosines' smoothstep.
   const float x = 2.0f * std::tan(glm::radians(20.0f));
   const float d = std::sqrt(4.0f + x * x);
-  const float expected = kFill + 8.0f / (d * d) * (2.0f / d) * frame::range_window(d, 5.0f) *
-                                                frame::spot_factor(2.0f / d, std::cos(glm::radians(30.0f)),
-                                                                    std::cos(glm::radians(10.0f)));
+  const float expected = kFill + 8.0f / (d * d) * (2.0f / d) * window_by_hand(d, 5.0f) *
+                                                cone_by_hand(2.0f / d, std::cos(glm::radians(30.0f)),
+                                                             std::cos(glm::radians(10.0f)));
   EXPECT_NEAR(radiance_down_at(tracer, {x, 0, 0}).r, expected, 1e-5f);
   // Outside the outer cone: ambient only.
   EXPECT_NEAR(radiance_down_at(tracer, {2, 0, 0}).r, kFill, 1e-6f);
