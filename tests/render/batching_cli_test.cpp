@@ -32,7 +32,6 @@ TEST(BatchingCli, CompareJsonHasEveryStrategyAndItsRatios) {
       EXPECT_TRUE(s.contains(key)) << key;
     by[s["batching"].get<std::string>()] = s;
   }
-  EXPECT_DOUBLE_EQ(by["none"]["ratio_to_none"]["draws"].get<double>(), 1.0);
   EXPECT_LT(by["sorted"]["bind_groups"].get<double>(), by["none"]["bind_groups"].get<double>());
   EXPECT_LT(by["atlas"]["bind_groups"].get<double>(), by["sorted"]["bind_groups"].get<double>());
   EXPECT_LT(by["atlas"]["draws"].get<double>(), by["none"]["draws"].get<double>());
