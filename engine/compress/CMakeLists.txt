@@ -1,8 +1,11 @@
 # Block texture compression (BC1-BC5) on the CPU, DDS files. No GPU: engine/gpu uploads the blocks.
 specula_module(compress
-  SOURCES bc_format.cpp block_decoder.cpp bc1_tables.cpp bc1_fit.cpp bc1_encoder.cpp bc4_encoder.cpp
+  SOURCES bc_format.cpp block_decoder.cpp bc1_tables.cpp bc1_fit.cpp bc1_encoder.cpp bc1_lanes.cpp bc4_encoder.cpp
           rgba8_image.cpp image_codec.cpp image_error.cpp image_set.cpp dds.cpp mip_chain.cpp auto_format.cpp
   DEPS specula::core OpenImageIO::OpenImageIO TBB::tbb fmt::fmt)
+# The lane encoder must round each float as the scalar BC1 encoder does: no fused multiply-adds in
+# its AVX-512/AVX2 clones (bc1_lanes.cpp).
+set_source_files_properties(bc1_lanes.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # The peers we measure against (bench-compress, tests): libsquish and stb_dxt. Kept out of
 # specula_compress so the engine never links them. stb_dxt.h is C compiled as C++ without our warnings.

@@ -12,6 +12,7 @@ namespace {
 
 using bc1::Block;
 using bc1::Fit;
+using bc1::Plan;
 
 bool single_colour(const Block& block, int& first) {
   first = -1;
@@ -132,26 +133,6 @@ void keep_better(Fit& best, const Fit& candidate) {
   if (candidate.error < best.error) best = candidate;
 }
 
-// What each quality level tries (docs/compression.md, "How our encoders work").
-struct Plan {
-  bool extremes;     // the quantised extremes as a candidate, beside the projected least squares
-  bool always_mean;  // the mean colour as a candidate on every block, not only nearly uniform ones
-  int iterations;    // least-squares refinements over the assigned indices
-  // Opaque blocks are also fitted in three-colour mode when the four-colour fit errs more than
-  // this per texel (squared RGB); negative: never. Blocks fitted well already rarely gain from it.
-  int three_colour_above;
-  bool perturb;      // greedy one-step endpoint search
-};
-
-Plan plan_for(Quality q) {
-  switch (q) {
-    case Quality::Fast: return {false, false, 0, -1, false};
-    case Quality::Normal: return {false, false, 2, 8, false};
-    case Quality::Best: return {true, true, 4, 0, true};
-  }
-  return {};
-}
-
 // The best starting point of one mode, refined by least squares.
 Fit fit_mode(const Block& block, const Axis& axis, bool three_colour, const Plan& plan, bool four_colour_only) {
   Fit best;
@@ -218,7 +199,7 @@ void encode_bc1_block(const uint8_t rgba[64], const Bc1Options& options, uint8_t
     }
     return write_block(best, out);
   }
-  const Plan plan = plan_for(options.quality);
+  const Plan plan = bc1::plan_for(options.quality);
   const Axis axis = principal_axis(block);
   if (try_four) best = fit_mode(block, axis, false, plan, options.four_colour_only);
   const bool three_colour_may_win =

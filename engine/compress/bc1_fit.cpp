@@ -32,6 +32,15 @@ Block load_block(const uint8_t rgba[64], bool punch_through) {
   return block;
 }
 
+Plan plan_for(Quality q) {
+  switch (q) {
+    case Quality::Fast: return {false, false, 0, -1, false};
+    case Quality::Normal: return {false, false, 2, 8, false};
+    case Quality::Best: return {true, true, 4, 0, true};
+  }
+  return {};
+}
+
 uint16_t quantise(float r, float g, float b) {
   const Tables& t = tables();
   return pack565(t.nearest5[size_t(clamp_byte(r))], t.nearest6[size_t(clamp_byte(g))], t.nearest5[size_t(clamp_byte(b))]);

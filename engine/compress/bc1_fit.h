@@ -5,6 +5,8 @@
 #include <climits>
 #include <cstdint>
 
+#include "compress/bc_format.h"
+
 namespace specula::compress::bc1 {
 
 // Floats hold the 8-bit values and every squared error exactly (all below 2^24), and their
@@ -51,6 +53,18 @@ bool solve_and_evaluate(const Block& block, const uint8_t indices[16], bool thre
 // equations per channel), quantises them to 5:6:5 and keeps them if they evaluate lower.
 // Returns whether `fit` improved.
 bool refine_least_squares(const Block& block, Fit& fit, bool four_colour_only);
+
+// What each quality level tries (docs/compression.md, "How our encoders work").
+struct Plan {
+  bool extremes;     // the quantised extremes as a candidate, beside the projected least squares
+  bool always_mean;  // the mean colour as a candidate on every block, not only nearly uniform ones
+  int iterations;    // least-squares refinements over the assigned indices
+  // Opaque blocks are also fitted in three-colour mode when the four-colour fit errs more than
+  // this per texel (squared RGB); negative: never. Blocks fitted well already rarely gain from it.
+  int three_colour_above;
+  bool perturb;      // greedy one-step endpoint search
+};
+Plan plan_for(Quality q);
 
 // Endpoints from unquantised RGB (0..255, any real value): the nearest 5:6:5 code per channel.
 uint16_t quantise(float r, float g, float b);

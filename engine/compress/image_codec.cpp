@@ -4,11 +4,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 
-#include "compress/bc1_encoder.h"
+#include "compress/bc1_lanes.h"
 #include "compress/bc4_encoder.h"
 #include "compress/block_decoder.h"
 
@@ -41,31 +43,40 @@ BlockEncoder block_encoder(Format format, const CompressOptions& options) {
   switch (format) {
     case Format::Bc1: {
       const Bc1Options bc1{.quality = q, .punch_through_alpha = options.punch_through_alpha};
-      return [bc1](const uint8_t rgba[64], uint8_t* out) { encode_bc1_block(rgba, bc1, out); };
+      return [bc1](const uint8_t* rgba, size_t count, uint8_t* out) { encode_bc1_blocks(rgba, count, bc1, out); };
     }
     case Format::Bc3: {
       const Bc1Options colour{.quality = q, .four_colour_only = true};
-      return [colour, q](const uint8_t rgba[64], uint8_t* out) {
-        uint8_t alpha[16];
-        channel(rgba, 3, alpha);
-        encode_bc4_block(alpha, q, out);
-        encode_bc1_block(rgba, colour, out + 8);
+      // The colour blocks of the whole run at once (their lanes), then their alpha blocks.
+      return [colour, q](const uint8_t* rgba, size_t count, uint8_t* out) {
+        uint8_t colour_blocks[8 * 64];
+        for (size_t first = 0; first < count; first += 64) {
+          const size_t n = std::min<size_t>(64, count - first);
+          encode_bc1_blocks(rgba + 64 * first, n, colour, colour_blocks);
+          for (size_t i = 0; i < n; ++i) {
+            uint8_t* block = out + 16 * (first + i);
+            uint8_t alpha[16];
+            channel(rgba + 64 * (first + i), 3, alpha);
+            encode_bc4_block(alpha, q, block);
+            std::memcpy(block + 8, colour_blocks + 8 * i, 8);
+          }
+        }
       };
     }
     case Format::Bc4:
-      return [q](const uint8_t rgba[64], uint8_t* out) {
+      return each_block(format, [q](const uint8_t rgba[64], uint8_t* out) {
         uint8_t red[16];
         channel(rgba, 0, red);
         encode_bc4_block(red, q, out);
-      };
+      });
     case Format::Bc5:
-      return [q](const uint8_t rgba[64], uint8_t* out) {
+      return each_block(format, [q](const uint8_t rgba[64], uint8_t* out) {
         uint8_t values[16];
         channel(rgba, 0, values);
         encode_bc4_block(values, q, out);
         channel(rgba, 1, values);
         encode_bc4_block(values, q, out + 8);
-      };
+      });
   }
   throw std::logic_error("unknown block format");
 }
@@ -78,12 +89,10 @@ std::vector<uint8_t> compress_image(const Rgba8Image& image, Format format, cons
   std::atomic<int> rows_done{0};
   std::mutex progress_mutex;
   const auto encode_rows = [&](int first, int last) {
-    uint8_t rgba[64];
+    std::vector<uint8_t> row(64 * size_t(bw));  // one block row's texels, block after block
     for (int by = first; by < last; ++by) {
-      for (int bx = 0; bx < bw; ++bx) {
-        read_block(image, bx, by, rgba);
-        encoder(rgba, blocks.data() + (size_t(by) * size_t(bw) + size_t(bx)) * bytes);
-      }
+      for (int bx = 0; bx < bw; ++bx) read_block(image, bx, by, row.data() + 64 * size_t(bx));
+      encoder(row.data(), size_t(bw), blocks.data() + size_t(by) * size_t(bw) * bytes);
       const int done = ++rows_done;
       if (options.progress) {
         std::lock_guard lock(progress_mutex);

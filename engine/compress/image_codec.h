@@ -2,6 +2,7 @@
 // Whole images: compressing block rows in parallel (oneTBB; a thread count of 1 runs on the
 // calling thread, for single-thread speed) and decoding them back. Blocks are stored row-major,
 // left to right, top to bottom, as in DDS files and Vulkan's BC formats.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -21,8 +22,18 @@ struct CompressOptions {
   std::function<void(double)> progress;
 };
 
-// Reads 16 RGBA texels (row-major in the block) and writes one block of the format.
-using BlockEncoder = std::function<void(const uint8_t rgba[64], uint8_t* block)>;
+// Reads `count` blocks of 16 RGBA texels (64 bytes each, row-major in the block) and writes
+// `count` blocks of the format. compress_image hands it a block row at a time, so an encoder may
+// work on many blocks at once (bc1_lanes.h).
+using BlockEncoder = std::function<void(const uint8_t* rgba, size_t count, uint8_t* blocks)>;
+
+// A BlockEncoder from `encode_one(const uint8_t rgba[64], uint8_t* block)`, called block by block.
+template <class EncodeOne>
+BlockEncoder each_block(Format format, EncodeOne encode_one) {
+  return [bytes = block_bytes(format), encode_one](const uint8_t* rgba, size_t count, uint8_t* blocks) {
+    for (size_t i = 0; i < count; ++i) encode_one(rgba + 64 * i, blocks + bytes * i);
+  };
+}
 
 // Our encoder of `format` at the options' quality.
 BlockEncoder block_encoder(Format format, const CompressOptions& options);

@@ -24,25 +24,25 @@ constexpr int squish_format_flag(Format f) {
 BlockEncoder squish_encoder(Format format, int fit) {
   const int flags = squish_format_flag(format) | fit;
   if (format == Format::Bc1)  // squish makes texels with alpha < 128 transparent: the race is opaque colour
-    return [flags](const uint8_t rgba[64], uint8_t* out) {
+    return each_block(format, [flags](const uint8_t rgba[64], uint8_t* out) {
       uint8_t opaque[64];
       std::memcpy(opaque, rgba, 64);
       for (int i = 0; i < 16; ++i) opaque[4 * i + 3] = 255;
       squish::Compress(opaque, out, flags);
-    };
-  return [flags](const uint8_t rgba[64], uint8_t* out) { squish::Compress(rgba, out, flags); };
+    });
+  return each_block(format, [flags](const uint8_t rgba[64], uint8_t* out) { squish::Compress(rgba, out, flags); });
 }
 
 BlockEncoder stb_encoder(Format format, bool high_quality) {
   switch (format) {
     case Format::Bc1:
-      return [high_quality](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc1(out, rgba, high_quality); };
+      return each_block(format, [high_quality](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc1(out, rgba, high_quality); });
     case Format::Bc3:
-      return [high_quality](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc3(out, rgba, high_quality); };
+      return each_block(format, [high_quality](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc3(out, rgba, high_quality); });
     case Format::Bc4:
-      return [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc4(out, rgba); };
+      return each_block(format, [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc4(out, rgba); });
     case Format::Bc5:
-      return [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc5(out, rgba); };
+      return each_block(format, [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc5(out, rgba); });
   }
   return {};
 }

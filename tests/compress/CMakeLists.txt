@@ -1,10 +1,10 @@
 # engine/compress: decoders against the spec's formulas and libsquish's decoder; the BC1
-# least-squares step against a brute force over every code pair; encoders on real
-# images against block means and the stb_dxt peer; the nvtt peer against block means and
+# least-squares step against a brute force over every code pair; the lane BC1 encoder against
+# the scalar one, block for block; encoders on real images against block means and the stb_dxt peer; the nvtt peer against block means and
 # libsquish; punch-through alpha, partial edge blocks; DDS files read back by OpenImageIO; the
 # `specula compress` and `bench-compress` commands.
 specula_test(test_compress
-  SOURCES decoder_test.cpp block_test.cpp bc1_fit_test.cpp encoder_test.cpp nvtt_peer_test.cpp dds_test.cpp
+  SOURCES decoder_test.cpp block_test.cpp bc1_fit_test.cpp bc1_lanes_test.cpp encoder_test.cpp nvtt_peer_test.cpp dds_test.cpp
           test_images.cpp
   DEPS specula_compress specula_compress_peers OpenImageIO::OpenImageIO)
 
