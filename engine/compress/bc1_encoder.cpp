@@ -150,10 +150,10 @@ void refine(const Block& block, Fit& fit, int iterations, bool four_colour_only)
     if (!bc1::refine_least_squares(block, fit, four_colour_only)) break;
 }
 
-// Best: greedy descent over one-step changes of each endpoint channel, re-fitting indices each time.
-void perturb(const Block& block, Fit& fit, bool four_colour_only) {
+// Greedy descent over one-step changes of each endpoint channel, re-fitting indices each time.
+void perturb(const Block& block, Fit& fit, int passes, bool four_colour_only) {
   static constexpr int kShift[3] = {11, 5, 0}, kMax[3] = {31, 63, 31};
-  for (int pass = 0; pass < 8; ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
     bool improved = false;
     for (int endpoint = 0; endpoint < 2; ++endpoint)
       for (int ch = 0; ch < 3; ++ch)
@@ -205,7 +205,7 @@ void encode_bc1_block(const uint8_t rgba[64], const Bc1Options& options, uint8_t
   const bool three_colour_may_win =
       plan.three_colour_above >= 0 && !options.four_colour_only && best.error > plan.three_colour_above * block.opaque;
   if (must_three || three_colour_may_win) keep_better(best, fit_mode(block, axis, true, plan, false));
-  if (plan.perturb) perturb(block, best, options.four_colour_only);
+  if (best.error > plan.perturb_above * block.opaque) perturb(block, best, plan.perturb_passes, options.four_colour_only);
   write_block(best, out);
 }
 

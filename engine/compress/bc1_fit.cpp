@@ -34,9 +34,9 @@ Block load_block(const uint8_t rgba[64], bool punch_through) {
 
 Plan plan_for(Quality q) {
   switch (q) {
-    case Quality::Fast: return {false, false, 0, -1, false};
-    case Quality::Normal: return {false, false, 2, 8, false};
-    case Quality::Best: return {true, true, 4, 0, true};
+    case Quality::Fast: return {false, false, 0, -1, 0, 0};
+    case Quality::Normal: return {false, false, 2, -1, 1, 16};
+    case Quality::Best: return {true, true, 4, 0, 8, 0};
   }
   return {};
 }

@@ -62,7 +62,10 @@ struct Plan {
   // Opaque blocks are also fitted in three-colour mode when the four-colour fit errs more than
   // this per texel (squared RGB); negative: never. Blocks fitted well already rarely gain from it.
   int three_colour_above;
-  bool perturb;      // greedy one-step endpoint search
+  // Greedy one-step endpoint search: at most this many passes (0: none), on blocks whose fit errs
+  // more than `perturb_above` per texel.
+  int perturb_passes;
+  int perturb_above;
 };
 Plan plan_for(Quality q);
 

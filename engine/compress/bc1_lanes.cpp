@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "compress/bc1_fit.h"
 #include "compress/bc1_tables.h"
@@ -280,6 +281,24 @@ LANE_INLINE void principal_axis(const Group& g, LaneAxis& axis) {
   for (int l = 0; l < kLanes; ++l) axis.scale[l] = std::sqrt(norm2[l]);
 }
 
+// bc1_encoder.cpp's refine in the lanes set in `active`: least squares over the fit's indices
+// while it lowers the error.
+template <bool Three>
+LANE_INLINE void refine(const Group& g, int iterations, i16 active, LaneFit& best) {
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    active &= ~best.settled;
+    if (!any(active)) break;
+    i16 s0, s1, solvable;
+    solve<Three>(g, best.index, s0, s1, solvable);
+    const i16 same = ((s0 == best.c0) & (s1 == best.c1)) | ((s0 == best.c1) & (s1 == best.c0));
+    active &= solvable & ~same;
+    LaneFit candidate;
+    evaluate_solved<Three>(g, best.index, s0, s1, candidate);
+    active &= candidate.error < best.error;
+    select_fit(active, candidate, best);
+  }
+}
+
 // bc1_encoder.cpp's fit_mode for the fast and normal plans: the projected least squares, the
 // mean colour on nearly uniform blocks, refinements. `fitted` is 0 where the projected fit has no
 // solution (the scalar code then starts from the extremes: those blocks go to it).
@@ -320,27 +339,12 @@ LANE_INLINE void fit_mode(const Group& g, const LaneAxis& axis, int iterations, 
     select_fit(nearly_uniform & (mean.error < best.error), mean, best);
   }
 
-  i16 active = i16{} - 1;
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    active &= ~best.settled;
-    if (!any(active)) break;
-    i16 s0, s1;
-    solve<Three>(g, best.index, s0, s1, solvable);
-    const i16 same = ((s0 == best.c0) & (s1 == best.c1)) | ((s0 == best.c1) & (s1 == best.c0));
-    active &= solvable & ~same;
-    LaneFit candidate;
-    evaluate_solved<Three>(g, best.index, s0, s1, candidate);
-    active &= candidate.error < best.error;
-    select_fit(active, candidate, best);
-  }
+  refine<Three>(g, iterations, i16{} - 1, best);
 }
 
-// Encodes sixteen opaque-or-ignored-alpha blocks; lanes it leaves to the scalar encoder are set
-// in `scalar`.
-__attribute__((target_clones("avx512f", "avx2", "default")))
-void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_only, uint8_t* out, bool scalar[kLanes]) {
-  Group g;
-  i16 single = i16{} - 1;
+// Sixteen blocks of 64 bytes into lanes; `single` is -1 where a block has one colour.
+LANE_INLINE void load(const uint8_t* rgba, Group& g, i16& single) {
+  single = i16{} - 1;
   i16 texel0 = {};
   for (int i = 0; i < 16; ++i) {
     i16 w;
@@ -355,6 +359,28 @@ void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_o
     g.g[i] = __builtin_convertvector((w >> 8) & 255, f16);
     g.b[i] = __builtin_convertvector(w >> 16, f16);
   }
+}
+
+LANE_INLINE void store(const LaneFit& fit, const i16& to_scalar, uint8_t* out, bool scalar[kLanes]) {
+  i16 bits = {};
+  for (int i = 0; i < 16; ++i) bits |= fit.index[i] << (2 * i);
+  for (int l = 0; l < kLanes; ++l) {
+    scalar[l] = to_scalar[l] != 0;
+    uint8_t* block = out + 8 * l;
+    const uint32_t c0 = uint32_t(fit.c0[l]), c1 = uint32_t(fit.c1[l]), b = uint32_t(bits[l]);
+    block[0] = uint8_t(c0), block[1] = uint8_t(c0 >> 8), block[2] = uint8_t(c1), block[3] = uint8_t(c1 >> 8);
+    for (int k = 0; k < 4; ++k) block[4 + k] = uint8_t(b >> (8 * k));
+  }
+}
+
+// Fits sixteen blocks (alpha ignored) as bc1_encoder.cpp does up to its perturbation: their
+// blocks, squared errors, and in `scalar` the lanes it leaves to the scalar encoder.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_only, uint8_t* out, bool scalar[kLanes],
+                  int error[kLanes]) {
+  Group g;
+  i16 single;
+  load(rgba, g, single);
   LaneAxis axis;
   principal_axis(g, axis);
   LaneFit best;
@@ -371,15 +397,49 @@ void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_o
       select_fit(try_three & (three.error < best.error), three, best);
     }
   }
-  i16 bits = {};
-  for (int i = 0; i < 16; ++i) bits |= best.index[i] << (2 * i);
-  for (int l = 0; l < kLanes; ++l) {
-    scalar[l] = to_scalar[l] != 0;
-    uint8_t* block = out + 8 * l;
-    const uint32_t c0 = uint32_t(best.c0[l]), c1 = uint32_t(best.c1[l]), b = uint32_t(bits[l]);
-    block[0] = uint8_t(c0), block[1] = uint8_t(c0 >> 8), block[2] = uint8_t(c1), block[3] = uint8_t(c1 >> 8);
-    for (int k = 0; k < 4; ++k) block[4 + k] = uint8_t(b >> (8 * k));
+  store(best, to_scalar, out, scalar);
+  for (int l = 0; l < kLanes; ++l) error[l] = int(best.error[l]);
+}
+
+// bc1_encoder.cpp's perturb on sixteen four-colour blocks whose fits have endpoints c0, c1 (as
+// stored: c0 > c1, or in BC3 c0 >= c1). A step to equal endpoints outside BC3 makes a
+// three-colour fit that the scalar code goes on searching in three-colour mode: those blocks are
+// left to it.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void perturb_group(const uint8_t* rgba, const int32_t first[kLanes], const int32_t second[kLanes], int passes,
+                   bool four_colour_only, uint8_t* out, bool scalar[kLanes]) {
+  Group g;
+  i16 single, c0, c1;
+  load(rgba, g, single);
+  std::memcpy(&c0, first, sizeof c0);
+  std::memcpy(&c1, second, sizeof c1);
+  LaneFit fit;
+  evaluate<false>(g, c0, c1, fit);
+  i16 to_scalar = {};
+  static constexpr int kShift[3] = {11, 5, 0}, kMax[3] = {31, 63, 31};
+  i16 active = ~to_scalar;
+  for (int pass = 0; pass < passes; ++pass) {
+    i16 improved = {};
+    for (int endpoint = 0; endpoint < 2; ++endpoint)
+      for (int ch = 0; ch < 3; ++ch)
+        for (int delta : {-1, 1}) {
+          i16 c[2] = {fit.c0, fit.c1};
+          const i16 value = ((c[endpoint] >> kShift[ch]) & kMax[ch]) + delta;
+          const i16 valid = active & (value >= 0) & (value <= kMax[ch]);
+          if (!any(valid)) continue;
+          c[endpoint] = (c[endpoint] & ~(kMax[ch] << kShift[ch])) | (value << kShift[ch]);
+          LaneFit candidate;
+          evaluate<false>(g, c[0], c[1], candidate);
+          const i16 take = valid & (candidate.error < fit.error);
+          if (!four_colour_only) to_scalar |= take & (candidate.c0 == candidate.c1);
+          select_fit(take, candidate, fit);
+          improved |= take;
+        }
+    active &= improved & ~to_scalar;
+    if (!any(active)) break;
+    refine<false>(g, 1, active, fit);
   }
+  store(fit, to_scalar, out, scalar);
 }
 
 }  // namespace
@@ -391,22 +451,44 @@ void encode_bc1_blocks(const uint8_t* rgba, size_t count, const Bc1Options& opti
     return;
   }
   const bc1::Plan plan = bc1::plan_for(options.quality);
+  // Blocks whose fit errs enough to be searched further, gathered so that the search fills its lanes.
+  std::vector<size_t> search;
+  uint8_t blocks[8 * kLanes];
+  bool scalar[kLanes];
+  int error[kLanes];
   for (size_t first = 0; first < count; first += kLanes) {
     const size_t n = std::min<size_t>(kLanes, count - first);
-    const uint8_t* in = rgba + 64 * first;
-    // A partial group repeats its last block in the spare lanes.
-    uint8_t padded[64 * kLanes];
-    if (n < kLanes) {
-      std::memcpy(padded, in, 64 * n);
-      for (size_t l = n; l < kLanes; ++l) std::memcpy(padded + 64 * l, in + 64 * (n - 1), 64);
-      in = padded;
-    }
-    uint8_t blocks[8 * kLanes];
-    bool scalar[kLanes];
-    encode_group(in, plan, options.four_colour_only, blocks, scalar);
+    uint8_t in[64 * kLanes];
+    for (size_t l = 0; l < kLanes; ++l) std::memcpy(in + 64 * l, rgba + 64 * (first + std::min(l, n - 1)), 64);
+    encode_group(in, plan, options.four_colour_only, blocks, scalar, error);
     for (size_t l = 0; l < n; ++l) {
       if (scalar[l]) encode_bc1_block(in + 64 * l, options, out + 8 * (first + l));
       else std::memcpy(out + 8 * (first + l), blocks + 8 * l, 8);
+      if (scalar[l] || plan.perturb_passes == 0 || error[l] <= plan.perturb_above * kBlockTexels) continue;
+      // perturb_group searches four-colour blocks: a three-colour one (c0 <= c1 outside BC3) goes
+      // to the scalar encoder, which searches it in its own mode.
+      const uint8_t* stored = out + 8 * (first + l);
+      const bool three_colour = !options.four_colour_only && (stored[0] | stored[1] << 8) <= (stored[2] | stored[3] << 8);
+      if (three_colour) encode_bc1_block(in + 64 * l, options, out + 8 * (first + l));
+      else search.push_back(first + l);
+    }
+  }
+  for (size_t first = 0; first < search.size(); first += kLanes) {
+    const size_t n = std::min<size_t>(kLanes, search.size() - first);
+    // A partial group repeats its last block in the spare lanes.
+    uint8_t in[64 * kLanes];
+    int32_t c0[kLanes], c1[kLanes];
+    for (size_t l = 0; l < kLanes; ++l) {
+      const size_t block = search[first + std::min(l, n - 1)];
+      std::memcpy(in + 64 * l, rgba + 64 * block, 64);
+      const uint8_t* stored = out + 8 * block;
+      c0[l] = stored[0] | stored[1] << 8, c1[l] = stored[2] | stored[3] << 8;
+    }
+    perturb_group(in, c0, c1, plan.perturb_passes, options.four_colour_only, blocks, scalar);
+    for (size_t l = 0; l < n; ++l) {
+      uint8_t* block = out + 8 * search[first + l];
+      if (scalar[l]) encode_bc1_block(in + 64 * l, options, block);
+      else std::memcpy(block, blocks + 8 * l, 8);
     }
   }
 }
