@@ -47,7 +47,7 @@ struct Axis {
   float mean[3];
   float t[16];
   float t_min, t_max;
-  float scale;  // length of the axis vector: t * scale is a distance in 8-bit units
+  float norm2;  // squared length of the axis vector: t^2 * norm2 is a squared distance in 8-bit units
   uint16_t high, low;
 };
 
@@ -93,7 +93,7 @@ Axis principal_axis(const Block& block) {
     t_max = std::max(t_max, block.weight[i] != 0 ? t : -1e30f);
   }
   axis.t_min = t_min, axis.t_max = t_max;
-  axis.scale = std::sqrt(norm2);
+  axis.norm2 = norm2;
   axis.high = bc1::quantise(mean[0] + v[0] * t_max, mean[1] + v[1] * t_max, mean[2] + v[2] * t_max);
   axis.low = bc1::quantise(mean[0] + v[0] * t_min, mean[1] + v[1] * t_min, mean[2] + v[2] * t_min);
   return axis;
@@ -139,7 +139,8 @@ Fit fit_mode(const Block& block, const Axis& axis, bool three_colour, const Plan
   const bool projected = projected_fit(block, axis, three_colour, four_colour_only, best);
   if (!projected || plan.extremes) keep_better(best, bc1::evaluate(block, axis.high, axis.low, three_colour, four_colour_only));
   // Nearly uniform blocks: the extremes fall within a step or two of 5:6:5 of each other.
-  const bool nearly_uniform = (axis.t_max - axis.t_min) * axis.scale < 12.0f;
+  const float span = axis.t_max - axis.t_min;
+  const bool nearly_uniform = span * span * axis.norm2 < 144.0f;
   if (plan.always_mean || nearly_uniform) keep_better(best, mean_colour_fit(block, axis, three_colour, four_colour_only));
   refine(block, best, plan.iterations, four_colour_only);
   return best;

@@ -41,7 +41,7 @@ struct LaneFit {
 struct LaneAxis {
   f16 mean[3];
   f16 t[16];
-  f16 t_min, t_max, scale;
+  f16 t_min, t_max, norm2;
 };
 
 // Per palette entry: the texels that chose it and the sums of their channels (whole numbers).
@@ -50,10 +50,14 @@ struct LaneHistogram {
   f16 sum[4][3];
 };
 
+// Whether any lane is set: halves folded onto each other (one shuffle each) rather than sixteen
+// lane extractions.
 LANE_INLINE bool any(const i16& mask) {
-  int32_t bits = 0;
-  for (int l = 0; l < kLanes; ++l) bits |= mask[l];
-  return bits != 0;
+  i16 m = mask | __builtin_shuffle(mask, i16{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7});
+  m |= __builtin_shuffle(m, i16{4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3});
+  m |= __builtin_shuffle(m, i16{2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1});
+  m |= __builtin_shuffle(m, i16{1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0});
+  return m[0] != 0;
 }
 
 LANE_INLINE void select_fit(const i16& take, const LaneFit& from, LaneFit& to) {
@@ -278,7 +282,7 @@ LANE_INLINE void principal_axis(const Group& g, LaneAxis& axis) {
     t_max = t_max < t ? t : t_max;
   }
   axis.t_min = t_min, axis.t_max = t_max;
-  for (int l = 0; l < kLanes; ++l) axis.scale[l] = std::sqrt(norm2[l]);
+  axis.norm2 = norm2;
 }
 
 // bc1_encoder.cpp's refine in the lanes set in `active`: least squares over the fit's indices
@@ -321,7 +325,7 @@ LANE_INLINE void fit_mode(const Group& g, const LaneAxis& axis, int iterations, 
   fitted &= solvable;
   evaluate_solved<Three>(g, index, c0, c1, best);
 
-  const i16 nearly_uniform = span * axis.scale < 12.0f;
+  const i16 nearly_uniform = span * span * axis.norm2 < 144.0f;
   if (any(nearly_uniform)) {
     const bc1::Tables& t = bc1::tables();
     const auto& t5 = Three ? t.single3_5 : t.single4_5;
@@ -343,21 +347,32 @@ LANE_INLINE void fit_mode(const Group& g, const LaneAxis& axis, int iterations, 
 }
 
 // Sixteen blocks of 64 bytes into lanes; `single` is -1 where a block has one colour.
+// A 16x16 transpose of the texels (a block per row to a texel per row) in four stages, each
+// exchanging one bit of the row number with that bit of the column through two-vector shuffles.
 LANE_INLINE void load(const uint8_t* rgba, Group& g, i16& single) {
-  single = i16{} - 1;
-  i16 texel0 = {};
-  for (int i = 0; i < 16; ++i) {
-    i16 w;
-    for (int l = 0; l < kLanes; ++l) {
-      uint32_t texel;
-      std::memcpy(&texel, rgba + 64 * l + 4 * i, 4);
-      w[l] = int32_t(texel & 0xffffff);
+  i16 w[16];
+  for (int l = 0; l < kLanes; ++l) std::memcpy(&w[l], rgba + 64 * l, 64);
+  for (int bit = 1; bit < 16; bit <<= 1) {
+    i16 low, high;  // picks for the row without `bit` and the row with it, from (A, B) = 0..15, 16..31
+    for (int c = 0; c < 16; ++c) {
+      const bool set = (c & bit) != 0;
+      low[c] = set ? 16 + c - bit : c;
+      high[c] = set ? 16 + c : c + bit;
     }
-    if (i == 0) texel0 = w;
-    single &= w == texel0;
-    g.r[i] = __builtin_convertvector(w & 255, f16);
-    g.g[i] = __builtin_convertvector((w >> 8) & 255, f16);
-    g.b[i] = __builtin_convertvector(w >> 16, f16);
+    for (int row = 0; row < 16; ++row) {
+      if (row & bit) continue;
+      const i16 a = w[row], b = w[row + bit];
+      w[row] = __builtin_shuffle(a, b, low);
+      w[row + bit] = __builtin_shuffle(a, b, high);
+    }
+  }
+  single = i16{} - 1;
+  for (int i = 0; i < 16; ++i) {
+    const i16 rgb = w[i] & 0xffffff;  // alpha is ignored
+    single &= rgb == (w[0] & 0xffffff);
+    g.r[i] = __builtin_convertvector(rgb & 255, f16);
+    g.g[i] = __builtin_convertvector((rgb >> 8) & 255, f16);
+    g.b[i] = __builtin_convertvector(rgb >> 16, f16);
   }
 }
 
