@@ -28,6 +28,7 @@ using i16 = int32_t __attribute__((vector_size(64)));
 // Sixteen blocks: per texel and channel a vector holding that texel of each block.
 struct Group {
   f16 r[16], g[16], b[16];
+  f16 norm[16];  // r^2 + g^2 + b^2
 };
 
 // bc1::Fit in lanes.
@@ -60,12 +61,17 @@ LANE_INLINE bool any(const i16& mask) {
   return m[0] != 0;
 }
 
+// `to` takes `from` in the lanes set in `take`. Bitwise rather than `take ? from : to`: GCC
+// lowers a vector ?: whose condition is not a comparison in place lane by lane.
+LANE_INLINE void keep(const i16& take, const i16& from, i16& to) { to = (from & take) | (to & ~take); }
+LANE_INLINE void keep(const i16& take, const f16& from, f16& to) { to = (f16)(((i16)from & take) | ((i16)to & ~take)); }
+
 LANE_INLINE void select_fit(const i16& take, const LaneFit& from, LaneFit& to) {
-  to.c0 = take ? from.c0 : to.c0;
-  to.c1 = take ? from.c1 : to.c1;
-  for (int i = 0; i < 16; ++i) to.index[i] = take ? from.index[i] : to.index[i];
-  to.error = take ? from.error : to.error;
-  to.settled = take ? from.settled : to.settled;
+  keep(take, from.c0, to.c0);
+  keep(take, from.c1, to.c1);
+  for (int i = 0; i < 16; ++i) keep(take, from.index[i], to.index[i]);
+  keep(take, from.error, to.error);
+  keep(take, from.settled, to.settled);
 }
 
 // 5-bit (red, blue) or 6-bit (green: ch 1) codes widened to 8 bits by bit replication.
@@ -87,8 +93,8 @@ LANE_INLINE void third(const f16& n, f16& out) {
 template <bool Three>
 LANE_INLINE void evaluate(const Group& g, const i16& first, const i16& second, LaneFit& fit) {
   const i16 swap = Three ? first > second : first < second;
-  fit.c0 = swap ? second : first;
-  fit.c1 = swap ? first : second;
+  fit.c0 = first, fit.c1 = second;
+  keep(swap, second, fit.c0), keep(swap, first, fit.c1);
   constexpr int kEntries = Three ? 3 : 4;
   f16 palette[4][3];
   for (int ch = 0; ch < 3; ++ch) {
@@ -104,20 +110,25 @@ LANE_INLINE void evaluate(const Group& g, const i16& first, const i16& second, L
       third(__builtin_convertvector(a + 2 * b + 1, f16), palette[3][ch]);
     }
   }
+  // |x - p|^2 = |x|^2 + (|p|^2 - 2 x.p): the bracket decides the nearest entry, |x|^2 is the
+  // texel's own. Every term is a whole number below 2^24, so this is exactly the scalar distance.
+  f16 twice[4][3], norm[4];
+  for (int k = 0; k < kEntries; ++k) {
+    norm[k] = palette[k][0] * palette[k][0] + palette[k][1] * palette[k][1] + palette[k][2] * palette[k][2];
+    for (int ch = 0; ch < 3; ++ch) twice[k][ch] = 2.0f * palette[k][ch];
+  }
   f16 error = {};
   for (int i = 0; i < 16; ++i) {
-    f16 dr = g.r[i] - palette[0][0], dg = g.g[i] - palette[0][1], db = g.b[i] - palette[0][2];
-    f16 best = dr * dr + dg * dg + db * db;
+    f16 best = norm[0] - (g.r[i] * twice[0][0] + g.g[i] * twice[0][1] + g.b[i] * twice[0][2]);
     i16 chosen = {};
     for (int k = 1; k < kEntries; ++k) {
-      dr = g.r[i] - palette[k][0], dg = g.g[i] - palette[k][1], db = g.b[i] - palette[k][2];
-      const f16 d = dr * dr + dg * dg + db * db;
+      const f16 d = norm[k] - (g.r[i] * twice[k][0] + g.g[i] * twice[k][1] + g.b[i] * twice[k][2]);
       const i16 closer = d < best;
-      best = closer ? d : best;
-      chosen = closer ? (i16{} + k) : chosen;
+      keep(closer, d, best);
+      keep(closer, i16{} + k, chosen);
     }
     fit.index[i] = chosen;
-    error += best;
+    error += best + g.norm[i];
   }
   fit.error = error;
   fit.settled = i16{};
@@ -130,10 +141,10 @@ LANE_INLINE void histogram(const Group& g, const i16 index[16], LaneHistogram& h
   for (int i = 0; i < 16; ++i)
     for (int k = 0; k < kEntries; ++k) {
       const i16 on = index[i] == k;
-      h.count[k] += on ? (f16{} + 1.0f) : f16{};
-      h.sum[k][0] += on ? g.r[i] : f16{};
-      h.sum[k][1] += on ? g.g[i] : f16{};
-      h.sum[k][2] += on ? g.b[i] : f16{};
+      h.count[k] -= __builtin_convertvector(on, f16);  // on is -1
+      h.sum[k][0] += (f16)((i16)g.r[i] & on);
+      h.sum[k][1] += (f16)((i16)g.g[i] & on);
+      h.sum[k][2] += (f16)((i16)g.b[i] & on);
     }
 }
 
@@ -236,8 +247,9 @@ LANE_INLINE void evaluate_solved(const Group& g, const i16 index[16], const i16&
   i16 settled = i16{} - 1;
   for (int i = 0; i < 16; ++i) {
     const i16 k = index[i];
-    const i16 exchanged = Three ? (k >= 2 ? k : k ^ 1) : k ^ 1;
-    settled &= fit.index[i] == (swapped ? exchanged : k);
+    i16 expected = k;
+    keep(swapped, Three ? (k >= 2 ? k : k ^ 1) : k ^ 1, expected);
+    settled &= fit.index[i] == expected;
   }
   fit.settled = settled;
 }
@@ -254,9 +266,9 @@ LANE_INLINE void principal_axis(const Group& g, LaneAxis& axis) {
     c00 += r * r, c01 += r * gr, c02 += r * b, c11 += gr * gr, c12 += gr * b, c22 += b * b;
   }
   const i16 first = (c00 >= c11) & (c00 >= c22), second = ~first & (c11 >= c22);
-  f16 v0 = first ? c00 : second ? c01 : c02;
-  f16 v1 = first ? c01 : second ? c11 : c12;
-  f16 v2 = first ? c02 : second ? c12 : c22;
+  f16 v0 = c02, v1 = c12, v2 = c22;
+  keep(second, c01, v0), keep(second, c11, v1), keep(second, c12, v2);
+  keep(first, c00, v0), keep(first, c01, v1), keep(first, c02, v2);
   for (int iteration = 0; iteration < 4; ++iteration) {
     const f16 x = c00 * v0 + c01 * v1 + c02 * v2;
     const f16 y = c01 * v0 + c11 * v1 + c12 * v2;
@@ -267,12 +279,12 @@ LANE_INLINE void principal_axis(const Group& g, LaneAxis& axis) {
     const f16 m = ax < myz ? myz : ax;
     const i16 moving = m > 0.0f;  // the scalar loop stops where m <= 0: v stays
     const f16 inverse = 1.0f / m;
-    v0 = moving ? x * inverse : v0, v1 = moving ? y * inverse : v1, v2 = moving ? z * inverse : v2;
+    keep(moving, x * inverse, v0), keep(moving, y * inverse, v1), keep(moving, z * inverse, v2);
   }
   f16 norm2 = v0 * v0 + v1 * v1 + v2 * v2;
   const i16 flat = norm2 < 1e-12f;
-  v0 = flat ? f16{} + 1.0f : v0, v1 = flat ? f16{} + 1.0f : v1, v2 = flat ? f16{} + 1.0f : v2;
-  norm2 = flat ? f16{} + 3.0f : norm2;
+  keep(flat, f16{} + 1.0f, v0), keep(flat, f16{} + 1.0f, v1), keep(flat, f16{} + 1.0f, v2);
+  keep(flat, f16{} + 3.0f, norm2);
   const f16 inverse_norm2 = 1.0f / norm2;
   f16 t_min = f16{} + 1e30f, t_max = f16{} - 1e30f;
   for (int i = 0; i < 16; ++i) {
@@ -288,7 +300,8 @@ LANE_INLINE void principal_axis(const Group& g, LaneAxis& axis) {
 // bc1_encoder.cpp's refine in the lanes set in `active`: least squares over the fit's indices
 // while it lowers the error.
 template <bool Three>
-LANE_INLINE void refine(const Group& g, int iterations, i16 active, LaneFit& best) {
+LANE_INLINE void refine(const Group& g, int iterations, const i16& lanes, LaneFit& best) {
+  i16 active = lanes;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     active &= ~best.settled;
     if (!any(active)) break;
@@ -373,6 +386,7 @@ LANE_INLINE void load(const uint8_t* rgba, Group& g, i16& single) {
     g.r[i] = __builtin_convertvector(rgb & 255, f16);
     g.g[i] = __builtin_convertvector((rgb >> 8) & 255, f16);
     g.b[i] = __builtin_convertvector(rgb >> 16, f16);
+    g.norm[i] = g.r[i] * g.r[i] + g.g[i] * g.g[i] + g.b[i] * g.b[i];
   }
 }
 

@@ -4,7 +4,6 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <mutex>
@@ -49,17 +48,14 @@ BlockEncoder block_encoder(Format format, const CompressOptions& options) {
       const Bc1Options colour{.quality = q, .four_colour_only = true};
       // The colour blocks of the whole run at once (their lanes), then their alpha blocks.
       return [colour, q](const uint8_t* rgba, size_t count, uint8_t* out) {
-        uint8_t colour_blocks[8 * 64];
-        for (size_t first = 0; first < count; first += 64) {
-          const size_t n = std::min<size_t>(64, count - first);
-          encode_bc1_blocks(rgba + 64 * first, n, colour, colour_blocks);
-          for (size_t i = 0; i < n; ++i) {
-            uint8_t* block = out + 16 * (first + i);
-            uint8_t alpha[16];
-            channel(rgba + 64 * (first + i), 3, alpha);
-            encode_bc4_block(alpha, q, block);
-            std::memcpy(block + 8, colour_blocks + 8 * i, 8);
-          }
+        std::vector<uint8_t> colour_blocks(8 * count);
+        encode_bc1_blocks(rgba, count, colour, colour_blocks.data());
+        for (size_t i = 0; i < count; ++i) {
+          uint8_t* block = out + 16 * i;
+          uint8_t alpha[16];
+          channel(rgba + 64 * i, 3, alpha);
+          encode_bc4_block(alpha, q, block);
+          std::memcpy(block + 8, colour_blocks.data() + 8 * i, 8);
         }
       };
     }
