@@ -8,7 +8,7 @@
 #include "compress/bc1_fit.h"
 #include "compress/bc1_tables.h"
 
-// Every step below mirrors one of bc1_encoder.cpp / bc1_fit.cpp operation for operation, so that
+// Every step below mirrors its counterpart in bc1_encoder.cpp / bc1_fit.cpp operation for operation, so that
 // the floats round the same way in each lane as in the scalar code (this file is compiled with
 // -ffp-contract=off: a fused multiply-add in one clone would round differently). Integer-valued
 // floats (palette distances, least-squares terms) are exact in any order.
@@ -402,11 +402,11 @@ LANE_INLINE void store(const LaneFit& fit, const i16& to_scalar, uint8_t* out, b
   }
 }
 
-// Fits sixteen blocks (alpha ignored) as bc1_encoder.cpp does up to its perturbation: their
-// blocks, squared errors, and in `scalar` the lanes it leaves to the scalar encoder.
+// Fits sixteen blocks (alpha ignored) as bc1_encoder.cpp does up to its perturbation, for plans
+// without the three-colour trial: their blocks, squared errors, and in `scalar` the lanes it
+// leaves to the scalar encoder.
 __attribute__((target_clones("avx512f", "avx2", "default")))
-void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_only, uint8_t* out, bool scalar[kLanes],
-                  int error[kLanes]) {
+void encode_group(const uint8_t* rgba, const bc1::Plan& plan, uint8_t* out, bool scalar[kLanes], int error[kLanes]) {
   Group g;
   i16 single;
   load(rgba, g, single);
@@ -415,18 +415,7 @@ void encode_group(const uint8_t* rgba, const bc1::Plan& plan, bool four_colour_o
   LaneFit best;
   i16 fitted;
   fit_mode<false>(g, axis, plan.iterations, best, fitted);
-  i16 to_scalar = single | ~fitted;
-  if (plan.three_colour_above >= 0 && !four_colour_only) {
-    const i16 try_three = ~to_scalar & (best.error > float(plan.three_colour_above * 16));
-    if (any(try_three)) {
-      LaneFit three;
-      i16 three_fitted;
-      fit_mode<true>(g, axis, plan.iterations, three, three_fitted);
-      to_scalar |= try_three & ~three_fitted;
-      select_fit(try_three & (three.error < best.error), three, best);
-    }
-  }
-  store(best, to_scalar, out, scalar);
+  store(best, single | ~fitted, out, scalar);
   for (int l = 0; l < kLanes; ++l) error[l] = int(best.error[l]);
 }
 
@@ -475,11 +464,15 @@ void perturb_group(const uint8_t* rgba, const int32_t first[kLanes], const int32
 
 void encode_bc1_blocks(const uint8_t* rgba, size_t count, const Bc1Options& options, uint8_t* out) {
   const bool punch_through = options.punch_through_alpha && !options.four_colour_only;
-  if (options.quality == Quality::Best || punch_through) {
+  const bc1::Plan plan = bc1::plan_for(options.quality);
+  // The lanes fit four-colour blocks from the projected least squares: a plan that also starts
+  // from the extremes or tries three-colour blocks (best), and punch-through texels, are the
+  // scalar encoder's.
+  const bool tries_three_colour = plan.three_colour_above >= 0 && !options.four_colour_only;
+  if (plan.extremes || plan.always_mean || tries_three_colour || punch_through) {
     for (size_t i = 0; i < count; ++i) encode_bc1_block(rgba + 64 * i, options, out + 8 * i);
     return;
   }
-  const bc1::Plan plan = bc1::plan_for(options.quality);
   // Blocks whose fit errs enough to be searched further, gathered so that the search fills its lanes.
   std::vector<size_t> search;
   uint8_t blocks[8 * kLanes];
@@ -489,7 +482,7 @@ void encode_bc1_blocks(const uint8_t* rgba, size_t count, const Bc1Options& opti
     const size_t n = std::min<size_t>(kLanes, count - first);
     uint8_t in[64 * kLanes];
     for (size_t l = 0; l < kLanes; ++l) std::memcpy(in + 64 * l, rgba + 64 * (first + std::min(l, n - 1)), 64);
-    encode_group(in, plan, options.four_colour_only, blocks, scalar, error);
+    encode_group(in, plan, blocks, scalar, error);
     for (size_t l = 0; l < n; ++l) {
       if (scalar[l]) encode_bc1_block(in + 64 * l, options, out + 8 * (first + l));
       else std::memcpy(out + 8 * (first + l), blocks + 8 * l, 8);
