@@ -12,6 +12,7 @@ namespace {
 
 using bc1::Block;
 using bc1::Fit;
+using bc1::Plan;
 
 bool single_colour(const Block& block, int& first) {
   first = -1;
@@ -46,7 +47,7 @@ struct Axis {
   float mean[3];
   float t[16];
   float t_min, t_max;
-  float scale;  // length of the axis vector: t * scale is a distance in 8-bit units
+  float norm2;  // squared length of the axis vector: t^2 * norm2 is a squared distance in 8-bit units
   uint16_t high, low;
 };
 
@@ -92,7 +93,7 @@ Axis principal_axis(const Block& block) {
     t_max = std::max(t_max, block.weight[i] != 0 ? t : -1e30f);
   }
   axis.t_min = t_min, axis.t_max = t_max;
-  axis.scale = std::sqrt(norm2);
+  axis.norm2 = norm2;
   axis.high = bc1::quantise(mean[0] + v[0] * t_max, mean[1] + v[1] * t_max, mean[2] + v[2] * t_max);
   axis.low = bc1::quantise(mean[0] + v[0] * t_min, mean[1] + v[1] * t_min, mean[2] + v[2] * t_min);
   return axis;
@@ -132,33 +133,14 @@ void keep_better(Fit& best, const Fit& candidate) {
   if (candidate.error < best.error) best = candidate;
 }
 
-// What each quality level tries (docs/compression.md, "How our encoders work").
-struct Plan {
-  bool extremes;     // the quantised extremes as a candidate, beside the projected least squares
-  bool always_mean;  // the mean colour as a candidate on every block, not only nearly uniform ones
-  int iterations;    // least-squares refinements over the assigned indices
-  // Opaque blocks are also fitted in three-colour mode when the four-colour fit errs more than
-  // this per texel (squared RGB); negative: never. Blocks fitted well already rarely gain from it.
-  int three_colour_above;
-  bool perturb;      // greedy one-step endpoint search
-};
-
-Plan plan_for(Quality q) {
-  switch (q) {
-    case Quality::Fast: return {false, false, 0, -1, false};
-    case Quality::Normal: return {false, false, 2, 8, false};
-    case Quality::Best: return {true, true, 4, 0, true};
-  }
-  return {};
-}
-
 // The best starting point of one mode, refined by least squares.
 Fit fit_mode(const Block& block, const Axis& axis, bool three_colour, const Plan& plan, bool four_colour_only) {
   Fit best;
   const bool projected = projected_fit(block, axis, three_colour, four_colour_only, best);
   if (!projected || plan.extremes) keep_better(best, bc1::evaluate(block, axis.high, axis.low, three_colour, four_colour_only));
   // Nearly uniform blocks: the extremes fall within a step or two of 5:6:5 of each other.
-  const bool nearly_uniform = (axis.t_max - axis.t_min) * axis.scale < 12.0f;
+  const float span = axis.t_max - axis.t_min;
+  const bool nearly_uniform = span * span * axis.norm2 < 144.0f;
   if (plan.always_mean || nearly_uniform) keep_better(best, mean_colour_fit(block, axis, three_colour, four_colour_only));
   refine(block, best, plan.iterations, four_colour_only);
   return best;
@@ -169,10 +151,10 @@ void refine(const Block& block, Fit& fit, int iterations, bool four_colour_only)
     if (!bc1::refine_least_squares(block, fit, four_colour_only)) break;
 }
 
-// Best: greedy descent over one-step changes of each endpoint channel, re-fitting indices each time.
-void perturb(const Block& block, Fit& fit, bool four_colour_only) {
+// Greedy descent over one-step changes of each endpoint channel, re-fitting indices each time.
+void perturb(const Block& block, Fit& fit, int passes, bool four_colour_only) {
   static constexpr int kShift[3] = {11, 5, 0}, kMax[3] = {31, 63, 31};
-  for (int pass = 0; pass < 8; ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
     bool improved = false;
     for (int endpoint = 0; endpoint < 2; ++endpoint)
       for (int ch = 0; ch < 3; ++ch)
@@ -218,13 +200,13 @@ void encode_bc1_block(const uint8_t rgba[64], const Bc1Options& options, uint8_t
     }
     return write_block(best, out);
   }
-  const Plan plan = plan_for(options.quality);
+  const Plan plan = bc1::plan_for(options.quality);
   const Axis axis = principal_axis(block);
   if (try_four) best = fit_mode(block, axis, false, plan, options.four_colour_only);
   const bool three_colour_may_win =
       plan.three_colour_above >= 0 && !options.four_colour_only && best.error > plan.three_colour_above * block.opaque;
   if (must_three || three_colour_may_win) keep_better(best, fit_mode(block, axis, true, plan, false));
-  if (plan.perturb) perturb(block, best, options.four_colour_only);
+  if (best.error > plan.perturb_above * block.opaque) perturb(block, best, plan.perturb_passes, options.four_colour_only);
   write_block(best, out);
 }
 
