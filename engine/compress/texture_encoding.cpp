@@ -33,9 +33,9 @@ Attempt encode_as(const std::vector<Rgba8Image>& mips, TextureRole role, Candida
                   EncoderCalls* calls) {
   const CompressOptions options{.quality = quality, .punch_through_alpha = c.punch_through_alpha};
   const BlockEncoder inner = block_encoder(c.format, options);
-  const BlockEncoder counted = calls == nullptr ? inner : BlockEncoder([&inner, calls](const uint8_t rgba[64], uint8_t* out) {
-    calls->blocks.fetch_add(1, std::memory_order_relaxed);
-    inner(rgba, out);
+  const BlockEncoder counted = calls == nullptr ? inner : BlockEncoder([&inner, calls](const uint8_t* rgba, size_t count, uint8_t* out) {
+    calls->blocks.fetch_add(count, std::memory_order_relaxed);
+    inner(rgba, count, out);
   });
   Attempt a;
   a.texture.format = c.format;

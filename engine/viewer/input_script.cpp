@@ -19,7 +19,7 @@ constexpr Verb kVerbs[] = {
     {"key", "w"},        {"orbit", "nn"},    {"move", "nnn"},      {"zoom", "n"},       {"mode", "w"},
     {"resize", "nn"},    {"minimise", ""},   {"restore", ""},      {"panel", "w"},      {"probe", "n"},
     {"screenshot", "w"}, {"batching", "w"},  {"probe-set", "nww"}, {"boxes", "w"},      {"faces", "w"},
-    {"save-faces", "w"},
+    {"save-faces", "w"}, {"compression", "w"},
 };
 
 std::string verb_names() {

@@ -67,12 +67,18 @@ bool SceneSource::changed() {
   return true;
 }
 
-std::unique_ptr<LoadedView> SceneSource::load(const gpu::Device& device, gpu::Queue& queue) {
+std::unique_ptr<LoadedView> SceneSource::load(const gpu::Device& device, gpu::Queue& queue,
+                                              const std::optional<scene::TextureSettings>& textures) {
   loaded_ = stamp();
+  const auto view_of = [&](frame::SceneFrames frames) {
+    render::TextureCompressionOptions compression{.settings = textures.value_or(frames.scene().description.settings.textures),
+                                                  .cache_folder = render::default_texture_cache()};
+    return std::make_unique<LoadedView>(std::move(frames), std::move(compression), device, queue);
+  };
   if (!is_gltf(path_)) {
     frame::SceneFrames frames(path_);
     frames.frame({.frame = 0, .width = 16, .height = 16});  // imports the assets: a bad one fails now
-    return std::make_unique<LoadedView>(std::move(frames), device, queue);
+    return view_of(std::move(frames));
   }
   // The model's bounds come from a first import; the default scene is then built around them.
   const std::filesystem::path text_path = path_.parent_path() / (path_.stem().string() + ".view.json");
@@ -80,7 +86,7 @@ std::unique_ptr<LoadedView> SceneSource::load(const gpu::Device& device, gpu::Qu
   const frame::Aabb bounds = scene_bounds(probe_frames.frame({.frame = 0, .width = 16, .height = 16}));
   frame::SceneFrames frames(scene::load_scene_text(default_scene_text(path_, bounds), text_path));
   frames.frame({.frame = 0, .width = 16, .height = 16});
-  return std::make_unique<LoadedView>(std::move(frames), device, queue);
+  return view_of(std::move(frames));
 }
 
 }  // namespace specula::viewer

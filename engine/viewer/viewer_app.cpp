@@ -4,15 +4,19 @@
 #include <fmt/format.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include "core/error.h"
 #include "core/image.h"
 #include "gpu/gpu.h"
 #include "profile/traced_probes.h"
+#include "scene/scene_file_names.h"
 #include "viewer/box_overlay.h"
 #include "viewer/camera_controller.h"
 #include "viewer/cube_faces.h"
@@ -66,6 +70,7 @@ class Viewer {
     swapchain_ = std::make_unique<gpu::Swapchain>(device(), surface_, gpu::SwapchainDescriptor{
         .label = "view", .width = w, .height = h, .present_mode = o.present_mode});
     view_ = source_.load(device(), queue());
+    panel_.textures = view_->textures.settings;
     panel_.scene = o.scene.string();
     panel_.scene_frame = o.first_frame;
     show_panel_ = o.panel;
@@ -94,7 +99,7 @@ class Viewer {
       for (int key : window_.take_keys()) on_key(key);
       while (next_event_ < events_.size() && events_[next_event_].frame <= loop_frame_) on_event(events_[next_event_++]);
       on_mouse(window_.take_mouse());
-      if (source_.changed()) reload();
+      if (source_.changed() || std::exchange(reload_textures_, false)) reload();
       const bool last = options_.frames && loop_frame_ + 1 == *options_.frames;
       const bool final_shot = last && !options_.screenshot.empty();
       draw_frame(final_shot ? options_.screenshot : std::exchange(pending_screenshot_, {}),
@@ -113,7 +118,7 @@ class Viewer {
 
   void reload() {
     try {
-      std::unique_ptr<LoadedView> fresh = source_.load(device(), queue());
+      std::unique_ptr<LoadedView> fresh = source_.load(device(), queue(), texture_override_);
       std::vector<frame::ProbeData> probes = fresh->frames.frame({.frame = panel_.scene_frame, .width = 16, .height = 16}).probes;
       try {
         methods_.update(device(), queue(), probes, budget_scene());  // the edits of probes that still exist
@@ -123,6 +128,7 @@ class Viewer {
       }
       device().poll(true);
       view_ = std::move(fresh);
+      panel_.textures = view_->textures.settings;
       file_probes_ = std::move(probes);
       traced_ = std::make_unique<profile::TracedProbes>();
       refresh_views_ = true;
@@ -220,10 +226,26 @@ class Viewer {
       } catch (const std::invalid_argument&) {
         fail("batching takes none, sorted or atlas");
       }
+    } else if (e.verb == "compression") {
+      const auto& names = scene::kTextureCompressionNames;
+      const auto found = std::find(names.begin(), names.end(), e.words[0]);
+      // The last name, bc7, is one the scene file knows but this build does not encode.
+      if (found == names.end() || found + 1 == names.end())
+        throw InputError(e.arg_where[0], "compression takes none, auto, bc1, bc3, bc4 or bc5 (bc7 is not encoded yet)");
+      set_compression(scene::TextureCompression(found - names.begin()));
     } else if (e.verb == "screenshot") {
       pending_screenshot_ = e.words[0];
       screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made
     }
+  }
+
+  // Another texture compression (the scene file's budget and quality kept): the textures are
+  // prepared again by a fresh load, from the texture cache where they were encoded before.
+  void set_compression(scene::TextureCompression compression) {
+    scene::TextureSettings settings = view_->textures.settings;
+    settings.compression = compression;
+    texture_override_ = settings;
+    reload_textures_ = true;
   }
 
   // Sets KEY of probe INDEX as `probe-set` writes it and chooses its method again. Returns why the
@@ -346,6 +368,7 @@ class Viewer {
                                               {.map = probe_map_id_, .faces = probe_faces_id_});
       refresh_views_ = refresh_views_ || actions.refresh_views;
       if (actions.edit) panel_.probe_error = set_probe(panel_.probe, actions.edit->first, actions.edit->second);
+      if (actions.compression) set_compression(*actions.compression);
     }
     if (help_) draw_help();
     if (!panel_.error.empty()) draw_error(panel_.error);
@@ -381,6 +404,9 @@ class Viewer {
   SceneSource source_;
   ProbeMethods methods_;
   std::unique_ptr<LoadedView> view_;
+  // The panel's texture compression, replacing the scene file's from the next load on (a reload
+  // keeps it); empty: as the file says.
+  std::optional<scene::TextureSettings> texture_override_;
   std::vector<frame::ProbeData> file_probes_;  // the probes as the file says, for the edits
   std::unique_ptr<profile::TracedProbes> traced_ = std::make_unique<profile::TracedProbes>();
   std::unique_ptr<PresentPass> present_;
@@ -393,6 +419,7 @@ class Viewer {
   FrameCounters counters_;
   CounterHistory history_;
   bool show_panel_ = true, help_ = false, fit_ = false, quit_ = false, minimised_ = false, refresh_views_ = false;
+  bool reload_textures_ = false;  // the texture compression changed: load the scene again before the next frame
   bool screenshot_overlays_ = false;
   std::filesystem::path pending_screenshot_;
   int screenshots_ = 0;

@@ -5,9 +5,15 @@
 #include <algorithm>
 
 #include "envmap/mapping.h"
+#include "scene/scene_file_names.h"
 
 namespace specula::viewer {
 namespace {
+
+// The texture compressions this build encodes (scene::kTextureCompressionNames also names bc7).
+constexpr scene::TextureCompression kEncodedCompressions[] = {
+    scene::TextureCompression::None, scene::TextureCompression::Auto, scene::TextureCompression::Bc1,
+    scene::TextureCompression::Bc3,  scene::TextureCompression::Bc4,  scene::TextureCompression::Bc5};
 
 const char* update_name(scene::ProbeUpdate u) {
   switch (u) {
@@ -125,7 +131,17 @@ PanelActions draw_panel(PanelState& state, const frame::FrameData& frame, const 
     if (state.batching == render::Batching::Atlas)
       ImGui::Text("atlas: %u pages, %.1f MiB", rendered.stats.atlas_pages, double(rendered.stats.atlas_bytes) / (1 << 20));
   }
-  // Texture compression in scenes is not built yet (issue: textures.compression); its control goes here.
+  if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // Every setting this build encodes; picking one loads the scene again (the cache keeps it cheap).
+    for (scene::TextureCompression c : kEncodedCompressions) {
+      const std::string name(scene::name_of(scene::kTextureCompressionNames, c));
+      if (ImGui::RadioButton(name.c_str(), state.textures.compression == c) && state.textures.compression != c)
+        actions.compression = c;
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    ImGui::Text("%.2f MiB of textures on the GPU", double(rendered.stats.texture_bytes) / (1 << 20));
+  }
 
   ImGui::End();
   return actions;

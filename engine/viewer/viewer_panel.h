@@ -9,6 +9,7 @@
 
 #include "frame/frame_data.h"
 #include "render/forward_renderer.h"
+#include "scene/texture_settings.h"
 #include "viewer/camera_controller.h"
 #include "viewer/probe_methods.h"
 #include "viewer/probe_panel.h"
@@ -48,11 +49,13 @@ struct PanelState {
   std::string error;              // the last failed reload, file:line:column first
   std::string present_mode;
   render::Batching batching = render::Batching::Sorted;  // how the renderer batches (docs/atlases.md)
+  scene::TextureSettings textures;  // the texture compression in effect (docs/compression.md)
 };
 
 struct PanelActions {
   bool refresh_views = false;        // read the selected probe back again (map and faces)
   std::optional<ProbeSetting> edit;  // a control of the selected probe changed
+  std::optional<scene::TextureCompression> compression;  // another texture compression was picked
 };
 struct PanelTextures {
   void* map = nullptr;    // the selected probe's map, and its cube faces (ImGui texture ids)
