@@ -46,7 +46,7 @@ TEST(InputScript, ProbeSetTakesANumberThenTwoWordsEachWithItsColumn) {
 TEST(InputScript, NamesTheLineAndColumnOfEachMistake) {
   EXPECT_EQ(error_of("0 key F\n1 jump\n"), "e.txt:2:3: unknown verb 'jump' (key, orbit, move, zoom, mode, resize, "
                                             "minimise, restore, panel, probe, screenshot, batching, probe-set, boxes, "
-                                            "faces, save-faces)");
+                                            "faces, save-faces, compression)");
   EXPECT_EQ(error_of("2 orbit 0.1 x\n"), "e.txt:1:13: expected a number, found 'x'");
   EXPECT_EQ(error_of("2 zoom\n"), "e.txt:1:3: 'zoom' takes 1 argument(s), found 0");
   EXPECT_EQ(error_of("five key F\n"), "e.txt:1:1: expected a frame number, found 'five'");
