@@ -46,13 +46,14 @@ class Reader {
 
 }  // namespace
 
-uint64_t texture_cache_key(const Rgba8Image& level0, TextureRole role, const TextureRequest& request) {
-  const std::string_view texels(reinterpret_cast<const char*>(level0.texels.data()), level0.texels.size());
-  const std::string what =
-      fmt::format("v{} {}x{} texels {:016x} role {} format {} budget {} quality {}", kTextureEncoderVersion, level0.width,
-                  level0.height, content_hash(texels), int(role),
-                  request.format ? std::string(format_name(*request.format)) : "auto", request.psnr_db,
-                  quality_name(request.quality));
+uint64_t texture_cache_key(const std::vector<Rgba8Image>& mips, TextureRole role, const TextureRequest& request) {
+  std::string what = fmt::format("v{} role {} format {} budget {} quality {} levels {}", kTextureEncoderVersion, int(role),
+                                 request.format ? std::string(format_name(*request.format)) : "auto", request.psnr_db,
+                                 quality_name(request.quality), mips.size());
+  for (const Rgba8Image& level : mips) {
+    const std::string_view texels(reinterpret_cast<const char*>(level.texels.data()), level.texels.size());
+    what += fmt::format(" {}x{}:{:016x}", level.width, level.height, content_hash(texels));
+  }
   return content_hash(what);
 }
 

@@ -14,10 +14,11 @@
 namespace specula::compress {
 
 // Raised whenever an encoder changes what it decides, so old cache files are not reused.
-inline constexpr uint32_t kTextureEncoderVersion = 1;
+inline constexpr uint32_t kTextureEncoderVersion = 2;
 
-// The cache key of a mip chain's encoding. Level 0 stands for the chain: the others are made from it.
-uint64_t texture_cache_key(const Rgba8Image& level0, TextureRole role, const TextureRequest& request);
+// The cache key of a mip chain's encoding. Every level is hashed: two sources with equal 8-bit
+// level 0 (a 16-bit image and its 8-bit rounding) can have different mips, made from the source.
+uint64_t texture_cache_key(const std::vector<Rgba8Image>& mips, TextureRole role, const TextureRequest& request);
 
 class TextureCache {
  public:

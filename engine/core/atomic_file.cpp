@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <fstream>
 #include <mutex>
 #include <set>
@@ -15,6 +16,9 @@ namespace specula {
 namespace {
 
 std::mutex g_pending_mutex;
+// Numbers each write of this process, so two threads writing the same path at once (two textures
+// of one asset with the same cache key) never share a temporary file.
+std::atomic<uint64_t> g_write_serial{0};
 std::set<std::string>& pending() {
   static std::set<std::string> files;
   return files;
@@ -26,7 +30,8 @@ void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path&)>& write) {
   // Keep the extension last: image writers pick the format from it.
   std::filesystem::path temp = path;
-  temp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) +
+  temp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                        std::to_string(g_write_serial.fetch_add(1, std::memory_order_relaxed)) +
                         path.extension().string());
   {
     std::lock_guard lock(g_pending_mutex);

@@ -90,7 +90,7 @@ TextureCompressor::Result TextureCompressor::encode_or_read(const std::vector<co
                                  "formats must be", mips[0].width, mips[0].height);
     return r;
   }
-  const uint64_t key = compress::texture_cache_key(mips[0], role, *request_);
+  const uint64_t key = compress::texture_cache_key(mips, role, *request_);
   const std::optional<compress::TextureCache> cache =
       options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));
   // A cached encoding is used only if every level has the size its format gives the level.

@@ -205,13 +205,11 @@ class Viewer {
       if (e.words[0] != "show" && e.words[0] != "hide") fail("panel takes show or hide");
       show_panel_ = e.words[0] == "show";
     } else if (e.verb == "probe") {
-      panel_.probe = int(e.numbers[0]);
+      panel_.probe = probe_index(e);
       panel_.show_map = true;
       refresh_views_ = true;
     } else if (e.verb == "probe-set") {
-      const int index = int(e.numbers[0]);
-      if (e.numbers[0] != float(index) || index < 0 || size_t(index) >= file_probes_.size())
-        throw InputError(e.arg_where[0], fmt::format("no probe {} (the scene has {})", e.numbers[0], file_probes_.size()));
+      const int index = probe_index(e);
       if (!is_probe_edit_key(e.words[0])) throw InputError(e.arg_where[1], unknown_key_message(e.words[0]));
       if (const std::string error = set_probe(index, e.words[0], e.words[1]); !error.empty()) throw InputError(e.arg_where[2], error);
     } else if (e.verb == "boxes" || e.verb == "faces") {
@@ -237,6 +235,17 @@ class Viewer {
       pending_screenshot_ = e.words[0];
       screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made
     }
+  }
+
+  // The probe an event's first argument names; an InputError at that argument when the scene has
+  // no such probe. The range is checked on the float: converting one beyond int's range is undefined.
+  int probe_index(const InputEvent& e) const {
+    const float n = e.numbers[0];
+    const bool in_range = n >= 0.0f && n < float(file_probes_.size());
+    const int index = in_range ? int(n) : -1;
+    if (!in_range || n != float(index))
+      throw InputError(e.arg_where[0], fmt::format("no probe {} (the scene has {})", n, file_probes_.size()));
+    return index;
   }
 
   // Another texture compression (the scene file's budget and quality kept): the textures are

@@ -14,6 +14,7 @@
 
 #include "gpu/gpu_test_fixture.h"
 #include "render/scene_session.h"
+#include "support/files.h"
 
 namespace specula::render {
 namespace {
@@ -38,7 +39,7 @@ double surface_psnr_db(const RenderedFrame& reference, const RenderedFrame& othe
 // TextureTransformTest's planes (textures of 128 and 256 texels, so whole 4x4 blocks), lit by
 // ambient 1 only; `textures` is the setting.
 std::filesystem::path box_scene(const std::string& name, const std::string& textures) {
-  const std::filesystem::path scene = std::filesystem::path(::testing::TempDir()) / (name + ".json");
+  const std::filesystem::path scene = test_support::scratch_path(name + ".json");
   std::ofstream(scene) << R"({"version": 1,
     "assets": {"gltf": {"planes": "/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf"}},
     "settings": {"ambient": [1, 1, 1], "camera": "camera")" << (textures.empty() ? "" : ", \"textures\": " + textures) << R"(},
@@ -49,7 +50,7 @@ std::filesystem::path box_scene(const std::string& name, const std::string& text
 }
 
 std::filesystem::path fresh_cache(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("specula_compressed_frame_" + name);
+  const auto dir = test_support::scratch_path("compressed-frame-" + name);
   std::filesystem::remove_all(dir);
   return dir;
 }

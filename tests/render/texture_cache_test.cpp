@@ -10,6 +10,7 @@
 #include "compress/mip_chain.h"
 #include "compress/texture_cache.h"
 #include "render/texture_compression.h"
+#include "support/files.h"
 
 namespace specula::render {
 namespace {
@@ -37,7 +38,7 @@ scene::ImportedScene textured_asset(int side) {
 }
 
 std::filesystem::path fresh_folder(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("specula_texture_cache_" + name);
+  const auto dir = test_support::scratch_path("texture-cache-" + name);
   std::filesystem::remove_all(dir);
   return dir;
 }

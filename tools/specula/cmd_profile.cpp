@@ -143,6 +143,8 @@ specula::scene::TextureCompression parse_texture_compression(const std::string& 
 }
 
 int run_texture_comparison(const ProfileArgs& args, const specula::render::RenderOptions& options) {
+  // Frame 0 prepares (and encodes) the textures; the medians are of the frames after it.
+  if (args.frames < 2) throw CLI::ValidationError("--frames", "--texture-compression needs at least 2 frames");
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "profile"});
@@ -273,14 +275,15 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "sorted", "atlas"}));
   cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
-  cmd->add_flag("--compare", args->compare,
+  CLI::Option* compare = cmd->add_flag("--compare", args->compare,
                 "Run every batching strategy on the same frames and print each one's medians (docs/atlases.md)");
-  cmd->add_option("--texture-compression", args->texture_compression,
+  CLI::Option* textures = cmd->add_option("--texture-compression", args->texture_compression,
                   "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5; comma-separated, the first "
                   "is the PSNR reference) on the same frames (docs/compression.md)")
-      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5"}));
+      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5"}))->excludes(compare);
   cmd->add_option("--texture-cache", args->texture_cache,
-                  "With --texture-compression: the encoded-texture cache (default: a fresh temporary folder)");
+                  "With --texture-compression: the encoded-texture cache (default: a fresh temporary folder)")
+      ->needs(textures);
   cmd->add_option("--probe-faces", args->probe_faces, "Cube probe faces: per-face (one pass each) or multiview (one pass)")
       ->check(CLI::IsMember({"per-face", "multiview"}))->capture_default_str();
   cmd->add_option("--probe-culling", args->probe_culling, "Per-face frustum and cluster culling of probe passes")
