@@ -3,7 +3,8 @@
 // candidates. The interpolated palette entries are the formulas of the specification (Microsoft's
 // "Texture Block Compression in Direct3D 11" and the S3TC extension text) evaluated exactly and
 // rounded to the nearest 8-bit value: BC1 (2*c0 + c1)/3, (c0 + c1)/2; BC4 ((7-i)*e0 + i*e1)/7,
-// ((5-i)*e0 + i*e1)/5. Hardware may differ by one step (docs/compression.md).
+// ((5-i)*e0 + i*e1)/5. Hardware may differ by one step (docs/compression.md). BC7's interpolation
+// is exact integer arithmetic in its specification, so every decoder agrees on it.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -51,5 +52,7 @@ void decode_bc4_block(const uint8_t block[8], uint8_t values[16]);
 // BC3: alpha block then colour block. BC5: red block then green block (blue 0, alpha 255).
 void decode_bc3_block(const uint8_t block[16], uint8_t rgba[64]);
 void decode_bc5_block(const uint8_t block[16], uint8_t rgba[64]);
+// BC7, every mode (bc7_decoder.cpp, the tables in bc7_tables.h); the reserved mode decodes to zero.
+void decode_bc7_block(const uint8_t block[16], uint8_t rgba[64]);
 
 }  // namespace specula::compress

@@ -4,7 +4,7 @@
 # libsquish; punch-through alpha, partial edge blocks; DDS files read back by OpenImageIO; the
 # `specula compress` and `bench-compress` commands.
 specula_test(test_compress
-  SOURCES decoder_test.cpp block_test.cpp bc1_fit_test.cpp bc1_lanes_test.cpp encoder_test.cpp nvtt_peer_test.cpp dds_test.cpp
+  SOURCES decoder_test.cpp bc7_test.cpp block_test.cpp bc1_fit_test.cpp bc1_lanes_test.cpp encoder_test.cpp nvtt_peer_test.cpp dds_test.cpp
           test_images.cpp
   DEPS specula_compress specula_compress_peers OpenImageIO::OpenImageIO)
 
@@ -19,7 +19,7 @@ add_test(NAME BenchCompress.DefaultImages COMMAND specula bench-compress --json)
 set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIMEOUT 900)
 
 # DDS files through the GPU: uploaded blocks read back unchanged (Vulkan, validation layer on).
-specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp DEPS specula_compress specula_gpu)
+specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp bc7_gpu_test.cpp DEPS specula_compress specula_gpu)
 
 # The engine's per-texture encoding: auto's choices on each side of its rule (TextureEncoding.*).
 specula_test(test_texture_encoding SOURCES texture_encoding_test.cpp DEPS specula_compress specula_compress_peers)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dds_file.h"
+#include "fetch_texels.h"
 #include "gpu_test_fixture.h"
 #include "support/files.h"
 
@@ -43,43 +44,10 @@ std::vector<uint8_t> bc3_blocks(std::mt19937& rng) {
   return b;
 }
 
-const char* kFetch = R"(#version 460
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 0) uniform texture2D tex;
-layout(set = 0, binding = 1) uniform sampler nearest;
-layout(set = 0, binding = 2) writeonly buffer Out { vec4 texels[]; };
-void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  texels[p.y * 8 + p.x] = texelFetch(sampler2D(tex, nearest), p, 0);
-}
-)";
-
 class BcUploadTest : public GpuTest {
  protected:
   std::vector<float> sample_on_gpu(TextureFormat format, const std::vector<uint8_t>& blocks) {
-    Texture tex = device.create_texture({.label = "bc", .size = {kSize, kSize}, .format = format,
-                                         .usage = TextureUsage::TextureBinding | TextureUsage::CopyDst});
-    queue.write_texture({.texture = tex}, std::as_bytes(std::span(blocks)), {}, {kSize, kSize, 1});
-    Buffer out = device.create_buffer({.label = "texels", .size = kSize * kSize * 16, .usage = BufferUsage::Storage | BufferUsage::CopySrc});
-    BindGroupLayout bgl = device.create_bind_group_layout(
-        {.label = "fetch", .entries = {{0, ShaderStage::Compute, TextureBindingLayout{}},
-                                       {1, ShaderStage::Compute, SamplerBindingLayout{}},
-                                       {2, ShaderStage::Compute, BufferBindingLayout{.type = BufferBindingType::Storage}}}});
-    BindGroup group = device.create_bind_group(
-        {.label = "fetch", .layout = bgl,
-         .entries = {{0, tex.create_view()}, {1, device.create_sampler({.label = "nearest"})}, {2, BufferBinding{out}}}});
-    ComputePipeline pipeline = device.create_compute_pipeline(
-        {.label = "fetch", .layout = device.create_pipeline_layout({.label = "fetch", .bind_group_layouts = {bgl}}),
-         .module = shader(ShaderStage::Compute, "fetch.comp", kFetch)});
-    CommandEncoder enc = device.create_command_encoder();
-    {
-      ComputePass pass = enc.begin_compute_pass();
-      pass.set_pipeline(pipeline);
-      pass.set_bind_group(0, group);
-      pass.dispatch(1, 1);
-    }
-    queue.submit(enc.finish());
-    return read_as<float>(out);
+    return fetch_texels(device, queue, format, blocks, kSize, kSize);
   }
 
   std::vector<uint8_t> decode_with_oiio(const char* fourcc, const std::vector<uint8_t>& blocks) {

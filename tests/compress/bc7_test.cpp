@@ -1,0 +1,117 @@
+// BC7: our decoder against the specification's mode 6 layout and interpolation, evaluated here
+// on hand-packed blocks; our mode-6 encoder on real images against our BC1 encoder at the same
+// quality level (both decoded by our decoders; bc7_gpu_test.cpp checks the BC7 one against
+// lavapipe).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "compress/bc7_encoder.h"
+#include "compress/block_decoder.h"
+#include "compress/image_codec.h"
+#include "compress/image_error.h"
+#include "test_images.h"
+
+namespace sc = specula::compress;
+
+namespace {
+
+// Appends `bits` bits of `value` to a 128-bit block, least significant first (the spec's order).
+struct Packer {
+  uint8_t block[16] = {};
+  int position = 0;
+  void put(int value, int bits) {
+    for (int i = 0; i < bits; ++i, ++position)
+      if ((value >> i) & 1) block[position / 8] = uint8_t(block[position / 8] | (1 << (position % 8)));
+  }
+};
+
+// The spec's mode 6 weights (round(64 * i / 15) as the spec lists them) and its interpolation.
+constexpr int kWeights[16] = {0, 4, 9, 13, 17, 21, 26, 30, 34, 38, 43, 47, 51, 55, 60, 64};
+
+sc::Rgba8Image bc7_round_trip(const sc::Rgba8Image& image, sc::Quality quality) {
+  sc::Rgba8Image decoded(image.width, image.height);
+  uint8_t texels[64], block[16], back[64];
+  for (int by = 0; by < sc::blocks_along(image.height); ++by)
+    for (int bx = 0; bx < sc::blocks_along(image.width); ++bx) {
+      sc::read_block(image, bx, by, texels);
+      sc::encode_bc7_block(texels, quality, block);
+      sc::decode_bc7_block(block, back);
+      sc::write_block(decoded, bx, by, back);
+    }
+  return decoded;
+}
+
+}  // namespace
+
+TEST(Bc7Decoder, Mode6FollowsTheSpecLayoutAndInterpolation) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    int code[2][4], pbit[2], index[16];
+    for (auto& e : code)
+      for (int& c : e) c = int(rng() % 128);
+    for (int& p : pbit) p = int(rng() % 2);
+    for (int& i : index) i = int(rng() % 16);
+    index[0] &= 7;  // the anchor index is stored in 3 bits
+    Packer p;
+    p.put(1 << 6, 7);
+    for (int ch = 0; ch < 4; ++ch) p.put(code[0][ch], 7), p.put(code[1][ch], 7);
+    p.put(pbit[0], 1), p.put(pbit[1], 1);
+    p.put(index[0], 3);
+    for (int t = 1; t < 16; ++t) p.put(index[t], 4);
+    ASSERT_EQ(p.position, 128);
+    uint8_t rgba[64];
+    sc::decode_bc7_block(p.block, rgba);
+    for (int t = 0; t < 16; ++t)
+      for (int ch = 0; ch < 4; ++ch) {
+        const int e0 = 2 * code[0][ch] + pbit[0], e1 = 2 * code[1][ch] + pbit[1];
+        const int expected = ((64 - kWeights[index[t]]) * e0 + kWeights[index[t]] * e1 + 32) / 64;
+        ASSERT_EQ(rgba[4 * t + ch], expected) << "trial " << trial << " texel " << t << " channel " << ch;
+      }
+  }
+}
+
+TEST(Bc7Decoder, ReservedModeDecodesToZero) {
+  uint8_t block[16] = {};
+  for (int i = 1; i < 16; ++i) block[i] = uint8_t(37 * i);
+  uint8_t rgba[64];
+  sc::decode_bc7_block(block, rgba);
+  for (int i = 0; i < 64; ++i) ASSERT_EQ(rgba[i], 0) << i;
+}
+
+TEST(Bc7Encoder, Mode6BlocksDecodeCloseToTheirTexels) {
+  // Random smooth gradients with alpha: one subset fits them, so every texel is near.
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 100; ++trial) {
+    uint8_t texels[64], block[16], back[64];
+    int a[4], b[4];
+    for (int ch = 0; ch < 4; ++ch) a[ch] = int(rng() % 256), b[ch] = int(rng() % 256);
+    for (int t = 0; t < 16; ++t)
+      for (int ch = 0; ch < 4; ++ch) texels[4 * t + ch] = uint8_t(a[ch] + (b[ch] - a[ch]) * t / 15);
+    sc::encode_bc7_block(texels, sc::Quality::Normal, block);
+    ASSERT_EQ(block[0] & 0x7f, 0x40) << "mode 6";
+    sc::decode_bc7_block(block, back);
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(back[i], texels[i], 6) << "trial " << trial << " byte " << i;
+  }
+}
+
+TEST(Bc7Encoder, AboveBc1AtEveryQualityOnRealImages) {
+  const auto images = specula::compress::testing::small_real_images(4);
+  if (images.size() < 4) GTEST_SKIP() << "blender-data / assimp-testmodels not installed";
+  double previous = 0;
+  for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best}) {
+    sc::ErrorSums bc1, bc7;
+    for (const auto& named : images) {
+      const auto blocks = sc::compress_image(named.image, sc::Format::Bc1, {.quality = q});
+      bc1 += sc::error_sums(named.image, sc::decompress_image(blocks, named.image.width, named.image.height, sc::Format::Bc1));
+      bc7 += sc::error_sums(named.image, bc7_round_trip(named.image, q));
+    }
+    const double bc1_db = bc1.psnr_db(0, 3), bc7_db = bc7.psnr_db(0, 3);
+    std::printf("%s: pooled RGB PSNR bc1 %.2f dB, bc7 %.2f dB; bc7 alpha %.2f dB\n", std::string(sc::quality_name(q)).c_str(),
+                bc1_db, bc7_db, bc7.psnr_db(3, 1));
+    EXPECT_GT(bc7_db, bc1_db + 1.0) << sc::quality_name(q);
+    EXPECT_GE(bc7_db, previous) << sc::quality_name(q) << " is worse than the level below";
+    previous = bc7_db;
+  }
+}
