@@ -1,4 +1,4 @@
-# Block texture compression (BC1-BC5) on the CPU, DDS files. No GPU: engine/gpu uploads the blocks.
+# Block texture compression (BC1-BC5, BC7) on the CPU, DDS files. No GPU: engine/gpu uploads the blocks.
 specula_module(compress
   SOURCES bc_format.cpp block_decoder.cpp bc7_tables.cpp bc7_decoder.cpp bc7_encoder.cpp bc1_tables.cpp bc1_fit.cpp bc1_encoder.cpp bc1_lanes.cpp bc4_encoder.cpp
           rgba8_image.cpp image_codec.cpp image_error.cpp image_set.cpp dds.cpp mip_chain.cpp auto_format.cpp

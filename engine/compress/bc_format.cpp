@@ -8,6 +8,7 @@ std::string_view format_name(Format f) {
     case Format::Bc3: return "bc3";
     case Format::Bc4: return "bc4";
     case Format::Bc5: return "bc5";
+    case Format::Bc7: return "bc7";
   }
   return "?";
 }
@@ -22,7 +23,7 @@ std::string_view quality_name(Quality q) {
 }
 
 std::optional<Format> parse_format(std::string_view name) {
-  for (Format f : {Format::Bc1, Format::Bc3, Format::Bc4, Format::Bc5})
+  for (Format f : {Format::Bc1, Format::Bc3, Format::Bc4, Format::Bc5, Format::Bc7})
     if (format_name(f) == name) return f;
   return std::nullopt;
 }

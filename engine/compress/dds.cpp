@@ -40,15 +40,17 @@ uint32_t get32(std::span<const uint8_t> in, size_t offset) {
   return uint32_t(in[offset]) | uint32_t(in[offset + 1]) << 8 | uint32_t(in[offset + 2]) << 16 | uint32_t(in[offset + 3]) << 24;
 }
 
-constexpr DdsFormat kAll[] = {DdsFormat::Bc1, DdsFormat::Bc3, DdsFormat::Bc4, DdsFormat::Bc5, DdsFormat::Rgba8};
+constexpr DdsFormat kAll[] = {DdsFormat::Bc1, DdsFormat::Bc3, DdsFormat::Bc4, DdsFormat::Bc5, DdsFormat::Bc7, DdsFormat::Rgba8};
 
-// The FourCC of each block format in legacy headers (ATI1/ATI2: BC4/BC5 before DX10); 0 for RGBA8.
+// The FourCC of each block format in legacy headers (ATI1/ATI2: BC4/BC5 before DX10); 0 for RGBA8
+// and BC7 (which came with DX10 and has none).
 uint32_t legacy_four_cc(DdsFormat f) {
   switch (f) {
     case DdsFormat::Bc1: return four_cc("DXT1");
     case DdsFormat::Bc3: return four_cc("DXT5");
     case DdsFormat::Bc4: return four_cc("ATI1");
     case DdsFormat::Bc5: return four_cc("ATI2");
+    case DdsFormat::Bc7: return 0;
     case DdsFormat::Rgba8: return 0;
   }
   return 0;
@@ -81,6 +83,7 @@ DdsFormat dds_format(Format f) {
     case Format::Bc3: return DdsFormat::Bc3;
     case Format::Bc4: return DdsFormat::Bc4;
     case Format::Bc5: return DdsFormat::Bc5;
+    case Format::Bc7: return DdsFormat::Bc7;
   }
   return DdsFormat::Rgba8;
 }
@@ -91,6 +94,7 @@ std::optional<Format> block_format(DdsFormat f) {
     case DdsFormat::Bc3: return Format::Bc3;
     case DdsFormat::Bc4: return Format::Bc4;
     case DdsFormat::Bc5: return Format::Bc5;
+    case DdsFormat::Bc7: return Format::Bc7;
     case DdsFormat::Rgba8: return std::nullopt;
   }
   return std::nullopt;
@@ -102,6 +106,7 @@ uint32_t dxgi_format(DdsFormat f, bool srgb) {
     case DdsFormat::Bc3: return srgb ? 78 : 77;    // DXGI_FORMAT_BC3_UNORM(_SRGB)
     case DdsFormat::Bc4: return 80;                // DXGI_FORMAT_BC4_UNORM
     case DdsFormat::Bc5: return 83;                // DXGI_FORMAT_BC5_UNORM
+    case DdsFormat::Bc7: return srgb ? 99 : 98;    // DXGI_FORMAT_BC7_UNORM(_SRGB)
     case DdsFormat::Rgba8: return srgb ? 29 : 28;  // DXGI_FORMAT_R8G8B8A8_UNORM(_SRGB)
   }
   return 0;
@@ -116,6 +121,7 @@ std::vector<uint8_t> encode_dds(const DdsTexture& t, DdsHeader header) {
   check(t);
   const bool dx10 = header == DdsHeader::Dx10;
   if (!dx10 && (t.layers > (t.cube ? 6 : 1))) throw std::invalid_argument("legacy DDS headers cannot hold texture arrays");
+  if (!dx10 && t.format == DdsFormat::Bc7) throw std::invalid_argument("legacy DDS headers cannot hold BC7");
   const size_t data_offset = dx10 ? kDataOffset : kMagicBytes + kHeaderBytes;
   size_t total = data_offset;
   for (const auto& s : t.surfaces) total += s.size();
@@ -183,7 +189,7 @@ DdsTexture decode_dds(std::span<const uint8_t> in, const std::string& name) {
     for (DdsFormat f : kAll)
       for (bool srgb : {false, true})
         if (!known && dxgi_format(f, srgb) == dxgi) t.format = f, t.srgb = srgb, known = true;  // UNORM first
-    if (!known) throw fail(128, fmt::format("DXGI format {} is not one of BC1, BC3, BC4, BC5, R8G8B8A8", dxgi));
+    if (!known) throw fail(128, fmt::format("DXGI format {} is not one of BC1, BC3, BC4, BC5, BC7, R8G8B8A8", dxgi));
     if (get32(in, 132) != kDimensionTexture2d)
       throw fail(132, fmt::format("resource dimension {} (only 2D textures, 3)", get32(in, 132)));
     t.cube = (get32(in, 136) & kMiscTextureCube) != 0;

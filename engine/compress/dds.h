@@ -1,6 +1,6 @@
 #pragma once
 // DDS files with the DX10 header extension (Microsoft's "DDS" programming guide: DDS_HEADER,
-// DDS_HEADER_DXT10): 2D textures with mip chains, arrays and cube maps, in BC1/BC3/BC4/BC5 or
+// DDS_HEADER_DXT10): 2D textures with mip chains, arrays and cube maps, in BC1/BC3/BC4/BC5/BC7 or
 // RGBA8. Writing is atomic; reading checks every field it relies on and names the file and byte.
 #include <cstdint>
 #include <filesystem>
@@ -13,7 +13,7 @@
 
 namespace specula::compress {
 
-enum class DdsFormat { Bc1, Bc3, Bc4, Bc5, Rgba8 };
+enum class DdsFormat { Bc1, Bc3, Bc4, Bc5, Bc7, Rgba8 };
 
 std::string_view dds_format_name(DdsFormat f);  // "bc1" ... "rgba8"
 DdsFormat dds_format(Format f);
@@ -43,6 +43,7 @@ struct DdsTexture {
 // Which header describes the format. Dx10 (the default) holds every texture above. Legacy is the
 // older FourCC / bit-mask pixel format (DXT1, DXT5, ATI1, ATI2, 32-bit RGBA masks): no arrays and
 // no sRGB flag, but what readers that predate DX10 (OpenImageIO 2.4 for BC1, BC3, RGBA8) read.
+// BC7 has no legacy FourCC: Legacy refuses it.
 enum class DdsHeader { Dx10, Legacy };
 
 // The whole file as bytes; throws std::invalid_argument if the texture is inconsistent (or, for

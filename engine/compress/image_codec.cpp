@@ -11,6 +11,7 @@
 
 #include "compress/bc1_lanes.h"
 #include "compress/bc4_encoder.h"
+#include "compress/bc7_encoder.h"
 #include "compress/block_decoder.h"
 
 namespace specula::compress {
@@ -26,6 +27,7 @@ void decode_block(Format format, const uint8_t* block, uint8_t rgba[64]) {
     case Format::Bc1: return decode_bc1_block(block, rgba);
     case Format::Bc3: return decode_bc3_block(block, rgba);
     case Format::Bc5: return decode_bc5_block(block, rgba);
+    case Format::Bc7: return decode_bc7_block(block, rgba);
     case Format::Bc4: {
       uint8_t red[16];
       decode_bc4_block(block, red);
@@ -73,6 +75,8 @@ BlockEncoder block_encoder(Format format, const CompressOptions& options) {
         channel(rgba, 1, values);
         encode_bc4_block(values, q, out + 8);
       });
+    case Format::Bc7:
+      return each_block(format, [q](const uint8_t rgba[64], uint8_t* out) { encode_bc7_block(rgba, q, out); });
   }
   throw std::logic_error("unknown block format");
 }

@@ -38,6 +38,7 @@ nvtt::Format nvtt_format(Format f) {
     case Format::Bc3: return nvtt::Format_BC3;
     case Format::Bc4: return nvtt::Format_BC4;
     case Format::Bc5: return nvtt::Format_BC5;
+    case Format::Bc7: break;
   }
   throw std::logic_error("nvtt_peer: no nvtt format");
 }
@@ -73,6 +74,7 @@ std::vector<std::string> quality_names(Format format) {
   (void)format;
   return {};
 #endif
+  if (format == Format::Bc7) return {};
   if (format == Format::Bc1 || format == Format::Bc3) return {"fastest"};
   return {"fastest", "normal", "highest"};
 }

@@ -17,6 +17,7 @@ constexpr int squish_format_flag(Format f) {
     case Format::Bc3: return squish::kDxt5;
     case Format::Bc4: return squish::kBc4;
     case Format::Bc5: return squish::kBc5;
+    case Format::Bc7: return 0;  // not encoded by libsquish
   }
   return 0;
 }
@@ -43,6 +44,7 @@ BlockEncoder stb_encoder(Format format, bool high_quality) {
       return each_block(format, [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc4(out, rgba); });
     case Format::Bc5:
       return each_block(format, [](const uint8_t rgba[64], uint8_t* out) { stb_dxt_peer::bc5(out, rgba); });
+    case Format::Bc7: return {};  // not encoded by stb_dxt
   }
   return {};
 }
@@ -51,6 +53,7 @@ BlockEncoder stb_encoder(Format format, bool high_quality) {
 
 std::vector<PeerEncoder> peer_encoders(Format format) {
   std::vector<PeerEncoder> peers;
+  if (format == Format::Bc7) return peers;  // libsquish, stb_dxt and nvtt 2.0.8 encode no BC7
   if (format == Format::Bc1 || format == Format::Bc3) {
     peers.push_back({"libsquish", "range_fit", format, squish_encoder(format, squish::kColourRangeFit)});
     peers.push_back({"libsquish", "cluster_fit", format, squish_encoder(format, squish::kColourClusterFit)});

@@ -87,7 +87,7 @@ std::optional<EncodedTexture> parse_encoded_texture(std::string_view bytes) {
   EncodedTexture t;
   std::string_view note;
   if (!r.get(version) || version != kTextureEncoderVersion || !r.get(format) || format < -1 ||
-      format > int32_t(Format::Bc5) || !r.get(punch) || !r.get(t.psnr_db) || !r.get(note_size) ||
+      format > int32_t(Format::Bc7) || !r.get(punch) || !r.get(t.psnr_db) || !r.get(note_size) ||
       !r.get_bytes(note_size, note) || !r.get(level_count))
     return std::nullopt;
   if (format >= 0) t.format = Format(format);

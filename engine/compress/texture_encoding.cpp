@@ -17,7 +17,8 @@ bool is_colour(TextureRole role) { return role == TextureRole::Colour || role ==
 bool can_store(Format format, TextureRole role) {
   switch (format) {
     case Format::Bc1:
-    case Format::Bc3: return true;
+    case Format::Bc3:
+    case Format::Bc7: return true;
     case Format::Bc4: return role == TextureRole::Data;
     case Format::Bc5: return role == TextureRole::Data || role == TextureRole::Normal;
   }

@@ -26,6 +26,7 @@ TextureFormat block_texture_format(compress::Format format, bool srgb) {
     case compress::Format::Bc3: return srgb ? TextureFormat::Bc3RgbaUnormSrgb : TextureFormat::Bc3RgbaUnorm;
     case compress::Format::Bc4: return TextureFormat::Bc4RUnorm;
     case compress::Format::Bc5: return TextureFormat::Bc5RgUnorm;
+    case compress::Format::Bc7: return srgb ? TextureFormat::Bc7RgbaUnormSrgb : TextureFormat::Bc7RgbaUnorm;
   }
   return TextureFormat::Undefined;
 }

@@ -26,6 +26,7 @@ TextureFormat device_format(DdsFormat f, bool srgb) {
     case DdsFormat::Bc3: return srgb ? TextureFormat::Bc3RgbaUnormSrgb : TextureFormat::Bc3RgbaUnorm;
     case DdsFormat::Bc4: return TextureFormat::Bc4RUnorm;
     case DdsFormat::Bc5: return TextureFormat::Bc5RgUnorm;
+    case DdsFormat::Bc7: return srgb ? TextureFormat::Bc7RgbaUnormSrgb : TextureFormat::Bc7RgbaUnorm;
     case DdsFormat::Rgba8: return srgb ? TextureFormat::RGBA8UnormSrgb : TextureFormat::RGBA8Unorm;
   }
   return TextureFormat::Undefined;
@@ -59,6 +60,7 @@ TEST_F(DdsGpu, EveryLevelAndFaceComesBackBlockForBlockAndTheFileUnchanged) {
   };
   for (const Case c : {Case{DdsFormat::Bc1, true, 6, true}, Case{DdsFormat::Bc3, false, 6, true},
                        Case{DdsFormat::Bc4, false, 2, false}, Case{DdsFormat::Bc5, false, 6, true},
+                       Case{DdsFormat::Bc7, true, 6, true}, Case{DdsFormat::Bc7, false, 3, false},
                        Case{DdsFormat::Rgba8, false, 1, false}}) {
     SCOPED_TRACE(std::string(dds_format_name(c.format)));
     const std::vector<uint8_t> file = encode_dds(random_texture(c.format, c.srgb, 24, c.cube ? 24 : 12, c.layers, c.cube, 5));

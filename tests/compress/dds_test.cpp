@@ -1,8 +1,9 @@
 // DDS files we write, read back by OpenImageIO's DDS reader (a decoder we did not write): its
 // pixels must match our decoder's within one step per channel (the spec's rounding is ours;
 // readers may truncate), for every format, with mip chains (odd sizes, partial blocks) and cube
-// maps. OIIO 2.4 reads the DX10 header only for BC4/BC5 (and BC6H/BC7), so BC1/BC3/RGBA8 are
+// maps. OIIO 2.4 reads the DX10 header only for BC4/BC5/BC7 (and BC6H), so BC1/BC3/RGBA8 are
 // checked through legacy-header twins whose data section is byte-identical to the DX10 file's.
+// BC7 has no legacy header; OIIO reads its DX10 files.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -111,9 +112,10 @@ std::vector<uint8_t> file_bytes(const std::filesystem::path& path) {
 }
 
 constexpr sc::DdsFormat kFormats[] = {sc::DdsFormat::Bc1, sc::DdsFormat::Bc3, sc::DdsFormat::Bc4, sc::DdsFormat::Bc5,
-                                      sc::DdsFormat::Rgba8};
+                                      sc::DdsFormat::Bc7, sc::DdsFormat::Rgba8};
 
-bool oiio_reads_dx10(sc::DdsFormat f) { return f == sc::DdsFormat::Bc4 || f == sc::DdsFormat::Bc5; }
+bool oiio_reads_dx10(sc::DdsFormat f) { return f == sc::DdsFormat::Bc4 || f == sc::DdsFormat::Bc5 || f == sc::DdsFormat::Bc7; }
+bool has_legacy_header(sc::DdsFormat f) { return f != sc::DdsFormat::Bc7; }
 
 }  // namespace
 
@@ -123,9 +125,13 @@ TEST(Dds, OpenImageIODecodesOurMipChainsLikeOurDecoder) {
     const auto dx10 = temp_path(std::string(sc::dds_format_name(f)) + "_mips.dds");
     const auto legacy = temp_path(std::string(sc::dds_format_name(f)) + "_mips_legacy.dds");
     sc::write_dds(dx10, t);
+    if (oiio_reads_dx10(f)) expect_oiio_agrees(dx10, t, 1);
+    if (!has_legacy_header(f)) {
+      EXPECT_THROW(sc::encode_dds(t, sc::DdsHeader::Legacy), std::invalid_argument);
+      continue;
+    }
     sc::write_dds(legacy, t, sc::DdsHeader::Legacy);
     expect_oiio_agrees(legacy, t, 1);
-    if (oiio_reads_dx10(f)) expect_oiio_agrees(dx10, t, 1);
     // Same data section after the 148- and 128-byte headers: OIIO's check of one covers the other.
     const auto a = file_bytes(dx10), b = file_bytes(legacy);
     ASSERT_EQ(a.size(), b.size() + 20);
@@ -139,9 +145,10 @@ TEST(Dds, OpenImageIODecodesOurCubeMapsLikeOurDecoder) {
     const auto dx10 = temp_path(std::string(sc::dds_format_name(f)) + "_cube.dds");
     const auto legacy = temp_path(std::string(sc::dds_format_name(f)) + "_cube_legacy.dds");
     sc::write_dds(dx10, t);
+    if (oiio_reads_dx10(f)) expect_oiio_agrees(dx10, t, 6);
+    if (!has_legacy_header(f)) continue;
     sc::write_dds(legacy, t, sc::DdsHeader::Legacy);
     expect_oiio_agrees(legacy, t, 6);
-    if (oiio_reads_dx10(f)) expect_oiio_agrees(dx10, t, 6);
   }
 }
 
@@ -163,8 +170,9 @@ TEST(Dds, ReadThenWriteIsByteForByte) {
   for (sc::DdsFormat f : kFormats)
     for (sc::DdsHeader header : {sc::DdsHeader::Dx10, sc::DdsHeader::Legacy})
       for (const auto& [layers, cube] : {std::pair{1, false}, std::pair{6, true}}) {
+        if (header == sc::DdsHeader::Legacy && !has_legacy_header(f)) continue;
         sc::DdsTexture t = make_texture(f, 8, 8, true, layers, cube);
-        t.srgb = header == sc::DdsHeader::Dx10 && (f == sc::DdsFormat::Bc1 || f == sc::DdsFormat::Rgba8);
+        t.srgb = header == sc::DdsHeader::Dx10 && (f == sc::DdsFormat::Bc1 || f == sc::DdsFormat::Bc7 || f == sc::DdsFormat::Rgba8);
         const auto bytes = sc::encode_dds(t, header);
         const sc::DdsTexture back = sc::decode_dds(bytes, "memory");
         EXPECT_EQ(back.srgb, t.srgb);
@@ -207,8 +215,8 @@ TEST(Dds, BadFilesNameTheFileAndTheByte) {
   wrong_magic[0] = 'X';
   expect_error(wrong_magic, "not a DDS file");
   auto wrong_format = bytes;
-  wrong_format[128] = 99;
-  expect_error(wrong_format, "DXGI format 99");
+  wrong_format[128] = 95;  // DXGI_FORMAT_BC6H_UF16: not read
+  expect_error(wrong_format, "DXGI format 95");
   auto huge = bytes;
   huge[12] = 0xFF, huge[13] = 0xFF, huge[14] = 0xFF, huge[15] = 0x7F;
   expect_error(huge, "height");

@@ -112,7 +112,7 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
                         {"mpix_s_1t", texels / 1e6 / seconds_1t}, {"mpix_s_all", texels / 1e6 / seconds_all},
                         {"threads_all", c.encode_image ? 1 : threads > 0 ? threads : int(std::thread::hardware_concurrency())},
                         {"images", images.size()}, {"megapixels", texels / 1e6}, {"load_average", load_average()}};
-  if (format == sc::Format::Bc3) row["alpha_pooled_psnr_db"] = pooled.psnr_db(3, 1);
+  if (format == sc::Format::Bc3 || format == sc::Format::Bc7) row["alpha_pooled_psnr_db"] = pooled.psnr_db(3, 1);
   return row;
 }
 
@@ -125,6 +125,11 @@ void add_peer_comparisons(nlohmann::json& rows) {
   };
   for (auto& r : rows) {
     const sc::Format f = *sc::parse_format(r["format"].get<std::string>());
+    if (sc::peer_encoders(f).empty()) {  // BC7: no Debian peer encodes it
+      for (const char* key : {"speed_peer", "mpix_s_1t_over_speed_peer", "quality_peer", "pooled_psnr_minus_quality_peer_db"})
+        r[key] = nullptr;
+      continue;
+    }
     const auto speed = speed_peer(f), quality = quality_peer(f);
     const nlohmann::json* s = find(r["format"], speed);
     const nlohmann::json* q = find(r["format"], quality);
@@ -140,7 +145,7 @@ std::vector<sc::Format> parse_formats(const std::string& list) {
   std::stringstream ss(list);
   for (std::string name; std::getline(ss, name, ',');) {
     const auto f = sc::parse_format(name);
-    if (!f) throw specula::InputError("--formats", fmt::format("unknown format '{}' (bc1, bc3, bc4, bc5)", name));
+    if (!f) throw specula::InputError("--formats", fmt::format("unknown format '{}' (bc1, bc3, bc4, bc5, bc7)", name));
     formats.push_back(*f);
   }
   if (formats.empty()) throw specula::InputError("--formats", "no formats given");
@@ -197,16 +202,19 @@ int run_bench(const BenchOptions& o) {
   for (const auto& r : rows) {
     std::string psnr = fmt::format("{:.2f}", r["pooled_psnr_db"].get<double>());
     if (r.contains("alpha_pooled_psnr_db")) psnr += fmt::format(" (alpha {:.2f})", r["alpha_pooled_psnr_db"].get<double>());
-    fmt::print("| {} | {} | {} | {} | {:.2f} | {:.1f} | {:.1f} | {:.2f} | {:+.2f} |\n", r["format"].get<std::string>(),
+    const auto versus = [&](const char* key, const char* form) {
+      return r[key].is_null() ? std::string("-") : fmt::format(fmt::runtime(form), r[key].get<double>());
+    };
+    fmt::print("| {} | {} | {} | {} | {:.2f} | {:.1f} | {:.1f} | {} | {} |\n", r["format"].get<std::string>(),
                r["encoder"].get<std::string>(), r["quality"].get<std::string>(), psnr, r["mean_psnr_db"].get<double>(),
-               r["mpix_s_1t"].get<double>(), r["mpix_s_all"].get<double>(), r["mpix_s_1t_over_speed_peer"].get<double>(),
-               r["pooled_psnr_minus_quality_peer_db"].get<double>());
+               r["mpix_s_1t"].get<double>(), r["mpix_s_all"].get<double>(), versus("mpix_s_1t_over_speed_peer", "{:.2f}"),
+               versus("pooled_psnr_minus_quality_peer_db", "{:+.2f}"));
   }
   return 0;
 }
 
 const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt");
+  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt (and measure our BC7)");
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("IMAGE", o->images, "Images (default: blender-data matcaps and worlds, assimp-testmodels textures)");
   cmd->add_option("--formats", o->formats, "Comma-separated formats")->capture_default_str();

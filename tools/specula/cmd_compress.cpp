@@ -1,4 +1,4 @@
-// specula compress IN -o OUT.dds --format bc1|bc3|bc4|bc5|auto [--quality fast|normal|best] [--mips]
+// specula compress IN -o OUT.dds --format bc1|bc3|bc4|bc5|bc7|auto [--quality fast|normal|best] [--mips]
 // [--linear] [--threads N] [--json]: one image to a DDS file (DX10 header) of BC blocks (docs/commands/compress.md).
 // Prints the size, bits per texel and the PSNR of level 0 (decoded by our decoder) against the input.
 #include <fmt/format.h>
@@ -43,10 +43,11 @@ int run_compress(const CompressCommandOptions& o) {
   } else if (const auto f = sc::parse_format(o.format)) {
     choice = {*f, false};
   } else {
-    throw specula::InputError("--format", fmt::format("unknown format '{}' (bc1, bc3, bc4, bc5, auto)", o.format));
+    throw specula::InputError("--format", fmt::format("unknown format '{}' (bc1, bc3, bc4, bc5, bc7, auto)", o.format));
   }
-  // Colour is stored as sRGB unless --linear; BC4/BC5 (single channels, normal maps) have no sRGB variant.
-  const bool srgb = !o.linear && (choice.format == sc::Format::Bc1 || choice.format == sc::Format::Bc3);
+  // Colour (BC1, BC3, BC7) is stored as sRGB unless --linear; BC4/BC5 (single channels, normal maps) have no sRGB variant.
+  const bool srgb = !o.linear && (choice.format == sc::Format::Bc1 || choice.format == sc::Format::Bc3 ||
+                                  choice.format == sc::Format::Bc7);
   const std::vector<sc::Rgba8Image> levels = o.mips ? sc::mip_chain(image, srgb) : std::vector<sc::Rgba8Image>{image};
 
   sc::DdsTexture texture{.format = sc::dds_format(choice.format), .srgb = srgb, .width = image.width,
@@ -83,7 +84,8 @@ int run_compress(const CompressCommandOptions& o) {
                            {"punch_through_alpha", choice.punch_through_alpha}, {"width", image.width},
                            {"height", image.height}, {"mip_levels", levels.size()}, {"file_bytes", file_bytes},
                            {"bits_per_texel", bits_per_texel}, {"psnr_db", error.psnr_db(0, channels)}};
-  if (choice.format == sc::Format::Bc3) result["alpha_psnr_db"] = error.psnr_db(3, 1);
+  const bool stores_alpha = choice.format == sc::Format::Bc3 || choice.format == sc::Format::Bc7;
+  if (stores_alpha) result["alpha_psnr_db"] = error.psnr_db(3, 1);
   if (o.json) {
     fmt::print("{}\n", result.dump(2));
   } else {
@@ -91,7 +93,7 @@ int run_compress(const CompressCommandOptions& o) {
                sc::format_name(choice.format), reason, image.width, image.height, levels.size(),
                levels.size() == 1 ? "" : "s", file_bytes, bits_per_texel, error.psnr_db(0, channels),
                channels == 1 ? "R" : channels == 2 ? "RG" : "RGB");
-    if (choice.format == sc::Format::Bc3) fmt::print(", alpha {:.2f} dB", error.psnr_db(3, 1));
+    if (stores_alpha) fmt::print(", alpha {:.2f} dB", error.psnr_db(3, 1));
     fmt::print("\n");
   }
   return 0;
@@ -102,7 +104,7 @@ const specula::cli::SpeculaCommand kCompress([](CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CompressCommandOptions>();
   cmd->add_option("IN", o->input, "Input image (any format OpenImageIO reads; float images are tone-mapped)")->required();
   cmd->add_option("-o,--output", o->output, "Output .dds file")->required();
-  cmd->add_option("--format", o->format, "bc1, bc3, bc4, bc5 or auto")->capture_default_str();
+  cmd->add_option("--format", o->format, "bc1, bc3, bc4, bc5, bc7 or auto")->capture_default_str();
   cmd->add_option("--quality", o->quality, "fast, normal or best")->capture_default_str();
   cmd->add_flag("--mips", o->mips, "Write the whole mip chain down to 1x1");
   cmd->add_flag("--linear", o->linear, "Store BC1/BC3 as UNORM, not UNORM_SRGB (data, not colour)");
