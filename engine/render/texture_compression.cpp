@@ -59,6 +59,7 @@ std::optional<compress::TextureRequest> texture_request(const scene::TextureSett
     case scene::TextureCompression::Bc3: r.format = compress::Format::Bc3; break;
     case scene::TextureCompression::Bc4: r.format = compress::Format::Bc4; break;
     case scene::TextureCompression::Bc5: r.format = compress::Format::Bc5; break;
+    case scene::TextureCompression::Bc7: r.format = compress::Format::Bc7; break;
   }
   return r;
 }

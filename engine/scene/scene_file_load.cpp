@@ -108,8 +108,6 @@ TextureSettings read_texture_settings(const SceneFields& f, const Field& field) 
   TextureSettings t;
   if (const auto v = object.get("compression")) {
     const std::size_t i = f.choice(*v, kTextureCompressionNames);
-    f.check(kTextureCompressionNames[i] != "bc7", *v,
-            "bc7 is not encoded yet (docs/compression.md); use auto, bc1 or bc3");
     t.compression = static_cast<TextureCompression>(i);
   }
   if (const auto v = object.get("psnr_db")) t.psnr_db = f.number(*v, {0.0, 100.0, false, true});

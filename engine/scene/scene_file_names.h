@@ -19,7 +19,7 @@ inline constexpr std::array<std::string_view, 4> kProbeUpdateNames = {"every_fra
 // In ProbeRender order.
 inline constexpr std::array<std::string_view, 4> kProbeRenderNames = {"default", "direct", "from_cube", "traced"};
 inline constexpr std::array<std::string_view, 4> kAntiProjectionNames = {"none", "reject", "clamp", "frustum"};
-// In TextureCompression order, then "bc7", which files may name but this build cannot encode.
+// In TextureCompression order.
 inline constexpr std::array<std::string_view, 7> kTextureCompressionNames = {"none", "auto", "bc1", "bc3",
                                                                              "bc4", "bc5", "bc7"};
 inline constexpr std::array<std::string_view, 3> kTextureQualityNames = {"fast", "normal", "best"};

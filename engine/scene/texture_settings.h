@@ -5,8 +5,8 @@
 namespace specula::scene {
 
 // None: uploaded as RGBA8. Auto: per texture the smallest format that meets psnr_db. The others:
-// that format for every texture it can store. BC7 is not encoded yet, so files may not ask for it.
-enum class TextureCompression { None, Auto, Bc1, Bc3, Bc4, Bc5 };
+// that format for every texture it can store.
+enum class TextureCompression { None, Auto, Bc1, Bc3, Bc4, Bc5, Bc7 };
 enum class TextureQuality { Fast, Normal, Best };
 
 struct TextureSettings {

@@ -229,9 +229,7 @@ class Viewer {
     } else if (e.verb == "compression") {
       const auto& names = scene::kTextureCompressionNames;
       const auto found = std::find(names.begin(), names.end(), e.words[0]);
-      // The last name, bc7, is one the scene file knows but this build does not encode.
-      if (found == names.end() || found + 1 == names.end())
-        throw InputError(e.arg_where[0], "compression takes none, auto, bc1, bc3, bc4 or bc5 (bc7 is not encoded yet)");
+      if (found == names.end()) throw InputError(e.arg_where[0], "compression takes none, auto, bc1, bc3, bc4, bc5 or bc7");
       set_compression(scene::TextureCompression(found - names.begin()));
     } else if (e.verb == "screenshot") {
       pending_screenshot_ = e.words[0];

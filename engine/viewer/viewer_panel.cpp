@@ -10,10 +10,11 @@
 namespace specula::viewer {
 namespace {
 
-// The texture compressions this build encodes (scene::kTextureCompressionNames also names bc7).
+// The texture compressions this build encodes, in scene::kTextureCompressionNames order.
 constexpr scene::TextureCompression kEncodedCompressions[] = {
     scene::TextureCompression::None, scene::TextureCompression::Auto, scene::TextureCompression::Bc1,
-    scene::TextureCompression::Bc3,  scene::TextureCompression::Bc4,  scene::TextureCompression::Bc5};
+    scene::TextureCompression::Bc3,  scene::TextureCompression::Bc4,  scene::TextureCompression::Bc5,
+    scene::TextureCompression::Bc7};
 
 const char* update_name(scene::ProbeUpdate u) {
   switch (u) {

@@ -47,9 +47,9 @@ TEST(TextureCompressionCli, ComparesSettingsOnTheSameFrames) {
 
 TEST(TextureCompressionCli, AnUnknownSettingIsOneErrorLine) {
   const CliResult r = run_specula({"profile", testing::source_path("scenes/gallery.json").string(),
-                                   "--texture-compression", "none,bc7"});
+                                   "--texture-compression", "none,bc6h"});
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("bc7"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bc6h"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 

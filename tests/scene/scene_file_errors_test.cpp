@@ -106,10 +106,9 @@ TEST(SceneFileErrors, UnknownKeyFarFromAnyListsTheAllowedKeys) {
             kFile.string() + ":1:15: /settings/background: unknown key \"background\" (allowed: ambient, camera, textures)");
 }
 
-TEST(SceneFileErrors, TextureCompressionBc7IsRefusedUntilItIsEncoded) {
-  EXPECT_EQ(load_error(R"({"settings": {"textures": {"compression": "bc7"}}})"),
-            kFile.string() + ":1:43: /settings/textures/compression: bc7 is not encoded yet (docs/compression.md); "
-                             "use auto, bc1 or bc3");
+TEST(SceneFileErrors, TextureCompressionBc7Loads) {
+  const LoadedScene scene = load_scene_text(R"({"settings": {"textures": {"compression": "bc7"}}})", kFile);
+  EXPECT_EQ(scene.description.settings.textures.compression, TextureCompression::Bc7);
 }
 
 TEST(SceneFileErrors, TextureSettingsNameTheirPlace) {

@@ -72,8 +72,8 @@ TEST_F(ViewTextures, TheSceneFilesCompressionIsShownAsRenderShowsIt) {
   EXPECT_LE(max_difference(viewed, render_frame(scene, "materials-bc1-file-4.png")), 1);
 }
 
-TEST_F(ViewTextures, ACompressionThisBuildCannotEncodeIsOneErrorAtItsColumn) {
-  const fs::path events = write_events("bad-compression.events", "0 compression bc1\n1 compression bc7\n");
+TEST_F(ViewTextures, AnUnknownCompressionIsOneErrorAtItsColumn) {
+  const fs::path events = write_events("bad-compression.events", "0 compression bc1\n1 compression bc6h\n");
   const ViewResult v = run_view({kMaterials, "--width", "64", "--height", "36", "--frames", "3", "--input", events.string()},
                                 "bad-compression");
   EXPECT_EQ(v.exit_code, 2);

@@ -137,7 +137,7 @@ int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& b
 specula::scene::TextureCompression parse_texture_compression(const std::string& name) {
   using specula::scene::TextureCompression;
   for (const auto c : {TextureCompression::None, TextureCompression::Auto, TextureCompression::Bc1, TextureCompression::Bc3,
-                       TextureCompression::Bc4, TextureCompression::Bc5})
+                       TextureCompression::Bc4, TextureCompression::Bc5, TextureCompression::Bc7})
     if (specula::scene::name_of(specula::scene::kTextureCompressionNames, c) == name) return c;
   throw CLI::ValidationError("--texture-compression", "unknown setting " + name);
 }
@@ -276,9 +276,9 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
   cmd->add_flag("--compare", args->compare,
                 "Run every batching strategy on the same frames and print each one's medians (docs/atlases.md)");
   cmd->add_option("--texture-compression", args->texture_compression,
-                  "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5; comma-separated, the first "
+                  "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5, bc7; comma-separated, the first "
                   "is the PSNR reference) on the same frames (docs/compression.md)")
-      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5"}));
+      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5", "bc7"}));
   cmd->add_option("--texture-cache", args->texture_cache,
                   "With --texture-compression: the encoded-texture cache (default: a fresh temporary folder)");
   cmd->add_option("--probe-faces", args->probe_faces, "Cube probe faces: per-face (one pass each) or multiview (one pass)")
