@@ -14,7 +14,7 @@
 namespace specula::compress {
 
 // Raised whenever an encoder changes what it decides, so old cache files are not reused.
-inline constexpr uint32_t kTextureEncoderVersion = 1;
+inline constexpr uint32_t kTextureEncoderVersion = 2;
 
 // The cache key of a mip chain's encoding. Level 0 stands for the chain: the others are made from it.
 uint64_t texture_cache_key(const Rgba8Image& level0, TextureRole role, const TextureRequest& request);

@@ -73,7 +73,8 @@ std::vector<Candidate> auto_candidates(const std::vector<Rgba8Image>& mips, Text
   switch (role) {
     case TextureRole::Normal: return {{Format::Bc5, false}};
     case TextureRole::Data: return {{is_single_channel(mips[0]) ? Format::Bc4 : Format::Bc1, false}};
-    case TextureRole::Colour: return {{Format::Bc1, false}};
+    // BC7 after the 4-bit formats: twice their size, and above them where they miss the budget.
+    case TextureRole::Colour: return {{Format::Bc1, false}, {Format::Bc7, false}};
     case TextureRole::ColourWithAlpha: {
       bool opaque = true, binary = true;
       for (size_t i = 3; i < mips[0].texels.size(); i += 4) {
@@ -81,7 +82,9 @@ std::vector<Candidate> auto_candidates(const std::vector<Rgba8Image>& mips, Text
         opaque = opaque && a == 255;
         binary = binary && (a == 0 || a == 255);
       }
-      if (opaque) return {{Format::Bc1, false}};
+      if (opaque) return {{Format::Bc1, false}, {Format::Bc7, false}};
+      // Our BC7 is mode 6 alone, one line through RGBA: alpha that is not opaque gets no
+      // candidate beyond BC3 until modes with separate alpha (4, 5) are encoded.
       if (binary) return {{Format::Bc1, true}, {Format::Bc3, false}};
       return {{Format::Bc3, false}};
     }
@@ -131,8 +134,7 @@ EncodedTexture encode_texture(const std::vector<Rgba8Image>& mips, TextureRole r
     if (a.texture.psnr_db >= request.psnr_db) return std::move(a.texture);
     tried += fmt::format("{}{} {:.2f} dB", tried.empty() ? "" : ", ", candidate_name(c), a.texture.psnr_db);
   }
-  return uncompressed(fmt::format("kept uncompressed: no format meets {:.2f} dB ({}); BC7 would be next, and it is "
-                                  "not encoded yet", request.psnr_db, tried));
+  return uncompressed(fmt::format("kept uncompressed: no format meets {:.2f} dB ({})", request.psnr_db, tried));
 }
 
 }  // namespace specula::compress

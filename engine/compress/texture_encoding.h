@@ -62,9 +62,9 @@ double texture_psnr_db(const std::vector<Rgba8Image>& original, const std::vecto
                        TextureRole role);
 
 // Encodes every level of `mips` (level 0 first). Auto takes the first candidate whose PSNR meets
-// the budget, else keeps the texture uncompressed (BC7, the next candidate, is not encoded yet) and
-// says so in `note`. An explicit format is used wherever it can store the texture: BC4 and BC5
-// have no sRGB form, so colour textures stay uncompressed under them (also said in `note`).
+// the budget, else keeps the texture uncompressed and says so in `note`. An explicit format is
+// used wherever it can store the texture: BC4 and BC5 have no sRGB form, so colour textures stay
+// uncompressed under them (also said in `note`).
 EncodedTexture encode_texture(const std::vector<Rgba8Image>& mips, TextureRole role, const TextureRequest& request,
                               EncoderCalls* calls = nullptr);
 

@@ -68,6 +68,15 @@ double squish_decoded_psnr(const std::vector<Rgba8Image>& mips, Format format, b
   return 10.0 * std::log10(255.0 * 255.0 * samples / squared);
 }
 
+// The same with our decoder: BC7 has no libsquish decoder; ours is checked against lavapipe and
+// OpenImageIO (bc7_gpu_test.cpp, dds_test.cpp).
+double our_decoded_psnr(const std::vector<Rgba8Image>& mips, Format format, TextureRole role) {
+  std::vector<Rgba8Image> decoded;
+  for (const Rgba8Image& level : mips)
+    decoded.push_back(decompress_image(compress_image(level, format, {}), level.width, level.height, format));
+  return texture_psnr_db(mips, decoded, role);
+}
+
 EncodedTexture encode_auto(const std::vector<Rgba8Image>& mips, TextureRole role, double budget) {
   return encode_texture(mips, role, {.format = std::nullopt, .psnr_db = budget});
 }
@@ -75,21 +84,31 @@ EncodedTexture encode_auto(const std::vector<Rgba8Image>& mips, TextureRole role
 // libsquish truncates BC1's thirds where we round: a step of one, worth well under this.
 constexpr double kDecoderMarginDb = 0.5;
 
-TEST(TextureEncoding, ColourTakesBc1WhereItMeetsTheBudgetAndStaysUncompressedWhereItMisses) {
-  for (const Rgba8Image& image : {gradient(64), noisy(64, 40, 7)}) {
+TEST(TextureEncoding, ColourTakesBc1ThenBc7ThenStaysUncompressed) {
+  for (const Rgba8Image& image : {gradient(64), noisy(64, 12, 7)}) {
     const std::vector<Rgba8Image> mips = mip_chain(image, true);
     const double bc1 = squish_decoded_psnr(mips, Format::Bc1, false, 3);
-    SCOPED_TRACE(testing::Message() << "BC1 at " << bc1 << " dB");
+    const double bc7 = our_decoded_psnr(mips, Format::Bc7, TextureRole::Colour);
+    SCOPED_TRACE(testing::Message() << "BC1 at " << bc1 << " dB, BC7 at " << bc7 << " dB");
+    // Between BC1 and BC7 the budget picks BC7: both as encode_texture measures them (our BC1
+    // decoder may be up to kDecoderMarginDb from libsquish's).
+    const double our_bc1 = our_decoded_psnr(mips, Format::Bc1, TextureRole::Colour);
+    ASSERT_GT(bc7, our_bc1);
     const EncodedTexture below = encode_auto(mips, TextureRole::Colour, bc1 - kDecoderMarginDb);
     ASSERT_TRUE(below.format.has_value()) << below.note;
     EXPECT_EQ(*below.format, Format::Bc1);
     EXPECT_FALSE(below.punch_through_alpha);
     EXPECT_EQ(below.levels.size(), mips.size());
     EXPECT_NEAR(below.psnr_db, bc1, kDecoderMarginDb);
-    const EncodedTexture above = encode_auto(mips, TextureRole::Colour, bc1 + kDecoderMarginDb);
+    const EncodedTexture between = encode_auto(mips, TextureRole::Colour, (our_bc1 + bc7) / 2);
+    ASSERT_TRUE(between.format.has_value()) << between.note;
+    EXPECT_EQ(*between.format, Format::Bc7);
+    EXPECT_EQ(between.psnr_db, bc7);
+    EXPECT_EQ(between.levels[0].size(), compressed_size(Format::Bc7, image.width, image.height));
+    const EncodedTexture above = encode_auto(mips, TextureRole::Colour, bc7 + 0.01);
     EXPECT_FALSE(above.format.has_value());
     EXPECT_TRUE(above.levels.empty());
-    EXPECT_NE(above.note.find("BC7"), std::string::npos) << above.note;
+    EXPECT_NE(above.note.find("bc7"), std::string::npos) << above.note;
   }
 }
 
