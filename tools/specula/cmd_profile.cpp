@@ -137,7 +137,7 @@ int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& b
 specula::scene::TextureCompression parse_texture_compression(const std::string& name) {
   using specula::scene::TextureCompression;
   for (const auto c : {TextureCompression::None, TextureCompression::Auto, TextureCompression::Bc1, TextureCompression::Bc3,
-                       TextureCompression::Bc4, TextureCompression::Bc5})
+                       TextureCompression::Bc4, TextureCompression::Bc5, TextureCompression::Bc7})
     if (specula::scene::name_of(specula::scene::kTextureCompressionNames, c) == name) return c;
   throw CLI::ValidationError("--texture-compression", "unknown setting " + name);
 }
@@ -278,9 +278,9 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
   CLI::Option* compare = cmd->add_flag("--compare", args->compare,
                 "Run every batching strategy on the same frames and print each one's medians (docs/atlases.md)");
   CLI::Option* textures = cmd->add_option("--texture-compression", args->texture_compression,
-                  "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5; comma-separated, the first "
+                  "Compare texture compression settings (none, auto, bc1, bc3, bc4, bc5, bc7; comma-separated, the first "
                   "is the PSNR reference) on the same frames (docs/compression.md)")
-      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5"}))->excludes(compare);
+      ->delimiter(',')->check(CLI::IsMember({"none", "auto", "bc1", "bc3", "bc4", "bc5", "bc7"}))->excludes(compare);
   cmd->add_option("--texture-cache", args->texture_cache,
                   "With --texture-compression: the encoded-texture cache (default: a fresh temporary folder)")
       ->needs(textures);
