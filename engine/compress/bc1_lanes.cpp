@@ -51,13 +51,27 @@ struct LaneHistogram {
   f16 sum[4][3];
 };
 
+// Lane c of the result is lane idx[c] of a:b (0-15 a, 16-31 b). GCC's __builtin_shuffle takes
+// the indices as a vector; clang (the fuzz build) has no such builtin, and takes a lane loop. A
+// macro, not a function: GCC rejects a vector returned by a function of the baseline target.
+#if defined(__clang__)
+#define LANE_SHUFFLE(a, b, idx)                                                                     \
+  ([&] {                                                                                            \
+    i16 shuffled_;                                                                                  \
+    for (int c_ = 0; c_ < 16; ++c_) shuffled_[c_] = (idx)[c_] < 16 ? (a)[(idx)[c_]] : (b)[(idx)[c_] - 16]; \
+    return shuffled_;                                                                               \
+  }())
+#else
+#define LANE_SHUFFLE(a, b, idx) __builtin_shuffle(a, b, idx)
+#endif
+
 // Whether any lane is set: halves folded onto each other (one shuffle each) rather than sixteen
 // lane extractions.
 LANE_INLINE bool any(const i16& mask) {
-  i16 m = mask | __builtin_shuffle(mask, i16{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7});
-  m |= __builtin_shuffle(m, i16{4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3});
-  m |= __builtin_shuffle(m, i16{2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1});
-  m |= __builtin_shuffle(m, i16{1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0});
+  i16 m = mask | LANE_SHUFFLE(mask, mask, (i16{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6, 7}));
+  m |= LANE_SHUFFLE(m, m, (i16{4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3}));
+  m |= LANE_SHUFFLE(m, m, (i16{2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1}));
+  m |= LANE_SHUFFLE(m, m, (i16{1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0}));
   return m[0] != 0;
 }
 
@@ -375,8 +389,8 @@ LANE_INLINE void load(const uint8_t* rgba, Group& g, i16& single) {
     for (int row = 0; row < 16; ++row) {
       if (row & bit) continue;
       const i16 a = w[row], b = w[row + bit];
-      w[row] = __builtin_shuffle(a, b, low);
-      w[row + bit] = __builtin_shuffle(a, b, high);
+      w[row] = LANE_SHUFFLE(a, b, low);
+      w[row + bit] = LANE_SHUFFLE(a, b, high);
     }
   }
   single = i16{} - 1;
