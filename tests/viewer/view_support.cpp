@@ -28,12 +28,17 @@ ViewResult run_view(const std::vector<std::string>& args, const std::string& nam
   // Each run starts its search for a free display at its own number: two tests that start Xvfb at
   // the same moment (ctest -j) would otherwise race for the same one.
   const std::string first_display = std::to_string(100 + std::hash<std::string>{}(name) % 800);
-  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -n " + first_display +
-                    " -s '-screen 0 1280x1024x24' " + pid + "'" +
+  // Our own authority file: xvfb-run then makes no temporary folder of its own, whose removal
+  // has failed now and then under ctest -j2 and turned the viewer's exit code into xvfb-run's 5.
+  const fs::path auth = view_scratch(name + ".xauth");
+  fs::remove(auth);
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY xvfb-run -a -n " + first_display + " -f '" + auth.string() +
+                    "' -s '-screen 0 1280x1024x24' " + pid + "'" +
                     std::string(SPECULA_BINARY_DIR) + "/specula' view";
   for (const std::string& a : args) cmd += " '" + a + "'";
   cmd += " > /dev/null 2> '" + err.string() + "'";
   const int status = std::system(cmd.c_str());
+  fs::remove(auth);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(err)};
 }
 
