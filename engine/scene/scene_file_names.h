@@ -3,6 +3,7 @@
 // two cannot drift apart. Each table is indexed by the enum's value.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 
 #include "envmap/mapping.h"
@@ -36,6 +37,14 @@ inline const std::array<std::string_view, envmap::kAllMappings.size()>& mapping_
 template <std::size_t N, class Enum>
 std::string_view name_of(const std::array<std::string_view, N>& names, Enum value) {
   return names[static_cast<std::size_t>(value)];
+}
+
+// The value a table names `name`; nullopt for a word the table lacks.
+template <class Enum, std::size_t N>
+std::optional<Enum> value_named(const std::array<std::string_view, N>& names, std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (names[i] == name) return static_cast<Enum>(i);
+  return std::nullopt;
 }
 
 }  // namespace specula::scene

@@ -225,10 +225,9 @@ class Viewer {
         fail("batching takes none, sorted or atlas");
       }
     } else if (e.verb == "compression") {
-      const auto& names = scene::kTextureCompressionNames;
-      const auto found = std::find(names.begin(), names.end(), e.words[0]);
-      if (found == names.end()) throw InputError(e.arg_where[0], "compression takes none, auto, bc1, bc3, bc4, bc5 or bc7");
-      set_compression(scene::TextureCompression(found - names.begin()));
+      const auto c = scene::value_named<scene::TextureCompression>(scene::kTextureCompressionNames, e.words[0]);
+      if (!c) throw InputError(e.arg_where[0], "compression takes none, auto, bc1, bc3, bc4, bc5 or bc7");
+      set_compression(*c);
     } else if (e.verb == "screenshot") {
       pending_screenshot_ = e.words[0];
       screenshot_overlays_ = true;  // the window as shown: how docs/commands/view.md's picture is made

@@ -10,12 +10,6 @@
 namespace specula::viewer {
 namespace {
 
-// The texture compressions this build encodes, in scene::kTextureCompressionNames order.
-constexpr scene::TextureCompression kEncodedCompressions[] = {
-    scene::TextureCompression::None, scene::TextureCompression::Auto, scene::TextureCompression::Bc1,
-    scene::TextureCompression::Bc3,  scene::TextureCompression::Bc4,  scene::TextureCompression::Bc5,
-    scene::TextureCompression::Bc7};
-
 const char* update_name(scene::ProbeUpdate u) {
   switch (u) {
     case scene::ProbeUpdate::EveryFrame: return "every_frame";
@@ -134,8 +128,9 @@ PanelActions draw_panel(PanelState& state, const frame::FrameData& frame, const 
   }
   if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) {
     // Every setting this build encodes; picking one loads the scene again (the cache keeps it cheap).
-    for (scene::TextureCompression c : kEncodedCompressions) {
-      const std::string name(scene::name_of(scene::kTextureCompressionNames, c));
+    for (size_t i = 0; i < scene::kTextureCompressionNames.size(); ++i) {
+      const auto c = scene::TextureCompression(i);
+      const std::string name(scene::kTextureCompressionNames[i]);
       if (ImGui::RadioButton(name.c_str(), state.textures.compression == c) && state.textures.compression != c)
         actions.compression = c;
       ImGui::SameLine();

@@ -135,11 +135,10 @@ int run_compare(const ProfileArgs& args, const specula::render::RenderOptions& b
 }
 
 specula::scene::TextureCompression parse_texture_compression(const std::string& name) {
-  using specula::scene::TextureCompression;
-  for (const auto c : {TextureCompression::None, TextureCompression::Auto, TextureCompression::Bc1, TextureCompression::Bc3,
-                       TextureCompression::Bc4, TextureCompression::Bc5, TextureCompression::Bc7})
-    if (specula::scene::name_of(specula::scene::kTextureCompressionNames, c) == name) return c;
-  throw CLI::ValidationError("--texture-compression", "unknown setting " + name);
+  const auto c = specula::scene::value_named<specula::scene::TextureCompression>(
+      specula::scene::kTextureCompressionNames, name);
+  if (!c) throw CLI::ValidationError("--texture-compression", "unknown setting " + name);
+  return *c;
 }
 
 int run_texture_comparison(const ProfileArgs& args, const specula::render::RenderOptions& options) {
