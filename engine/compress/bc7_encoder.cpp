@@ -54,13 +54,16 @@ Endpoint quantize(const Endpointf& v, int pbit) {
   return e;
 }
 
-// Of the four p-bit pairs, the quantised endpoints (with their indices) that err least.
-Candidate best_quantised(const Texels& texels, const Endpointf& e0, const Endpointf& e1) {
+// Of the four p-bit pairs, the quantised endpoints (with their indices) that err least. An opaque
+// block must decode to alpha 255 exactly, which only alpha code 127 with p-bit 1 gives, so its
+// endpoints take p-bits 1 and 1 (the p-bit is shared with the colour channels).
+Candidate best_quantised(const Texels& texels, const Endpointf& e0, const Endpointf& e1, bool opaque) {
   Candidate best;
   best.error = 1 << 30;
-  for (int p0 = 0; p0 < 2; ++p0)
-    for (int p1 = 0; p1 < 2; ++p1) {
+  for (int p0 = opaque ? 1 : 0; p0 < 2; ++p0)
+    for (int p1 = opaque ? 1 : 0; p1 < 2; ++p1) {
       Candidate c{.e0 = quantize(e0, p0), .e1 = quantize(e1, p1)};
+      if (opaque) c.e0[3] = c.e1[3] = 255;
       assign_indices(texels, c);
       if (c.error < best.error) best = c;
     }
@@ -119,11 +122,12 @@ void principal_extremes(const Texels& texels, Endpointf& e0, Endpointf& e1) {
 
 // One-step changes of each endpoint channel's 7-bit code (its p-bit held), kept where the error
 // falls, until a pass finds none or `passes` run out.
-void endpoint_search(const Texels& texels, Candidate& best, int passes) {
+// Alpha is left alone in an opaque block (it stays 255).
+void endpoint_search(const Texels& texels, Candidate& best, int passes, bool opaque) {
   for (int pass = 0; pass < passes; ++pass) {
     bool improved = false;
     for (int which = 0; which < 2; ++which)
-      for (size_t ch = 0; ch < 4; ++ch)
+      for (size_t ch = 0; ch < (opaque ? 3u : 4u); ++ch)
         for (int step : {-2, 2}) {
           Candidate c = best;
           int& v = (which == 0 ? c.e0 : c.e1)[ch];
@@ -170,20 +174,23 @@ void write_mode6(Candidate c, uint8_t out[16]) {
 
 void encode_bc7_block(const uint8_t rgba[64], Quality quality, uint8_t out[16]) {
   Texels texels;
-  for (size_t t = 0; t < 16; ++t)
+  bool opaque = true;
+  for (size_t t = 0; t < 16; ++t) {
     for (size_t ch = 0; ch < 4; ++ch) texels[t][ch] = rgba[4 * t + ch];
+    opaque = opaque && texels[t][3] == 255;
+  }
   Endpointf e0, e1;
   principal_extremes(texels, e0, e1);
-  Candidate best = best_quantised(texels, e0, e1);
+  Candidate best = best_quantised(texels, e0, e1, opaque);
   // Least squares on the indices, requantised with the p-bits chosen again, while it helps.
   const int refinements = quality == Quality::Fast ? 1 : quality == Quality::Normal ? 3 : 8;
   for (int r = 0; r < refinements && best.error > 0; ++r) {
     if (!least_squares(texels, best, e0, e1)) break;
-    const Candidate next = best_quantised(texels, e0, e1);
+    const Candidate next = best_quantised(texels, e0, e1, opaque);
     if (next.error >= best.error) break;
     best = next;
   }
-  if (quality != Quality::Fast && best.error > 0) endpoint_search(texels, best, quality == Quality::Best ? 8 : 1);
+  if (quality != Quality::Fast && best.error > 0) endpoint_search(texels, best, quality == Quality::Best ? 8 : 1, opaque);
   write_mode6(best, out);
 }
 

@@ -4,6 +4,7 @@
 // lavapipe).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -114,4 +115,28 @@ TEST(Bc7Encoder, AboveBc1AtEveryQualityOnRealImages) {
     EXPECT_GE(bc7_db, previous) << sc::quality_name(q) << " is worse than the level below";
     previous = bc7_db;
   }
+}
+
+TEST(Bc7Encoder, OpaqueImagesDecodeWithAlpha255Everywhere) {
+  // The real images that are opaque, and opaque noise (blocks whose colours no line fits, where
+  // an encoder is most tempted to trade alpha for colour precision).
+  std::vector<sc::Rgba8Image> opaque;
+  for (auto& named : specula::compress::testing::small_real_images(8)) {
+    bool all = true;
+    for (size_t i = 3; i < named.image.texels.size(); i += 4) all = all && named.image.texels[i] == 255;
+    if (all) opaque.push_back(std::move(named.image));
+  }
+  std::mt19937 rng(11);
+  sc::Rgba8Image noise(64, 64);
+  for (size_t i = 0; i < noise.texels.size(); ++i) noise.texels[i] = i % 4 == 3 ? 255 : uint8_t(rng() % 256);
+  opaque.push_back(noise);
+  for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best})
+    for (size_t n = 0; n < opaque.size(); ++n) {
+      const auto& image = opaque[n];
+      const auto blocks = sc::compress_image(image, sc::Format::Bc7, {.quality = q});
+      const auto decoded = sc::decompress_image(blocks, image.width, image.height, sc::Format::Bc7);
+      size_t below = 0;
+      for (size_t i = 3; i < decoded.texels.size(); i += 4) below += decoded.texels[i] != 255;
+      EXPECT_EQ(below, 0u) << "image " << n << " of " << opaque.size() << " at " << sc::quality_name(q) << ": texels with alpha below 255";
+    }
 }
