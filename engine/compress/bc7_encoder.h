@@ -1,13 +1,27 @@
 #pragma once
-// BC7 block encoder, mode 6 only: one subset, RGBA endpoints of 7 bits plus a p-bit each (so an
-// endpoint is 8 bits per channel whose lowest bit its four channels share) and 4-bit indices.
+// BC7 block encoder, modes 1, 5 and 6 (docs/compression.md): each block takes the mode, of those
+// its quality level tries, whose decoded block errs least (squared RGBA error). Opaque blocks
+// always decode to alpha 255.
 #include <cstdint>
 
 #include "compress/bc_format.h"
 
 namespace specula::compress {
 
-// `rgba`: 16 texels, row-major. Writes 16 bytes.
-void encode_bc7_block(const uint8_t rgba[64], Quality quality, uint8_t out[16]);
+inline constexpr unsigned kBc7Mode1 = 1u << 1;  // two subsets (64 shapes), RGB 6 bits + shared p-bit, 3-bit indices
+inline constexpr unsigned kBc7Mode5 = 1u << 5;  // one subset, RGB 7 bits + alpha 8 bits, separate 2-bit indices, rotation
+inline constexpr unsigned kBc7Mode6 = 1u << 6;  // one subset, RGBA 7 bits + p-bit per endpoint, 4-bit indices
+inline constexpr unsigned kBc7Modes = kBc7Mode1 | kBc7Mode5 | kBc7Mode6;
+
+// `rgba`: 16 texels, row-major. Writes 16 bytes. `modes` narrows the modes tried (tests); a set
+// the quality level tries none of falls back to mode 6.
+void encode_bc7_block(const uint8_t rgba[64], Quality quality, uint8_t out[16], unsigned modes = kBc7Modes);
+
+// The mode of a BC7 block: the position of the lowest set bit of its first byte (8: reserved).
+inline int bc7_block_mode(const uint8_t block[16]) {
+  int mode = 0;
+  while (mode < 8 && !((block[0] >> mode) & 1)) ++mode;
+  return mode;
+}
 
 }  // namespace specula::compress

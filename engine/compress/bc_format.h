@@ -14,7 +14,7 @@ enum class Format {
   Bc3,  // BC1's colour block (always four-colour) + a BC4 block for alpha
   Bc4,  // one channel: two 8-bit endpoints + 3-bit indices
   Bc5,  // two BC4 blocks: red and green
-  Bc7,  // RGBA, eight modes (bc7_tables.h); our encoder writes mode 6: 7-bit endpoints + p-bits, 4-bit indices
+  Bc7,  // RGBA, eight modes (bc7_tables.h); our encoder writes modes 1, 5 and 6 (bc7_encoder.h)
 };
 
 enum class Quality { Fast, Normal, Best };

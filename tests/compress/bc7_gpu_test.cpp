@@ -1,7 +1,8 @@
 // Our BC7 decoder against lavapipe's (a decoder we did not write): random blocks of every mode,
-// the reserved mode and blocks of our mode-6 encoder at each quality level are uploaded as a
+// the reserved mode and blocks of our encoder at each quality level are uploaded as a
 // VK_FORMAT_BC7_UNORM_BLOCK texture, fetched texel by texel (nearest) in a compute shader, read
-// back and compared with what decode_bc7_block makes of the same blocks. BC7's interpolation is
+// back and compared with what decode_bc7_block makes of the same blocks (the encoder's blocks
+// cover modes 1, 5 with its rotations, and 6). BC7's interpolation is
 // integer arithmetic in the spec, so they must agree exactly.
 #include <gtest/gtest.h>
 
@@ -24,7 +25,8 @@ constexpr size_t kBlocks = (kWidth / 4) * (kHeight / 4);
 
 // Half the blocks random bits with the mode field of each mode in turn (and one reserved block,
 // mode bits all zero); the other half our encoder's blocks of a synthetic image: gradients,
-// noise, flat colours and graded alpha, at fast, normal and best.
+// noise, flat colours and graded alpha, at fast, normal and best, each mode of the encoder alone
+// and all of them.
 std::vector<uint8_t> test_blocks() {
   std::mt19937 rng(14);
   std::vector<uint8_t> blocks(16 * kBlocks);
@@ -48,7 +50,8 @@ std::vector<uint8_t> test_blocks() {
                                       : (ch == 3 ? t * 16 : int(128 + 100 * std::sin(t + ch + k)));
         texels[4 * t + ch] = uint8_t(value);
       }
-    encode_bc7_block(texels, levels[k % 3], blocks.data() + 16 * b);
+    const unsigned modes[] = {kBc7Modes, kBc7Mode1, kBc7Mode5, kBc7Mode6};
+    encode_bc7_block(texels, levels[k % 3], blocks.data() + 16 * b, modes[(k / 3) % 4]);
   }
   return blocks;
 }
@@ -57,6 +60,9 @@ class Bc7Gpu : public testing::GpuTest {};
 
 TEST_F(Bc7Gpu, LavapipeDecodesEveryModeAndOurEncoderLikeOurDecoder) {
   const std::vector<uint8_t> blocks = test_blocks();
+  int encoded_modes[9] = {};
+  for (size_t b = kBlocks / 2; b < kBlocks; ++b) ++encoded_modes[bc7_block_mode(blocks.data() + 16 * b)];
+  for (int mode : {1, 5, 6}) EXPECT_GT(encoded_modes[mode], 0) << "no encoded block of mode " << mode;
   Rgba8Image ours{int(kWidth), int(kHeight)};
   for (uint32_t by = 0; by < kHeight / 4; ++by)
     for (uint32_t bx = 0; bx < kWidth / 4; ++bx) {

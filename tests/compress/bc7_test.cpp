@@ -9,6 +9,7 @@
 #include <random>
 
 #include "compress/bc7_encoder.h"
+#include "compress/bc7_tables.h"
 #include "compress/block_decoder.h"
 #include "compress/image_codec.h"
 #include "compress/image_error.h"
@@ -90,11 +91,86 @@ TEST(Bc7Encoder, Mode6BlocksDecodeCloseToTheirTexels) {
     for (int ch = 0; ch < 4; ++ch) a[ch] = int(rng() % 256), b[ch] = int(rng() % 256);
     for (int t = 0; t < 16; ++t)
       for (int ch = 0; ch < 4; ++ch) texels[4 * t + ch] = uint8_t(a[ch] + (b[ch] - a[ch]) * t / 15);
-    sc::encode_bc7_block(texels, sc::Quality::Normal, block);
+    sc::encode_bc7_block(texels, sc::Quality::Normal, block, sc::kBc7Mode6);
     ASSERT_EQ(block[0] & 0x7f, 0x40) << "mode 6";
     sc::decode_bc7_block(block, back);
     for (int i = 0; i < 64; ++i) ASSERT_NEAR(back[i], texels[i], 6) << "trial " << trial << " byte " << i;
   }
+}
+
+int squared_error(const uint8_t a[64], const uint8_t b[64]) {
+  int e = 0;
+  for (int i = 0; i < 64; ++i) e += (a[i] - b[i]) * (a[i] - b[i]);
+  return e;
+}
+
+TEST(Bc7Encoder, Mode1FitsTwoGradientsOfAPartitionShape) {
+  // Each subset of a random partition shape a gradient of its own direction (opaque): no line
+  // through the block fits both, two subsets do.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int partition = int(rng() % 64);
+    int base[2][3], step[2][3];
+    for (int s = 0; s < 2; ++s)
+      for (int ch = 0; ch < 3; ++ch) base[s][ch] = 60 + int(rng() % 130), step[s][ch] = int(rng() % 9) - 4;
+    uint8_t texels[64], block[16], back[64];
+    for (int t = 0; t < 16; ++t) {
+      const int s = specula::compress::bc7::subset_of(2, partition, t);
+      for (int ch = 0; ch < 3; ++ch) texels[4 * t + ch] = uint8_t(base[s][ch] + step[s][ch] * t);
+      texels[4 * t + 3] = 255;
+    }
+    sc::encode_bc7_block(texels, sc::Quality::Normal, block, sc::kBc7Mode1);
+    ASSERT_EQ(sc::bc7_block_mode(block), 1);
+    sc::decode_bc7_block(block, back);
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(back[i], texels[i], 8) << "trial " << trial << " partition " << partition << " byte " << i;
+  }
+}
+
+TEST(Bc7Encoder, Mode5FitsAlphaThatVariesApartFromColour) {
+  // Colour graded along x, alpha along y (rotation 0); then red apart from green and blue with
+  // alpha opaque (the rotation that gives red the separate indices, tried by best).
+  std::mt19937 rng(6);
+  for (int trial = 0; trial < 100; ++trial) {
+    const bool rotated = trial % 2 == 1;
+    int base[4], step[4];
+    for (int ch = 0; ch < 4; ++ch) base[ch] = 40 + int(rng() % 150), step[ch] = int(rng() % 17) - 8;
+    uint8_t texels[64], block[16], back[64];
+    for (int t = 0; t < 16; ++t) {
+      const int x = t % 4, y = t / 4;
+      for (int ch = 0; ch < 4; ++ch) texels[4 * t + ch] = uint8_t(base[ch] + step[ch] * ((ch == 3) != rotated ? y : x) * (ch == 0 && rotated ? 0 : 1));
+      if (rotated) texels[4 * t + 0] = uint8_t(base[0] + step[0] * y), texels[4 * t + 3] = 255;
+    }
+    sc::encode_bc7_block(texels, sc::Quality::Best, block, sc::kBc7Mode5);
+    ASSERT_EQ(sc::bc7_block_mode(block), 5);
+    sc::decode_bc7_block(block, back);
+    for (int i = 0; i < 64; ++i) ASSERT_NEAR(back[i], texels[i], 8) << "trial " << trial << " byte " << i;
+  }
+}
+
+TEST(Bc7Encoder, EachBlockTakesTheModeThatErrsLeast) {
+  // Blocks of real images: the block of all modes errs no more than each mode's alone (the
+  // errors measured by decoding), at every level, and each of the three modes wins somewhere.
+  const auto images = specula::compress::testing::small_real_images(2);
+  if (images.empty()) GTEST_SKIP() << "blender-data / assimp-testmodels not installed";
+  int wins[9] = {};
+  for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best})
+    for (const auto& named : images)
+      for (int by = 0; by < sc::blocks_along(named.image.height); by += 3)
+        for (int bx = 0; bx < sc::blocks_along(named.image.width); bx += 3) {
+          uint8_t texels[64], block[16], back[64];
+          sc::read_block(named.image, bx, by, texels);
+          sc::encode_bc7_block(texels, q, block);
+          sc::decode_bc7_block(block, back);
+          const int chosen = squared_error(texels, back);
+          ++wins[sc::bc7_block_mode(block)];
+          for (unsigned mode : {sc::kBc7Mode1, sc::kBc7Mode5, sc::kBc7Mode6}) {
+            sc::encode_bc7_block(texels, q, block, mode);
+            sc::decode_bc7_block(block, back);
+            ASSERT_LE(chosen, squared_error(texels, back)) << sc::quality_name(q) << " block " << bx << "," << by << " mode mask " << mode;
+          }
+        }
+  std::printf("blocks won: mode 1 %d, mode 5 %d, mode 6 %d\n", wins[1], wins[5], wins[6]);
+  for (int mode : {1, 5, 6}) EXPECT_GT(wins[mode], 0) << "mode " << mode;
 }
 
 TEST(Bc7Encoder, AboveBc1AtEveryQualityOnRealImages) {

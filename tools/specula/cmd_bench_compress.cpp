@@ -9,6 +9,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "command_registry.h"
+#include "compress/bc7_encoder.h"
 #include "compress/image_codec.h"
 #include "compress/image_error.h"
 #include "compress/image_set.h"
@@ -92,10 +94,13 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
   const int channels = sc::colour_channels(format);
   sc::ErrorSums pooled;
   double psnr_sum = 0, texels = 0, seconds_1t = 0, seconds_all = 0;
+  std::map<std::string, int> bc7_modes;  // blocks per BC7 mode
   for (const auto& named : images) {
     const double start = thread_cpu_seconds();
     const auto blocks = c.run(named.image, format, 1);
     seconds_1t += thread_cpu_seconds() - start;
+    if (format == sc::Format::Bc7)
+      for (size_t b = 0; b < blocks.size(); b += 16) ++bc7_modes[std::to_string(sc::bc7_block_mode(blocks.data() + b))];
     const auto decoded = sc::decompress_image(blocks, named.image.width, named.image.height, format);
     const sc::ErrorSums sums = sc::error_sums(named.image, decoded);
     pooled += sums;
@@ -113,6 +118,7 @@ nlohmann::json measure(sc::Format format, const Contender& c, const std::vector<
                         {"threads_all", c.encode_image ? 1 : threads > 0 ? threads : int(std::thread::hardware_concurrency())},
                         {"images", images.size()}, {"megapixels", texels / 1e6}, {"load_average", load_average()}};
   if (format == sc::Format::Bc3 || format == sc::Format::Bc7) row["alpha_pooled_psnr_db"] = pooled.psnr_db(3, 1);
+  if (format == sc::Format::Bc7) row["bc7_mode_blocks"] = bc7_modes;
   return row;
 }
 
