@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -38,10 +39,10 @@ int nearest_code(float v, int pbit, EndpointFormat f) {
   const int top = (1 << f.bits) - 1;
   const float scale = f.pbits == PBits::None ? float(top) / 255.0f : float(2 * top + 1) / 255.0f;
   const float estimate = f.pbits == PBits::None ? v * scale : (v * scale - float(pbit)) / 2.0f;
-  const int centre = std::clamp(int(std::lround(estimate)), 0, top);
+  const int centre = std::clamp(int(estimate + 0.5f), 0, top);  // estimate >= -0.5: truncation rounds
   int best = centre, best_error = 1 << 30;
   for (int code = std::max(0, centre - 1); code <= std::min(top, centre + 1); ++code) {
-    const int error = std::abs(decoded_value(code, pbit, f) * 2 - int(std::lround(v * 2.0f)));
+    const int error = std::abs(decoded_value(code, pbit, f) * 2 - int(v * 2.0f + 0.5f));
     if (error < best_error) best_error = error, best = code;
   }
   return best;
@@ -70,9 +71,30 @@ struct FitOptions {
   int min_pbit = 0;  // 1: p-bits held at 1 (an opaque block's mode 6 alpha must decode to 255)
   int refinements;   // least-squares steps
   int search_passes; // passes of one-code endpoint changes
+  bool exhaustive = false;  // every p-bit choice and every palette entry per texel (best)
 };
 
-// Every point's nearest decoded palette entry, by squared error over its channels.
+// For each weight out of 64, the index whose weight is nearest (ties to the lower).
+struct NearestWeight {
+  std::array<std::array<uint8_t, 65>, 3> index{};  // 2-, 3- and 4-bit indices
+  NearestWeight() {
+    for (int bits = 2; bits <= 4; ++bits) {
+      const uint8_t* w = bc7::weights(bits);
+      for (int x = 0; x <= 64; ++x) {
+        int best = 0;
+        for (int i = 1; i < (1 << bits); ++i)
+          if (std::abs(w[i] - x) < std::abs(w[best] - x)) best = i;
+        index[size_t(bits - 2)][size_t(x)] = uint8_t(best);
+      }
+    }
+  }
+};
+const NearestWeight kNearestWeight;
+
+// Every point's decoded palette entry, judged by squared error over its channels: exhaustive, the
+// nearest of all entries; otherwise the nearest of the three entries around the point's
+// projection on the endpoints' line (the palette is that line, quantised, so the nearest entry is
+// next to the projection; a texel off the line may rarely miss it by one).
 void assign_indices(const Points& p, const FitOptions& o, SubsetFit& fit) {
   const int entries = 1 << o.index_bits;
   const uint8_t* w = bc7::weights(o.index_bits);
@@ -80,16 +102,49 @@ void assign_indices(const Points& p, const FitOptions& o, SubsetFit& fit) {
   for (int i = 0; i < entries; ++i)
     for (int ch = 0; ch < p.channels; ++ch)
       palette[i][ch] = bc7::interpolate(fit.value[0][size_t(ch)], fit.value[1][size_t(ch)], w[i]);
+  const auto distance = [&](int t, int i) {
+    int d = 0;
+    for (int ch = 0; ch < p.channels; ++ch) {
+      const int diff = p.v[size_t(t)][size_t(ch)] - palette[i][ch];
+      d += diff * diff;
+    }
+    return d;
+  };
   int total = 0;
-  for (int t = 0; t < p.count; ++t) {
-    int best = 1 << 30, best_index = 0;
-    for (int i = 0; i < entries; ++i) {
-      int d = 0;
-      for (int ch = 0; ch < p.channels; ++ch) {
-        const int diff = p.v[size_t(t)][size_t(ch)] - palette[i][ch];
-        d += diff * diff;
+  if (o.exhaustive) {
+    for (int t = 0; t < p.count; ++t) {
+      int best = 1 << 30, best_index = 0;
+      for (int i = 0; i < entries; ++i) {
+        const int d = distance(t, i);
+        if (d < best) best = d, best_index = i;
       }
-      if (d < best) best = d, best_index = i;
+      fit.index[size_t(t)] = uint8_t(best_index);
+      total += best;
+    }
+    fit.error = total;
+    return;
+  }
+  int axis[4] = {}, length2 = 0;
+  for (int ch = 0; ch < p.channels; ++ch) {
+    axis[ch] = fit.value[1][size_t(ch)] - fit.value[0][size_t(ch)];
+    length2 += axis[ch] * axis[ch];
+  }
+  const uint8_t* nearest = kNearestWeight.index[size_t(o.index_bits - 2)].data();
+  for (int t = 0; t < p.count; ++t) {
+    int guess = 0;
+    if (length2 > 0) {
+      int dot = 0;
+      for (int ch = 0; ch < p.channels; ++ch) dot += (p.v[size_t(t)][size_t(ch)] - fit.value[0][size_t(ch)]) * axis[ch];
+      guess = nearest[std::clamp((64 * dot + length2 / 2) / length2, 0, 64)];
+    }
+    int best = distance(t, guess), best_index = guess;
+    if (guess > 0) {
+      const int d = distance(t, guess - 1);
+      if (d < best) best = d, best_index = guess - 1;
+    }
+    if (guess + 1 < entries) {
+      const int d = distance(t, guess + 1);
+      if (d < best) best = d, best_index = guess + 1;
     }
     fit.index[size_t(t)] = uint8_t(best_index);
     total += best;
@@ -106,8 +161,19 @@ void set_endpoint(SubsetFit& fit, int which, const Vec& v, int pbit, const Point
   }
 }
 
+// Squared error of quantising `v` with p-bit `pbit` over the points' channels.
+float quantisation_error(const Vec& v, int pbit, const Points& p, EndpointFormat f) {
+  float e = 0;
+  for (size_t ch = 0; ch < size_t(p.channels); ++ch) {
+    const float d = float(decoded_value(nearest_code(v[ch], pbit, f), pbit, f)) - v[ch];
+    e += d * d;
+  }
+  return e;
+}
+
 // The endpoints quantised with each allowed p-bit choice; the choice that errs least (with its
-// indices) is kept.
+// indices) is kept. Unless exhaustive, only the choice whose endpoints quantise nearest the
+// unquantised ones is tried.
 SubsetFit best_quantised(const Points& p, const FitOptions& o, const Vec& e0, const Vec& e1) {
   SubsetFit best;
   const auto consider = [&](int p0, int p1) {
@@ -117,12 +183,25 @@ SubsetFit best_quantised(const Points& p, const FitOptions& o, const Vec& e0, co
     assign_indices(p, o, c);
     if (c.error < best.error) best = c;
   };
+  const auto nearer = [&](const Vec& v) {
+    return o.min_pbit == 1 || quantisation_error(v, 1, p, o.format) < quantisation_error(v, 0, p, o.format) ? 1 : 0;
+  };
   switch (o.format.pbits) {
     case PBits::None: consider(0, 0); break;
     case PBits::Shared:
+      if (!o.exhaustive) {
+        const bool one = o.min_pbit == 1 || quantisation_error(e0, 1, p, o.format) + quantisation_error(e1, 1, p, o.format) <
+                                              quantisation_error(e0, 0, p, o.format) + quantisation_error(e1, 0, p, o.format);
+        consider(one, one);
+        break;
+      }
       for (int b = o.min_pbit; b < 2; ++b) consider(b, b);
       break;
     case PBits::PerEndpoint:
+      if (!o.exhaustive) {
+        consider(nearer(e0), nearer(e1));
+        break;
+      }
       for (int p0 = o.min_pbit; p0 < 2; ++p0)
         for (int p1 = o.min_pbit; p1 < 2; ++p1) consider(p0, p1);
       break;
@@ -294,6 +373,7 @@ int alpha_error_if_opaque(const Block& b) {
 struct Effort {
   int refinements;
   int search_passes;
+  bool exhaustive;
 };
 
 // Mode 6: one subset, RGBA 7-bit codes + a p-bit per endpoint, 4-bit indices. An opaque block
@@ -303,7 +383,7 @@ Encoded encode_mode6(const Block& b, Effort effort) {
   p.count = 16;
   p.channels = b.opaque ? 3 : 4;
   for (size_t t = 0; t < 16; ++t) p.v[t] = b.texel[t];
-  const FitOptions o{kMode6, 4, b.opaque ? 1 : 0, effort.refinements, effort.search_passes};
+  const FitOptions o{kMode6, 4, b.opaque ? 1 : 0, effort.refinements, effort.search_passes, effort.exhaustive};
   SubsetFit fit = fit_subset(p, o);
   if (b.opaque) fit.code[0][3] = fit.code[1][3] = 127;
   anchor(fit, 0, 4, 16);
@@ -331,8 +411,8 @@ Encoded encode_mode5(const Block& b, int rotation, Effort effort) {
     for (size_t ch = 0; ch < 3; ++ch) colour.v[t][ch] = b.texel[t][ch == scalar ? 3 : ch];
     alpha.v[t][0] = b.texel[t][scalar];
   }
-  SubsetFit c = fit_subset(colour, {kMode5Colour, 2, 0, effort.refinements, effort.search_passes});
-  SubsetFit a = fit_subset(alpha, {kMode5Alpha, 2, 0, effort.refinements, effort.search_passes});
+  SubsetFit c = fit_subset(colour, {kMode5Colour, 2, 0, effort.refinements, effort.search_passes, effort.exhaustive});
+  SubsetFit a = fit_subset(alpha, {kMode5Alpha, 2, 0, effort.refinements, effort.search_passes, effort.exhaustive});
   anchor(c, 0, 2, 16);
   anchor(a, 0, 2, 16);
   Encoded out;
@@ -361,7 +441,7 @@ Encoded encode_mode1(const Block& b, int partition, Effort effort) {
     for (size_t ch = 0; ch < 3; ++ch) s.v[size_t(s.count)][ch] = b.texel[size_t(t)][ch];
     ++s.count;
   }
-  const FitOptions o{kMode1, 3, 0, effort.refinements, effort.search_passes};
+  const FitOptions o{kMode1, 3, 0, effort.refinements, effort.search_passes, effort.exhaustive};
   SubsetFit fit[2] = {fit_subset(p[0], o), fit_subset(p[1], o)};
   anchor(fit[0], point_of[0], 3, p[0].count);
   anchor(fit[1], point_of[bc7::kAnchor2[size_t(partition)]], 3, p[1].count);
@@ -385,30 +465,77 @@ Encoded encode_mode1(const Block& b, int partition, Effort effort) {
 // principal axis (a line's residual) plus a 49th of the variance along it (the spacing of eight
 // palette entries over the line).
 std::array<float, 64> partition_estimates(const Block& b) {
+  // Per texel its RGB and their six products; a subset's moments are sums of them, and subset
+  // 0's are the block's less subset 1's.
+  int moments[16][9], total[9] = {};
+  for (size_t t = 0; t < 16; ++t) {
+    const auto& x = b.texel[t];
+    const int m[9] = {x[0], x[1], x[2], x[0] * x[0], x[0] * x[1], x[0] * x[2], x[1] * x[1], x[1] * x[2], x[2] * x[2]};
+    for (size_t k = 0; k < 9; ++k) moments[t][k] = m[k], total[k] += m[k];
+  }
+  const auto line_estimate = [](const int* m, int n) {
+    if (n == 0) return 0.0f;
+    const float inv = 1.0f / float(n);
+    float cov[4][4] = {};
+    cov[0][0] = float(m[3]) - float(m[0]) * float(m[0]) * inv;
+    cov[0][1] = cov[1][0] = float(m[4]) - float(m[0]) * float(m[1]) * inv;
+    cov[0][2] = cov[2][0] = float(m[5]) - float(m[0]) * float(m[2]) * inv;
+    cov[1][1] = float(m[6]) - float(m[1]) * float(m[1]) * inv;
+    cov[1][2] = cov[2][1] = float(m[7]) - float(m[1]) * float(m[2]) * inv;
+    cov[2][2] = float(m[8]) - float(m[2]) * float(m[2]) * inv;
+    const float trace = cov[0][0] + cov[1][1] + cov[2][2];
+    Vec axis;
+    const float lambda = dominant_eigenvector(cov, 3, 4, axis);
+    return std::max(0.0f, trace - lambda) + lambda / 49.0f;
+  };
   std::array<float, 64> estimate{};
-  for (int partition = 0; partition < 64; ++partition) {
-    float total = 0;
-    for (int s = 0; s < 2; ++s) {
-      float n = 0, sum[3] = {}, sq[3][3] = {};
-      for (int t = 0; t < 16; ++t) {
-        if (bc7::subset_of(2, partition, t) != s) continue;
-        n += 1;
-        for (size_t i = 0; i < 3; ++i) {
-          sum[i] += float(b.texel[size_t(t)][i]);
-          for (size_t j = i; j < 3; ++j) sq[i][j] += float(b.texel[size_t(t)][i] * b.texel[size_t(t)][j]);
-        }
-      }
-      float cov[4][4] = {};
-      for (size_t i = 0; i < 3; ++i)
-        for (size_t j = i; j < 3; ++j) cov[i][j] = cov[j][i] = sq[i][j] - sum[i] * sum[j] / n;
-      const float trace = cov[0][0] + cov[1][1] + cov[2][2];
-      Vec axis;
-      const float lambda = dominant_eigenvector(cov, 3, 4, axis);
-      total += std::max(0.0f, trace - lambda) + lambda / 49.0f;
+  for (size_t partition = 0; partition < 64; ++partition) {
+    int second[9] = {}, first[9], n = 0;
+    for (unsigned bits = bc7::kPartitions2[partition]; bits; bits &= bits - 1, ++n) {
+      const int* m = moments[std::countr_zero(bits)];
+      for (size_t k = 0; k < 9; ++k) second[k] += m[k];
     }
-    estimate[size_t(partition)] = total;
+    for (size_t k = 0; k < 9; ++k) first[k] = total[k] - second[k];
+    estimate[partition] = line_estimate(first, 16 - n) + line_estimate(second, n);
   }
   return estimate;
+}
+
+// Mode 5's 7-bit colour endpoints for one 8-bit value at index 1 (weight 21), and its error: a
+// single-colour block is then every texel at index 1, its alpha both 8-bit endpoints.
+struct SingleColour {
+  std::array<std::array<uint8_t, 2>, 256> code{};
+  std::array<uint8_t, 256> error{};
+  SingleColour() {
+    for (int v = 0; v < 256; ++v) {
+      int best = 1 << 30;
+      for (int c0 = 0; c0 < 128; ++c0)
+        for (int c1 = 0; c1 < 128; ++c1) {
+          const int d = std::abs(bc7::interpolate(decoded_value(c0, 0, kMode5Colour), decoded_value(c1, 0, kMode5Colour), 21) - v);
+          if (d < best) best = d, code[size_t(v)] = {uint8_t(c0), uint8_t(c1)};
+        }
+      error[size_t(v)] = uint8_t(best);
+    }
+  }
+};
+
+// A block whose 16 texels are one RGBA colour, as mode 5; its error (0 when every channel is
+// exact, which the table finds for every value).
+Encoded encode_single_colour(const Block& b) {
+  static const SingleColour table;
+  const auto& t = b.texel[0];
+  Encoded out;
+  out.error = 0;
+  for (size_t ch = 0; ch < 3; ++ch) out.error += 16 * table.error[size_t(t[ch])] * table.error[size_t(t[ch])];
+  BitWriter bits(out.bytes);
+  bits.write(1 << 5, 6);
+  bits.write(0, 2);
+  for (size_t ch = 0; ch < 3; ++ch) bits.write(table.code[size_t(t[ch])][0], 7), bits.write(table.code[size_t(t[ch])][1], 7);
+  bits.write(t[3], 8), bits.write(t[3], 8);
+  bits.write(1, 1);
+  for (int i = 1; i < 16; ++i) bits.write(1, 2);
+  bits.write(0, 31);
+  return out;
 }
 
 struct QualityPlan {
@@ -419,11 +546,11 @@ struct QualityPlan {
 
 QualityPlan plan_for(Quality q) {
   switch (q) {
-    case Quality::Fast: return {{1, 0}, 1, 0};
-    case Quality::Normal: return {{3, 1}, 4, 1};
-    case Quality::Best: return {{8, 8}, 16, 4};
+    case Quality::Fast: return {{1, 0, false}, 1, 0};
+    case Quality::Normal: return {{2, 1, false}, 2, 1};
+    case Quality::Best: return {{8, 8, true}, 16, 4};
   }
-  return {{3, 1}, 4, 1};
+  return {{2, 1, false}, 2, 1};
 }
 
 }  // namespace
@@ -436,6 +563,13 @@ void encode_bc7_block(const uint8_t rgba[64], Quality quality, uint8_t out[16], 
   }
   const QualityPlan plan = plan_for(quality);
   Encoded best;
+  if ((modes & kBc7Mode5) && std::all_of(b.texel.begin(), b.texel.end(), [&](const auto& t) { return t == b.texel[0]; })) {
+    best = encode_single_colour(b);
+    if (best.error == 0) {
+      std::memcpy(out, best.bytes, 16);
+      return;
+    }
+  }
   const auto keep = [&](const Encoded& e) {
     if (e.error < best.error) best = e;
   };

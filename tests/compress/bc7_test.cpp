@@ -173,6 +173,19 @@ TEST(Bc7Encoder, EachBlockTakesTheModeThatErrsLeast) {
   for (int mode : {1, 5, 6}) EXPECT_GT(wins[mode], 0) << "mode " << mode;
 }
 
+TEST(Bc7Encoder, SingleColourBlocksDecodeExactly) {
+  // Every value in every channel, at every level: mode 5's single-colour path stores them exactly.
+  for (sc::Quality q : {sc::Quality::Fast, sc::Quality::Normal, sc::Quality::Best})
+    for (int v = 0; v < 256; ++v) {
+      const uint8_t colour[4] = {uint8_t(v), uint8_t(255 - v), uint8_t(v * 7 % 256), uint8_t(v * 13 % 256)};
+      uint8_t texels[64], block[16], back[64];
+      for (int i = 0; i < 64; ++i) texels[i] = colour[i % 4];
+      sc::encode_bc7_block(texels, q, block);
+      sc::decode_bc7_block(block, back);
+      for (int i = 0; i < 64; ++i) ASSERT_EQ(back[i], texels[i]) << sc::quality_name(q) << " value " << v << " byte " << i;
+    }
+}
+
 TEST(Bc7Encoder, AboveBc1AtEveryQualityOnRealImages) {
   const auto images = specula::compress::testing::small_real_images(4);
   if (images.size() < 4) GTEST_SKIP() << "blender-data / assimp-testmodels not installed";
