@@ -17,11 +17,18 @@ struct CompressionPoint {
   double mpix_s = 0;  // single-thread encode speed
 };
 
-// A panel per format (in order of first appearance, up to four: a 2x2 grid): PSNR (y) against
+// A panel per format (in order of first appearance, up to six: a 2x2 grid, 2x3 past four): PSNR (y) against
 // speed (x, logarithmic), colour by encoder, each point labelled with its quality. Drawn by
 // gnuplot like plot_tradeoff (.png or .svg, written atomically). Throws InputError naming
 // `output` for no points, more than four formats, a non-finite or non-positive speed or PSNR.
 void plot_compression(const std::filesystem::path& output, const std::vector<CompressionPoint>& points,
                       const std::string& title);
+
+// One panel: PSNR (y) against bits per texel (x), every point one row, colour by encoder, point
+// shape by format, labelled with its format, quality and speed (Mpix/s on one thread). The rows of
+// one bit rate are spread side by side around it, in the order given, so their labels do not
+// overlap. Written like plot_compression; throws InputError for the same faults.
+void plot_compression_bits(const std::filesystem::path& output, const std::vector<CompressionPoint>& points,
+                           const std::string& title);
 
 }  // namespace specula::profile

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -194,6 +195,20 @@ TEST(BenchCompressCli, ChartHasAPanelPerFormatAndABadNameIsRefusedFirst) {
   EXPECT_NE(svg.find("bc1: 4 bits per texel"), std::string::npos);
   EXPECT_NE(svg.find("bc4: 4 bits per texel"), std::string::npos);
   EXPECT_EQ(svg.find("bc3:"), std::string::npos);
+
+  // The bits chart: every row a point labelled with its format, quality and the JSON's speed.
+  const auto bits = temp_path("bits.svg");
+  std::filesystem::remove(bits);
+  const auto j = run_specula({"bench-compress", in.string(), "--formats", "bc1,bc7", "--json", "--bits-chart", bits.string()});
+  ASSERT_EQ(j.exit_code, 0) << j.output();
+  const std::string bits_svg = read_text(bits);
+  for (const auto& row : nlohmann::json::parse(j.out)) {
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "%.3g", row["mpix_s_1t"].get<double>());
+    const std::string label = row["format"].get<std::string>() + "_" + row["quality"].get<std::string>() + "_" + speed;
+    EXPECT_NE(bits_svg.find(label), std::string::npos) << label;
+    EXPECT_NE(bits_svg.find(row["encoder"].get<std::string>() + " " + row["format"].get<std::string>()), std::string::npos) << row.dump();
+  }
 
   const auto bad = temp_path("race.pdf");
   const auto refused = run_specula({"bench-compress", in.string(), "--formats", "bc1", "--chart", bad.string()});

@@ -1,4 +1,4 @@
-// specula bench-compress [IMAGE...] [--json] [--chart OUT.svg] [--formats bc1,...] [--max-images N] [--threads N]:
+// specula bench-compress [IMAGE...] [--json] [--chart OUT.svg] [--bits-chart OUT.svg] [--formats bc1,...] [--max-images N] [--threads N]:
 // our BC1/BC3/BC4/BC5 encoders at each quality against libsquish, stb_dxt and nvtt on the same images
 // (docs/commands/bench-compress.md). Every encoder's blocks are decoded by our decoder; PSNR is
 // pooled over every texel of every image; speed is encode time only, one thread and all threads.
@@ -33,12 +33,13 @@ namespace sc = specula::compress;
 
 struct BenchOptions {
   std::vector<std::string> images;
-  std::string formats = "bc1,bc3,bc4,bc5";
+  std::string formats = "bc1,bc3,bc4,bc5,bc7";
   size_t max_images = 0;
   double max_megapixels = -1;  // -1: 8 for the default set, no limit for images given
   int threads = 0;
   bool json = false;
-  std::string chart;  // .svg or .png: PSNR against speed per format
+  std::string chart;       // .svg or .png: PSNR against speed per format
+  std::string bits_chart;  // .svg or .png: PSNR against bits per texel, every row a point
 };
 
 struct Contender {
@@ -161,7 +162,8 @@ std::vector<sc::Format> parse_formats(const std::string& list) {
 int run_bench(const BenchOptions& o) {
   const auto formats = parse_formats(o.formats);
   // A chart name gnuplot cannot write is refused now, not after minutes of racing.
-  if (!o.chart.empty()) (void)specula::profile::gnuplot_terminal(o.chart, 1, 1);
+  for (const std::string& chart : {o.chart, o.bits_chart})
+    if (!chart.empty()) (void)specula::profile::gnuplot_terminal(chart, 1, 1);
   std::vector<std::filesystem::path> paths(o.images.begin(), o.images.end());
   if (paths.empty()) paths = sc::default_image_paths();
   if (paths.empty()) throw specula::InputError("bench-compress", "no images given and the default set (blender-data, assimp-testmodels) is not installed");
@@ -183,17 +185,23 @@ int run_bench(const BenchOptions& o) {
                  c.encoder, c.quality, r["pooled_psnr_db"].get<double>(), r["mpix_s_1t"].get<double>());
     }
   add_peer_comparisons(rows);
-  if (!o.chart.empty()) {
+  if (!o.chart.empty() || !o.bits_chart.empty()) {
     std::vector<specula::profile::CompressionPoint> points;
     for (const auto& r : rows) {
       const sc::Format f = *sc::parse_format(r["format"].get<std::string>());
       points.push_back({r["format"], r["encoder"], r["quality"], 8.0 * double(sc::block_bytes(f)) / sc::kBlockTexels,
                         r["pooled_psnr_db"], r["mpix_s_1t"]});
     }
-    specula::profile::plot_compression(
-        o.chart, points, fmt::format("bench-compress: {} images, {:.1f} megapixels, load average {}", images.size(),
-                                     rows[0]["megapixels"].get<double>(), rows.back()["load_average"].dump()));
-    fmt::print(stderr, "bench-compress: chart written to {}\n", o.chart);
+    const std::string title = fmt::format("bench-compress: {} images, {:.1f} megapixels, load average {}", images.size(),
+                                          rows[0]["megapixels"].get<double>(), rows.back()["load_average"].dump());
+    if (!o.chart.empty()) {
+      specula::profile::plot_compression(o.chart, points, title);
+      fmt::print(stderr, "bench-compress: chart written to {}\n", o.chart);
+    }
+    if (!o.bits_chart.empty()) {
+      specula::profile::plot_compression_bits(o.bits_chart, points, title);
+      fmt::print(stderr, "bench-compress: chart written to {}\n", o.bits_chart);
+    }
   }
   if (o.json) {
     fmt::print("{}\n", rows.dump(2));
@@ -220,7 +228,7 @@ int run_bench(const BenchOptions& o) {
 }
 
 const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt (and measure our BC7)");
+  auto* cmd = app.add_subcommand("bench-compress", "Race our BC1/BC3/BC4/BC5 encoders against libsquish, stb_dxt and nvtt, and measure our BC7");
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("IMAGE", o->images, "Images (default: blender-data matcaps and worlds, assimp-testmodels textures)");
   cmd->add_option("--formats", o->formats, "Comma-separated formats")->capture_default_str();
@@ -230,6 +238,7 @@ const specula::cli::SpeculaCommand kBenchCompress([](CLI::App& app, int& exit_co
   cmd->add_option("--threads", o->threads, "Threads of the all-threads run (0: every hardware thread)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", o->json, "Print a JSON array, one object per encoder and quality");
   cmd->add_option("--chart", o->chart, "Also draw PSNR against speed, a panel per format (.svg or .png)");
+  cmd->add_option("--bits-chart", o->bits_chart, "Also draw PSNR against bits per texel, every row a point labelled with its speed (.svg or .png)");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 });
 
