@@ -107,9 +107,9 @@ Texture Device::create_texture(const TextureDescriptor& desc) const {
   if (desc.mip_level_count == 0 || desc.mip_level_count > max_mips)
     fail(ErrorKind::InvalidDescriptor, fmt::format("mip_level_count {} is not in [1, {}]", desc.mip_level_count, max_mips));
   if (desc.sample_count != 1) fail(ErrorKind::InvalidDescriptor, "only sample_count 1 is supported");
-  if (f.compressed() && (desc.size.width % f.block_width || desc.size.height % f.block_height))
-    fail(ErrorKind::InvalidDescriptor, fmt::format("{} needs a size that is a multiple of {}x{} blocks", f.name,
-                                                   f.block_width, f.block_height));
+  // A block-compressed texture may have any size, as Vulkan allows: its edge blocks (and the blocks
+  // of mip levels under 4x4) are partial, and a copy that reaches the edge covers them
+  // (command_encoder.cpp). WebGPU requires whole blocks; this layer follows Vulkan here.
   const FormatCapabilities caps = adapter_.format_capabilities(desc.format);
   auto need = [&](TextureUsage u, bool ok, const char* what) {
     if (has(desc.usage, u) && !ok)

@@ -82,15 +82,6 @@ TextureCompressor::TextureCompressor(TextureCompressionOptions options)
 TextureCompressor::Result TextureCompressor::encode_or_read(const std::vector<compress::Rgba8Image>& mips,
                                                             compress::TextureRole role,
                                                             compress::EncoderCalls& calls) const {
-  // The GPU layer keeps WebGPU's rule that a block-compressed texture's size is whole blocks
-  // (Vulkan would allow a partial last block; WebGPU and so engine/gpu do not).
-  if (mips[0].width % compress::kBlockSide != 0 || mips[0].height % compress::kBlockSide != 0) {
-    Result r{.source = Source::Unencodable};
-    r.texture.psnr_db = std::numeric_limits<double>::infinity();
-    r.texture.note = fmt::format("kept uncompressed: {}x{} is not a multiple of 4x4 blocks, which GPU textures in BC "
-                                 "formats must be", mips[0].width, mips[0].height);
-    return r;
-  }
   const uint64_t key = compress::texture_cache_key(mips, role, *request_);
   const std::optional<compress::TextureCache> cache =
       options_.cache_folder.empty() ? std::nullopt : std::optional(compress::TextureCache(options_.cache_folder));

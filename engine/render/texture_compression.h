@@ -60,7 +60,7 @@ class TextureCompressor {
   const TextureCompressionStats& stats() const { return stats_; }
 
  private:
-  enum class Source { Encoded, Cached, Unencodable };
+  enum class Source { Encoded, Cached };
   struct Result {
     compress::EncodedTexture texture;
     Source source = Source::Encoded;

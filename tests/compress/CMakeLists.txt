@@ -19,7 +19,7 @@ add_test(NAME BenchCompress.DefaultImages COMMAND specula bench-compress --json)
 set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIMEOUT 900)
 
 # DDS files through the GPU: uploaded blocks read back unchanged (Vulkan, validation layer on).
-specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp bc7_gpu_test.cpp DEPS specula_compress specula_gpu)
+specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp bc7_gpu_test.cpp odd_size_gpu_test.cpp DEPS specula_compress specula_gpu)
 
 # The engine's per-texture encoding: auto's choices on each side of its rule (TextureEncoding.*).
 specula_test(test_texture_encoding SOURCES texture_encoding_test.cpp DEPS specula_compress specula_compress_peers)

@@ -20,6 +20,7 @@ layout(set = 0, binding = 1) uniform sampler nearest;
 layout(set = 0, binding = 2) writeonly buffer Out { vec4 texels[]; };
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (p.x >= )" + std::to_string(width) + R"( || p.y >= )" + std::to_string(height) + R"() return;  // the last groups overhang
   texels[p.y * )" + std::to_string(width) + R"( + p.x] = texelFetch(sampler2D(tex, nearest), p, 0);
 }
 )";
