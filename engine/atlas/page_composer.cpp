@@ -55,8 +55,9 @@ uint32_t atlas_level_count(const ComposeOptions& options, uint32_t side) {
 ComposedAtlas compose_atlas(std::span<const TileSource> tiles, const ComposeOptions& options) {
   if (options.gutter != 0 && !std::has_single_bit(options.gutter))
     throw PackError("atlas gutter " + std::to_string(options.gutter) + " is not 0 or a power of two");
-  // Pack on a grid of `cell` texels: tile = texture + 2 gutters, rounded up to whole cells.
-  const uint32_t cell = std::max(options.gutter, 1u);
+  // Pack on a grid of `cell` texels: tile = texture + 2 gutters, rounded up to whole cells (a
+  // power of two: the gutter's, or a 4x4 block's when blocks need it and the gutter is smaller).
+  const uint32_t cell = std::max(options.gutter, options.block_align ? 4u : 1u);
   std::vector<Size> cells(tiles.size());
   for (size_t i = 0; i < tiles.size(); ++i) {
     if (tiles[i].levels.empty()) throw PackError("atlas tile " + std::to_string(i) + " has no texels");

@@ -34,6 +34,9 @@ struct ComposeOptions {
   uint32_t gutter = 4;         // 0 or a power of two
   bool clamp_lod = true;       // levels 0..log2(gutter) only; false: the whole chain (tiles bleed)
   uint32_t max_side = 4096;    // largest page side in texels
+  // Tiles (texture and gutter) on the 4x4 block grid at level 0 whatever the gutter, for pages
+  // that are block-compressed: no block then holds texels of two tiles.
+  bool block_align = false;
 };
 
 struct ComposedPage {

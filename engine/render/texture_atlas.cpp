@@ -54,7 +54,8 @@ bool TextureAtlas::prepare(std::span<const AtlasTexture> textures, const AtlasSe
   const uint32_t max_side = std::min(settings.max_page_side, device_.limits().max_texture_dimension_2d);
   atlas::ComposedAtlas composed;
   try {
-    composed = atlas::compose_atlas(sources, {.gutter = settings.gutter, .clamp_lod = settings.clamp_lod, .max_side = max_side});
+    composed = atlas::compose_atlas(sources, {.gutter = settings.gutter, .clamp_lod = settings.clamp_lod, .max_side = max_side,
+                                              .block_align = compressor_.enabled()});
   } catch (const atlas::PackError& e) {
     throw InputError(where, std::string("texture atlas: ") + e.what());
   }

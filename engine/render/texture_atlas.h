@@ -5,8 +5,9 @@
 // the wrap done in the shader inside the tile rectangle (shaders/forward/batch.glsl) and one
 // clamp-to-edge sampler per filter mode. Rebuilt only when the set of textures or the settings
 // change, so a steady scene builds it once. When the scene compresses its textures, each page is
-// compressed too: tiles sit on the gutter's grid (16 texels by default), so at levels 0-2 no 4x4
-// block holds texels of two tiles (docs/compression.md says what happens past them).
+// compressed too: tiles sit on the gutter's grid (16 texels by default) or, for a smaller gutter,
+// the 4x4 block grid (ComposeOptions::block_align), so at level 0 (and with the default gutter at
+// levels 0-2) no 4x4 block holds texels of two tiles (docs/compression.md says what happens past them).
 #include <glm/glm.hpp>
 
 #include <compare>

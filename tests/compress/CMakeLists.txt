@@ -22,4 +22,4 @@ set_tests_properties(BenchCompress.DefaultImages PROPERTIES LABELS benchmark TIM
 specula_test(test_compress_gpu SOURCES dds_gpu_test.cpp bc7_gpu_test.cpp odd_size_gpu_test.cpp DEPS specula_compress specula_gpu)
 
 # The engine's per-texture encoding: auto's choices on each side of its rule (TextureEncoding.*).
-specula_test(test_texture_encoding SOURCES texture_encoding_test.cpp DEPS specula_compress specula_compress_peers)
+specula_test(test_texture_encoding SOURCES texture_encoding_test.cpp atlas_blocks_test.cpp DEPS specula_compress specula_compress_peers specula::atlas)
