@@ -83,8 +83,8 @@ std::vector<Candidate> auto_candidates(const std::vector<Rgba8Image>& mips, Text
         binary = binary && (a == 0 || a == 255);
       }
       if (opaque) return {{Format::Bc1, false}, {Format::Bc7, false}};
-      // Our BC7 is mode 6 alone, one line through RGBA: alpha that is not opaque gets no
-      // candidate beyond BC3 until modes with separate alpha (4, 5) are encoded.
+      // Alpha that is not opaque gets no candidate beyond BC3: the rule predates BC7's mode 5
+      // (separate alpha), and trying BC7 after BC3 here is left to a change of its own.
       if (binary) return {{Format::Bc1, true}, {Format::Bc3, false}};
       return {{Format::Bc3, false}};
     }
