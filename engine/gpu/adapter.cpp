@@ -110,7 +110,10 @@ std::pair<Device, Queue> Adapter::request_device(const DeviceDescriptor& desc) c
   e.depthClamp = h.depthClamp;
   e.shaderClipDistance = h.shaderClipDistance;  // the dual-paraboloid probe pass clips at its hemisphere
   e.shaderFloat64 = h.shaderFloat64;
+  e.shaderSampledImageArrayDynamicIndexing = h.shaderSampledImageArrayDynamicIndexing;
   shared->features = e;
+  shared->features12 = en12;
+  shared->features12.pNext = nullptr;
   shared->descriptor_indexing = have12.descriptorIndexing && have12.runtimeDescriptorArray &&
                                 have12.shaderSampledImageArrayNonUniformIndexing;
 

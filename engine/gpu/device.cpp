@@ -35,12 +35,17 @@ Device::Device(std::shared_ptr<detail::DeviceOwner> owner, Adapter adapter)
   features_.multi_draw_indirect = shared()->features.multiDrawIndirect;
   features_.draw_indirect_first_instance = shared()->features.drawIndirectFirstInstance;
   features_.descriptor_indexing = shared()->descriptor_indexing;
+  features_.descriptor_indexing_core = shared()->features12.descriptorIndexing;
+  features_.runtime_descriptor_array = shared()->features12.runtimeDescriptorArray;
+  features_.sampled_image_array_non_uniform_indexing = shared()->features12.shaderSampledImageArrayNonUniformIndexing;
+  features_.sampled_image_array_dynamic_indexing = shared()->features.shaderSampledImageArrayDynamicIndexing;
   limits_.max_texture_dimension_2d = l.maxImageDimension2D;
   limits_.max_texture_array_layers = l.maxImageArrayLayers;
   limits_.max_bind_groups = std::min<uint32_t>(l.maxBoundDescriptorSets, 4);
   limits_.max_push_constant_size = l.maxPushConstantsSize;
   limits_.min_uniform_buffer_offset_alignment = l.minUniformBufferOffsetAlignment;
   limits_.min_storage_buffer_offset_alignment = l.minStorageBufferOffsetAlignment;
+  limits_.max_per_stage_sampled_images = l.maxPerStageDescriptorSampledImages;
   VkPhysicalDeviceMultiviewProperties mv{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MULTIVIEW_PROPERTIES};
   VkPhysicalDeviceProperties2 p2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &mv};
   vkGetPhysicalDeviceProperties2(owner_->shared->physical, &p2);

@@ -26,6 +26,7 @@ struct Limits {
   uint64_t min_uniform_buffer_offset_alignment = 0;
   uint64_t min_storage_buffer_offset_alignment = 0;
   uint32_t max_multiview_view_count = 0;
+  uint32_t max_per_stage_sampled_images = 0;  // maxPerStageDescriptorSampledImages
 };
 
 // Optional features, enabled wherever the adapter has them.
@@ -33,6 +34,12 @@ struct Features {
   bool multi_draw_indirect = false;           // draw_indexed_indirect with more than one draw
   bool draw_indirect_first_instance = false;  // indirect draws with a non-zero first instance
   bool descriptor_indexing = false;           // runtime arrays of sampled images, non-uniform indices
+  // Each part of what one array of every texture indexed per draw needs (render/batching.h),
+  // as the adapter has it; descriptor_indexing is the first three together.
+  bool descriptor_indexing_core = false;                 // Vulkan 1.2 descriptorIndexing
+  bool runtime_descriptor_array = false;                 // runtimeDescriptorArray
+  bool sampled_image_array_non_uniform_indexing = false; // shaderSampledImageArrayNonUniformIndexing
+  bool sampled_image_array_dynamic_indexing = false;     // shaderSampledImageArrayDynamicIndexing
 };
 
 class Device {

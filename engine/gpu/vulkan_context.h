@@ -38,6 +38,7 @@ struct DeviceShared {
   VkPhysicalDeviceMemoryProperties memory{};
   VkPhysicalDeviceFeatures features{};  // what was enabled
   bool descriptor_indexing = false;     // enabled: runtime arrays of sampled images, indexed non-uniformly
+  VkPhysicalDeviceVulkan12Features features12{};  // what was enabled of these (pNext cleared)
   bool timestamps = false;              // the queue family has valid timestamp bits
   std::string label;
   // Whether view i of a multiview pass lands in layer i (probed on the first multiview

@@ -7,7 +7,11 @@
 //           one storage buffer, one bind group per page; the draws of a page become one
 //           multi-draw-indirect call (instanced where consecutive draws share a mesh range)
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <vector>
+
+namespace specula::gpu { struct Features; }
 
 namespace specula::render {
 
@@ -16,6 +20,16 @@ enum class Batching { None, Sorted, Atlas };
 // "none" / "sorted" / "atlas"; throws std::invalid_argument for anything else.
 Batching parse_batching(std::string_view text);
 std::string_view to_string(Batching batching);
+
+// A bindless strategy (every texture in one descriptor array, indexed per draw from the
+// instance's material) is not built: the default device (lavapipe, Mesa 22.3) offers none of
+// what it needs, and it could not be tested. What it needs, by Vulkan's feature names, in that
+// order: descriptorIndexing, runtimeDescriptorArray (an array sized by the scene),
+// shaderSampledImageArrayDynamicIndexing and shaderSampledImageArrayNonUniformIndexing (the
+// index differs between the instances of one draw). Returns those `features` lacks.
+std::vector<std::string> bindless_lacks(const gpu::Features& features);
+// The one line `--batching bindless` fails with on adapter `adapter` of `features`.
+std::string bindless_refusal(const std::string& adapter, const gpu::Features& features);
 
 // How a pass binds what a material reads.
 enum class MaterialBinding {

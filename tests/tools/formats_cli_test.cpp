@@ -4,6 +4,10 @@
 // BC1-BC7 sample, ETC2 and ASTC are absent.
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include "gpu/gpu_test_fixture.h"
 #include "gpu/vulkan_context.h"
 #include "support/cli.h"
@@ -88,6 +92,60 @@ TEST(AdapterSelectionTest, SpeculaAdapterPicksByNameAndRejectsUnknownNames) {
   EXPECT_EQ(nlohmann::json::parse(picked.out).at("adapter").get<std::string>(), name);
   const auto unknown = test_support::run_specula({"formats"}, {"SPECULA_ADAPTER=no-such-gpu"});
   EXPECT_EQ(unknown.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace specula::gpu::testing
+
+namespace specula::gpu::testing {
+namespace {
+
+// What a bindless strategy needs (render/batching.h), asked of Vulkan directly.
+std::vector<std::string> bindless_lacks_by_vulkan(VkPhysicalDevice physical) {
+  VkPhysicalDeviceVulkan12Features v12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 all{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &v12};
+  vkGetPhysicalDeviceFeatures2(physical, &all);
+  std::vector<std::string> lacks;
+  if (!v12.descriptorIndexing) lacks.push_back("descriptorIndexing");
+  if (!v12.runtimeDescriptorArray) lacks.push_back("runtimeDescriptorArray");
+  if (!all.features.shaderSampledImageArrayDynamicIndexing) lacks.push_back("shaderSampledImageArrayDynamicIndexing");
+  if (!v12.shaderSampledImageArrayNonUniformIndexing) lacks.push_back("shaderSampledImageArrayNonUniformIndexing");
+  return lacks;
+}
+
+class BindlessCliTest : public GpuTest {};
+
+TEST_F(BindlessCliTest, FormatsSaysWhichOfBindlessNeedsTheDeviceLacks) {
+  const auto run = test_support::run_specula({"formats", "--json"});
+  ASSERT_EQ(run.exit_code, 0);
+  const auto bindless = nlohmann::json::parse(run.out).at("bindless");
+  EXPECT_EQ(bindless.at("lacks").get<std::vector<std::string>>(), bindless_lacks_by_vulkan(device.shared()->physical));
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(device.shared()->physical, &props);
+  EXPECT_EQ(bindless.at("max_per_stage_sampled_images").get<uint32_t>(), props.limits.maxPerStageDescriptorSampledImages);
+  const auto text = test_support::run_specula({"formats"});
+  for (const std::string& name : bindless_lacks_by_vulkan(device.shared()->physical))
+    EXPECT_NE(text.out.find(name), std::string::npos) << name << "\n" << text.out;
+}
+
+// Bindless is not built: asking for it fails in one line naming what the device lacks, exit 1.
+TEST_F(BindlessCliTest, BatchingBindlessFailsInOneLineNamingWhatTheDeviceLacks) {
+  const std::vector<std::string> lacks = bindless_lacks_by_vulkan(device.shared()->physical);
+  const std::string scene = (std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes/gallery.json").string();
+  const auto out = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output" / "bindless.png";
+  std::filesystem::remove(out);
+  for (const auto& args : {std::vector<std::string>{"render", scene, "-o", out.string(), "--batching", "bindless"},
+                           std::vector<std::string>{"profile", scene, "--frames", "1", "--batching", "bindless"}}) {
+    const auto run = test_support::run_specula(args);
+    EXPECT_EQ(run.exit_code, 1) << args[0] << ": " << run.output();
+    EXPECT_EQ(run.output().find('\n'), run.output().size() - 1) << args[0] << ": " << run.output();
+    EXPECT_NE(run.output().find("--batching bindless"), std::string::npos) << run.output();
+    for (const std::string& name : lacks) EXPECT_NE(run.output().find(name), std::string::npos) << name << ": " << run.output();
+    if (lacks.empty()) {
+      EXPECT_NE(run.output().find("not built"), std::string::npos) << run.output();
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

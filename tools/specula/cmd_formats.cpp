@@ -7,6 +7,7 @@
 #include "gpu/device.h"
 #include "gpu/instance.h"
 #include "gpu/queue.h"
+#include "render/batching.h"
 
 namespace {
 
@@ -41,20 +42,28 @@ int run_formats(bool json, bool all) {
   const nlohmann::json feature_json = {{"multi_draw_indirect", features.multi_draw_indirect},
                                        {"draw_indirect_first_instance", features.draw_indirect_first_instance},
                                        {"descriptor_indexing", features.descriptor_indexing}};
+  // A bindless strategy is not built; say what of its needs this device lacks (docs/atlases.md).
+  const std::vector<std::string> bindless_lacks = specula::render::bindless_lacks(features);
+  const nlohmann::json bindless_json = {{"lacks", bindless_lacks},
+                                        {"max_per_stage_sampled_images", device.limits().max_per_stage_sampled_images}};
   if (json) {
     fmt::print("{}\n", nlohmann::json{{"adapter", adapter.info().name}, {"driver", adapter.info().driver},
-                                      {"features", feature_json}, {"formats", rows}}.dump(2));
+                                      {"features", feature_json}, {"bindless", bindless_json}, {"formats", rows}}.dump(2));
     return 0;
   }
   fmt::print("features: multi_draw_indirect {}, draw_indirect_first_instance {}, descriptor_indexing {}\n",
              yes(features.multi_draw_indirect), yes(features.draw_indirect_first_instance), yes(features.descriptor_indexing));
+  fmt::print("bindless: {}; at most {} sampled images per shader stage (maxPerStageDescriptorSampledImages)\n",
+             bindless_lacks.empty() ? std::string("has every feature it needs (not built)")
+                                    : fmt::format("lacks {}", fmt::join(bindless_lacks, ", ")),
+             device.limits().max_per_stage_sampled_images);
   return 0;
 }
 
 const specula::cli::SpeculaCommand kFormats([](CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("formats", "List texture formats and what the adapter can do with each");
   auto json = std::make_shared<bool>(false), all = std::make_shared<bool>(false);
-  cmd->add_flag("--json", *json, "Print JSON: {adapter, driver, features, formats: [{format, block, sampled, ...}]}");
+  cmd->add_flag("--json", *json, "Print JSON: {adapter, driver, features, bindless, formats: [{format, block, sampled, ...}]}");
   cmd->add_flag("--all", *all, "Also list uncompressed formats the adapter does not support");
   cmd->callback([json, all, &exit_code] { exit_code = run_formats(*json, *all); });
 });

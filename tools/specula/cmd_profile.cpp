@@ -185,6 +185,12 @@ int run_texture_comparison(const ProfileArgs& args, const specula::render::Rende
 }
 
 int run_profile(const ProfileArgs& args) {
+  if (args.batching == "bindless") {  // not built: say what the device lacks for it
+    specula::gpu::Instance instance;
+    const specula::gpu::Adapter adapter = instance.request_adapter();
+    auto [device, queue] = adapter.request_device({.label = "profile"});
+    throw std::runtime_error(specula::render::bindless_refusal(adapter.info().name, device.features()));
+  }
   const SortMode sort = specula::render::parse_sort_mode(args.sort);
   specula::render::RenderOptions options{
       .sort = sort,
@@ -270,8 +276,9 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
   cmd->add_option("--sort", args->sort, "Draw order: none (scene order) or state (sort keys)")
       ->check(CLI::IsMember({"none", "state"}))->capture_default_str();
   cmd->add_option("--batching", args->batching,
-                  "none (scene order), sorted (sort keys) or atlas (atlas pages, batched draws); overrides --sort")
-      ->check(CLI::IsMember({"none", "sorted", "atlas"}));
+                  "none (scene order), sorted (sort keys) or atlas (atlas pages, batched draws); overrides --sort; "
+                  "bindless says what the device lacks for it")
+      ->check(CLI::IsMember({"none", "sorted", "atlas", "bindless"}));
   cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
   CLI::Option* compare = cmd->add_flag("--compare", args->compare,

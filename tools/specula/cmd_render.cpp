@@ -37,6 +37,7 @@ int run_render(const RenderArgs& args) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "render"});
+  if (args.batching == "bindless") throw std::runtime_error(specula::render::bindless_refusal(adapter.info().name, device.features()));
   const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
       device, queue,
       {.scene = args.scene, .adapter = adapter.info().name, .camera = args.camera, .frame = args.frame,
@@ -86,8 +87,8 @@ const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--camera", args->camera, "Name of the camera entity (default: the scene's)");
-  cmd->add_option("--batching", args->batching, "none, sorted or atlas (docs/atlases.md); the pixels agree")
-      ->check(CLI::IsMember({"none", "sorted", "atlas"}))->capture_default_str();
+  cmd->add_option("--batching", args->batching, "none, sorted or atlas (docs/atlases.md); the pixels agree; bindless says what the device lacks")
+      ->check(CLI::IsMember({"none", "sorted", "atlas", "bindless"}))->capture_default_str();
   cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
   specula::cli::add_budget_options(cmd, args->budget);
