@@ -25,10 +25,10 @@ uint32_t edge_texel(int64_t i, uint32_t n, EdgeRule rule) {
   return 0;
 }
 
-// Writes one tile's level (texture plus `gutter` texels each side) at (x0, y0) of a level `side`
-// texels square, clipped to the level.
-void write_tile_level(const TileSource& tile, const Rgba8Level& level, int64_t x0, int64_t y0, uint32_t gutter,
-                      uint32_t side, std::vector<uint8_t>& out) {
+}  // namespace
+
+LevelRegion write_tile_level(const TileSource& tile, const Rgba8Level& level, int64_t x0, int64_t y0, uint32_t gutter,
+                             uint32_t side, std::vector<uint8_t>& out) {
   const int64_t g = gutter;
   for (int64_t dy = -g; dy < int64_t(level.height) + g; ++dy) {
     const int64_t y = y0 + dy;
@@ -41,9 +41,12 @@ void write_tile_level(const TileSource& tile, const Rgba8Level& level, int64_t x
       std::memcpy(&out[(size_t(y) * side + size_t(x)) * 4], &level.texels[(size_t(sy) * level.width + sx) * 4], 4);
     }
   }
+  const int64_t left = std::max<int64_t>(x0 - g, 0), top = std::max<int64_t>(y0 - g, 0);
+  const int64_t right = std::min<int64_t>(x0 + int64_t(level.width) + g, side);
+  const int64_t bottom = std::min<int64_t>(y0 + int64_t(level.height) + g, side);
+  if (right <= left || bottom <= top) return {};
+  return {uint32_t(left), uint32_t(top), uint32_t(right - left), uint32_t(bottom - top)};
 }
-
-}  // namespace
 
 uint32_t atlas_level_count(const ComposeOptions& options, uint32_t side) {
   const uint32_t full = uint32_t(std::bit_width(std::max(side, 1u)));
@@ -52,32 +55,44 @@ uint32_t atlas_level_count(const ComposeOptions& options, uint32_t side) {
   return std::min(clamped, full);
 }
 
-ComposedAtlas compose_atlas(std::span<const TileSource> tiles, const ComposeOptions& options) {
+uint32_t atlas_grid_cell(const ComposeOptions& options) {
   if (options.gutter != 0 && !std::has_single_bit(options.gutter))
     throw PackError("atlas gutter " + std::to_string(options.gutter) + " is not 0 or a power of two");
+  return std::max(options.gutter, 1u);
+}
+
+Size atlas_tile_cells(const Rgba8Level& l0, const ComposeOptions& options) {
+  const uint32_t cell = atlas_grid_cell(options);
+  return {(l0.width + 2 * options.gutter + cell - 1) / cell, (l0.height + 2 * options.gutter + cell - 1) / cell};
+}
+
+ComposedPage blank_page(uint32_t side, uint32_t level_count) {
+  ComposedPage p;
+  p.side = side;
+  for (uint32_t l = 0; l < level_count; ++l) {
+    const size_t s = std::max(1u, side >> l);
+    p.levels.emplace_back(s * s * 4, uint8_t(0));
+  }
+  return p;
+}
+
+ComposedAtlas compose_atlas(std::span<const TileSource> tiles, const ComposeOptions& options) {
   // Pack on a grid of `cell` texels: tile = texture + 2 gutters, rounded up to whole cells.
-  const uint32_t cell = std::max(options.gutter, 1u);
+  const uint32_t cell = atlas_grid_cell(options);
   std::vector<Size> cells(tiles.size());
   for (size_t i = 0; i < tiles.size(); ++i) {
     if (tiles[i].levels.empty()) throw PackError("atlas tile " + std::to_string(i) + " has no texels");
-    const Rgba8Level& l0 = tiles[i].levels[0];
-    cells[i] = {(l0.width + 2 * options.gutter + cell - 1) / cell, (l0.height + 2 * options.gutter + cell - 1) / cell};
+    cells[i] = atlas_tile_cells(tiles[i].levels[0], options);
   }
   const Packing packing = pack_maxrects(cells, {.max_side = options.max_side / cell});
 
   ComposedAtlas atlas;
-  for (const Page& page : packing.pages) {
-    ComposedPage& p = atlas.pages.emplace_back();
-    p.side = std::max(page.width, page.height) * cell;
-  }
   // One level count for every page, so that every tile's shader clamp is the same.
-  atlas.level_count = atlas.pages.empty() ? 1 : atlas_level_count(options, atlas.pages[0].side);
-  for (const ComposedPage& p : atlas.pages) atlas.level_count = std::min(atlas.level_count, atlas_level_count(options, p.side));
-  for (ComposedPage& p : atlas.pages)
-    for (uint32_t l = 0; l < atlas.level_count; ++l) {
-      const size_t s = std::max(1u, p.side >> l);
-      p.levels.emplace_back(s * s * 4, uint8_t(0));
-    }
+  std::vector<uint32_t> sides;
+  for (const Page& page : packing.pages) sides.push_back(std::max(page.width, page.height) * cell);
+  atlas.level_count = sides.empty() ? 1 : atlas_level_count(options, sides[0]);
+  for (uint32_t side : sides) atlas.level_count = std::min(atlas.level_count, atlas_level_count(options, side));
+  for (uint32_t side : sides) atlas.pages.push_back(blank_page(side, atlas.level_count));
   atlas.placements.resize(tiles.size());
   for (size_t i = 0; i < tiles.size(); ++i) {
     const Placement& at = packing.placements[i];

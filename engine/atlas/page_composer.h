@@ -47,6 +47,24 @@ struct ComposedAtlas {
   uint32_t level_count = 1;           // of every page
 };
 
+// The grid tiles sit on: the gutter's texels, at least 1. Throws PackError for a gutter that is
+// not 0 or a power of two.
+uint32_t atlas_grid_cell(const ComposeOptions& options);
+// A tile (texture plus a gutter each side) in whole cells of that grid.
+Size atlas_tile_cells(const Rgba8Level& level0, const ComposeOptions& options);
+// A page of `side` texels with `level_count` levels, every texel 0.
+ComposedPage blank_page(uint32_t side, uint32_t level_count);
+
+// Texels [x, x + width) x [y, y + height) of one level of a page.
+struct LevelRegion {
+  uint32_t x = 0, y = 0, width = 0, height = 0;
+};
+
+// Writes `level` of `tile` with `gutter` texels on each side, its first texel at (x0, y0) of a
+// level `side` texels square (RGBA8 `out`), clipped to that level; returns what it wrote.
+LevelRegion write_tile_level(const TileSource& tile, const Rgba8Level& level, int64_t x0, int64_t y0, uint32_t gutter,
+                             uint32_t side, std::vector<uint8_t>& out);
+
 // Throws PackError for a gutter that is not 0 or a power of two, or a tile no page holds.
 ComposedAtlas compose_atlas(std::span<const TileSource> tiles, const ComposeOptions& options);
 

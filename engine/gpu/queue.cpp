@@ -3,14 +3,20 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <atomic>
 #include <cstring>
 
 #include "gpu/device.h"
 #include "gpu/error.h"
 #include "gpu/fault_injection.h"
+#include "gpu/upload_counters.h"
 #include "gpu/vulkan_context.h"
 
 namespace specula::gpu {
+namespace {
+std::atomic<uint64_t> texture_bytes_written_total{0};  // upload_counters.h
+}  // namespace
+
 void Queue::submit(std::span<const CommandBuffer> command_buffers) { detail::submit(device_, command_buffers, {}); }
 
 namespace detail {
@@ -127,7 +133,10 @@ void Queue::write_texture(const ImageCopyTexture& dst, std::span<const std::byte
                               .rows_per_image = layout.rows_per_image},
                              dst, size);
   submit(enc.finish());
+  texture_bytes_written_total += data.size() - layout.offset;
 }
+
+uint64_t texture_bytes_written() { return texture_bytes_written_total; }
 
 std::vector<std::byte> Queue::read_texture(const Texture& texture, uint32_t mip_level, uint32_t base_layer,
                                            uint32_t layer_count) {

@@ -3,8 +3,11 @@
 // distinct (image, wrap modes), its mip chain from the image's own levels and its gutter filled
 // as its sampler continues the image (atlas/page_composer.h). Batched passes sample a tile with
 // the wrap done in the shader inside the tile rectangle (shaders/forward/batch.glsl) and one
-// clamp-to-edge sampler per filter mode. Rebuilt only when the set of textures or the settings
-// change, so a steady scene builds it once. When the scene compresses its textures, each page is
+// clamp-to-edge sampler per filter mode. Built once by MaxRects (atlas.md); textures added later
+// (a newly loaded object, a material's texture changed) go into live pages (atlas/live_pages.h):
+// the skyline packer places each without moving a tile, and only its tile's texels are uploaded,
+// into a live page with room or a new one. The pages are rebuilt when a texture leaves the set,
+// the settings change or the pages are compressed. When the scene compresses its textures, each page is
 // compressed too: tiles sit on the gutter's grid (16 texels by default), so at levels 0-2 no 4x4
 // block holds texels of two tiles (docs/compression.md says what happens past them).
 #include <glm/glm.hpp>
@@ -12,9 +15,11 @@
 #include <compare>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "atlas/live_pages.h"
 #include "atlas/page_composer.h"
 #include "gpu/device.h"
 #include "gpu/queue.h"
@@ -43,8 +48,10 @@ class TextureAtlas {
   // (texture_compression.h), each page with its levels as one chain.
   TextureAtlas(const gpu::Device& device, gpu::Queue& queue, TextureCompressionOptions compression = {});
 
-  // Pages for every texture of `textures` (duplicates allowed); remade only when that set or the
-  // settings differ from the last call. Returns whether it remade them.
+  // Pages for every texture of `textures` (duplicates allowed). Textures new since the last call
+  // join live pages, the rest stays where it is (uploading nothing); the pages are remade only
+  // when a texture left the set, the settings changed, the pages are compressed or a new texture
+  // does not fit a live page. Returns whether any tile or page changed.
   bool prepare(std::span<const AtlasTexture> textures, const AtlasSettings& settings, const std::string& where);
   // The tile of a texture given to the last prepare().
   const AtlasTile& tile(const AtlasTexture& texture) const;
@@ -55,11 +62,17 @@ class TextureAtlas {
   const TextureCompressionStats& compression_stats() const { return compressor_.stats(); }
   // What the same textures take as separate textures: every level of each, RGBA8.
   uint64_t texture_bytes() const { return texture_bytes_; }
-  // Bumped by every rebuild: bind groups over the pages are stale when it changed.
+  // Bumped by every change: bind groups over the pages and tile rectangles are stale when it changed.
   uint64_t generation() const { return generation_; }
+  uint64_t rebuilds() const { return rebuilds_; }  // every page made anew (the first build included)
 
  private:
   compress::EncodedTexture compress_page(const atlas::ComposedPage& page, uint32_t level_count, const std::string& name);
+  // `added` (none in tiles_ yet) into the live pages; false, changing nothing, when one does not
+  // fit a live page or live pages would not have the pages' level count.
+  bool add_live(std::span<const AtlasTexture> added);
+  // A new page's texture, all its levels uploaded (`levels[L]`: level L's texels, or blocks).
+  void add_page(uint32_t side, std::span<const std::vector<uint8_t>> levels, gpu::TextureFormat format);
 
   const gpu::Device& device_;
   gpu::Queue& queue_;
@@ -72,6 +85,9 @@ class TextureAtlas {
   uint64_t bytes_ = 0;
   uint64_t texture_bytes_ = 0;
   uint64_t generation_ = 0;
+  uint64_t rebuilds_ = 0;
+  std::optional<atlas::LivePages> live_;  // made at the first texture added after a build
+  uint32_t live_first_page_ = 0;          // live page p is page live_first_page_ + p
 };
 
 }  // namespace specula::render

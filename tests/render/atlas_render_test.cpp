@@ -13,6 +13,9 @@
 #include <fstream>
 
 #include "gpu/gpu_test_fixture.h"
+#include "gpu/upload_counters.h"
+#include "render/texture_atlas.h"
+#include "scene/gltf_import.h"
 #include "render/scene_session.h"
 #include "render_test_support.h"
 
@@ -150,6 +153,123 @@ TEST_F(RenderAtlas, BatchingCutsBindGroupChangesAndDrawCalls) {
   EXPECT_GE(n_groups, 10 * a_groups);
   EXPECT_GE(n_draws, 5 * a_draws);
   EXPECT_EQ(sum(n, &gpu::PassCounters::triangles), sum(a, &gpu::PassCounters::triangles));
+}
+
+// A live atlas (render/texture_atlas.h): textures added one at a time after the first build go
+// into live pages. Each add uploads that tile's texels and gutters at every level, or one new
+// page, and nothing else (the GPU layer's byte count); no earlier tile moves or changes (read
+// back from the pages); the pages are never rebuilt.
+TEST_F(RenderAtlas, TexturesAddedOneByOneUploadOnlyTheirTiles) {
+  const scene::ImportedScene asset = scene::import_gltf(testing::source_path("scenes/assets/many-materials.gltf"));
+  std::vector<AtlasTexture> textures;
+  for (const scene::Texture& t : asset.textures)
+    if (t.image >= 0) textures.push_back({&asset, t.image, t.sampler.wrap_u, t.sampler.wrap_v});
+  std::sort(textures.begin(), textures.end());
+  textures.erase(std::unique(textures.begin(), textures.end()), textures.end());
+  ASSERT_GE(textures.size(), 60u);
+  const AtlasSettings settings;
+  TextureAtlas atlas(device, queue);
+  const size_t first = textures.size() / 2;
+  ASSERT_TRUE(atlas.prepare(std::span(textures).first(first), settings, "test"));
+  auto read_pages = [&] {
+    std::vector<std::vector<std::vector<std::byte>>> pages;
+    for (size_t p = 0; p < atlas.page_count(); ++p) {
+      pages.emplace_back();
+      for (uint32_t l = 0; l < atlas.level_count(); ++l) pages.back().push_back(queue.read_texture(atlas.page(p).texture(), l));
+    }
+    return pages;
+  };
+  const auto built = read_pages();
+  const size_t built_pages = atlas.page_count();
+  std::map<AtlasTexture, AtlasTile> tiles;
+  for (size_t i = 0; i < first; ++i) tiles[textures[i]] = atlas.tile(textures[i]);
+  // Per added texture: its tile's texels at every level right after it was added.
+  std::vector<std::pair<AtlasTexture, std::vector<std::vector<std::byte>>>> added_texels;
+  auto tile_texels = [&](const std::vector<std::vector<std::vector<std::byte>>>& pages, const AtlasTexture& t) {
+    const AtlasTile& tile = atlas.tile(t);
+    const scene::ImportedImage& image = t.asset->images[size_t(t.image)];
+    std::vector<std::vector<std::byte>> levels;
+    for (uint32_t l = 0; l < atlas.level_count(); ++l) {
+      const uint32_t page_side = std::max(1u, atlas.page(tile.page).texture().width() >> l);
+      const uint32_t g = settings.gutter >> l, w = std::max(1, image.width() >> l) + 2 * g, h = std::max(1, image.height() >> l) + 2 * g;
+      const uint32_t x0 = uint32_t(std::lround(tile.rect.x * float(atlas.page(tile.page).texture().width()))) / (1u << l) - g;
+      const uint32_t y0 = uint32_t(std::lround(tile.rect.y * float(atlas.page(tile.page).texture().width()))) / (1u << l) - g;
+      std::vector<std::byte> region;
+      for (uint32_t y = 0; y < h; ++y) {
+        const std::byte* row = &pages[tile.page][l][(size_t(y0 + y) * page_side + x0) * 4];
+        region.insert(region.end(), row, row + size_t(w) * 4);
+      }
+      levels.push_back(std::move(region));
+    }
+    return levels;
+  };
+  uint64_t pages_opened = 0;
+  for (size_t k = first; k < textures.size(); ++k) {
+    const uint64_t before = gpu::texture_bytes_written();
+    const size_t pages_before = atlas.page_count();
+    ASSERT_TRUE(atlas.prepare(std::span(textures).first(k + 1), settings, "test"));
+    const uint64_t uploaded = gpu::texture_bytes_written() - before;
+    // What the new texture's tile holds: each kept level of it with its gutter, RGBA8.
+    const scene::ImportedImage& image = textures[k].asset->images[size_t(textures[k].image)];
+    uint64_t tile_bytes = 0;
+    for (uint32_t l = 0; l < atlas.level_count(); ++l) {
+      const uint64_t g = settings.gutter >> l;
+      tile_bytes += (uint64_t(std::max(1, image.width() >> l)) + 2 * g) * (uint64_t(std::max(1, image.height() >> l)) + 2 * g) * 4;
+    }
+    if (atlas.page_count() == pages_before + 1) {  // a new page: all of it, once
+      const uint64_t side = atlas.page(atlas.page_count() - 1).texture().width();
+      uint64_t page_bytes = 0;
+      for (uint32_t l = 0; l < atlas.level_count(); ++l) page_bytes += std::max<uint64_t>(1, side >> l) * std::max<uint64_t>(1, side >> l) * 4;
+      EXPECT_EQ(uploaded, page_bytes) << "texture " << k << " opened a page";
+      ++pages_opened;
+    } else {
+      ASSERT_EQ(atlas.page_count(), pages_before);
+      EXPECT_EQ(uploaded, tile_bytes) << "texture " << k;
+    }
+    added_texels.emplace_back(textures[k], tile_texels(read_pages(), textures[k]));
+    for (const auto& [t, tile] : tiles) {
+      ASSERT_EQ(atlas.tile(t).page, tile.page) << "an earlier tile moved";
+      ASSERT_EQ(atlas.tile(t).rect, tile.rect) << "an earlier tile moved";
+    }
+    tiles[textures[k]] = atlas.tile(textures[k]);
+  }
+  EXPECT_EQ(atlas.rebuilds(), 1u);
+  EXPECT_GE(pages_opened, 1u);
+  const auto last = read_pages();
+  for (size_t p = 0; p < built_pages; ++p) EXPECT_EQ(last[p], built[p]) << "page " << p << " of the first build changed";
+  for (const auto& [t, levels] : added_texels) EXPECT_EQ(tile_texels(last, t), levels) << "a later add changed tile of image " << t.image;
+}
+
+// The frame of a session whose textured materials arrive over several frames (a live atlas grown
+// as their draws appear) against the frame of a session that built its atlas at once, and against separate
+// textures: within the atlas bound of both.
+TEST_F(RenderAtlas, LiveAtlasFrameMatchesAFreshAtlasAndSeparateTextures) {
+  const std::filesystem::path scene = testing::source_path("scenes/many-materials.json");
+  SceneSession live(device, queue, scene, {.width = 960, .height = 540});
+  SceneSession fresh(device, queue, scene, {.width = 960, .height = 540});
+  SceneSession separate(device, queue, scene, {.width = 960, .height = 540});
+  const frame::FrameData whole = live.extract(0);
+  const RenderOptions atlas = batching(Batching::Atlas);
+  uint32_t pages = 0;
+  int textures = 0;
+  for (const frame::DrawItem& d : whole.draws) textures = std::max(textures, d.material.base_color_texture.texture + 1);
+  ASSERT_GE(textures, 16);
+  for (int step = 1; step < 8; ++step) {  // the draws of the first textures, then of more each frame
+    frame::FrameData part = whole;
+    std::erase_if(part.draws, [&](const frame::DrawItem& d) { return d.material.base_color_texture.texture >= textures * step / 8; });
+    const uint32_t now = live.renderer().render(part, atlas).stats.atlas_pages;
+    if (step == 1) pages = now;
+  }
+  const RenderedFrame grown = live.renderer().render(whole, atlas);
+  const RenderedFrame built = fresh.render(0, atlas);
+  const RenderedFrame reference = separate.render(0, batching(Batching::Sorted));
+  const double against_fresh = psnr_db(built, grown), against_separate = psnr_db(reference, grown);
+  std::printf("many-materials.json, live atlas (%u -> %u pages): %.2f dB against a fresh atlas (%u pages), %.2f dB against "
+              "separate textures\n",
+              pages, grown.stats.atlas_pages, against_fresh, built.stats.atlas_pages, against_separate);
+  EXPECT_GT(grown.stats.atlas_pages, built.stats.atlas_pages) << "the later textures should have gone into live pages";
+  EXPECT_GE(against_fresh, kMinAtlasPsnrDb);
+  EXPECT_GE(against_separate, kMinAtlasPsnrDb);
 }
 
 }  // namespace
