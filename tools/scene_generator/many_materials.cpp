@@ -71,7 +71,7 @@ std::string scene_json(const std::string& gltf_uri) {
       R"("probe": {"mapping": "cube", "size": 64, "near": 0.05, "far": 30, "update": "every_frame"}})");
   for (int m = 0; m < 3; ++m)
     add(fmt::format(R"({{"name": "mirror_{}", "transform": {{"translation": [{}, 1.6, 2], "scale": 0.6}}, "mesh": {{"asset": "sphere"}}, )"
-                    R"("material_override": {{"base_color": [0.9, 0.9, 0.9, 1], "reflective": {{"reflectivity": 0.9, "probe": "field_probe"}}}}}})",
+                    R"("material_override": {{"base_color": [0.9, 0.9, 0.9, 1], "roughness": 0, "reflective": {{"reflectivity": 0.9, "probe": "field_probe"}}}}}})",
                     m + 1, 2.0f * float(m - 1)));
   return "{\n  \"version\": 1,\n  \"assets\": {\n    \"gltf\": {\"objects\": \"" + gltf_uri +
          "\", \"box\": \"assets/box.gltf\", \"sphere\": \"assets/sphere.gltf\"},\n"
