@@ -114,9 +114,11 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
               glm::vec3 sum(0.0f);
               for (uint32_t j = 0; j < strata; ++j)
                 for (uint32_t i = 0; i < strata; ++i) {
+                  const uint64_t texel = (uint64_t(layer) * uint64_t(h) + uint64_t(y)) * uint64_t(w) + uint64_t(x);
                   const Uniform2 jitter = sample_uniform2(uint32_t(layer), uint64_t(y) * uint64_t(w) + uint64_t(x), j * strata + i);
                   const double u = (x + (i + jitter.x) / strata) / w, v = (y + (j + jitter.y) / strata) / h;
-                  sum += tracer.radiance({origin, rays.direction(layer, u, v)}, placement.near, placement.far, footprint, 0, &cache);
+                  sum += tracer.radiance({origin, rays.direction(layer, u, v)}, placement.near, placement.far, footprint, 0,
+                                         &cache, {.item = texel, .sample = j * strata + i});
                 }
               store_rgb(out + 3 * x, sum / float(strata * strata));
             }
@@ -131,11 +133,13 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
               float* out = map.layers[size_t(layer)].at(0, y);
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
                 const RayFootprint footprint = rays.footprint(origin, layer, x, y);
+                const SampleIndex sample{.item = (uint64_t(layer) * uint64_t(h) + uint64_t(y)) * uint64_t(w) + uint64_t(x)};
                 const glm::vec3 value =
                     rays.sky().empty()
-                        ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n], cache)
+                        ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n], cache,
+                                                sample)
                         : tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
-                                                rays.sky()[tile.index(x, y, w, h)], cache);
+                                                rays.sky()[tile.index(x, y, w, h)], cache, sample);
                 store_rgb(out + 3 * x, value);
               }
             }

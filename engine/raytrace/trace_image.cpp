@@ -30,11 +30,12 @@ Image trace_image(const FrameTracer& frame_tracer, const TraceImageOptions& opti
         for (int x = 0; x < width; ++x) {
           const RayFootprint footprint = rays.quad_footprint(x, y);
           glm::vec3 sum(0.0f);
+          const uint64_t pixel = uint64_t(y) * uint64_t(width) + uint64_t(x);
           for (uint32_t s = 0; s < spp; ++s) {
             Uniform2 jitter;  // the centre for spp 1
-            if (spp > 1) jitter = sample_uniform2(0, uint64_t(y) * uint64_t(width) + uint64_t(x), s);
+            if (spp > 1) jitter = sample_uniform2(0, pixel, s);
             const CameraRay r = rays.through(double(x) + jitter.x, double(y) + jitter.y);
-            sum += tracer.radiance(r.ray, 0.0f, r.t_far, footprint, 0, &cache);
+            sum += tracer.radiance(r.ray, 0.0f, r.t_far, footprint, 0, &cache, {.item = pixel, .sample = s});
           }
           store_rgb(image.at(x, y), sum / float(spp));
         }

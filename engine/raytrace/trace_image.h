@@ -4,7 +4,8 @@
 //          this is the image raster-vs-trace parity compares.
 //   spp S > 1: S rays at jittered positions in the pixel, averaged (references for reflection
 //          methods; the jitter of sample s of pixel p is a hash of (p, s), so the bytes do not depend
-//          on the thread count).
+//          on the thread count). A glossy reflection draws one GGX-lobe sample per ray, from a hash
+//          of (p, s) too, so the average converges to the reflection term as S grows.
 #include "core/image.h"
 #include "raytrace/frame_tracer.h"
 

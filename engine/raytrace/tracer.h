@@ -1,7 +1,8 @@
 #pragma once
 // Radiance along a ray: the closest hit shaded by the shading model (lambert.h) with its inputs
-// from surface_hit.h; reflective materials mix in the true mirror reflection, traced recursively up
-// to max_depth bounces; rays that leave the scene read the environment.
+// from surface_hit.h; reflective materials mix in the reflection term (frame/glossy_reflection.h:
+// the true mirror reflection at roughness 0, else one GGX-lobe sample), traced recursively up to
+// max_depth bounces; rays that leave the scene read the environment.
 //
 // Faces the rasterizer would not draw are passed through: back faces of single-sided materials
 // (glTF back-face culling) and alpha-mask texels below the cutoff. Blend is drawn as opaque.
@@ -31,6 +32,14 @@ struct TraceSettings {
 // and a bound that keeps a ray between two coincident culled faces from looping.
 inline constexpr int kMaxPassThrough = 64;
 
+// Which sample of which pixel or texel a camera or probe ray is: a glossy bounce draws its lobe
+// sample from a hash of these and the depth (sample_hash.h), so `--spp` samples differ and the
+// bytes do not depend on threads.
+struct SampleIndex {
+  uint64_t item = 0;
+  uint32_t sample = 0;
+};
+
 // The surface a ray sees: its hit and the surface's shading inputs.
 struct VisibleHit {
   Hit hit;
@@ -48,16 +57,17 @@ class Tracer {
   // `cache`, when given, keeps the triangles hit for the next call: callers tracing neighbouring
   // rays on one thread pass one (surface_hit.h); the result is the same without it.
   glm::vec3 radiance(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint, int depth = 0,
-                     TriangleCache* cache = nullptr) const;
+                     TriangleCache* cache = nullptr, const SampleIndex& sample = {}) const;
   // The same for a ray whose first intersection is already known: `first` is what
   // scene().intersect(ray.origin, ray.direction, t_near, t_far, ray_mask()) gives (a bake traces
   // its texels in packets, TraceScene::intersect_coherent).
   glm::vec3 radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                           const std::optional<Hit>& first, TriangleCache& cache) const;
+                           const std::optional<Hit>& first, TriangleCache& cache, const SampleIndex& sample = {}) const;
   // ... and with the environment along ray.direction already known (a bake caches it per texel):
   // a ray that escapes, at once or past culled faces, returns `sky` instead of looking it up.
   glm::vec3 radiance_after(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                           const std::optional<Hit>& first, const glm::vec3& sky, TriangleCache& cache) const;
+                           const std::optional<Hit>& first, const glm::vec3& sky, TriangleCache& cache,
+                           const SampleIndex& sample = {}) const;
 
   // The first hit the rasterizer would draw (culled back faces and alpha cut-outs passed through);
   // nullopt when the ray escapes.
@@ -94,11 +104,12 @@ class Tracer {
   // Shades the first visible surface from the ray's first intersection `first`, or `escaped()`.
   template <typename Escaped>
   glm::vec3 trace_from(const Ray& ray, float t_near, float t_far, const RayFootprint& footprint,
-                       const std::optional<Hit>& first, int depth, TriangleCache* cache, const Escaped& escaped) const;
+                       const std::optional<Hit>& first, int depth, TriangleCache* cache, const SampleIndex& sample,
+                       const Escaped& escaped) const;
   // Shades `visible` on `triangle`, or returns escaped() when triangle is nullptr.
   template <typename Escaped>
   glm::vec3 shade(const Ray& ray, const VisibleHit& visible, const TriangleSetup* triangle, const RayFootprint& footprint,
-                  int depth, TriangleCache* cache, const Escaped& escaped) const;
+                  int depth, TriangleCache* cache, const SampleIndex& sample, const Escaped& escaped) const;
 };
 
 }  // namespace specula::raytrace

@@ -15,6 +15,7 @@ TEST(RaytraceMirror, PlaneMirrorShowsTheEnvironmentInTheReflectedDirection) {
   frame::FrameData frame;
   frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(50.0f)), glm::mat4(1.0f), {0.3f, 0.3f, 0.3f}));
   frame.draws[0].reflective = scene::Reflective{.reflectivity = 1.0f};
+  frame.draws[0].material.roughness_factor = 0.0f;  // a perfect mirror (glossy_test.cpp has the rough ones)
   const envmap::EnvMap sky = test::gradient_envmap(64);
   const FrameTracer tracer(frame, EnvironmentRadiance(sky, 2.0f));
   for (const glm::vec3 target : {glm::vec3(0.3f, 0, -0.2f), glm::vec3(-2, 0, 1), glm::vec3(0, 0, 0)}) {
@@ -40,7 +41,10 @@ TEST(RaytraceMirror, RecursionLimitCutsTheSeriesBetweenTwoHalfMirrors) {
   frame.draws.push_back(test::draw_of(quad, glm::translate(glm::mat4(1.0f), {0, 2, 0}) *
                                                 glm::rotate(glm::mat4(1.0f), glm::pi<float>(), {1, 0, 0}),
                                       glm::vec3(0.0f), e));
-  for (auto& d : frame.draws) d.reflective = scene::Reflective{.reflectivity = 0.5f};
+  for (auto& d : frame.draws) {
+    d.reflective = scene::Reflective{.reflectivity = 0.5f};
+    d.material.roughness_factor = 0.0f;
+  }
   for (int depth : {0, 1, 3, 6}) {
     const FrameTracer tracer(frame, TraceSettings{.max_depth = depth});
     const glm::vec3 got = tracer.tracer().radiance({{0.2f, 1, 0.1f}, {0, -1, 0}}, 0.0f, kInf, {});

@@ -1,0 +1,157 @@
+// The tracer's glossy reflections (frame/glossy_reflection.h) against the reflection term they
+// estimate: over a uniform environment it is the directional albedo, integrated here by quadrature
+// from D and G as written in the definition; and `--spp` samples converge at the Monte Carlo rate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "raytrace/camera_rays.h"
+#include "raytrace/frame_tracer.h"
+#include "raytrace/sample_hash.h"
+#include "raytrace/trace_image.h"
+#include "test_scenes.h"
+
+namespace specula::raytrace {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// E(n.v, roughness) = integral over l (n.l > 0) of D(h) G(l, v) / (4 n.l n.v) n.l dl, written over
+// half vectors (dl = 4 (v.h) dh): the integral of D(h) G(l, v) (v.h) / n.v dh. Midpoint rule in
+// theta_h = pi/2 s^3 (dense where the lobe is narrow) and in phi. Also returns the integral of
+// D(h) n.h dh, which is 1 for any alpha: the quadrature's own check.
+struct Albedo {
+  double e = 0.0, d_normalisation = 0.0;
+};
+Albedo directional_albedo(double n_v, double roughness) {
+  const double alpha = roughness * roughness, a2 = alpha * alpha;
+  const double vx = std::sqrt(1.0 - n_v * n_v), vz = n_v;  // v in the xz plane, n = +z
+  const int n_s = 3000, n_phi = 256;
+  Albedo out;
+  for (int i = 0; i < n_s; ++i) {
+    const double s = (i + 0.5) / n_s;
+    const double theta = 0.5 * kPi * s * s * s, d_theta = 1.5 * kPi * s * s / n_s;
+    const double n_h = std::cos(theta), sin_h = std::sin(theta);
+    const double denominator = n_h * n_h * (a2 - 1.0) + 1.0;
+    const double d = a2 / (kPi * denominator * denominator);
+    out.d_normalisation += d * n_h * sin_h * d_theta * 2.0 * kPi;
+    for (int j = 0; j < n_phi; ++j) {
+      const double phi = 2.0 * kPi * (j + 0.5) / n_phi;
+      const double hx = sin_h * std::cos(phi), hz = n_h;
+      const double v_h = vx * hx + vz * hz;
+      if (v_h <= 0.0) continue;
+      const double n_l = 2.0 * v_h * hz - vz;
+      if (n_l <= 0.0) continue;
+      const double g = 2.0 * n_l * n_v /
+                       (n_l * std::sqrt(n_v * n_v * (1.0 - a2) + a2) + n_v * std::sqrt(n_l * n_l * (1.0 - a2) + a2));
+      out.e += d * g * v_h / n_v * sin_h * d_theta * (2.0 * kPi / n_phi);
+    }
+  }
+  return out;
+}
+
+frame::FrameData glossy_floor(float roughness) {
+  frame::FrameData frame;
+  frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(50.0f)), glm::mat4(1.0f), glm::vec3(0.0f)));
+  frame.draws[0].reflective = scene::Reflective{.reflectivity = 1.0f};
+  frame.draws[0].material.roughness_factor = roughness;
+  return frame;
+}
+
+TEST(RaytraceGlossy, UniformEnvironmentReflectsItsDirectionalAlbedo) {
+  const glm::vec3 sky(2.0f, 1.0f, 0.5f);
+  for (const float roughness : {0.1f, 0.25f, 0.5f, 0.8f}) {
+    const FrameTracer tracer(glossy_floor(roughness), EnvironmentRadiance(test::uniform_envmap(envmap::Mapping::Cube, 4, sky), 1.0f));
+    for (const double n_v : {0.95, 0.6, 0.25}) {
+      const Albedo albedo = directional_albedo(n_v, roughness);
+      ASSERT_NEAR(albedo.d_normalisation, 1.0, 1e-3) << "the quadrature itself, roughness " << roughness;
+      const glm::vec3 v(float(std::sqrt(1.0 - n_v * n_v)), float(n_v), 0.0f);  // towards the eye
+      const int n = 20000;
+      double sum = 0.0, sum2 = 0.0;
+      for (int s = 0; s < n; ++s) {
+        const glm::vec3 got = tracer.tracer().radiance({2.0f * v, -v}, 0.0f, kInf, {}, 0, nullptr,
+                                                       {.item = 7, .sample = uint32_t(s)});
+        const double x = got.r / sky.r;
+        sum += x;
+        sum2 += x * x;
+      }
+      const double mean = sum / n, standard_error = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+      EXPECT_NEAR(mean, albedo.e, 4.0 * standard_error + 1e-4)
+          << "roughness " << roughness << " n.v " << n_v << " (standard error " << standard_error << ")";
+      EXPECT_LT(standard_error, 0.01 * albedo.e);  // tight enough to tell a wrong weight
+    }
+  }
+}
+
+double rmse(const Image& a, const Image& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) sum += double(a.pixels[i] - b.pixels[i]) * double(a.pixels[i] - b.pixels[i]);
+  return std::sqrt(sum / double(a.pixels.size()));
+}
+
+// The same pixels as trace_image, averaged over `spp` samples drawn from other hash items than
+// trace_image's, so that the reference shares no sample with the images it judges: estimates
+// whose samples repeat (every spp sample drawing one lobe direction) converge to their own bias
+// and stop approaching it.
+Image independent_reference(const FrameTracer& frame_tracer, uint32_t spp) {
+  const frame::CameraData& camera = frame_tracer.frame().camera;
+  const CameraRays rays(camera);
+  Image out(int(camera.width), int(camera.height), 3);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const uint64_t item = (uint64_t(1) << 40) + uint64_t(y) * uint64_t(out.width) + uint64_t(x);
+      glm::dvec3 sum(0.0);
+      for (uint32_t s = 0; s < spp; ++s) {
+        const Uniform2 jitter = sample_uniform2(1, item, s);
+        const CameraRay r = rays.through(double(x) + jitter.x, double(y) + jitter.y);
+        sum += glm::dvec3(frame_tracer.tracer().radiance(r.ray, 0.0f, r.t_far, rays.quad_footprint(x, y), 0, nullptr,
+                                                         {.item = item, .sample = s}));
+      }
+      const glm::vec3 mean(sum / double(spp));
+      float* p = out.at(x, y);
+      p[0] = mean.r;
+      p[1] = mean.g;
+      p[2] = mean.b;
+    }
+  return out;
+}
+
+TEST(RaytraceGlossy, ErrorAgainstAHighSppReferenceFallsAsOneOverSqrtSpp) {
+  frame::FrameData frame = glossy_floor(0.3f);
+  frame.camera = test::look_at_camera({0, 1.2f, 3}, {0, 0, 0}, 24, 16);
+  const FrameTracer tracer(frame, EnvironmentRadiance(test::gradient_envmap(64), 1.0f));
+  const Image reference = independent_reference(tracer, 4096);
+  // Least-squares slope of log(error) against log(spp), 4..256 spp: -0.5 for an unbiased estimator
+  // with independent samples; the reference's own error adds about 3% at 256 spp.
+  std::vector<double> xs, ys;
+  for (const uint32_t spp : {4u, 8u, 16u, 32u, 64u, 128u, 256u}) {
+    xs.push_back(std::log(double(spp)));
+    ys.push_back(std::log(rmse(trace_image(tracer, {.spp = spp}), reference)));
+  }
+  const double n = double(xs.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = 0; i < xs.size(); ++i) {
+    sx += xs[i];
+    sy += ys[i];
+    sxx += xs[i] * xs[i];
+    sxy += xs[i] * ys[i];
+  }
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  RecordProperty("slope", std::to_string(slope));
+  std::printf("error slope against spp: %.3f\n", slope);
+  EXPECT_GT(slope, -0.6);
+  EXPECT_LT(slope, -0.4);
+  // And the error is the lobe's, not the pixel jitter's: a mirror floor converges far faster.
+  frame::FrameData mirror = frame;
+  mirror.draws[0].material.roughness_factor = 0.0f;
+  const FrameTracer mirror_tracer(mirror, EnvironmentRadiance(test::gradient_envmap(64), 1.0f));
+  const double mirror_error = rmse(trace_image(mirror_tracer, {.spp = 16}), independent_reference(mirror_tracer, 4096));
+  EXPECT_LT(mirror_error, 0.5 * std::exp(ys[2])) << "slope " << slope;
+}
+
+}  // namespace
+}  // namespace specula::raytrace
