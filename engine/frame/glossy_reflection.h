@@ -6,12 +6,15 @@
 // height-correlated Smith term of glTF's appendix B. Roughness 0 is the perfect mirror: L(reflect(-v, n)).
 //
 // The tracer estimates R by importance sampling h from D(h) (n.h): l = reflect(-v, h) then carries
-// the weight G (v.h) / (n.h n.v). The rasterizer still reads its probe in the mirror direction
-// at every roughness (docs/probes.md).
+// the weight G (v.h) / (n.h n.v). The rasterizer splits the sum (Karis 2013): the probe's radiance
+// prefiltered around r (render/probe_filter.h) times directional_albedo(n.v, roughness) below, the
+// same integral over a uniform white environment, from a table made at start-up
+// (render/environment_brdf.h).
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace specula::frame {
 
@@ -65,6 +68,28 @@ inline GlossySample sample_glossy_reflection(const glm::vec3& n, const glm::vec3
   // G (v.h) / (n.h n.v) = 2 n.l (G / (2 n.l n.v)) (v.h) / n.h
   out.weight = 2.0f * n_l * smith_g_over_2_nl_nv(n_l, n_v, alpha) * v_h / n_h;
   return out;
+}
+
+// E(n.v, roughness): R(v) over a uniform environment of radiance 1 (the split sum's A + B with
+// F = 1), estimated from `samples` stratified lobe samples (a Hammersley set: deterministic).
+// Exactly 1 at roughness 0.
+inline float directional_albedo(float n_v, float roughness, int samples) {
+  if (roughness <= 0.0f) return 1.0f;
+  const glm::vec3 n(0.0f, 0.0f, 1.0f);
+  const float c = std::clamp(n_v, 1e-4f, 1.0f);
+  const glm::vec3 v(std::sqrt(1.0f - c * c), 0.0f, c);
+  double sum = 0.0;
+  for (int i = 0; i < samples; ++i) {
+    uint32_t bits = uint32_t(i);  // radical inverse in base 2
+    bits = (bits << 16u) | (bits >> 16u);
+    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+    sum += sample_glossy_reflection(n, v, roughness, (float(i) + 0.5f) / float(samples), float(bits) * 2.3283064365386963e-10f)
+               .weight;
+  }
+  return float(sum / samples);
 }
 
 }  // namespace specula::frame

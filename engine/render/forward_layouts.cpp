@@ -43,7 +43,9 @@ ForwardLayouts make_forward_layouts(const Device& d) {
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(ProbeLookupUniforms)}},
                    {1, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::Cube}},
                    {2, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::D2Array}},
-                   {3, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+                   {3, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {4, ShaderStage::Fragment, TextureBindingLayout{}},  // environment_brdf.h
+                   {5, ShaderStage::Fragment, TextureBindingLayout{.view_dimension = TextureViewDimension::Cube}}}});
   const BufferBindingLayout storage{.type = BufferBindingType::ReadOnlyStorage};
   l.batch = d.create_bind_group_layout({.label = "forward batch",
                                         .entries = {{0, ShaderStage::Vertex | ShaderStage::Fragment, storage},

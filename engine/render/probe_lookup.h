@@ -11,13 +11,14 @@ struct ProbeLookupUniforms {
   glm::vec4 centre{0.0f};
   glm::vec4 box_min{0.0f};
   glm::vec4 box_max{0.0f};
-  glm::ivec4 mode{0};              // x: 1 a probe (0: the distant environment), y: mapping, z: has a parallax box
+  glm::ivec4 mode{0};              // x: 1 a probe (0: the distant environment), y: mapping, z: has a parallax box,
+                                   // w: the map's mip levels (level k prefiltered for roughness k / (w - 1))
   glm::mat4 map_from_world{1.0f};  // hemispherical: the eye frame of the camera the map was made for
 };
 static_assert(sizeof(ProbeLookupUniforms) == 4 * 16 + 64, "std140: vec4 and mat4 members only");
 
 // map_from_world is the identity except for hemispherical maps, which live in eye space.
-ProbeLookupUniforms pack_probe_lookup(const frame::ProbeData& probe, const glm::mat3& map_from_world);
+ProbeLookupUniforms pack_probe_lookup(const frame::ProbeData& probe, const glm::mat3& map_from_world, uint32_t levels);
 
 
 }  // namespace specula::render

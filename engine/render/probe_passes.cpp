@@ -17,6 +17,7 @@
 #include "render/forward_layouts.h"
 #include "render/frame_uniforms.h"
 #include "render/half_texels.h"
+#include "render/environment_brdf.h"
 #include "render/mesh_lods.h"
 #include "render/probe_lookup.h"
 #include "render/probe_readback.h"
@@ -77,6 +78,7 @@ ProbePasses::ProbePasses(const Device& device, Queue& queue, ForwardLayouts layo
                                            .mag_filter = FilterMode::Linear, .min_filter = FilterMode::Linear,
                                            .mipmap_filter = FilterMode::Linear})),
       empty_cube_(empty_texture(device, "no cube probe", 6)), empty_layers_(empty_texture(device, "no layered probe", 1)),
+      environment_brdf_(create_environment_brdf_table(device, queue)),
       scratch_(std::make_unique<Scratch>()) {
   // Surfaces without a probe read the distant environment through the same bind group slot.
   Buffer lookup = device.create_buffer({.label = "environment lookup", .size = sizeof(ProbeLookupUniforms),
@@ -86,7 +88,9 @@ ProbePasses::ProbePasses(const Device& device, Queue& queue, ForwardLayouts layo
   environment_lookup_ = device.create_bind_group(
       {.label = "environment lookup", .layout = layouts_.probe,
        .entries = {{0, BufferBinding{lookup}}, {1, empty_cube_.create_view({.dimension = TextureViewDimension::Cube})},
-                   {2, empty_layers_.create_view({.dimension = TextureViewDimension::D2Array})}, {3, sampler_}}});
+                   {2, empty_layers_.create_view({.dimension = TextureViewDimension::D2Array})}, {3, sampler_},
+                   {4, environment_brdf_.create_view()},
+                   {5, empty_cube_.create_view({.dimension = TextureViewDimension::Cube})}}});
 }
 
 const BindGroup& ProbePasses::lookup_group(const frame::FrameData& frame, int probe) const {
@@ -98,7 +102,9 @@ const BindGroup& ProbePasses::lookup_group(const frame::FrameData& frame, int pr
 std::string probe_label(const std::string& name) { return "probe '" + name + "'"; }
 
 ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind, bool batched) {
-  if (!pipelines_) pipelines_.emplace(Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_)});
+  if (!pipelines_)
+    pipelines_.emplace(
+        Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_), .filter = ProbeFilter(device_)});
   std::optional<Pipelines::Pair>& slot = pipelines_->pairs[size_t(kind) * 2 + (batched ? 1 : 0)];
   if (slot) return *slot;
   const bool paraboloid = kind == PassKind::ParaboloidFront || kind == PassKind::ParaboloidBack;
@@ -155,25 +161,21 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
   r.direct = direct;
   r.traced = traced;
   if (!direct && !traced) r.cube = create_probe_texture(device_, envmap::Mapping::Cube, size, label + " cube");
-  // Only the cube is read through its mips (probe_lookup.glsl); the other maps are read at level
-  // 0, so they get one level and no mip rebuild.
+  // Every map has the full chain: levels 1.. hold the radiance prefiltered per roughness.
   if (mapping == envmap::Mapping::Cube && !traced) {
     r.map = r.cube;
   } else {
     gpu::TextureDescriptor d = probe_texture_descriptor(mapping, size, label + " map");
-    if (mapping != envmap::Mapping::Cube) d.mip_level_count = 1;
     if (traced) d.usage = d.usage | TextureUsage::CopyDst;
     r.map = device_.create_texture(d);
   }
+  r.filter_pyramid = create_prefilter_pyramid(device_, r.map);
   const envmap::LayerExtent extent = envmap::layer_extent(direct ? mapping : envmap::Mapping::Cube, size);
   const uint32_t layers = direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
   if (!traced)
     r.depth = device_.create_texture({.label = label + " depth", .size = {uint32_t(extent.width), uint32_t(extent.height), layers},
                                      .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
-  const envmap::LayerExtent map_extent = envmap::layer_extent(mapping, size);
-  const uint64_t map_bytes = mapping == envmap::Mapping::Cube
-                                 ? probe_texture_bytes(mapping, size)
-                                 : uint64_t(map_extent.width) * uint64_t(map_extent.height) * uint64_t(envmap::layer_count(mapping)) * 8;
+  const uint64_t map_bytes = 2 * probe_texture_bytes(mapping, size);  // the map and its prefilter pyramid
   r.memory_bytes = map_bytes + (r.cube && mapping != envmap::Mapping::Cube ? probe_texture_bytes(envmap::Mapping::Cube, size) : 0) +
                    (traced ? 0 : uint64_t(extent.width) * uint64_t(extent.height) * layers * 4);
   r.frame_buffer = device_.create_buffer({.label = label + " views", .size = sizeof(FrameUniforms),
@@ -187,7 +189,9 @@ ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::Pro
        .entries = {{0, BufferBinding{r.lookup_buffer}},
                    {1, (cube ? r.map : empty_cube_).create_view({.dimension = TextureViewDimension::Cube})},
                    {2, (cube ? empty_layers_ : r.map).create_view({.dimension = TextureViewDimension::D2Array})},
-                   {3, wraps ? wrap_sampler_ : sampler_}}});
+                   {3, wraps ? wrap_sampler_ : sampler_},
+                   {4, environment_brdf_.create_view()},
+                   {5, (cube ? r.filter_pyramid : empty_cube_).create_view({.dimension = TextureViewDimension::Cube})}}});
   // A time-sliced probe shows faces it has not rendered yet: they start black, not undefined. A
   // traced map is written whole before this frame's commands run (a queue write), so a clear
   // recorded here would wipe it.
@@ -359,12 +363,18 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
   const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
   if (faces == 0 && !turned) return;
   const glm::mat3 world_from_map = hemispherical ? view_rotation : glm::mat3(1.0f);
-  if (res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
+  // The cube's box mips serve the conversion; a cube probe's own levels are the prefilter's.
+  if (res.cube && res.map != res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
   if (res.cube && res.map != res.cube) pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
+  prefilter(encoder, res);
   res.converted_for_view = view_rotation;
   report.converted = true;
-  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map));
+  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map), res.map.mip_level_count());
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
+}
+
+void ProbePasses::prefilter(CommandEncoder& encoder, ProbeResources& res) {
+  pipelines_->filter.filter(encoder, res.map, res.filter_pyramid, res.mapping);
 }
 
 void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
@@ -379,11 +389,13 @@ void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData&
                          {uint32_t(image.width), uint32_t(image.height), 1});
   }
   report.trace_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!pipelines_) pipelines_.emplace(Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_)});
-  if (res.mapping == envmap::Mapping::Cube) pipelines_->mips.build(encoder, res.map);
+  if (!pipelines_)
+    pipelines_.emplace(
+        Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_), .filter = ProbeFilter(device_)});
+  prefilter(encoder, res);
   report.traced = report.converted = true;
   res.converted_for_view = world_from_eye(frame);
-  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, map.world_to_map);
+  const ProbeLookupUniforms lookup = pack_probe_lookup(probe, map.world_to_map, res.map.mip_level_count());
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
 }
 

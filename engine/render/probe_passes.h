@@ -25,6 +25,7 @@
 #include "render/frame_bindings.h"
 #include "render/prepared_draw.h"
 #include "render/probe_conversion.h"
+#include "render/probe_filter.h"
 #include "render/probe_mips.h"
 #include "render/surface_pipelines.h"
 
@@ -37,7 +38,9 @@ struct ProbeResources {
   bool direct = false;      // dual-paraboloid rendered directly (two warped passes), no cube
   bool traced = false;      // texels from RenderOptions::probe_texels: no cube, no depth, no passes
   gpu::Texture cube;        // the rendered faces (absent when direct)
-  gpu::Texture map;         // what surfaces read: the cube itself, or the converted/direct map
+  gpu::Texture map;         // what surfaces read: the cube itself, or the converted/direct map;
+                            // level 0 the radiance, levels 1.. prefiltered per roughness (probe_filter.h)
+  gpu::Texture filter_pyramid;  // map's level 0 and its box mips (probe_filter.h): cube mirrors minify through it
   gpu::Texture depth;       // one layer per face (or paraboloid half)
   gpu::Buffer frame_buffer; // the probe passes' views
   gpu::BindGroup frame_group;         // set 0 of its passes, over frame_buffer
@@ -72,6 +75,8 @@ class ProbePasses {
 
  private:
   // A traced probe's map from `source`, uploaded; its mips and lookup.
+  // Levels 1.. of res.map prefiltered from its level 0 (probe_filter.h).
+  void prefilter(gpu::CommandEncoder& encoder, ProbeResources& res);
   void upload_traced(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
                      ProbeTexelSource& source, ProbeReport& report);
   // One face per pass; six faces in one pass; the direct dual-paraboloid halves.
@@ -89,6 +94,7 @@ class ProbePasses {
     std::array<std::optional<Pair>, 2 * kPassKinds> pairs;  // [kind * 2 + batched]
     ProbeConverter converter;
     ProbeMipBuilder mips;
+    ProbeFilter filter;
   };
   Pipelines::Pair& pipeline(PassKind kind, bool batched);
   // The faces `faces` (bits) of probe `p`: its items in range found once, then per face (or one
@@ -110,6 +116,7 @@ class ProbePasses {
   ForwardLayouts layouts_;
   gpu::Sampler sampler_, wrap_sampler_;  // trilinear; wrap_sampler_ repeats in s for lat-long maps
   gpu::Texture empty_cube_, empty_layers_;  // bound where a probe has no such view
+  gpu::Texture environment_brdf_;           // the split sum's E(n.v, roughness) (environment_brdf.h)
   gpu::BindGroup environment_lookup_;
   std::optional<Pipelines> pipelines_;
   std::map<std::string, ProbeResources> probes_;  // by probe name

@@ -1,7 +1,8 @@
 #version 460
 // Forward pass fragment shader: Lambert lights and ambient (shading.glsl), base colour = factor ×
 // base-colour texture × COLOR_0, emission = factor × emissive texture (glTF), and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
-// distant environment) mixed in by reflectivity. Outputs tone-mapped linear colour; the sRGB
+// distant environment) mixed in by reflectivity: the reflection term of frame/glossy_reflection.h,
+// split-sum (probe_lookup.glsl), its roughness in uv_transform_t.w. Outputs tone-mapped linear colour; the sRGB
 // target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
 // BATCHED: the material from set 1's table and the texture from its atlas tile (batch.glsl); such
 // passes never see an emissive texture (batch_buffers.cpp refuses them).
@@ -20,7 +21,7 @@ layout(set = 1, binding = 0) uniform Material {
   vec4 base_color;             // linear factor
   vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
   vec4 uv_transform_s;         // KHR_texture_transform rows: u' = dot(s.xyz, (u, v, 1))
-  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1))
+  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1)); w: reflection roughness
   vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque);
                                // w: box-parallax correction of the reflection
   vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
@@ -71,8 +72,8 @@ void main() {
   vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + sum);
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
-  vec3 r = reflect(v, n);
-  radiance = mix(radiance, probe_radiance(v_world, n, r, material.flags.w != 0.0), material.emissive_reflectivity.a);
+  const float roughness = material.uv_transform_t.w;
+  radiance = mix(radiance, probe_reflection(v_world, n, v, material.flags.w != 0.0, roughness), material.emissive_reflectivity.a);
 #endif
 #ifdef LINEAR_OUTPUT
   color = vec4(radiance, 1.0);

@@ -12,47 +12,13 @@
 #include "raytrace/frame_tracer.h"
 #include "raytrace/sample_hash.h"
 #include "raytrace/trace_image.h"
+#include "support/ggx_quadrature.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-// E(n.v, roughness) = integral over l (n.l > 0) of D(h) G(l, v) / (4 n.l n.v) n.l dl, written over
-// half vectors (dl = 4 (v.h) dh): the integral of D(h) G(l, v) (v.h) / n.v dh. Midpoint rule in
-// theta_h = pi/2 s^3 (dense where the lobe is narrow) and in phi. Also returns the integral of
-// D(h) n.h dh, which is 1 for any alpha: the quadrature's own check.
-struct Albedo {
-  double e = 0.0, d_normalisation = 0.0;
-};
-Albedo directional_albedo(double n_v, double roughness) {
-  const double alpha = roughness * roughness, a2 = alpha * alpha;
-  const double vx = std::sqrt(1.0 - n_v * n_v), vz = n_v;  // v in the xz plane, n = +z
-  const int n_s = 3000, n_phi = 256;
-  Albedo out;
-  for (int i = 0; i < n_s; ++i) {
-    const double s = (i + 0.5) / n_s;
-    const double theta = 0.5 * kPi * s * s * s, d_theta = 1.5 * kPi * s * s / n_s;
-    const double n_h = std::cos(theta), sin_h = std::sin(theta);
-    const double denominator = n_h * n_h * (a2 - 1.0) + 1.0;
-    const double d = a2 / (kPi * denominator * denominator);
-    out.d_normalisation += d * n_h * sin_h * d_theta * 2.0 * kPi;
-    for (int j = 0; j < n_phi; ++j) {
-      const double phi = 2.0 * kPi * (j + 0.5) / n_phi;
-      const double hx = sin_h * std::cos(phi), hz = n_h;
-      const double v_h = vx * hx + vz * hz;
-      if (v_h <= 0.0) continue;
-      const double n_l = 2.0 * v_h * hz - vz;
-      if (n_l <= 0.0) continue;
-      const double g = 2.0 * n_l * n_v /
-                       (n_l * std::sqrt(n_v * n_v * (1.0 - a2) + a2) + n_v * std::sqrt(n_l * n_l * (1.0 - a2) + a2));
-      out.e += d * g * v_h / n_v * sin_h * d_theta * (2.0 * kPi / n_phi);
-    }
-  }
-  return out;
-}
 
 frame::FrameData glossy_floor(float roughness) {
   frame::FrameData frame;
@@ -67,7 +33,7 @@ TEST(RaytraceGlossy, UniformEnvironmentReflectsItsDirectionalAlbedo) {
   for (const float roughness : {0.1f, 0.25f, 0.5f, 0.8f}) {
     const FrameTracer tracer(glossy_floor(roughness), EnvironmentRadiance(test::uniform_envmap(envmap::Mapping::Cube, 4, sky), 1.0f));
     for (const double n_v : {0.95, 0.6, 0.25}) {
-      const Albedo albedo = directional_albedo(n_v, roughness);
+      const specula::test::Albedo albedo = specula::test::directional_albedo(n_v, roughness);
       ASSERT_NEAR(albedo.d_normalisation, 1.0, 1e-3) << "the quadrature itself, roughness " << roughness;
       const glm::vec3 v(float(std::sqrt(1.0 - n_v * n_v)), float(n_v), 0.0f);  // towards the eye
       const int n = 20000;

@@ -16,6 +16,7 @@ prints is read from its input files, none is typed here.
     probe_figures.py lod-errors < ctest -V output    MeshLods' reported against measured level errors
     probe_figures.py conversion < ctest -V output    ProbeConversionToMapping's errors per size
     probe_figures.py prefilter < ctest -V output     DownsizingPrefiltersInsteadOfAliasing's RMSEs
+    probe_figures.py glossy < ctest -V output        ProbeFilterOfMapping's mean and worst error per level
 
 CSV is an evaluate results.csv (columns mapping, size, parallax, psnr_db, rmse, map_psnr_db,
 update_ms, memory_bytes, pareto).
@@ -333,6 +334,31 @@ def prefilter(args):
     print("Converted RMSE over point-sample RMSE: " + ", ".join(f"{n} {r:.2f}" for n, r in ratios) + ".")
 
 
+def glossy(args):
+    # "301: octahedral 32: level roughness mean-error max-error (signal c1 = c6 = 0.30)"
+    # "301:   3 0.500 0.0012 0.0100 (lambda_6 0.132)"
+    rows, current = {}, None
+    for line in sys.stdin:
+        m = re.search(r"([a-z-]+) (\d+): level roughness mean-error max-error", line)
+        if m:
+            current = m.group(1)
+            rows.setdefault(current, [])
+            continue
+        m = re.search(r"^\d+:\s+(\d+) ([0-9.]+) ([0-9.]+) ([0-9.]+) \(lambda_6", line)
+        if m and current:
+            rows[current].append((float(m.group(2)), float(m.group(3)), float(m.group(4))))
+    if not rows:
+        fail("no ProbeFilterOfMapping lines on stdin (ctest -V output)")
+    levels = max(len(v) for v in rows.values())
+    print("| mapping | " + " | ".join(f"level {k + 1}" for k in range(levels)) + " |")
+    print("|---|" + "---|" * levels)
+    for name, values in rows.items():
+        cells = [f"r {r:.2f}: {mean:.3f} / {worst:.3f}" for r, mean, worst in values]
+        print(f"| {name} | " + " | ".join(cells + [""] * (levels - len(cells))) + " |")
+    print()
+    print("(per level: its roughness r, then mean / worst absolute error; size 32, so maps of other shapes have other level counts)")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
@@ -371,6 +397,8 @@ def main():
     s.set_defaults(run=conversion)
     s = sub.add_parser("prefilter")
     s.set_defaults(run=prefilter)
+    s = sub.add_parser("glossy")
+    s.set_defaults(run=glossy)
     s = sub.add_parser("warp")
     s.set_defaults(run=warp)
     args = p.parse_args()

@@ -1,0 +1,117 @@
+#include "render/probe_filter.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "gpu/error.h"
+#include "gpu/render_pass.h"
+#include "render/probe_conversion.h"
+
+namespace specula::render {
+namespace {
+
+constexpr uint32_t kGroupSide = 8;  // local_size_x/y of prefilter.comp
+
+struct PrefilterPush {
+  int32_t mode;  // 0 prefilter, 1 copy level 0
+  int32_t mapping;
+  int32_t samples;
+  float roughness;
+};
+static_assert(sizeof(PrefilterPush) == 16);
+
+gpu::Texture empty_texture(const gpu::Device& device, const char* label, uint32_t layers) {
+  return device.create_texture({.label = label, .size = {1, 1, layers}, .format = kProbeFormat,
+                                .usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::CopyDst});
+}
+
+}  // namespace
+
+ProbeFilter::ProbeFilter(const gpu::Device& device)
+    : device_(device),
+      mips_(device),
+      clamp_sampler_(device.create_sampler({.label = "probe prefilter", .mag_filter = gpu::FilterMode::Linear,
+                                            .min_filter = gpu::FilterMode::Linear, .mipmap_filter = gpu::FilterMode::Linear})),
+      wrap_sampler_(device.create_sampler({.label = "probe prefilter (wraps in s)", .address_mode_u = gpu::AddressMode::Repeat,
+                                           .mag_filter = gpu::FilterMode::Linear, .min_filter = gpu::FilterMode::Linear,
+                                           .mipmap_filter = gpu::FilterMode::Linear})),
+      empty_cube_(empty_texture(device, "prefilter: no cube", 6)),
+      empty_layers_(empty_texture(device, "prefilter: no layers", 1)) {
+  layout_ = device.create_bind_group_layout(
+      {.label = "probe prefilter",
+       .entries = {{0, gpu::ShaderStage::Compute, gpu::TextureBindingLayout{.view_dimension = gpu::TextureViewDimension::Cube}},
+                   {1, gpu::ShaderStage::Compute, gpu::TextureBindingLayout{.view_dimension = gpu::TextureViewDimension::D2Array}},
+                   {2, gpu::ShaderStage::Compute, gpu::SamplerBindingLayout{}},
+                   {3, gpu::ShaderStage::Compute,
+                    gpu::StorageTextureBindingLayout{.access = gpu::StorageTextureAccess::WriteOnly, .format = kProbeFormat,
+                                                     .view_dimension = gpu::TextureViewDimension::D2Array}}}});
+  pipeline_ = device.create_compute_pipeline(
+      {.label = "probe prefilter",
+       .layout = device.create_pipeline_layout({.label = "probe prefilter", .bind_group_layouts = {layout_},
+                                                .push_constant_ranges = {{gpu::ShaderStage::Compute, 0, sizeof(PrefilterPush)}}}),
+       .module = device.create_shader_module({.source = {.stage = gpu::ShaderStage::Compute, .path = "probes/prefilter.comp"}})});
+}
+
+gpu::Texture create_prefilter_pyramid(const gpu::Device& device, const gpu::Texture& map) {
+  gpu::TextureDescriptor d = map.descriptor();
+  d.label = map.label() + " prefilter pyramid";
+  d.usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
+  return device.create_texture(d);
+}
+
+void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid,
+                         envmap::Mapping mapping) {
+  auto fail = [&](const std::string& rule) {
+    throw gpu::Error(gpu::ErrorKind::InvalidDescriptor, "Texture", map.label(), rule);
+  };
+  if (map.format() != kProbeFormat)
+    fail(fmt::format("probe prefiltering needs RGBA16Float, the texture is {}", gpu::format_info(map.format()).name));
+  const gpu::TextureUsage needed = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
+  if ((map.descriptor().usage & needed) != needed) fail("probe prefiltering needs usage TextureBinding | StorageBinding");
+  if (pyramid.width() != map.width() || pyramid.height() != map.height() || pyramid.layer_count() != map.layer_count() ||
+      pyramid.mip_level_count() != map.mip_level_count())
+    fail("the prefilter pyramid must have the map's size, layers and levels (create_prefilter_pyramid)");
+  const uint32_t levels = map.mip_level_count();
+  if (levels < 2) return;
+  const bool cube = mapping == envmap::Mapping::Cube;
+  const gpu::TextureView none_cube = empty_cube_.create_view({.dimension = gpu::TextureViewDimension::Cube});
+  const gpu::TextureView none_layers = empty_layers_.create_view({.dimension = gpu::TextureViewDimension::D2Array});
+  const gpu::Sampler& sampler = envmap::is_panorama(mapping) ? wrap_sampler_ : clamp_sampler_;
+  auto dispatch = [&](const std::string& label, const gpu::BindGroup& group, const PrefilterPush& push, uint32_t level) {
+    const uint32_t w = std::max(1u, map.width() >> level), h = std::max(1u, map.height() >> level);
+    gpu::ComputePass pass = encoder.begin_compute_pass({.label = label});
+    pass.set_pipeline(pipeline_);
+    pass.set_bind_group(0, group);
+    pass.set_push_constants(0, push);
+    pass.dispatch((w + kGroupSide - 1) / kGroupSide, (h + kGroupSide - 1) / kGroupSide, map.layer_count());
+  };
+  // Level 0 into the pyramid, then its box mips: the radiance every level is filtered from.
+  const gpu::BindGroup copy = device_.create_bind_group(
+      {.label = "prefilter copy " + map.label(),
+       .layout = layout_,
+       .entries = {{0, none_cube},
+                   {1, map.create_view({.dimension = gpu::TextureViewDimension::D2Array, .mip_level_count = 1})},
+                   {2, sampler},
+                   {3, pyramid.create_view({.dimension = gpu::TextureViewDimension::D2Array, .mip_level_count = 1})}}});
+  dispatch("prefilter copy " + map.label(), copy, {.mode = 1, .mapping = int32_t(mapping)}, 0);
+  mips_.build(encoder, pyramid);
+  const gpu::TextureView source = pyramid.create_view(
+      {.dimension = cube ? gpu::TextureViewDimension::Cube : gpu::TextureViewDimension::D2Array});
+  for (uint32_t level = 1; level < levels; ++level) {
+    const gpu::BindGroup group = device_.create_bind_group(
+        {.label = fmt::format("prefilter {} level {}", map.label(), level),
+         .layout = layout_,
+         .entries = {{0, cube ? source : none_cube},
+                     {1, cube ? none_layers : source},
+                     {2, sampler},
+                     {3, map.create_view({.dimension = gpu::TextureViewDimension::D2Array, .base_mip_level = level,
+                                          .mip_level_count = 1})}}});
+    dispatch(fmt::format("prefilter {} level {}", map.label(), level), group,
+             {.mode = 0, .mapping = int32_t(mapping), .samples = kPrefilterSamples,
+              .roughness = prefilter_roughness(level, levels)},
+             level);
+  }
+}
+
+}  // namespace specula::render

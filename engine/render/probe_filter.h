@@ -1,0 +1,52 @@
+#pragma once
+// GGX-prefiltered probe mips, rebuilt on the GPU after every probe update (docs/probes.md, "Glossy
+// reflections"): level 0 of a probe map stays the unfiltered radiance (mirrors read it); level k
+// holds the radiance prefiltered for roughness r_k = k / (levels - 1), by importance sampling the
+// GGX lobe around each texel's direction with mip-filtered lookups into a box pyramid of level 0
+// (shaders/probes/prefilter.comp). One shader serves every mapping through envmap.glsl's
+// direction <-> texel functions. The pyramid is a texture of the map's shape that the caller
+// keeps beside the map (ProbeResources), made by create_prefilter_pyramid: after `filter` it holds
+// level 0 and its box mips, the chain a cube mirror's lookup minifies through (probe_lookup.glsl).
+
+#include "envmap/mapping.h"
+#include "gpu/bind_group.h"
+#include "gpu/command_encoder.h"
+#include "gpu/device.h"
+#include "gpu/pipeline.h"
+#include "gpu/sampler.h"
+#include "gpu/texture.h"
+#include "render/probe_mips.h"
+
+namespace specula::render {
+
+// Lobe samples per prefiltered texel: the mip-filtered lookups keep 64 free of visible noise.
+inline constexpr int kPrefilterSamples = 64;
+
+// The roughness level k of a map with `levels` mip levels holds; the lookup's level for a
+// roughness is its inverse, roughness * (levels - 1).
+inline float prefilter_roughness(uint32_t level, uint32_t levels) {
+  return levels > 1 ? float(level) / float(levels - 1) : 0.0f;
+}
+
+// The box pyramid `ProbeFilter::filter` needs for `map`: its size, layers, levels and format.
+gpu::Texture create_prefilter_pyramid(const gpu::Device& device, const gpu::Texture& map);
+
+class ProbeFilter {
+ public:
+  explicit ProbeFilter(const gpu::Device& device);
+
+  // Records the passes that rewrite levels 1.. of `map` (RGBA16Float, usage TextureBinding |
+  // StorageBinding, `mapping`'s shape) from its level 0, through `pyramid` (create_prefilter_pyramid's). A
+  // one-level map records nothing; level 0 is never written.
+  void filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid, envmap::Mapping mapping);
+
+ private:
+  gpu::Device device_;
+  ProbeMipBuilder mips_;
+  gpu::BindGroupLayout layout_;
+  gpu::ComputePipeline pipeline_;
+  gpu::Sampler clamp_sampler_, wrap_sampler_;
+  gpu::Texture empty_cube_, empty_layers_;
+};
+
+}  // namespace specula::render
