@@ -31,3 +31,10 @@ specula_test(test_report
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   TIMEOUT 300)
 add_dependencies(test_report specula)
+
+# Glossy reflections end to end (names GlossyParity*): scenes/glossy.json rendered with prefiltered
+# probes against `specula trace --spp 256`, per roughness 0.1 to 0.8, and against mirror lookups.
+specula_test(test_glossy_parity
+  SOURCES glossy_parity_test.cpp
+  DEPS specula_core specula_scene specula_frame specula_raytrace specula_test_support fmt::fmt)
+add_dependencies(test_glossy_parity specula)

@@ -22,10 +22,13 @@
 #include "raytrace/reflective_mask.h"
 #include "scene/scene_file.h"
 #include "support/cli.h"
+#include "support/display_psnr.h"
 
 namespace specula {
 namespace {
 
+using test_support::display_values;
+using test_support::masked_psnr;
 using test_support::run_specula;
 
 constexpr uint32_t kWidth = 160, kHeight = 90;
@@ -69,39 +72,6 @@ std::filesystem::path trace_reference(const std::filesystem::path& scene, const 
 std::vector<uint8_t> probe_mirror_pixels(const std::filesystem::path& scene) {
   const frame::FrameData frame = frame::load_frame(scene, {.width = kWidth, .height = kHeight});
   return raytrace::reflective_pixel_mask(raytrace::FrameTracer(frame), 0, 0);
-}
-
-// The stored 8-bit values as they are (display values), whatever colour space the file claims:
-// core's load_image would linearize some files and not others.
-Image display_values(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    ADD_FAILURE() << "cannot open " << path;
-    return {};
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  Image img(spec.width, spec.height, spec.nchannels);
-  std::vector<uint8_t> bytes(img.pixels.size());
-  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, bytes.data())) << path;
-  for (size_t i = 0; i < bytes.size(); ++i) img.pixels[i] = float(bytes[i]) / 255.0f;
-  return img;
-}
-
-// PSNR of two 8-bit images over the mask, as the calibration measures (RGB, values in 0..1).
-double masked_psnr(const Image& a, const Image& b, const std::vector<uint8_t>& mask) {
-  double sum = 0.0;
-  size_t n = 0;
-  for (size_t i = 0; i < mask.size(); ++i) {
-    if (!mask[i]) continue;
-    for (int c = 0; c < 3; ++c) {
-      const double d = double(a.pixels[i * size_t(a.channels) + size_t(c)]) - double(b.pixels[i * size_t(b.channels) + size_t(c)]);
-      sum += d * d;
-    }
-    ++n;
-  }
-  EXPECT_GT(n, 0u);
-  const double mse = n ? sum / double(3 * n) : 0.0;
-  return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY;
 }
 
 class ProbeBudget : public ::testing::TestWithParam<std::string> {};
