@@ -61,7 +61,7 @@ gpu::Texture create_prefilter_pyramid(const gpu::Device& device, const gpu::Text
 }
 
 void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid,
-                         envmap::Mapping mapping) {
+                         envmap::Mapping mapping, Levels which) {
   auto fail = [&](const std::string& rule) {
     throw gpu::Error(gpu::ErrorKind::InvalidDescriptor, "Texture", map.label(), rule);
   };
@@ -73,7 +73,6 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
       pyramid.mip_level_count() != map.mip_level_count())
     fail("the prefilter pyramid must have the map's size, layers and levels (create_prefilter_pyramid)");
   const uint32_t levels = map.mip_level_count();
-  if (levels < 2) return;
   const bool cube = mapping == envmap::Mapping::Cube;
   const gpu::TextureView none_cube = empty_cube_.create_view({.dimension = gpu::TextureViewDimension::Cube});
   const gpu::TextureView none_layers = empty_layers_.create_view({.dimension = gpu::TextureViewDimension::D2Array});
@@ -96,6 +95,7 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
                    {3, pyramid.create_view({.dimension = gpu::TextureViewDimension::D2Array, .mip_level_count = 1})}}});
   dispatch("prefilter copy " + map.label(), copy, {.mode = 1, .mapping = int32_t(mapping)}, 0);
   mips_.build(encoder, pyramid);
+  if (which == Levels::PyramidOnly || levels < 2) return;
   const gpu::TextureView source = pyramid.create_view(
       {.dimension = cube ? gpu::TextureViewDimension::Cube : gpu::TextureViewDimension::D2Array});
   for (uint32_t level = 1; level < levels; ++level) {

@@ -35,10 +35,14 @@ class ProbeFilter {
  public:
   explicit ProbeFilter(const gpu::Device& device);
 
+  // PyramidOnly: the pyramid alone (level 0 copied, its box mips), for a probe only mirrors read;
+  // the map's levels 1.. keep what they held.
+  enum class Levels { Prefiltered, PyramidOnly };
   // Records the passes that rewrite levels 1.. of `map` (RGBA16Float, usage TextureBinding |
-  // StorageBinding, `mapping`'s shape) from its level 0, through `pyramid` (create_prefilter_pyramid's). A
-  // one-level map records nothing; level 0 is never written.
-  void filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid, envmap::Mapping mapping);
+  // StorageBinding, `mapping`'s shape) from its level 0, through `pyramid` (create_prefilter_pyramid's);
+  // level 0 is never written.
+  void filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid, envmap::Mapping mapping,
+              Levels levels = Levels::Prefiltered);
 
  private:
   gpu::Device device_;

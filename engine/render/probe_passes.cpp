@@ -366,15 +366,23 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
   // The cube's box mips serve the conversion; a cube probe's own levels are the prefilter's.
   if (res.cube && res.map != res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
   if (res.cube && res.map != res.cube) pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
-  prefilter(encoder, res);
+  prefilter(encoder, frame, probe, res);
   res.converted_for_view = view_rotation;
   report.converted = true;
   const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map), res.map.mip_level_count());
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
 }
 
-void ProbePasses::prefilter(CommandEncoder& encoder, ProbeResources& res) {
-  pipelines_->filter.filter(encoder, res.map, res.filter_pyramid, res.mapping);
+void ProbePasses::prefilter(CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
+                            ProbeResources& res) {
+  // The lobe passes cost far more than the probe's faces on lavapipe: only a probe that a rough
+  // surface reads gets them. Its mirrors' pyramid is built either way.
+  const bool glossy_reader = std::any_of(frame.draws.begin(), frame.draws.end(), [&](const frame::DrawItem& d) {
+    return d.reflective && d.reflective->reflectivity > 0.0f && d.material.roughness_factor > 0.0f && d.probe >= 0 &&
+           size_t(d.probe) < frame.probes.size() && frame.probes[size_t(d.probe)].name == probe.name;
+  });
+  pipelines_->filter.filter(encoder, res.map, res.filter_pyramid, res.mapping,
+                            glossy_reader ? ProbeFilter::Levels::Prefiltered : ProbeFilter::Levels::PyramidOnly);
 }
 
 void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
@@ -392,7 +400,7 @@ void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData&
   if (!pipelines_)
     pipelines_.emplace(
         Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_), .filter = ProbeFilter(device_)});
-  prefilter(encoder, res);
+  prefilter(encoder, frame, probe, res);
   report.traced = report.converted = true;
   res.converted_for_view = world_from_eye(frame);
   const ProbeLookupUniforms lookup = pack_probe_lookup(probe, map.world_to_map, res.map.mip_level_count());

@@ -75,8 +75,10 @@ class ProbePasses {
 
  private:
   // A traced probe's map from `source`, uploaded; its mips and lookup.
-  // Levels 1.. of res.map prefiltered from its level 0 (probe_filter.h).
-  void prefilter(gpu::CommandEncoder& encoder, ProbeResources& res);
+  // Levels 1.. of res.map prefiltered from its level 0 (probe_filter.h) when a rough surface of
+  // the frame reads the probe; its mirrors' pyramid always.
+  void prefilter(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
+                 ProbeResources& res);
   void upload_traced(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
                      ProbeTexelSource& source, ProbeReport& report);
   // One face per pass; six faces in one pass; the direct dual-paraboloid halves.
