@@ -1,6 +1,7 @@
 #include "profile/traced_probes.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace specula::profile {
 namespace {
@@ -43,8 +44,16 @@ uint64_t scene_key(const frame::FrameData& frame) {
 
 const envmap::EnvMap& TracedProbes::probe_map(const frame::FrameData& frame, size_t probe) {
   const uint64_t key = scene_key(frame);
+  last_update_ = {};
   if (!tracer_ || key != scene_key_) {
-    tracer_ = std::make_unique<raytrace::FrameTracer>(frame);
+    const auto start = std::chrono::steady_clock::now();
+    if (tracer_ && tracer_->refit(frame)) {
+      last_update_.kind = render::SceneUpdate::Kind::Refit;
+    } else {
+      last_update_.kind = tracer_ ? render::SceneUpdate::Kind::Rebuilt : render::SceneUpdate::Kind::Built;
+      tracer_ = std::make_unique<raytrace::FrameTracer>(frame);
+    }
+    last_update_.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     scene_key_ = key;
   }
   const frame::ProbeData& p = frame.probes[probe];

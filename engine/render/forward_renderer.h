@@ -116,6 +116,7 @@ struct ProbeReport {
   bool converted = false;             // the map was rebuilt from the cube (or its mips) this frame
   bool traced = false;                // its texels came from RenderOptions::probe_texels this frame
   double trace_ms = 0.0;              // CPU time making them (the tracer's), the upload's included
+  SceneUpdate tracer_update;          // ... of which what the source did to its scene first (a refit...)
   uint64_t triangles_submitted = 0;   // summed over the faces rendered (x6 views in multiview)
   uint64_t triangles_in_range = 0;    // full-detail triangles of the items within far, its readers excluded
                                       // (counted on frames that render faces; 0 otherwise)

@@ -372,6 +372,7 @@ void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData&
   const frame::ProbeData& probe = frame.probes[size_t(p)];
   const auto start = std::chrono::steady_clock::now();
   const envmap::EnvMap& map = source.probe_map(frame, size_t(p));
+  report.tracer_update = source.last_scene_update();
   for (size_t layer = 0; layer < map.layers.size(); ++layer) {
     const Image& image = map.layers[layer];
     const std::vector<uint16_t> texels = rgba16f_texels(image);

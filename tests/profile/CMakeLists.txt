@@ -31,3 +31,9 @@ specula_test(test_report
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   TIMEOUT 300)
 add_dependencies(test_report specula)
+
+# Traced probes on moving objects (names TracedProbes*): a move or a new material colour refits the
+# tracer in place, a new primitive rebuilds it, and each map equals a freshly built tracer's bake.
+specula_test(test_traced_probes
+  SOURCES traced_probes_test.cpp ../raytrace/test_scenes.cpp
+  DEPS specula_profile specula_raytrace specula_test_support)

@@ -79,6 +79,10 @@ nlohmann::json probe_json(const specula::render::ProbeReport& p) {
     }
     j["paraboloid"] = dp;
   }
+  if (p.traced) {
+    j["tracer_update"] = specula::render::scene_update_name(p.tracer_update.kind);
+    j["tracer_update_ms"] = p.tracer_update.milliseconds;
+  }
   return j;
 }
 
