@@ -190,13 +190,21 @@ TEST(TracedProbe, RenderedFrameMatchesTheReferenceAsWellAsARasterizedProbe) {
     if (!traced) reference = trace_reference(scene, dir / "reference.png");
     psnr[traced] = masked_psnr(display_values(png), display_values(reference), probe_mirror_pixels(scene));
     // And the probe really was traced (a command without a tracer would rasterize it instead).
-    const auto profile = run_specula({"profile", scene.string(), "--frames", "1", "--width", std::to_string(kWidth),
+    // Frame 1: the moving box moved, so the tracer built on frame 0 is refit, not rebuilt.
+    const auto profile = run_specula({"profile", scene.string(), "--frames", "2", "--width", std::to_string(kWidth),
                                       "--height", std::to_string(kHeight), "--json"});
     ASSERT_EQ(profile.exit_code, 0) << profile.output();
-    const nlohmann::json probe = nlohmann::json::parse(profile.out)["frames"][0]["probes"][0];
+    const nlohmann::json frames = nlohmann::json::parse(profile.out)["frames"];
+    const nlohmann::json probe = frames[0]["probes"][0];
     EXPECT_EQ(probe["traced"].get<bool>(), bool(traced)) << probe.dump();
     if (traced) {
       EXPECT_GT(probe["trace_ms"].get<double>(), 0.0) << probe.dump();
+      EXPECT_EQ(probe["tracer_update"], "built") << probe.dump();
+      const nlohmann::json moved = frames[1]["probes"][0];
+      EXPECT_EQ(moved["tracer_update"], "refit") << moved.dump();
+      EXPECT_GT(moved["tracer_update_ms"].get<double>(), 0.0) << moved.dump();
+    } else {
+      EXPECT_FALSE(probe.contains("tracer_update")) << probe.dump();
     }
   }
   // The frame's error is mostly the mirror's aliased silhouette, which both share: the traced map
