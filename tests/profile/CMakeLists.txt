@@ -38,3 +38,9 @@ specula_test(test_glossy_parity
   SOURCES glossy_parity_test.cpp
   DEPS specula_core specula_scene specula_frame specula_raytrace specula_test_support fmt::fmt)
 add_dependencies(test_glossy_parity specula)
+
+# Traced probes on moving objects (names TracedProbes*): a move or a new material colour refits the
+# tracer in place, a new primitive rebuilds it, and each map equals a freshly built tracer's bake.
+specula_test(test_traced_probes
+  SOURCES traced_probes_test.cpp ../raytrace/test_scenes.cpp
+  DEPS specula_profile specula_raytrace specula_test_support)
