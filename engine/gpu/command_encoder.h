@@ -27,6 +27,9 @@ struct CommandEncoderDescriptor {
 
 struct RenderPassColorAttachment {
   TextureView view;
+  // A multisampled view's samples are averaged into this one-sample view of the same format and
+  // size when the pass ends (empty: none). Not with a view mask.
+  TextureView resolve_target;
   LoadOp load_op = LoadOp::Clear;
   StoreOp store_op = StoreOp::Store;
   Color clear_value;

@@ -106,7 +106,18 @@ Texture Device::create_texture(const TextureDescriptor& desc) const {
   while ((max_side >> max_mips) > 0) ++max_mips;
   if (desc.mip_level_count == 0 || desc.mip_level_count > max_mips)
     fail(ErrorKind::InvalidDescriptor, fmt::format("mip_level_count {} is not in [1, {}]", desc.mip_level_count, max_mips));
-  if (desc.sample_count != 1) fail(ErrorKind::InvalidDescriptor, "only sample_count 1 is supported");
+  if (desc.sample_count != 1) {
+    // A multisampled texture is only drawn into and resolved (WebGPU also lets shaders read it; nothing here does).
+    const VkSampleCountFlags supported = f.depth ? d->properties.limits.framebufferDepthSampleCounts
+                                                 : d->properties.limits.framebufferColorSampleCounts;
+    if ((desc.sample_count & (desc.sample_count - 1)) || desc.sample_count > 64 || !(supported & desc.sample_count))
+      fail(ErrorKind::InvalidDescriptor, fmt::format("sample_count {} is not supported for {} attachments on '{}'",
+                                                     desc.sample_count, f.depth ? "depth" : "colour", adapter_.info().name));
+    if (desc.usage != TextureUsage::RenderAttachment)
+      fail(ErrorKind::InvalidDescriptor, "a multisampled texture must have usage RenderAttachment alone");
+    if (desc.dimension != TextureDimension::D2 || desc.mip_level_count != 1 || desc.size.depth_or_array_layers != 1)
+      fail(ErrorKind::InvalidDescriptor, "a multisampled texture must be 2D with one mip level and one layer");
+  }
   if (f.compressed() && (desc.size.width % f.block_width || desc.size.height % f.block_height))
     fail(ErrorKind::InvalidDescriptor, fmt::format("{} needs a size that is a multiple of {}x{} blocks", f.name,
                                                    f.block_width, f.block_height));
@@ -136,7 +147,7 @@ Texture Device::create_texture(const TextureDescriptor& desc) const {
       .extent = {desc.size.width, desc.size.height, is_3d ? desc.size.depth_or_array_layers : 1},
       .mipLevels = desc.mip_level_count,
       .arrayLayers = is_3d ? 1 : desc.size.depth_or_array_layers,
-      .samples = VK_SAMPLE_COUNT_1_BIT,
+      .samples = VkSampleCountFlagBits(desc.sample_count),
       .tiling = VK_IMAGE_TILING_OPTIMAL,
       .usage = detail::to_vk(desc.usage, f.depth),
       .sharingMode = VK_SHARING_MODE_EXCLUSIVE,

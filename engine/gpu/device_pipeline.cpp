@@ -22,6 +22,10 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
   if (desc.vertex.buffers.size() > 8) fail(ErrorKind::InvalidDescriptor, "more than 8 vertex buffers");
   if (desc.multiview_mask && uint32_t(32 - __builtin_clz(desc.multiview_mask)) > limits_.max_multiview_view_count)
     fail(ErrorKind::InvalidDescriptor, "multiview_mask uses more views than the device supports");
+  if (desc.sample_count == 0 || (desc.sample_count & (desc.sample_count - 1)) || desc.sample_count > 64 ||
+      !(d->properties.limits.framebufferColorSampleCounts & d->properties.limits.framebufferDepthSampleCounts &
+        desc.sample_count))
+    fail(ErrorKind::InvalidDescriptor, fmt::format("sample_count {} is not supported", desc.sample_count));
 
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
@@ -97,7 +101,7 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
       .depthBiasSlopeFactor = desc.depth_stencil ? desc.depth_stencil->depth_bias_slope_scale : 0.0f,
       .lineWidth = 1.0f};
   VkPipelineMultisampleStateCreateInfo multisample{.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-                                                   .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+                                                   .rasterizationSamples = VkSampleCountFlagBits(desc.sample_count)};
   VkPipelineDepthStencilStateCreateInfo depth{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
       .depthTestEnable = desc.depth_stencil.has_value(),

@@ -72,6 +72,7 @@ struct RenderPipelineDescriptor {
   PrimitiveState primitive;
   std::optional<DepthStencilState> depth_stencil;
   uint32_t multiview_mask = 0;  // bit i renders view i (gl_ViewIndex); must equal the pass's view mask
+  uint32_t sample_count = 1;    // must equal the pass's attachments' (multisampling: 4)
 };
 
 struct RenderPipelineState {

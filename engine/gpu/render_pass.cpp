@@ -34,6 +34,27 @@ RenderPass::RenderPass(detail::EncoderState* encoder, const RenderPassDescriptor
     if (!format_info(desc.depth_stencil_attachment->view.format()).depth)
       fail(ErrorKind::IncompatibleAttachments, "the depth attachment's format is not a depth format");
   }
+  for (const auto& a : desc.color_attachments) {
+    if (!a.resolve_target) continue;
+    const TextureView::State& r = *a.resolve_target.state();
+    const auto rule = [&](const char* what) {
+      fail(ErrorKind::IncompatibleAttachments, fmt::format("resolve target '{}' of '{}': {}", r.label, a.view.label(), what));
+    };
+    if (a.view.state()->texture->desc.sample_count == 1) rule("the attachment is not multisampled");
+    if (r.texture->desc.sample_count != 1) rule("the resolve target is multisampled");
+    if (r.format != a.view.format()) rule("the formats differ");
+    if (desc.view_mask) rule("a pass with a view mask cannot resolve");
+    views.push_back(&r);
+  }
+  // The colour and depth attachments (views before the resolve targets) share one sample count,
+  // which the pipelines must have.
+  sample_count_ = views.front()->texture->desc.sample_count;
+  const size_t drawn = desc.color_attachments.size() + (desc.depth_stencil_attachment ? 1 : 0);
+  for (size_t i = 1; i < drawn; ++i)
+    if (views[i]->texture->desc.sample_count != sample_count_)
+      fail(ErrorKind::IncompatibleAttachments, fmt::format("attachment '{}' has {} samples, '{}' has {}", views[i]->label,
+                                                           views[i]->texture->desc.sample_count, views.front()->label,
+                                                           sample_count_));
   const uint32_t needed_layers = desc.view_mask ? uint32_t(32 - __builtin_clz(desc.view_mask)) : 1;
   for (const TextureView::State* v : views) {
     if (!has(v->texture->desc.usage, TextureUsage::RenderAttachment))
@@ -54,7 +75,7 @@ RenderPass::RenderPass(detail::EncoderState* encoder, const RenderPassDescriptor
 }
 
 RenderPass::RenderPass(RenderPass&& o) noexcept
-    : pass_(std::move(o.pass_)), desc_(std::move(o.desc_)), width_(o.width_), height_(o.height_),
+    : pass_(std::move(o.pass_)), desc_(std::move(o.desc_)), width_(o.width_), height_(o.height_), sample_count_(o.sample_count_),
       pipeline_(std::move(o.pipeline_)), vertex_(std::move(o.vertex_)), index_buffer_(std::move(o.index_buffer_)),
       index_format_(o.index_format_), index_offset_(o.index_offset_) {
   o.pass_.ended = true;
@@ -98,6 +119,8 @@ void RenderPass::set_pipeline(const RenderPipeline& pipeline) {
                      format_info(pass_depth).name));
   if (pd.multiview_mask != desc_.view_mask)
     fail(fmt::format("multiview mask is {:#x} in the pipeline but {:#x} in the pass", pd.multiview_mask, desc_.view_mask));
+  if (pd.sample_count != sample_count_)
+    fail(fmt::format("sample count is {} in the pipeline but {} in the pass", pd.sample_count, sample_count_));
 
   pipeline_ = p;
   pipeline_emulates_multiview_ = !p->view_pipelines.empty();
@@ -278,6 +301,14 @@ void RenderPass::end() {
                       .clearValue = clear});
     attachments.emplace_back(a.view.state().get(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
     pass_.encoder->retained.push_back(a.view.state());
+    if (a.resolve_target) {
+      VkRenderingAttachmentInfo& c = colors.back();
+      c.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+      c.resolveImageView = a.resolve_target.state()->view;
+      c.resolveImageLayout = VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL;
+      attachments.emplace_back(a.resolve_target.state().get(), VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL);
+      pass_.encoder->retained.push_back(a.resolve_target.state());
+    }
   }
   VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   bool has_stencil = false;

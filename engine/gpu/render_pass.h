@@ -107,6 +107,7 @@ class RenderPass {
   detail::PassState pass_;
   RenderPassDescriptor desc_;
   uint32_t width_ = 0, height_ = 0;
+  uint32_t sample_count_ = 1;  // of the colour and depth attachments
   std::shared_ptr<RenderPipeline::State> pipeline_;
   bool pipeline_emulates_multiview_ = false;  // all multiview pipelines of a device agree
   std::array<VertexBinding, kMaxVertexBuffers> vertex_{};

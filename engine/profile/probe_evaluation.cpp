@@ -184,7 +184,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
     for (int size : o.sizes) {
       // A method's rendering is its probe's "render" (override_of); the options' Direct is what
       // "render": "default" means, the warp checked against its bound (dual-paraboloid-auto).
-      render::RenderOptions options{.probe_texels = &traced, .read_back = false, .label = where};
+      render::RenderOptions options{.msaa = o.msaa, .probe_texels = &traced, .read_back = false, .label = where};
       std::vector<double> update_ms;
       uint64_t memory = 0;
       const frame::FrameData updating =
@@ -205,7 +205,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                        parallax ? " parallax" : "");
         const frame::FrameData shown =
             with_method(measured_view, override_of(o.probe, method, size, scene::ProbeUpdate::Once, parallax));
-        const render::RenderedFrame f = renderer.render(shown, {.probe_texels = &traced, .label = where});
+        const render::RenderedFrame f = renderer.render(shown, {.msaa = o.msaa, .probe_texels = &traced, .label = where});
         const FrameError e = frame_error(f, reference_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);

@@ -60,6 +60,7 @@ struct EvaluationOptions {
   float turn_degrees = 0.0f;   // camera yaw after the probe update
   uint32_t trace_spp = 1;      // reference: 1 = the pixel centres the rasterizer samples
   uint32_t bake_spp = 1;       // S x S rays per bake texel
+  uint32_t msaa = 1;           // samples per pixel of the rendered frames' camera pass
   int update_repeats = 3;
   int threads = 0;
   bool progress = true;                 // "evaluate: i/n ..." lines on stderr

@@ -1,6 +1,7 @@
 #include "render/forward_renderer.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "frame/frustum.h"
 #include "frame/probe_schedule.h"
@@ -30,15 +31,16 @@ double ms_since(Clock::time_point start) {
 
 // The camera pass's lit or reflective surface pipeline, in its face-culling variants.
 SurfacePipelines camera_surface(const Device& device, std::string label, PipelineLayout layout, ShaderModule vertex,
-                                ShaderModule fragment) {
+                                ShaderModule fragment, uint32_t samples) {
   return SurfacePipelines(
       [&device, label = std::move(label), layout = std::move(layout), vertex = std::move(vertex),
-       fragment = std::move(fragment)](const PrimitiveState& primitive) {
+       fragment = std::move(fragment), samples](const PrimitiveState& primitive) {
         return device.create_render_pipeline(
             {.label = label, .layout = layout, .vertex = {.module = vertex, .buffers = {forward_vertex_layout()}},
              .fragment = FragmentState{.module = fragment, .targets = {{.format = kColorFormat}}},
              .primitive = primitive,
-             .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less}});
+             .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
+             .sample_count = samples});
       },
       FrontFace::Ccw);
 }
@@ -48,7 +50,48 @@ ShaderModule shader(const Device& device, ShaderStage stage, const char* path,
   return device.create_shader_module({.source = {.stage = stage, .path = path, .defines = std::move(defines)}});
 }
 
+// The camera pass's pipelines for one sample count: surfaces (per-material and, from the first
+// batched frame, batched) and the sky behind them.
+struct CameraPipelines {
+  SurfacePipelines lit, reflective;
+  std::optional<SurfacePipelines> batched_lit, batched_reflective;
+  RenderPipeline background;
+
+  CameraPipelines(const Device& d, const ForwardLayouts& layouts, uint32_t samples)
+      : lit(camera_surface(d, "forward lit", layouts.surface, shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
+                           shader(d, ShaderStage::Fragment, "forward/lit.frag"), samples)),
+        reflective(camera_surface(d, "forward reflective", layouts.reflective,
+                                  shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
+                                  shader(d, ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}), samples)),
+        background(d.create_render_pipeline(
+            {.label = "forward background", .layout = layouts.background,
+             .vertex = {.module = shader(d, ShaderStage::Vertex, "forward/sky.vert")},
+             .fragment = FragmentState{.module = shader(d, ShaderStage::Fragment, "forward/sky.frag"),
+                                       .targets = {{.format = kColorFormat}}},
+             .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
+                                                .depth_compare = CompareFunction::LessEqual},
+             .sample_count = samples})),
+        samples_(samples) {}
+
+  void prepare_batched(const Device& device, const ForwardLayouts& layouts) {
+    if (batched_lit) return;
+    const std::pair<std::string, std::string> batched{"BATCHED", "1"};
+    batched_lit.emplace(camera_surface(device, "forward batched lit", layouts.batched_surface,
+                                       shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
+                                       shader(device, ShaderStage::Fragment, "forward/lit.frag", {batched}), samples_));
+    batched_reflective.emplace(camera_surface(device, "forward batched reflective", layouts.batched_reflective,
+                                              shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
+                                              shader(device, ShaderStage::Fragment, "forward/lit.frag",
+                                                     {batched, {"REFLECTIVE", "1"}}),
+                                              samples_));
+  }
+
+ private:
+  uint32_t samples_;
+};
+
 }  // namespace
+
 
 ParaboloidMethod paraboloid_method_of(const scene::EnvironmentProbe& probe, ParaboloidMethod option) {
   if (probe.mapping != envmap::Mapping::DualParaboloid) return ParaboloidMethod::FromCube;
@@ -74,12 +117,13 @@ struct ForwardRenderer::Resources {
   GpuAssets assets;
   MaterialCache materials;
   FrameBindings bindings;
-  SurfacePipelines lit, reflective;
-  std::optional<SurfacePipelines> batched_lit, batched_reflective;  // on the first batched frame
+  // The camera pass's pipelines for 1 and 4 samples, each made on the first frame that needs it.
+  std::optional<CameraPipelines> single_sampled, multisampled;
+  CameraPipelines* camera = nullptr;  // this frame's
   BatchBuffers batch;
-  RenderPipeline background;
   ProbePasses probes;
   Texture color, depth;
+  Texture multisampled_color;  // MSAA: the pass draws here and resolves into `color`
   std::vector<PreparedDraw> prepared;  // one per FrameData::draws entry, reused across frames
   std::vector<DrawCommand> commands;   // the camera's queued draws, reused across frames
   std::vector<bool> visible;           // per FrameData::draws: survived the camera's culling
@@ -88,40 +132,42 @@ struct ForwardRenderer::Resources {
 
   Resources(const Device& d, Queue& q, ForwardLayouts l, TextureCompressionOptions textures)
       : device(d), queue(q), layouts(std::move(l)), assets(d, q, textures), materials(d, q, layouts.material),
-        bindings(d, q, layouts.frame),
-        lit(camera_surface(d, "forward lit", layouts.surface, shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
-                           shader(d, ShaderStage::Fragment, "forward/lit.frag"))),
-        reflective(camera_surface(d, "forward reflective", layouts.reflective,
-                                  shader(d, ShaderStage::Vertex, "forward/mesh.vert"),
-                                  shader(d, ShaderStage::Fragment, "forward/lit.frag", {{"REFLECTIVE", "1"}}))),
-        batch(d, q, layouts.batch, std::move(textures)),
-        background(d.create_render_pipeline(
-            {.label = "forward background", .layout = layouts.background,
-             .vertex = {.module = shader(d, ShaderStage::Vertex, "forward/sky.vert")},
-             .fragment = FragmentState{.module = shader(d, ShaderStage::Fragment, "forward/sky.frag"),
-                                       .targets = {{.format = kColorFormat}}},
-             .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_write_enabled = false,
-                                                .depth_compare = CompareFunction::LessEqual}})),
-        probes(d, q, layouts) {}
+        bindings(d, q, layouts.frame), batch(d, q, layouts.batch, std::move(textures)), probes(d, q, layouts) {}
 
-  void prepare_targets(uint32_t width, uint32_t height) {
-    if (color && color.width() == width && color.height() == height) return;
-    color = device.create_texture({.label = "forward colour", .size = {width, height}, .format = kColorFormat,
-                                   .usage = TextureUsage::RenderAttachment | TextureUsage::CopySrc |
-                                            TextureUsage::TextureBinding});
-    depth = device.create_texture({.label = "forward depth", .size = {width, height}, .format = kDepthFormat,
-                                   .usage = TextureUsage::RenderAttachment});
+  void prepare_camera_pipelines(uint32_t samples) {
+    std::optional<CameraPipelines>& slot = samples == 1 ? single_sampled : multisampled;
+    if (!slot) slot.emplace(device, layouts, samples);
+    camera = &*slot;
+  }
+
+  void prepare_targets(uint32_t width, uint32_t height, uint32_t samples) {
+    const bool resized = !color || color.width() != width || color.height() != height;
+    if (resized)
+      color = device.create_texture({.label = "forward colour", .size = {width, height}, .format = kColorFormat,
+                                     .usage = TextureUsage::RenderAttachment | TextureUsage::CopySrc |
+                                              TextureUsage::TextureBinding});
+    if (!resized && depth.descriptor().sample_count == samples) return;
+    depth = device.create_texture({.label = "forward depth", .size = {width, height}, .sample_count = samples,
+                                   .format = kDepthFormat, .usage = TextureUsage::RenderAttachment});
+    multisampled_color = samples == 1 ? Texture()
+                                      : device.create_texture({.label = "forward multisampled colour",
+                                                               .size = {width, height}, .sample_count = samples,
+                                                               .format = kColorFormat,
+                                                               .usage = TextureUsage::RenderAttachment});
   }
 
   // Prepare: everything any item of the frame draws with, made now if it is new (buffers,
   // textures with their mips, clusters, material bind groups, the pipeline variants of the
   // camera's pass), and resolved into one PreparedDraw per item.
   void prepare(const frame::FrameData& frame, const RenderOptions& options) {
-    prepare_targets(frame.camera.width, frame.camera.height);
+    if (options.msaa != 1 && options.msaa != 4)
+      throw std::invalid_argument(options.label + ": msaa must be 1 or 4 samples, not " + std::to_string(options.msaa));
+    prepare_targets(frame.camera.width, frame.camera.height, options.msaa);
+    prepare_camera_pipelines(options.msaa);
     bindings.prepare(frame, options.label);
     prepared.resize(frame.draws.size());
     const bool batched = options.materials == MaterialBinding::Atlas;
-    if (batched) prepare_batched_pipelines();
+    if (batched) camera->prepare_batched(device, layouts);
     material_ids.resize(frame.draws.size());
     for (size_t i = 0; i < frame.draws.size(); ++i) {
       const frame::DrawItem& item = frame.draws[i];
@@ -139,20 +185,8 @@ struct ForwardRenderer::Resources {
 
   // The camera pass's surface pipelines for a mirror or not, as the material binding draws them.
   SurfacePipelines& surface(bool mirror, const RenderOptions& options) {
-    if (options.materials == MaterialBinding::Atlas) return mirror ? *batched_reflective : *batched_lit;
-    return mirror ? reflective : lit;
-  }
-
-  void prepare_batched_pipelines() {
-    if (batched_lit) return;
-    const std::pair<std::string, std::string> batched{"BATCHED", "1"};
-    batched_lit.emplace(camera_surface(device, "forward batched lit", layouts.batched_surface,
-                                       shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
-                                       shader(device, ShaderStage::Fragment, "forward/lit.frag", {batched})));
-    batched_reflective.emplace(camera_surface(device, "forward batched reflective", layouts.batched_reflective,
-                                              shader(device, ShaderStage::Vertex, "forward/mesh.vert", {batched}),
-                                              shader(device, ShaderStage::Fragment, "forward/lit.frag",
-                                                     {batched, {"REFLECTIVE", "1"}})));
+    if (options.materials == MaterialBinding::Atlas) return mirror ? *camera->batched_reflective : *camera->batched_lit;
+    return mirror ? camera->reflective : camera->lit;
   }
 
   // The most passes one frame can record draws in: the camera's, and every face of every probe.
@@ -202,7 +236,7 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
   if (frame.environment)
     commands.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Background),
                                                 .pipeline = pipeline_key(ForwardPipeline::Background)}),
-                        .item = DrawCommand::kBackgroundItem, .pipeline = &background});
+                        .item = DrawCommand::kBackgroundItem, .pipeline = &camera->background});
   sort_draw_list(commands, options.sort);
   stats.materials = uint32_t(materials.size());
   probes_used = frame::probes_in_use(frame, visible);
@@ -262,7 +296,13 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
     {
       RenderPass pass = encoder.begin_render_pass(
           {.label = "forward main",
-           .color_attachments = {{.view = r.color.create_view(), .clear_value = {0, 0, 0, 1}}},
+           .color_attachments = {r.multisampled_color
+                                     ? RenderPassColorAttachment{.view = r.multisampled_color.create_view(),
+                                                                 .resolve_target = r.color.create_view(),
+                                                                 .store_op = StoreOp::Discard,
+                                                                 .clear_value = {0, 0, 0, 1}}
+                                     : RenderPassColorAttachment{.view = r.color.create_view(),
+                                                                 .clear_value = {0, 0, 0, 1}}},
            .depth_stencil_attachment = RenderPassDepthStencilAttachment{.view = r.depth.create_view()}});
       if (batched)
         record_batched(pass, r.commands, r.bindings.camera_group(), glm::ivec4(0), r.batch, out.stats);

@@ -62,6 +62,9 @@ class FrameStageObserver {
 };
 
 struct RenderOptions {
+  // Samples per pixel of the camera's pass (1 or 4): its colour and depth targets, its pipelines
+  // (surfaces and sky); 4 resolves (averages) into the output. Probe passes take 1 sample.
+  uint32_t msaa = 1;
   SortMode sort = SortMode::State;
   MaterialBinding materials = MaterialBinding::PerMaterial;  // Atlas: batched draws (batching.h)
   AtlasSettings atlas;                                       // the pages of MaterialBinding::Atlas

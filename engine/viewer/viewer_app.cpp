@@ -329,7 +329,7 @@ class Viewer {
       fit_ = false;
     }
     camera_.apply(frame.camera);
-    render::RenderOptions render_options{.read_back = false, .label = source_.path().string()};
+    render::RenderOptions render_options{.msaa = options_.msaa, .read_back = false, .label = source_.path().string()};
     render::apply_batching(panel_.batching, render_options);
     render_options.probe_texels = traced_.get();  // "render": "traced" probes, as `specula render` traces them
     const render::RenderedFrame rendered = view_->renderer.render(frame, render_options);

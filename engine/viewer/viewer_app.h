@@ -20,6 +20,7 @@ struct ViewerOptions {
   std::filesystem::path input;            // scripted events (input_script.h)
   bool panel = true;
   gpu::PresentMode present_mode = gpu::PresentMode::Fifo;
+  uint32_t msaa = 1;                      // samples per pixel of the camera pass (1 or 4)
   // How probes with a quality budget are chosen for (cache, --no-calibrate, --recalibrate, sizes);
   // the viewer measures them on its first frame at the window's size, as `specula render` would
   // (frame, size and adapter are the viewer's own).

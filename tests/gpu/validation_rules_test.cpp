@@ -111,6 +111,32 @@ TEST_F(ValidationRulesTest, PipelineTargetsMustMatchAttachments) {
                [&] { pass.set_pipeline(p); });
 }
 
+TEST_F(ValidationRulesTest, MultisampledTexturesAreAttachmentsResolvedByMatchingPipelines) {
+  expect_error(ErrorKind::InvalidDescriptor, {"Texture 'sampled msaa'", "usage RenderAttachment alone"}, [&] {
+    device.create_texture({.label = "sampled msaa", .size = {4, 4}, .sample_count = 4,
+                           .usage = TextureUsage::RenderAttachment | TextureUsage::TextureBinding});
+  });
+  expect_error(ErrorKind::InvalidDescriptor, {"Texture 'three'", "sample_count 3 is not supported"}, [&] {
+    device.create_texture({.label = "three", .size = {4, 4}, .sample_count = 3, .usage = TextureUsage::RenderAttachment});
+  });
+  Texture msaa = device.create_texture(
+      {.label = "msaa", .size = {4, 4}, .sample_count = 4, .usage = TextureUsage::RenderAttachment});
+  Texture other = device.create_texture(
+      {.label = "other msaa", .size = {4, 4}, .sample_count = 4, .usage = TextureUsage::RenderAttachment});
+  Texture resolved = target();
+  CommandEncoder enc = device.create_command_encoder();
+  expect_error(ErrorKind::IncompatibleAttachments, {"resolve target 'other msaa view'", "the resolve target is multisampled"},
+               [&] {
+                 enc.begin_render_pass({.label = "bad resolve",
+                                        .color_attachments = {{.view = msaa.create_view(), .resolve_target = other.create_view()}}});
+               });
+  RenderPass pass = enc.begin_render_pass(
+      {.label = "msaa pass", .color_attachments = {{.view = msaa.create_view(), .resolve_target = resolved.create_view()}}});
+  expect_error(ErrorKind::IncompatibleAttachments,
+               {"RenderPass 'msaa pass'", "sample count is 1 in the pipeline but 4 in the pass"},
+               [&] { pass.set_pipeline(pipeline()); });
+}
+
 TEST_F(ValidationRulesTest, DrawNeedsPipelineBindGroupsAndVertexBuffers) {
   RenderPipeline p = pipeline();
   Buffer vbo = device.create_buffer({.label = "vbo", .size = 24, .usage = BufferUsage::Vertex});

@@ -35,6 +35,7 @@ struct ProfileArgs {
   std::string probe_faces = "per-face";
   std::string probe_culling = "on";
   std::string probe_lod = "on";
+  uint32_t msaa = 1;
   bool json = false;
   uint32_t width = 960, height = 540;
   specula::cli::BudgetArgs budget;
@@ -187,6 +188,7 @@ int run_texture_comparison(const ProfileArgs& args, const specula::render::Rende
 int run_profile(const ProfileArgs& args) {
   const SortMode sort = specula::render::parse_sort_mode(args.sort);
   specula::render::RenderOptions options{
+      .msaa = args.msaa,
       .sort = sort,
       .probe_faces = args.probe_faces == "multiview" ? specula::render::ProbeFaces::Multiview
                                                      : specula::render::ProbeFaces::PerFace,
@@ -235,14 +237,14 @@ int run_profile(const ProfileArgs& args) {
                                       {"batching", args.batching.empty() ? (args.sort == "none" ? "none" : "sorted")
                                                                          : args.batching},
                                       {"probe_faces", args.probe_faces}, {"probe_culling", args.probe_culling},
-                                      {"probe_lod", args.probe_lod},
+                                      {"probe_lod", args.probe_lod}, {"msaa", args.msaa},
                                       {"width", args.width}, {"height", args.height}, {"frames", frames},
                                       {"probe_choices", specula::cli::choices_json(choices)}}.dump(2));
     return 0;
   }
   specula::cli::print_choices(stdout, choices);
-  fmt::print("{} on {}, sort {}, probes {} (culling {}, lod {}), {}x{}\n", args.scene, adapter.info().name, args.sort,
-             args.probe_faces, args.probe_culling, args.probe_lod, args.width, args.height);
+  fmt::print("{} on {}, sort {}, probes {} (culling {}, lod {}), {}x{}, msaa {}\n", args.scene, adapter.info().name,
+             args.sort, args.probe_faces, args.probe_culling, args.probe_lod, args.width, args.height, args.msaa);
   fmt::print("{:>5} {:>6} {:>6} {:>9} {:>9} {:>10} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9}\n", "frame", "draws", "culled",
              "triangles", "pipelines", "bindgroups", "textures", "vbuffers", "record ms", "gpu ms", "probe faces",
              "probe ms");
@@ -289,6 +291,8 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--probe-lod", args->probe_lod, "Levels of detail in probe passes (off: full detail, to compare)")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--msaa", args->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
+      ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/commands/profile.md)");

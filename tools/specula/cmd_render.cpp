@@ -21,6 +21,7 @@ struct RenderArgs {
   uint32_t width = 960, height = 540;
   std::string camera;
   std::string batching = "sorted";
+  uint32_t msaa = 1;
   uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
   specula::cli::BudgetArgs budget;
   bool json = false;
@@ -49,6 +50,7 @@ int run_render(const RenderArgs& args) {
   specula::render::RenderOptions options;
   specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
   options.atlas.gutter = args.atlas_gutter;
+  options.msaa = args.msaa;
   specula::profile::TracedProbes traced_probes;  // for probes with "render": "traced"
   options.probe_texels = &traced_probes;
   nlohmann::json frames = nlohmann::json::array();
@@ -90,6 +92,8 @@ const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "sorted", "atlas"}))->capture_default_str();
   cmd->add_option("--atlas-gutter", args->atlas_gutter, "Atlas gutter in texels (0 or a power of two)")
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
+  cmd->add_option("--msaa", args->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
+      ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   specula::cli::add_budget_options(cmd, args->budget);
   cmd->add_flag("--json", args->json, "Print JSON instead of lines: frames and probe choices (docs/commands/render.md)");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });

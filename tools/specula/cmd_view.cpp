@@ -23,6 +23,8 @@ const specula::cli::SpeculaCommand kView([](CLI::App& app, int& exit_code) {
   cmd->add_option("--input", *input, "Scripted input events (docs/commands/view.md)")->check(CLI::ExistingFile);
   cmd->add_option("--present-mode", *present, "fifo, fifo-relaxed, mailbox or immediate (fifo when unsupported)")
       ->check(CLI::IsMember({"fifo", "fifo-relaxed", "mailbox", "immediate"}))->capture_default_str();
+  cmd->add_option("--msaa", opts->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
+      ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   cmd->add_flag("--no-panel", *no_panel, "Start with the panel hidden (Tab shows it)");
   auto budget = std::make_shared<specula::cli::BudgetArgs>();
   specula::cli::add_budget_options(cmd, *budget);

@@ -41,6 +41,8 @@ void add_evaluation_options(CLI::App* cmd, EvaluationArgs& a, const std::string&
   cmd->add_option("--width", a.width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", a.height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--trace-spp", a.trace_spp, "Reference rays per pixel")->check(CLI::Range(1u, 1024u))->capture_default_str();
+  cmd->add_option("--msaa", a.msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
+      ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   cmd->add_option("--bake-spp", a.bake_spp, "Bake rays S (S x S per texel)")->check(CLI::Range(1u, 64u))->capture_default_str();
   cmd->add_option("--threads", a.threads, "Ray-tracing threads (0: all)")->check(CLI::Range(0, 1024))->capture_default_str();
 }
@@ -62,6 +64,7 @@ profile::EvaluationOptions evaluation_options(const EvaluationArgs& a) {
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;
   o.trace_spp = a.trace_spp;
+  o.msaa = a.msaa;
   o.bake_spp = a.bake_spp;
   o.threads = a.threads;
   return o;
