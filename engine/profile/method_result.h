@@ -10,7 +10,8 @@ struct MethodResult {           // one probe method at one size, evaluated on on
   std::string mapping;           // envmap mapping name, e.g. "cube", "dual-paraboloid"
   int size = 0;                  // texels: the layer size N of envmap::layer_extent
   bool parallax = false;         // box parallax correction on
-  double psnr_db = 0, rmse = 0;  // frame vs the ray-traced reference, over the reflective pixels
+  double psnr_db = 0, rmse = 0;  // frame vs the centre-ray reference (1 ray per pixel centre), over the reflective pixels
+  double psnr_aa_db = 0, rmse_aa = 0;  // ... vs the antialiased reference (jittered rays averaged over each pixel)
   double map_psnr_db = 0;        // probe map vs its bake
   double update_ms = 0;          // probe update time per frame (GPU timestamps)
   uint64_t memory_bytes = 0;      // the probe's textures: map, the cube it is converted from, depth

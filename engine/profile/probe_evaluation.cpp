@@ -157,10 +157,13 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (probe_index == base.probes.size())
     throw InputError(where, fmt::format("frame {}: {} read by a mirror in view (camera turned {} degrees)", o.frame,
                                         o.probe.empty() ? "no probe is" : "probe '" + o.probe + "' is not", o.turn_degrees));
-  if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
+  if (o.progress)
+    std::fprintf(stderr, "evaluate: tracing the references (%ux%u, 1 and %u spp)\n", o.width, o.height, o.reference_spp);
   const raytrace::FrameTracer tracer(measured_view);
-  const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
-  const Image reference_display = display_image(reference);
+  const Image reference_display = display_image(raytrace::trace_image(tracer, {.spp = 1, .threads = o.threads}));
+  const Image antialiased_display =
+      o.reference_spp == 1 ? reference_display
+                           : display_image(raytrace::trace_image(tracer, {.spp = o.reference_spp, .threads = o.threads}));
   const std::vector<uint8_t> mask =
       raytrace::reflective_pixel_mask(tracer, o.threads, o.probe.empty() ? -1 : int(probe_index));
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
@@ -168,6 +171,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
     save_image(o.frames_dir / "reference.png", reference_display, Encoding::Linear);
+    save_image(o.frames_dir / "reference-antialiased.png", antialiased_display, Encoding::Linear);
     Image mask_image(int(o.width), int(o.height), 1);
     for (size_t i = 0; i < mask.size(); ++i) mask_image.pixels[i] = mask[i] ? 1.0f : 0.0f;
     save_image(o.frames_dir / "mirror-mask.png", mask_image, Encoding::Linear);
@@ -206,7 +210,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
         const frame::FrameData shown =
             with_method(measured_view, override_of(o.probe, method, size, scene::ProbeUpdate::Once, parallax));
         const render::RenderedFrame f = renderer.render(shown, {.msaa = o.msaa, .probe_texels = &traced, .label = where});
-        const FrameError e = frame_error(f, reference_display, mask);
+        const FrameError e = frame_error(f, reference_display, mask), aa = frame_error(f, antialiased_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);
           if (!read) throw std::logic_error("probe '" + shown.probes[probe_index].name + "' was never updated");
@@ -224,7 +228,8 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
           map_psnr = psnr_db(map_mse(probe_map, *baked));
         }
         results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_db(e.mse),
-                           .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
+                           .rmse = std::sqrt(e.mse), .psnr_aa_db = psnr_db(aa.mse), .rmse_aa = std::sqrt(aa.mse),
+                           .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())
           save_frame(o.frames_dir / frame_file_stem(method.name, size, parallax), f, reference_display, mask);

@@ -1,9 +1,12 @@
 #pragma once
 // `specula evaluate` (docs/commands/evaluate.md, docs/probes.md): every probe method at every
 // size, with and without box parallax, measured on one frame against the Embree ground truth:
-//   psnr_db / rmse  the rendered frame against `specula trace` of the same frame, over the pixels
-//                   whose primary ray sees a mirror (raytrace/reflective_mask.h), in display values
+//   psnr_db / rmse  the rendered frame against `specula trace` of the same frame at one ray per
+//                   pixel centre (what a one-sample rasterizer samples), over the pixels whose
+//                   primary ray sees a mirror (raytrace/reflective_mask.h), in display values
 //                   (tone-mapped, sRGB, 0..1);
+//   psnr_aa_db / rmse_aa  the same against the antialiased reference: `trace --spp reference_spp`,
+//                   jittered rays averaged over each pixel (a box filter, what MSAA approximates);
 //   map_psnr_db     the probe's map against `specula bake` of the same mapping and size, both tone
 //                   mapped, over the texels the mapping uses (the disc of a disc map): the mapping
 //                   and resampling error alone;
@@ -58,7 +61,7 @@ struct EvaluationOptions {
   std::vector<ProbeMethod> methods = all_probe_methods();
   std::vector<bool> parallax = {false, true};
   float turn_degrees = 0.0f;   // camera yaw after the probe update
-  uint32_t trace_spp = 1;      // reference: 1 = the pixel centres the rasterizer samples
+  uint32_t reference_spp = 16;  // rays per pixel of the antialiased reference (the centre-ray one has 1)
   uint32_t bake_spp = 1;       // S x S rays per bake texel
   uint32_t msaa = 1;           // samples per pixel of the rendered frames' camera pass
   int update_repeats = 3;

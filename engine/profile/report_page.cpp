@@ -72,13 +72,14 @@ figure { margin: 0; } figcaption { font-size: 0.85em; max-width: 40em; }
 
 void append_result_row(std::string& html, const MethodResult& r, bool on_front) {
   html += fmt::format("<tr{}><td>{}</td><td class=\"n\">{}</td><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{:.4f}</td>"
-                      "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
+                      "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n",
                       on_front ? " class=\"front\"" : "", escaped(r.mapping), r.size, r.parallax ? "on" : "off", db(r.psnr_db),
-                      r.rmse, db(r.map_psnr_db), ms(r.update_ms), megabytes(r.memory_bytes));
+                      r.rmse, db(r.psnr_aa_db), db(r.map_psnr_db), ms(r.update_ms), megabytes(r.memory_bytes));
 }
 
 constexpr const char* kResultHeader =
-    "<tr><th>method</th><th>size</th><th>parallax</th><th>PSNR</th><th>RMSE</th><th>map PSNR</th><th>update</th>"
+    "<tr><th>method</th><th>size</th><th>parallax</th><th>PSNR (centre ray)</th><th>RMSE (centre ray)</th>"
+    "<th>PSNR (antialiased)</th><th>map PSNR</th><th>update</th>"
     "<th>memory</th></tr>\n";
 
 // One crop: the mirror's box of the frame `file`, each pixel drawn `scale` times larger.
@@ -92,9 +93,9 @@ std::string crop(const ReportPage& page, const std::string& file, const std::str
 
 void append_budgets(std::string& html, const std::vector<MethodResult>& results) {
   html += "<h2 id=\"budgets\">The choice for each accuracy budget</h2>\n"
-          "<p>The cheapest update that meets the frame PSNR budget; when none does, the most accurate result "
+          "<p>The cheapest update that meets the frame PSNR budget against the centre-ray reference; when none does, the most accurate result "
           "(<code>profile/budget_choice.h</code>).</p>\n<table id=\"budget-table\">\n"
-          "<tr><th>budget</th><th>choice</th><th>PSNR</th><th>update</th><th>why</th><th>runner-up</th></tr>\n";
+          "<tr><th>budget</th><th>choice</th><th>PSNR (centre ray)</th><th>update</th><th>why</th><th>runner-up</th></tr>\n";
   for (double budget : kReportBudgetsDb) {
     const BudgetChoice c = choose_for_budget(results, budget);
     if (!c.chosen) {
@@ -154,15 +155,17 @@ std::string report_html(const ReportPage& page) {
   html += fmt::format("<h1>Reflection probes on {}</h1>\n<p>", escaped(page.title));
   for (size_t i = 0; i < page.settings.size(); ++i)
     html += fmt::format("{}<b>{}</b> {}", i ? ", " : "", escaped(page.settings[i].first), escaped(page.settings[i].second));
-  html += ". Every method is measured against the Embree reference over the mirror pixels "
-          "(<code>specula evaluate</code>, docs/commands/evaluate.md).</p>\n";
+  html += ". Every method is measured against two Embree references over the mirror pixels "
+          "(<code>specula evaluate</code>, docs/commands/evaluate.md): one ray through each pixel centre, and jittered "
+          "rays averaged over each pixel (antialiased). The chart, the Pareto front, the budgets and the crops use the "
+          "centre-ray one.</p>\n";
 
-  html += fmt::format("<h2 id=\"chart\">Speed against accuracy</h2>\n<img class=\"chart\" src=\"{}\" alt=\"RMSE against probe "
-                      "update time, one point per method and size, the Pareto front drawn\">\n",
+  html += fmt::format("<h2 id=\"chart\">Speed against accuracy</h2>\n<img class=\"chart\" src=\"{}\" alt=\"RMSE against the centre-ray "
+                      "reference by probe update time, one point per method and size, the Pareto front drawn\">\n",
                       escaped(url_of(page.chart)));
 
   const std::vector<size_t> front = pareto_front(page.results);
-  html += "<h2 id=\"pareto\">The Pareto front</h2>\n<p>The results no other result beats on both update time and RMSE, "
+  html += "<h2 id=\"pareto\">The Pareto front</h2>\n<p>The results no other result beats on both update time and RMSE against the centre-ray reference, "
           "fastest first.</p>\n<table id=\"pareto-table\">\n";
   html += kResultHeader;
   for (size_t i : front) append_result_row(html, page.results[i], false);
@@ -170,7 +173,7 @@ std::string report_html(const ReportPage& page) {
 
   append_budgets(html, page.results);
 
-  html += "<h2 id=\"mirrors\">Each method's mirror</h2>\n<p>Its most accurate result: the reference, the frame and the error "
+  html += "<h2 id=\"mirrors\">Each method's mirror</h2>\n<p>Its most accurate result: the centre-ray reference, the frame and the error "
           "map (|render &minus; reference| &times; 4 on the mirror pixels), cut to the mirror.</p>\n";
   if (page.mirror.width == 0) {
     html += "<p>No mirror pixel in the frame: nothing to show.</p>\n";

@@ -74,6 +74,8 @@ std::vector<MethodResult> read_results_json(const std::filesystem::path& path) {
     r.memory_bytes = row["memory_bytes"].get<uint64_t>();
     r.psnr_db = read_number(row, "psnr_db", kInf, where);
     r.rmse = read_number(row, "rmse", kNaN, where);
+    r.psnr_aa_db = read_number(row, "psnr_aa_db", kInf, where);
+    r.rmse_aa = read_number(row, "rmse_aa", kNaN, where);
     r.map_psnr_db = read_number(row, "map_psnr_db", kNaN, where);  // null: not measured (a calibration's)
     r.update_ms = read_number(row, "update_ms", kNaN, where);
     results.push_back(std::move(r));
@@ -87,7 +89,8 @@ void write_results_json(const std::filesystem::path& path, const std::vector<Met
   for (size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
     rows.push_back({{"mapping", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", finite_or_null(r.psnr_db)},
-                    {"rmse", finite_or_null(r.rmse)}, {"map_psnr_db", finite_or_null(r.map_psnr_db)},
+                    {"rmse", finite_or_null(r.rmse)}, {"psnr_aa_db", finite_or_null(r.psnr_aa_db)},
+                    {"rmse_aa", finite_or_null(r.rmse_aa)}, {"map_psnr_db", finite_or_null(r.map_psnr_db)},
                     {"update_ms", finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes},
                     {"pareto", bool(pareto[i])}});
   }
@@ -102,8 +105,8 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Meth
   for (size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
     // In kResultKeys order.
-    text += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_text(r.mapping), r.size, r.parallax, csv_number(r.psnr_db),
-                        csv_number(r.rmse), csv_number(r.map_psnr_db), csv_number(r.update_ms), r.memory_bytes,
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", csv_text(r.mapping), r.size, r.parallax, csv_number(r.psnr_db),
+                        csv_number(r.rmse), csv_number(r.psnr_aa_db), csv_number(r.rmse_aa), csv_number(r.map_psnr_db), csv_number(r.update_ms), r.memory_bytes,
                         bool(pareto[i]));
   }
   write_text_atomically(path, text);

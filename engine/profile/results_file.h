@@ -9,8 +9,8 @@
 namespace specula::profile {
 
 // The keys of a result, in file order: JSON object keys and the CSV header.
-inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "psnr_db", "rmse",
-                                              "map_psnr_db", "update_ms", "memory_bytes", "pareto"};
+inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "psnr_db", "rmse", "psnr_aa_db",
+                                              "rmse_aa", "map_psnr_db", "update_ms", "memory_bytes", "pareto"};
 
 // A JSON array of objects with exactly the keys of kResultKeys: the MethodResult fields plus
 // "pareto": bool. Non-finite numbers (the infinite PSNR of identical images) are null, which is

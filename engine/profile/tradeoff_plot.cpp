@@ -53,7 +53,7 @@ std::string script(const std::filesystem::path& dir, const std::filesystem::path
                               gnuplot_quote(chart.string()), gnuplot_quote(title),
                               gnuplot_quote("point size grows with the map size; Pareto points are labelled with it"));
   s += "set xlabel 'probe update time per frame (ms)'\n";
-  s += "set ylabel 'RMSE vs ray-traced (reflective pixels)'\n";
+  s += "set ylabel 'RMSE vs ray-traced centre rays (reflective pixels)'\n";
   if (wide(results, &MethodResult::update_ms)) s += "set logscale x\n";
   if (wide(results, &MethodResult::rmse)) s += "set logscale y\n";
   // The key goes below the plot, where it never hides a point, in as many columns as fit.

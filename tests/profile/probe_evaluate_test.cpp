@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,7 +21,7 @@ namespace {
 using specula::test_support::run_specula;
 
 struct Result {
-  double psnr_db = 0, map_psnr_db = 0;
+  double psnr_db = 0, map_psnr_db = 0, psnr_aa_db = 0;
 };
 
 // Runs evaluate and returns its results by "method size parallax".
@@ -42,7 +43,7 @@ std::map<std::string, Result> evaluate(const std::string& name, const std::vecto
   }
   for (const nlohmann::json& j : nlohmann::json::parse(in))
     out[fmt::format("{} {} {}", j["mapping"].get<std::string>(), j["size"].get<int>(), j["parallax"].get<bool>() ? "on" : "off")] =
-        {j["psnr_db"].get<double>(), j["map_psnr_db"].get<double>()};
+        {j["psnr_db"].get<double>(), j["map_psnr_db"].get<double>(), j["psnr_aa_db"].get<double>()};
   EXPECT_TRUE(std::filesystem::exists(dir / "results.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "tradeoff.png"));
   std::filesystem::remove_all(dir);
@@ -55,6 +56,29 @@ TEST(ProbeEvaluate, BoxParallaxRaisesTheCubeProbesPsnr) {
   // The mirror sphere sits 0.6-1.4 m from the walls its probe sees: without correction the
   // reflection of every wall is displaced. Measured 22.3 dB without, 26.1 dB with (320x180).
   EXPECT_GT(r.at("cube 256 on").psnr_db, r.at("cube 256 off").psnr_db + 1.5);
+}
+
+// Both references are Embree's: one ray through each pixel centre, and 16 jittered rays averaged
+// over the pixel. A multisampled frame integrates the pixel as the second does.
+TEST(ProbeEvaluate, MultisampledFramesAreCloserToTheAntialiasedReference) {
+  const std::vector<std::string> method = {"--methods", "cube", "--sizes", "128", "--parallax", "on"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), method.begin(), method.end());
+    return extra;
+  };
+  const Result one = evaluate("msaa1", with({"--msaa", "1"})).at("cube 128 on");
+  const Result four = evaluate("msaa4", with({"--msaa", "4"})).at("cube 128 on");
+  const Result same = evaluate("spp1", with({"--reference-spp", "1"})).at("cube 128 on");
+  std::printf("cube 128 parallax, centre-ray / antialiased reference: msaa 1 %.2f / %.2f dB, msaa 4 %.2f / %.2f dB\n",
+              one.psnr_db, one.psnr_aa_db, four.psnr_db, four.psnr_aa_db);
+  EXPECT_GT(four.psnr_aa_db, one.psnr_aa_db + 0.5);
+  // The mip-filtered lookup inside the mirror is closer to the pixel's average than to one ray
+  // through its centre, with one sample or four.
+  EXPECT_GT(one.psnr_aa_db, one.psnr_db + 2.0);
+  EXPECT_GT(four.psnr_aa_db, four.psnr_db + 2.0);
+  // With one ray per pixel the antialiased reference is the centre-ray one.
+  EXPECT_EQ(same.psnr_aa_db, same.psnr_db);
+  EXPECT_EQ(same.psnr_db, one.psnr_db);
 }
 
 TEST(ProbeEvaluate, HemisphericalAfterACameraTurnIsWorseThanSpherical) {

@@ -20,7 +20,8 @@ inline std::vector<MethodResult> sample_results() {
         const double texels = double(size) * size * (m == 0 ? 6 : 2);
         const double rmse = (0.3 + 0.05 * m) / std::sqrt(double(size)) * (parallax ? 0.4 : 1.0);
         out.push_back({.mapping = mappings[m], .size = size, .parallax = parallax,
-                       .psnr_db = -20.0 * std::log10(rmse), .rmse = rmse, .map_psnr_db = 30.0 + m + size / 64.0,
+                       .psnr_db = -20.0 * std::log10(rmse), .rmse = rmse,
+                       .psnr_aa_db = -20.0 * std::log10(0.8 * rmse), .rmse_aa = 0.8 * rmse, .map_psnr_db = 30.0 + m + size / 64.0,
                        .update_ms = texels * 1e-5 * (1.0 + 0.3 * m) + (parallax ? 0.05 : 0.0),
                        .memory_bytes = uint64_t(texels) * 8});
       }

@@ -98,7 +98,7 @@ TEST_F(ProfileManifest, ChangesWithTheSceneBytesAndEveryOptionThatChangesResults
   vary("methods", [](EvaluationOptions& o) { o.methods.pop_back(); });
   vary("parallax", [](EvaluationOptions& o) { o.parallax = {true}; });
   vary("turn", [](EvaluationOptions& o) { o.turn_degrees = 0.5f; });
-  vary("trace spp", [](EvaluationOptions& o) { o.trace_spp = 2; });
+  vary("reference spp", [](EvaluationOptions& o) { o.reference_spp = 2; });
   vary("msaa", [](EvaluationOptions& o) { o.msaa = 4; });
   vary("bake spp", [](EvaluationOptions& o) { o.bake_spp = 2; });
   vary("repeats", [](EvaluationOptions& o) { o.update_repeats = 5; });

@@ -37,10 +37,11 @@ TEST(ProfileResultsFile, JsonReadsBackFieldByField) {
     const nlohmann::json& o = j[i];
     std::set<std::string> keys;
     for (const auto& [k, v] : o.items()) keys.insert(k);
-    EXPECT_EQ(keys, (std::set<std::string>{"mapping", "size", "parallax", "psnr_db", "rmse", "map_psnr_db", "update_ms",
-                                           "memory_bytes", "pareto"}));
+    EXPECT_EQ(keys, (std::set<std::string>{"mapping", "size", "parallax", "psnr_db", "rmse", "psnr_aa_db", "rmse_aa",
+                                           "map_psnr_db", "update_ms", "memory_bytes", "pareto"}));
     const MethodResult back{.mapping = o.at("mapping"), .size = o.at("size"), .parallax = o.at("parallax"),
-                            .psnr_db = o.at("psnr_db"), .rmse = o.at("rmse"), .map_psnr_db = o.at("map_psnr_db"),
+                            .psnr_db = o.at("psnr_db"), .rmse = o.at("rmse"), .psnr_aa_db = o.at("psnr_aa_db"),
+                            .rmse_aa = o.at("rmse_aa"), .map_psnr_db = o.at("map_psnr_db"),
                             .update_ms = o.at("update_ms"), .memory_bytes = o.at("memory_bytes")};
     EXPECT_EQ(back, results[i]) << "row " << i;  // doubles round-trip exactly
     EXPECT_EQ(o.at("pareto").get<bool>(), front.count(i) == 1) << "row " << i;
@@ -79,19 +80,20 @@ TEST(ProfileResultsFile, CsvReadsBackFieldByField) {
   std::istringstream in(test_support::read_text(path));
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  EXPECT_EQ(csv_fields(line), (std::vector<std::string>{"mapping", "size", "parallax", "psnr_db", "rmse", "map_psnr_db",
-                                                        "update_ms", "memory_bytes", "pareto"}));
+  EXPECT_EQ(csv_fields(line), (std::vector<std::string>{"mapping", "size", "parallax", "psnr_db", "rmse", "psnr_aa_db",
+                                                        "rmse_aa", "map_psnr_db", "update_ms", "memory_bytes", "pareto"}));
   const std::set<size_t> front = front_set(results);
   size_t row = 0;
   for (; std::getline(in, line); ++row) {
     ASSERT_LT(row, results.size());
     const std::vector<std::string> f = csv_fields(line);
-    ASSERT_EQ(f.size(), 9u) << line;
+    ASSERT_EQ(f.size(), 11u) << line;
     const MethodResult back{.mapping = f[0], .size = std::stoi(f[1]), .parallax = f[2] == "true",
-                            .psnr_db = std::stod(f[3]), .rmse = std::stod(f[4]), .map_psnr_db = std::stod(f[5]),
-                            .update_ms = std::stod(f[6]), .memory_bytes = std::stoull(f[7])};
+                            .psnr_db = std::stod(f[3]), .rmse = std::stod(f[4]), .psnr_aa_db = std::stod(f[5]),
+                            .rmse_aa = std::stod(f[6]), .map_psnr_db = std::stod(f[7]), .update_ms = std::stod(f[8]),
+                            .memory_bytes = std::stoull(f[9])};
     EXPECT_EQ(back, results[row]) << line;
-    EXPECT_EQ(f[8], front.count(row) ? "true" : "false") << line;
+    EXPECT_EQ(f[10], front.count(row) ? "true" : "false") << line;
   }
   EXPECT_EQ(row, results.size());
 }
@@ -133,7 +135,7 @@ TEST(ProfileResultsFile, ReadingABadFileNamesItAndThePlace) {
   const std::string file = (dir / "results.json").string();
   EXPECT_EQ(error_of("[1, }"), file + ":byte 5: not valid JSON");  // the '}', counted from 1
   const std::string row = R"({"mapping": "cube", "size": 64, "parallax": true, "psnr_db": 20, "rmse": 0.1,
-                             "map_psnr_db": 50, "update_ms": 3, "memory_bytes": 10})";
+                             "psnr_aa_db": 21, "rmse_aa": 0.09, "map_psnr_db": 50, "update_ms": 3, "memory_bytes": 10})";
   EXPECT_EQ(error_of("[" + row + ", {}]"), file + ":[1]: \"mapping\" is not a string");
   std::string bad_size = row;
   bad_size.replace(bad_size.find("64"), 2, "-64");

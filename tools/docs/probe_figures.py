@@ -56,6 +56,8 @@ def read_results(path):
                 "size": int(row["size"]),
                 "parallax": row["parallax"] == "true",
                 "psnr_db": float(row["psnr_db"]),
+                # Against the antialiased reference; absent from results older than it.
+                "psnr_aa_db": float(row.get("psnr_aa_db") or "nan"),
                 "map_psnr_db": float(row["map_psnr_db"]),
                 "update_ms": float(row["update_ms"]),
                 "memory_bytes": int(row["memory_bytes"]),
@@ -136,7 +138,7 @@ def ranking(args):
     if not many:
         fail(f"{args.spp}: no cube result with parallax")
     print(f"- Cube {many[0]['size']} with parallax against a reference of {args.spp_rays} rays per pixel: "
-          f"{many[0]['psnr_db']:.1f} dB (1 ray per pixel: {get(r, 'cube', many[0]['size'], True)['psnr_db']:.1f} dB).")
+          f"{many[0]['psnr_aa_db']:.1f} dB (1 ray per pixel: {get(r, 'cube', many[0]['size'], True)['psnr_db']:.1f} dB).")
     cube_map = [get(r, "cube", s, False)["map_psnr_db"] for s in sizes]
     conv_map = [get(r, k, s, False)["map_psnr_db"] for k in CONVERTED for s in sizes]
     per_doubling = [get(r, k, b, False)["map_psnr_db"] - get(r, k, a, False)["map_psnr_db"]
@@ -344,8 +346,8 @@ def main():
     s.add_argument("csv")
     s.add_argument("--turn", required=True, help="results.csv of evaluate --turn")
     s.add_argument("--turn-degrees", required=True, help="the --turn it ran with")
-    s.add_argument("--spp", required=True, help="results.csv of evaluate --trace-spp")
-    s.add_argument("--spp-rays", required=True, help="the --trace-spp it ran with")
+    s.add_argument("--spp", required=True, help="results.csv of evaluate --reference-spp")
+    s.add_argument("--spp-rays", required=True, help="the --reference-spp it ran with")
     s.set_defaults(run=ranking)
     s = sub.add_parser("bounds")
     s.add_argument("csv")

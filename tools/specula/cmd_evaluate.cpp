@@ -25,14 +25,14 @@ int run_evaluate(const EvaluateArgs& a) {
   const std::filesystem::path out = specula::cli::output_directory(a.out);
   if (a.frames) o.frames_dir = out / "frames";
   const std::vector<profile::MethodResult> results = specula::cli::evaluate_and_write(o, out, a.scene);
-  fmt::print("{:<24} {:>5} {:>8} {:>9} {:>8} {:>10} {:>10} {:>12} {}\n", "method", "size", "parallax", "psnr_db", "rmse",
-             "map_psnr", "update_ms", "memory", "pareto");
+  fmt::print("{:<24} {:>5} {:>8} {:>9} {:>8} {:>10} {:>10} {:>10} {:>12} {}\n", "method", "size", "parallax", "psnr_db",
+             "rmse", "psnr_aa_db", "map_psnr", "update_ms", "memory", "pareto");
   const std::vector<size_t> front = profile::pareto_front(results);
   for (size_t i = 0; i < results.size(); ++i) {
     const profile::MethodResult& r = results[i];
     const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
-    fmt::print("{:<24} {:>5} {:>8} {:>9.2f} {:>8.4f} {:>10.2f} {:>10.3f} {:>12} {}\n", r.mapping, r.size,
-               r.parallax ? "on" : "off", r.psnr_db, r.rmse, r.map_psnr_db, r.update_ms, r.memory_bytes,
+    fmt::print("{:<24} {:>5} {:>8} {:>9.2f} {:>8.4f} {:>10.2f} {:>10.2f} {:>10.3f} {:>12} {}\n", r.mapping, r.size,
+               r.parallax ? "on" : "off", r.psnr_db, r.rmse, r.psnr_aa_db, r.map_psnr_db, r.update_ms, r.memory_bytes,
                on_front ? "*" : "");
   }
   fmt::print("wrote {}/results.json, results.csv, tradeoff.png\n", out.string());

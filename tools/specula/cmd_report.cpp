@@ -84,7 +84,7 @@ int run_report(const ReportArgs& a) {
 
   std::fprintf(stderr, "report: drawing %s\n", (out / "tradeoff.svg").string().c_str());
   profile::plot_tradeoff(out / "tradeoff.svg", *results,
-                         fmt::format("{} frame {}: reflection error against probe update time", a.scene, a.frame));
+                         fmt::format("{} frame {}: reflection error against probe update time (centre-ray reference)", a.scene, a.frame));
   profile::ReportPage page{.title = a.scene, .results = *results, .chart = "tradeoff.svg", .frames = "frames",
                            .frame_width = int(o.width), .frame_height = int(o.height)};
   std::string methods;
@@ -95,7 +95,9 @@ int run_report(const ReportArgs& a) {
                    {"methods", methods},
                    {"parallax", a.parallax},
                    {"camera turn", fmt::format("{} degrees", o.turn_degrees)},
-                   {"reference", fmt::format("{} ray(s) per pixel", o.trace_spp)},
+                   {"references", fmt::format("centre ray (1 per pixel) and antialiased ({} jittered rays per pixel)",
+                                              o.reference_spp)},
+                   {"msaa", fmt::format("{} sample(s) per pixel", o.msaa)},
                    {"bake", fmt::format("{0}x{0} rays per texel", o.bake_spp)}};
   const specula::Image mask = specula::load_image(o.frames_dir / "mirror-mask.png");
   if (mask.width != int(o.width) || mask.height != int(o.height))

@@ -40,7 +40,9 @@ void add_evaluation_options(CLI::App* cmd, EvaluationArgs& a, const std::string&
       ->check(CLI::Range(-180.0f, 180.0f))->capture_default_str();
   cmd->add_option("--width", a.width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", a.height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
-  cmd->add_option("--trace-spp", a.trace_spp, "Reference rays per pixel")->check(CLI::Range(1u, 1024u))->capture_default_str();
+  cmd->add_option("--reference-spp", a.reference_spp,
+                  "Jittered rays per pixel of the antialiased reference (the centre-ray reference has 1)")
+      ->check(CLI::Range(1u, 1024u))->capture_default_str();
   cmd->add_option("--msaa", a.msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
       ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   cmd->add_option("--bake-spp", a.bake_spp, "Bake rays S (S x S per texel)")->check(CLI::Range(1u, 64u))->capture_default_str();
@@ -63,7 +65,7 @@ profile::EvaluationOptions evaluation_options(const EvaluationArgs& a) {
   if (o.methods.empty()) throw InputError("--methods", "no method given");
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;
-  o.trace_spp = a.trace_spp;
+  o.reference_spp = a.reference_spp;
   o.msaa = a.msaa;
   o.bake_spp = a.bake_spp;
   o.threads = a.threads;
@@ -91,7 +93,7 @@ std::vector<profile::MethodResult> evaluate_and_write(const profile::EvaluationO
   profile::write_results_json(out / "results.json", results);
   profile::write_results_csv(out / "results.csv", results);
   profile::plot_tradeoff(out / "tradeoff.png", results,
-                         fmt::format("{} frame {}: reflection error against probe update time", scene_label, o.frame));
+                         fmt::format("{} frame {}: reflection error against probe update time (centre-ray reference)", scene_label, o.frame));
   profile::write_manifest(out, manifest);
   return results;
 }

@@ -19,7 +19,7 @@ struct EvaluationArgs {
   std::string methods;  // empty: all
   std::string parallax = "both";
   float turn_degrees = 0.0f;
-  uint32_t width = 320, height = 180, trace_spp = 1, bake_spp = 1, msaa = 1;
+  uint32_t width = 320, height = 180, reference_spp = 16, bake_spp = 1, msaa = 1;
   int threads = 0;
 };
 
