@@ -6,13 +6,15 @@
 
 namespace specula::profile {
 
-BudgetChoice choose_for_budget(const std::vector<MethodResult>& results, double psnr_budget_db) {
+BudgetChoice choose_for_budget(const std::vector<MethodResult>& results, double psnr_budget_db, FrameReference reference) {
   std::vector<size_t> meeting, usable;
+  std::vector<double> psnr(results.size());
   for (size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
-    if (!std::isfinite(r.update_ms) || std::isnan(r.psnr_db)) continue;
+    psnr[i] = frame_psnr_db(r, reference);
+    if (!std::isfinite(r.update_ms) || std::isnan(psnr[i])) continue;
     usable.push_back(i);
-    if (r.psnr_db >= psnr_budget_db) meeting.push_back(i);
+    if (psnr[i] >= psnr_budget_db) meeting.push_back(i);
   }
   const bool met = !meeting.empty();
   std::vector<size_t>& order = met ? meeting : usable;
@@ -20,8 +22,8 @@ BudgetChoice choose_for_budget(const std::vector<MethodResult>& results, double 
   // make the choice deterministic.
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     const MethodResult &x = results[a], &y = results[b];
-    if (met) return std::tuple(x.update_ms, -x.psnr_db, x.memory_bytes, a) < std::tuple(y.update_ms, -y.psnr_db, y.memory_bytes, b);
-    return std::tuple(-x.psnr_db, x.update_ms, x.memory_bytes, a) < std::tuple(-y.psnr_db, y.update_ms, y.memory_bytes, b);
+    if (met) return std::tuple(x.update_ms, -psnr[a], x.memory_bytes, a) < std::tuple(y.update_ms, -psnr[b], y.memory_bytes, b);
+    return std::tuple(-psnr[a], x.update_ms, x.memory_bytes, a) < std::tuple(-psnr[b], y.update_ms, y.memory_bytes, b);
   });
   BudgetChoice choice;
   choice.met = met;

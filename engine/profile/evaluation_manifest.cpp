@@ -33,7 +33,8 @@ std::string evaluation_manifest(const EvaluationOptions& o) {
   m["parallax"] = o.parallax;
   m["turn_degrees"] = o.turn_degrees;
   m["reference_spp"] = o.reference_spp;
-  m["msaa"] = o.msaa;
+  m["msaa"] = o.render.msaa;
+  m["render"] = render_settings(o.render);
   m["bake_spp"] = o.bake_spp;
   m["update_repeats"] = o.update_repeats;
   m["frames"] = !o.frames_dir.empty();

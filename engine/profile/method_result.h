@@ -19,4 +19,19 @@ struct MethodResult {           // one probe method at one size, evaluated on on
   friend bool operator==(const MethodResult&, const MethodResult&) = default;
 };
 
+// Which ray-traced reference a frame PSNR is against: one ray through each pixel centre (what a
+// one-sample rasterizer samples), or jittered rays averaged over the pixel (what MSAA approximates).
+enum class FrameReference { CentreRay, Antialiased };
+inline double frame_psnr_db(const MethodResult& r, FrameReference reference) {
+  return reference == FrameReference::Antialiased ? r.psnr_aa_db : r.psnr_db;
+}
+// "centre-ray" or "antialiased".
+inline const char* reference_name(FrameReference reference) {
+  return reference == FrameReference::Antialiased ? "antialiased" : "centre-ray";
+}
+// The reference that samples a pixel as a camera pass of `msaa` samples does.
+inline FrameReference reference_for_msaa(uint32_t msaa) {
+  return msaa > 1 ? FrameReference::Antialiased : FrameReference::CentreRay;
+}
+
 }  // namespace specula::profile

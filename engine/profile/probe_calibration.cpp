@@ -20,7 +20,7 @@ namespace specula::profile {
 namespace {
 
 // Bumped whenever what a cached measurement means changes (evaluation, methods, timing).
-constexpr const char* kCalibrationVersion = "specula-calibration-1";
+constexpr const char* kCalibrationVersion = "specula-calibration-2";
 
 // Appends a piece of key text with its length, so that pieces cannot run into each other.
 void add_piece(std::string& key, std::string_view piece) {
@@ -96,9 +96,9 @@ Candidates candidates_for(const scene::EnvironmentProbe& p, const CalibrationOpt
   return c;
 }
 
-std::string describe(const MethodResult& r) {
-  return fmt::format("{} {}{}: {:.1f} dB, {:.3f} ms", r.mapping, r.size, r.parallax ? " with parallax" : "", r.psnr_db,
-                     r.update_ms);
+std::string describe(const MethodResult& r, FrameReference reference) {
+  return fmt::format("{} {}{}: {:.1f} dB, {:.3f} ms", r.mapping, r.size, r.parallax ? " with parallax" : "",
+                     frame_psnr_db(r, reference), r.update_ms);
 }
 
 frame::ProbeOverride override_for(const std::string& probe, const MethodResult& r) {
@@ -182,12 +182,13 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
   if (budgeted.empty()) return choices;
   const uint64_t content = scene_content_hash(loaded, scene);
   for (const BudgetedProbe& p : budgeted) {
-    ProbeChoice choice{.probe = p.name, .budget_db = p.probe.quality->psnr_db, .method = default_for(p)};
+    ProbeChoice choice{.probe = p.name, .budget_db = p.probe.quality->psnr_db, .method = default_for(p),
+                       .reference = reference_for_msaa(o.render.msaa)};
     const Candidates c = candidates_for(p.probe, o);
 
     std::string key = fmt::format("{} {:016x}", kCalibrationVersion, content);
     for (const std::string& piece : {p.name, o.adapter, fmt::format("frame {} {}x{} camera {}", o.frame, o.width, o.height, o.camera),
-                                     fmt::format("parallax {}", c.parallax.size())})
+                                     fmt::format("parallax {}", c.parallax.size()), render_settings(o.render)})
       add_piece(key, piece);
     for (const ProbeMethod& m : c.methods) add_piece(key, m.name);
     for (int size : c.sizes) add_piece(key, std::to_string(size));
@@ -206,8 +207,8 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
         results = evaluate_probe_methods(device, queue,
                                          {.scene = scene, .frame = o.frame, .width = o.width, .height = o.height,
                                           .camera = o.camera, .sizes = c.sizes, .methods = c.methods,
-                                          .parallax = c.parallax, .threads = o.threads, .progress = o.progress,
-                                          .probe = p.name, .map_error = false});
+                                          .parallax = c.parallax, .render = o.render, .threads = o.threads,
+                                          .progress = o.progress, .probe = p.name, .map_error = false});
       } catch (const InputError& e) {
         // The scene file parsed, so this is its frame (no mirror that reads this probe is in view)
         // or an asset; a bad asset fails the command again when its frames are rendered.
@@ -223,17 +224,20 @@ std::vector<ProbeChoice> choose_probe_methods(const gpu::Device& device, gpu::Qu
       choice.source = ChoiceSource::Calibrated;
     }
     choice.candidates = results.size();
-    const BudgetChoice pick = choose_for_budget(results, choice.budget_db);
+    const BudgetChoice pick = choose_for_budget(results, choice.budget_db, choice.reference);
     if (pick.chosen) {
       choice.chosen = results[*pick.chosen];
       choice.method = override_for(p.name, *choice.chosen);
       choice.met = pick.met;
       if (pick.runner_up) choice.runner_up = results[*pick.runner_up];
-      choice.reason = fmt::format("{}{}{}", describe(*choice.chosen),
-                                  pick.met ? fmt::format(", the cheapest of {} meeting {} dB", results.size(), choice.budget_db)
-                                           : fmt::format(", the most accurate of {}: no method meets {} dB", results.size(),
-                                                         choice.budget_db),
-                                  choice.runner_up ? "; runner-up " + describe(*choice.runner_up) : std::string());
+      choice.reason = fmt::format("{}{}{}", describe(*choice.chosen, choice.reference),
+                                  pick.met ? fmt::format(", the cheapest of {} meeting {} dB against the {} reference",
+                                                         results.size(), choice.budget_db, reference_name(choice.reference))
+                                           : fmt::format(", the most accurate of {}: no method meets {} dB against the {} "
+                                                         "reference", results.size(), choice.budget_db,
+                                                         reference_name(choice.reference)),
+                                  choice.runner_up ? "; runner-up " + describe(*choice.runner_up, choice.reference)
+                                                   : std::string());
     } else {
       choice.source = ChoiceSource::Default;
       choice.reason = default_reason(choice.method, o.calibrate ? "nothing measured" : "--no-calibrate");

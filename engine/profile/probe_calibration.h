@@ -16,6 +16,7 @@
 #include "gpu/device.h"
 #include "gpu/queue.h"
 #include "profile/method_result.h"
+#include "render/forward_renderer.h"
 #include "scene/probe.h"
 
 namespace specula::profile {
@@ -31,6 +32,10 @@ struct CalibrationOptions {
   bool progress = true;                  // evaluate's lines on stderr
   int threads = 0;
   std::string adapter;                   // the device's name: timings are its own, so it keys the cache
+  // How the command renders its frames (msaa, batching, probe culling and levels of detail...):
+  // the calibration renders its frames so, and they key the cache. With msaa > 1 the budget is
+  // met against the antialiased reference, else against the centre-ray one.
+  render::RenderOptions render;
   // Probes as the caller edited them (`specula view`'s panel), by name, in place of the file's:
   // chosen, measured and cached as if the scene file said so (the file is not rewritten).
   std::map<std::string, scene::EnvironmentProbe> probe_edits;
@@ -50,6 +55,7 @@ struct ProbeChoice {
   size_t candidates = 0;               // methods measured
   std::filesystem::path cache_file;    // where the measurements are (empty without a cache)
   std::string reason;                  // one line: why this method
+  FrameReference reference = FrameReference::CentreRay;  // what its PSNRs are against
 };
 
 // The choices for every probe of the scene that has a quality budget, in scene order. Throws

@@ -99,6 +99,13 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
 
 }  // namespace
 
+std::string render_settings(const render::RenderOptions& r) {
+  return fmt::format("msaa {}, sort {}, materials {}, atlas gutter {}, frustum culling {}, probe faces {}, probe culling {}, "
+                     "probe lod {}, paraboloid {}",
+                     r.msaa, render::to_string(r.sort), int(r.materials), r.atlas.gutter, r.frustum_culling,
+                     int(r.probe_faces), r.probe_culling, r.probe_lod, int(r.paraboloid));
+}
+
 scene::ProbeRender render_of(const ProbeMethod& m) {
   if (m.traced) return scene::ProbeRender::Traced;
   if (m.checked) return scene::ProbeRender::Default;
@@ -188,7 +195,10 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
     for (int size : o.sizes) {
       // A method's rendering is its probe's "render" (override_of); the options' Direct is what
       // "render": "default" means, the warp checked against its bound (dual-paraboloid-auto).
-      render::RenderOptions options{.msaa = o.msaa, .probe_texels = &traced, .read_back = false, .label = where};
+      render::RenderOptions options = o.render;
+      options.probe_texels = &traced;
+      options.read_back = false;
+      options.label = where;
       std::vector<double> update_ms;
       uint64_t memory = 0;
       const frame::FrameData updating =
@@ -209,7 +219,11 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                        parallax ? " parallax" : "");
         const frame::FrameData shown =
             with_method(measured_view, override_of(o.probe, method, size, scene::ProbeUpdate::Once, parallax));
-        const render::RenderedFrame f = renderer.render(shown, {.msaa = o.msaa, .probe_texels = &traced, .label = where});
+        render::RenderOptions shown_options = o.render;
+        shown_options.probe_texels = &traced;
+        shown_options.read_back = true;
+        shown_options.label = where;
+        const render::RenderedFrame f = renderer.render(shown, shown_options);
         const FrameError e = frame_error(f, reference_display, mask), aa = frame_error(f, antialiased_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);

@@ -28,6 +28,7 @@
 #include "gpu/device.h"
 #include "gpu/queue.h"
 #include "profile/method_result.h"
+#include "render/forward_renderer.h"
 #include "scene/probe.h"
 
 namespace specula::profile {
@@ -63,7 +64,9 @@ struct EvaluationOptions {
   float turn_degrees = 0.0f;   // camera yaw after the probe update
   uint32_t reference_spp = 16;  // rays per pixel of the antialiased reference (the centre-ray one has 1)
   uint32_t bake_spp = 1;       // S x S rays per bake texel
-  uint32_t msaa = 1;           // samples per pixel of the rendered frames' camera pass
+  // How every frame is rendered (msaa, batching, probe faces, culling and levels of detail, the
+  // paraboloid method); probe_texels, read_back and label are evaluate's own.
+  render::RenderOptions render;
   int update_repeats = 3;
   int threads = 0;
   bool progress = true;                 // "evaluate: i/n ..." lines on stderr
@@ -77,6 +80,10 @@ struct EvaluationOptions {
   // the mirror pixels).
   std::filesystem::path frames_dir;
 };
+
+// The render options that change what evaluate measures, as one line of text ("msaa 4, sort
+// state, ..."): keys for the manifest and the calibration cache.
+std::string render_settings(const render::RenderOptions& options);
 
 // The name, without extension, of a result's frame in frames_dir: METHOD-SIZE[-parallax].
 std::string frame_file_stem(const std::string& method, int size, bool parallax);

@@ -15,7 +15,8 @@ add_dependencies(test_probe_evaluate specula)
 
 # Error budgets end to end (names ProbeBudget*): `specula render` of cornell-mirror and
 # probe-field with "quality" and "auto" probes, the written frame compared on the probe's mirror
-# pixels with `specula trace`'s reference, for budgets of 25 to 40 dB and an unreachable one.
+# pixels with `specula trace`'s reference, for budgets of 25 to 40 dB and an unreachable one, each
+# scene with --msaa 1 (against one ray per pixel) and --msaa 4 (against 16 rays per pixel).
 specula_test(test_probe_budget
   SOURCES probe_budget_test.cpp
   DEPS specula_core specula_scene specula_frame specula_raytrace specula_profile specula_test_support

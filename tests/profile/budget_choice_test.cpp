@@ -67,5 +67,21 @@ TEST(ProfileBudgetChoice, TiesAndUnreachableBudgets) {
   EXPECT_EQ(c.runner_up, 2u);
 }
 
+TEST(ProfileBudgetChoice, MeetsTheBudgetAgainstTheReferenceAsked) {
+  // 0: 1 ms, 28 dB against the centre ray and 32 dB antialiased; 1: 3 ms, 31 and 33 dB.
+  std::vector<MethodResult> r = {at(1, 28), at(3, 31)};
+  r[0].psnr_aa_db = 32, r[1].psnr_aa_db = 33;
+  EXPECT_EQ(choose_for_budget(r, 30).chosen, 1u);
+  EXPECT_EQ(choose_for_budget(r, 30, FrameReference::CentreRay).chosen, 1u);
+  const BudgetChoice aa = choose_for_budget(r, 30, FrameReference::Antialiased);
+  EXPECT_TRUE(aa.met);
+  EXPECT_EQ(aa.chosen, 0u);
+  EXPECT_EQ(aa.runner_up, 1u);
+  // Unreachable either way: the most accurate by the reference asked.
+  r[0].psnr_aa_db = 34;
+  EXPECT_EQ(choose_for_budget(r, 40, FrameReference::Antialiased).chosen, 0u);
+  EXPECT_EQ(choose_for_budget(r, 40, FrameReference::CentreRay).chosen, 1u);
+}
+
 }  // namespace
 }  // namespace specula::profile

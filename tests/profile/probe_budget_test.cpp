@@ -11,8 +11,10 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/image.h"
@@ -57,10 +59,10 @@ std::filesystem::path budgeted_copy(const std::string& scene_name, double budget
   });
 }
 
-// `specula trace` of the scene at kWidth x kHeight, as stored (display values).
-std::filesystem::path trace_reference(const std::filesystem::path& scene, const std::filesystem::path& png) {
+// `specula trace` of the scene at kWidth x kHeight and `spp` rays per pixel, as stored (display values).
+std::filesystem::path trace_reference(const std::filesystem::path& scene, const std::filesystem::path& png, uint32_t spp) {
   const auto t = run_specula({"trace", scene.string(), "-o", png.string(), "--width", std::to_string(kWidth), "--height",
-                              std::to_string(kHeight)});
+                              std::to_string(kHeight), "--spp", std::to_string(spp)});
   EXPECT_EQ(t.exit_code, 0) << t.output();
   return png;
 }
@@ -104,11 +106,16 @@ double masked_psnr(const Image& a, const Image& b, const std::vector<uint8_t>& m
   return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : INFINITY;
 }
 
-class ProbeBudget : public ::testing::TestWithParam<std::string> {};
+// The scene, and the camera pass's samples: with 4 the budget is met against the antialiased
+// reference (`trace --spp 16`, evaluate's default), with 1 against the centre-ray one.
+class ProbeBudget : public ::testing::TestWithParam<std::tuple<std::string, uint32_t>> {};
 
 TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
-  const std::string scene_name = GetParam();
-  const std::filesystem::path dir = scratch("budget-" + scene_name), cache = dir / "cache";
+  const auto [scene_name, msaa] = GetParam();
+  const bool antialiased = msaa > 1;
+  const char* psnr_key = antialiased ? "psnr_aa_db" : "psnr_db";
+  const auto psnr_of = [&](const profile::MethodResult& m) { return antialiased ? m.psnr_aa_db : m.psnr_db; };
+  const std::filesystem::path dir = scratch(fmt::format("budget-{}-msaa{}", scene_name, msaa)), cache = dir / "cache";
   std::filesystem::remove_all(cache);
   // The budgets, an unreachable one, and (once the first run has measured the methods)
   // three inside the measured range, so that a met budget is checked at several levels even on a
@@ -124,7 +131,7 @@ TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
     const std::filesystem::path frame_png = dir / fmt::format("frame-{}.png", budget);
     const auto r = run_specula({"render", scene.string(), "-o", frame_png.string(), "--width", std::to_string(kWidth),
                                 "--height", std::to_string(kHeight), "--calibration-cache", cache.string(),
-                                "--calibration-sizes", "32,64,128", "--json"});
+                                "--calibration-sizes", "32,64,128", "--msaa", std::to_string(msaa), "--json"});
     ASSERT_EQ(r.exit_code, 0) << r.output();
     const nlohmann::json choices = nlohmann::json::parse(r.out)["probe_choices"];
     ASSERT_EQ(choices.size(), 1u) << r.out;
@@ -132,43 +139,47 @@ TEST_P(ProbeBudget, ChosenMethodMeetsTheBudgetAndNoCheaperOneDoes) {
     // Every budget after the first reads the first one's measurements: the budget is not part of
     // what is measured.
     EXPECT_EQ(c["source"], b == 0 ? "calibrated" : "cache") << r.out;
+    EXPECT_EQ(c["reference"], antialiased ? "antialiased" : "centre-ray") << r.out;
     const std::vector<profile::MethodResult> measured = profile::read_results_json(c["cache_file"].get<std::string>());
     ASSERT_EQ(measured.size(), c["candidates"].get<size_t>());
     const double chosen_ms = c["chosen"]["update_ms"].get<double>();
     if (b == 0) {
       double lo = INFINITY, hi = -INFINITY;
-      for (const profile::MethodResult& m : measured) lo = std::min(lo, m.psnr_db), hi = std::max(hi, m.psnr_db);
+      for (const profile::MethodResult& m : measured) lo = std::min(lo, psnr_of(m)), hi = std::max(hi, psnr_of(m));
+      std::printf("%s, msaa %u: measured frame PSNR %.2f to %.2f dB against the %s reference\n", scene_name.c_str(), msaa,
+                  lo, hi, antialiased ? "antialiased" : "centre-ray");
       for (double f : {0.25, 0.5, 0.75}) budgets.push_back(std::round((lo + f * (hi - lo)) * 100.0) / 100.0);
     }
 
     // The reference, and the mirror pixels that read this probe.
     if (b == 0) {
-      trace_reference(scene, reference_png);
+      trace_reference(scene, reference_png, antialiased ? 16 : 1);
       mask = probe_mirror_pixels(scene);
     }
     const double psnr = masked_psnr(display_values(frame_png), display_values(reference_png), mask);
 
     double best_psnr = -INFINITY;
-    for (const profile::MethodResult& m : measured) best_psnr = std::max(best_psnr, m.psnr_db);
+    for (const profile::MethodResult& m : measured) best_psnr = std::max(best_psnr, psnr_of(m));
     if (c["met"].get<bool>()) {
       EXPECT_GE(psnr, budget - kReferenceRoundingDb) << r.out;
       for (const profile::MethodResult& m : measured)
         if (m.update_ms < chosen_ms) {
-          EXPECT_LT(m.psnr_db, budget) << m.mapping << " " << m.size << " is cheaper and meets it";
+          EXPECT_LT(psnr_of(m), budget) << m.mapping << " " << m.size << " is cheaper and meets it";
         }
     } else {
       // Unreachable: said so, and the most accurate method measured is the one rendered.
       EXPECT_GT(budget, best_psnr) << r.out;
-      EXPECT_EQ(c["chosen"]["psnr_db"].get<double>(), best_psnr);
+      EXPECT_EQ(c["chosen"][psnr_key].get<double>(), best_psnr);
       EXPECT_NE(c["reason"].get<std::string>().find("no method meets"), std::string::npos) << r.out;
       EXPECT_NEAR(psnr, best_psnr, kReferenceRoundingDb);
     }
     // What the frame shows is what was measured for the choice.
-    EXPECT_NEAR(psnr, c["chosen"]["psnr_db"].get<double>(), kReferenceRoundingDb) << r.out;
+    EXPECT_NEAR(psnr, c["chosen"][psnr_key].get<double>(), kReferenceRoundingDb) << r.out;
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ProbeBudget, ::testing::Values("cornell-mirror", "probe-field"));
+INSTANTIATE_TEST_SUITE_P(Scenes, ProbeBudget,
+                         ::testing::Combine(::testing::Values("cornell-mirror", "probe-field"), ::testing::Values(1u, 4u)));
 
 TEST(TracedProbe, RenderedFrameMatchesTheReferenceAsWellAsARasterizedProbe) {
   // The traced texels go through the upload, the mips and the lookup of `specula render` (a
@@ -187,7 +198,7 @@ TEST(TracedProbe, RenderedFrameMatchesTheReferenceAsWellAsARasterizedProbe) {
     const auto r = run_specula({"render", scene.string(), "-o", png.string(), "--width", std::to_string(kWidth),
                                 "--height", std::to_string(kHeight)});
     ASSERT_EQ(r.exit_code, 0) << r.output();
-    if (!traced) reference = trace_reference(scene, dir / "reference.png");
+    if (!traced) reference = trace_reference(scene, dir / "reference.png", 1);
     psnr[traced] = masked_psnr(display_values(png), display_values(reference), probe_mirror_pixels(scene));
     // And the probe really was traced (a command without a tracer would rasterize it instead).
     const auto profile = run_specula({"profile", scene.string(), "--frames", "1", "--width", std::to_string(kWidth),

@@ -99,7 +99,7 @@ TEST_F(ProfileManifest, ChangesWithTheSceneBytesAndEveryOptionThatChangesResults
   vary("parallax", [](EvaluationOptions& o) { o.parallax = {true}; });
   vary("turn", [](EvaluationOptions& o) { o.turn_degrees = 0.5f; });
   vary("reference spp", [](EvaluationOptions& o) { o.reference_spp = 2; });
-  vary("msaa", [](EvaluationOptions& o) { o.msaa = 4; });
+  vary("msaa", [](EvaluationOptions& o) { o.render.msaa = 4; });
   vary("bake spp", [](EvaluationOptions& o) { o.bake_spp = 2; });
   vary("repeats", [](EvaluationOptions& o) { o.update_repeats = 5; });
   vary("frames", [](EvaluationOptions& o) { o.frames_dir = "frames"; });

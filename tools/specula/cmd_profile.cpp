@@ -204,7 +204,7 @@ int run_profile(const ProfileArgs& args) {
   auto [device, queue] = adapter.request_device({.label = "profile"});
   const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
       device, queue, {.scene = args.scene, .adapter = adapter.info().name, .width = args.width, .height = args.height},
-      args.budget);
+      args.budget, options);
   specula::render::SceneSession session(device, queue, args.scene,
                                         {.width = args.width, .height = args.height,
                                          .probe_overrides = specula::profile::overrides_of(choices)});

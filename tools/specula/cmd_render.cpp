@@ -38,19 +38,19 @@ int run_render(const RenderArgs& args) {
   specula::gpu::Instance instance;
   const specula::gpu::Adapter adapter = instance.request_adapter();
   auto [device, queue] = adapter.request_device({.label = "render"});
-  const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
-      device, queue,
-      {.scene = args.scene, .adapter = adapter.info().name, .camera = args.camera, .frame = args.frame,
-       .width = args.width, .height = args.height},
-      args.budget);
-  if (!args.json) specula::cli::print_choices(stdout, choices);
-  specula::render::SceneSession session(device, queue, args.scene,
-                                        {.width = args.width, .height = args.height, .camera = args.camera,
-                                         .probe_overrides = specula::profile::overrides_of(choices)});
   specula::render::RenderOptions options;
   specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
   options.atlas.gutter = args.atlas_gutter;
   options.msaa = args.msaa;
+  const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
+      device, queue,
+      {.scene = args.scene, .adapter = adapter.info().name, .camera = args.camera, .frame = args.frame,
+       .width = args.width, .height = args.height},
+      args.budget, options);
+  if (!args.json) specula::cli::print_choices(stdout, choices);
+  specula::render::SceneSession session(device, queue, args.scene,
+                                        {.width = args.width, .height = args.height, .camera = args.camera,
+                                         .probe_overrides = specula::profile::overrides_of(choices)});
   specula::profile::TracedProbes traced_probes;  // for probes with "render": "traced"
   options.probe_texels = &traced_probes;
   nlohmann::json frames = nlohmann::json::array();

@@ -97,7 +97,7 @@ int run_report(const ReportArgs& a) {
                    {"camera turn", fmt::format("{} degrees", o.turn_degrees)},
                    {"references", fmt::format("centre ray (1 per pixel) and antialiased ({} jittered rays per pixel)",
                                               o.reference_spp)},
-                   {"msaa", fmt::format("{} sample(s) per pixel", o.msaa)},
+                   {"msaa", fmt::format("{} sample(s) per pixel", o.render.msaa)},
                    {"bake", fmt::format("{0}x{0} rays per texel", o.bake_spp)}};
   const specula::Image mask = specula::load_image(o.frames_dir / "mirror-mask.png");
   if (mask.width != int(o.width) || mask.height != int(o.height))

@@ -34,7 +34,9 @@ const specula::cli::SpeculaCommand kView([](CLI::App& app, int& exit_code) {
     opts->input = *input;
     opts->panel = !*no_panel;
     if (*frames) opts->frames = *frames;
-    opts->calibration = specula::cli::calibration_options({}, *budget);  // the viewer sets the frame and adapter
+    // The viewer sets the frame and adapter; its panel's batching is not known yet, so the
+    // calibration renders sorted, as the panel starts.
+    opts->calibration = specula::cli::calibration_options({}, *budget, {.msaa = opts->msaa});
     if (!opts->screenshot.empty() && !opts->frames) throw CLI::ValidationError("--screenshot", "needs --frames N");
     for (auto m : {specula::gpu::PresentMode::Fifo, specula::gpu::PresentMode::FifoRelaxed,
                    specula::gpu::PresentMode::Mailbox, specula::gpu::PresentMode::Immediate})

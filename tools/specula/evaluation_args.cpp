@@ -66,7 +66,7 @@ profile::EvaluationOptions evaluation_options(const EvaluationArgs& a) {
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;
   o.reference_spp = a.reference_spp;
-  o.msaa = a.msaa;
+  o.render.msaa = a.msaa;
   o.bake_spp = a.bake_spp;
   o.threads = a.threads;
   return o;

@@ -15,7 +15,7 @@ namespace {
 
 nlohmann::json result_json(const profile::MethodResult& r) {
   return {{"method", r.mapping}, {"size", r.size}, {"parallax", r.parallax}, {"psnr_db", profile::finite_or_null(r.psnr_db)},
-          {"update_ms", profile::finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes}};
+          {"psnr_aa_db", profile::finite_or_null(r.psnr_aa_db)}, {"update_ms", profile::finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes}};
 }
 
 }  // namespace
@@ -44,19 +44,24 @@ std::vector<int> parse_size_list(const std::string& list, const std::string& opt
   return sizes;
 }
 
-profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args) {
+profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args,
+                                                const render::RenderOptions& render) {
   profile::CalibrationOptions o{.frame = frame.frame, .width = frame.width, .height = frame.height,
                                 .camera = frame.camera, .sizes = parse_size_list(args.sizes, "--calibration-sizes"),
                                 .calibrate = !args.no_calibrate, .recalibrate = args.recalibrate,
                                 .adapter = frame.adapter};
+  o.render = render;
+  o.render.probe_texels = nullptr;  // evaluate's own tracer
+  o.render.stage_observer = nullptr;
   o.cache_dir = args.cache.empty() ? profile::default_calibration_cache()
                 : args.cache == "none" ? std::filesystem::path() : std::filesystem::path(args.cache);
   return o;
 }
 
 std::vector<profile::ProbeChoice> choose_budgeted_probes(const gpu::Device& device, gpu::Queue& queue,
-                                                         const BudgetFrame& frame, const BudgetArgs& args) {
-  return profile::choose_probe_methods(device, queue, frame.scene, calibration_options(frame, args));
+                                                         const BudgetFrame& frame, const BudgetArgs& args,
+                                                         const render::RenderOptions& render) {
+  return profile::choose_probe_methods(device, queue, frame.scene, calibration_options(frame, args, render));
 }
 
 void print_choices(std::FILE* out, const std::vector<profile::ProbeChoice>& choices) {
@@ -70,6 +75,7 @@ nlohmann::json choices_json(const std::vector<profile::ProbeChoice>& choices) {
   for (const profile::ProbeChoice& c : choices) {
     list.push_back({{"probe", c.probe},
                     {"budget_db", c.budget_db},
+                    {"reference", profile::reference_name(c.reference)},
                     {"source", std::string(profile::to_string(c.source))},
                     {"met", c.met},
                     {"mapping", std::string(envmap::mapping_name(c.method.mapping))},

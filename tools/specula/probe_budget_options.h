@@ -33,9 +33,12 @@ struct BudgetFrame {  // the frame the budget is measured on: the first one the 
   uint32_t width = 0, height = 0;
 };
 // The calibration options of `args` for that frame (what choose_budgeted_probes measures with).
-profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args);
+// `render`: the command's own render options, which the calibration renders with.
+profile::CalibrationOptions calibration_options(const BudgetFrame& frame, const BudgetArgs& args,
+                                                const render::RenderOptions& render);
 std::vector<profile::ProbeChoice> choose_budgeted_probes(const gpu::Device& device, gpu::Queue& queue,
-                                                         const BudgetFrame& frame, const BudgetArgs& args);
+                                                         const BudgetFrame& frame, const BudgetArgs& args,
+                                                         const render::RenderOptions& render);
 
 // "probe 'NAME': budget 35 dB: REASON (SOURCE)", one per choice.
 void print_choices(std::FILE* out, const std::vector<profile::ProbeChoice>& choices);
