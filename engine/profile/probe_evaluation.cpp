@@ -99,6 +99,13 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
 
 }  // namespace
 
+std::string render_settings(const render::RenderOptions& r) {
+  return fmt::format("msaa {}, sort {}, materials {}, atlas gutter {}, frustum culling {}, probe faces {}, probe culling {}, "
+                     "probe lod {}, paraboloid {}",
+                     r.msaa, render::to_string(r.sort), int(r.materials), r.atlas.gutter, r.frustum_culling,
+                     int(r.probe_faces), r.probe_culling, r.probe_lod, int(r.paraboloid));
+}
+
 scene::ProbeRender render_of(const ProbeMethod& m) {
   if (m.traced) return scene::ProbeRender::Traced;
   if (m.checked) return scene::ProbeRender::Default;
@@ -157,10 +164,13 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (probe_index == base.probes.size())
     throw InputError(where, fmt::format("frame {}: {} read by a mirror in view (camera turned {} degrees)", o.frame,
                                         o.probe.empty() ? "no probe is" : "probe '" + o.probe + "' is not", o.turn_degrees));
-  if (o.progress) std::fprintf(stderr, "evaluate: tracing the reference (%ux%u, %u spp)\n", o.width, o.height, o.trace_spp);
+  if (o.progress)
+    std::fprintf(stderr, "evaluate: tracing the references (%ux%u, 1 and %u spp)\n", o.width, o.height, o.reference_spp);
   const raytrace::FrameTracer tracer(measured_view);
-  const Image reference = raytrace::trace_image(tracer, {.spp = o.trace_spp, .threads = o.threads});
-  const Image reference_display = display_image(reference);
+  const Image reference_display = display_image(raytrace::trace_image(tracer, {.spp = 1, .threads = o.threads}));
+  const Image antialiased_display =
+      o.reference_spp == 1 ? reference_display
+                           : display_image(raytrace::trace_image(tracer, {.spp = o.reference_spp, .threads = o.threads}));
   const std::vector<uint8_t> mask =
       raytrace::reflective_pixel_mask(tracer, o.threads, o.probe.empty() ? -1 : int(probe_index));
   if (std::find(mask.begin(), mask.end(), uint8_t(1)) == mask.end())
@@ -168,6 +178,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
   if (!o.frames_dir.empty()) {
     std::filesystem::create_directories(o.frames_dir);
     save_image(o.frames_dir / "reference.png", reference_display, Encoding::Linear);
+    save_image(o.frames_dir / "reference-antialiased.png", antialiased_display, Encoding::Linear);
     Image mask_image(int(o.width), int(o.height), 1);
     for (size_t i = 0; i < mask.size(); ++i) mask_image.pixels[i] = mask[i] ? 1.0f : 0.0f;
     save_image(o.frames_dir / "mirror-mask.png", mask_image, Encoding::Linear);
@@ -184,7 +195,10 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
     for (int size : o.sizes) {
       // A method's rendering is its probe's "render" (override_of); the options' Direct is what
       // "render": "default" means, the warp checked against its bound (dual-paraboloid-auto).
-      render::RenderOptions options{.probe_texels = &traced, .read_back = false, .label = where};
+      render::RenderOptions options = o.render;
+      options.probe_texels = &traced;
+      options.read_back = false;
+      options.label = where;
       std::vector<double> update_ms;
       uint64_t memory = 0;
       const frame::FrameData updating =
@@ -205,8 +219,12 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
                        parallax ? " parallax" : "");
         const frame::FrameData shown =
             with_method(measured_view, override_of(o.probe, method, size, scene::ProbeUpdate::Once, parallax));
-        const render::RenderedFrame f = renderer.render(shown, {.probe_texels = &traced, .label = where});
-        const FrameError e = frame_error(f, reference_display, mask);
+        render::RenderOptions shown_options = o.render;
+        shown_options.probe_texels = &traced;
+        shown_options.read_back = true;
+        shown_options.label = where;
+        const render::RenderedFrame f = renderer.render(shown, shown_options);
+        const FrameError e = frame_error(f, reference_display, mask), aa = frame_error(f, antialiased_display, mask);
         if (!map_psnr) {
           const std::optional<envmap::EnvMap> read = renderer.read_probe(shown.probes[probe_index].name);
           if (!read) throw std::logic_error("probe '" + shown.probes[probe_index].name + "' was never updated");
@@ -224,7 +242,8 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
           map_psnr = psnr_db(map_mse(probe_map, *baked));
         }
         results.push_back({.mapping = method.name, .size = size, .parallax = parallax, .psnr_db = psnr_db(e.mse),
-                           .rmse = std::sqrt(e.mse), .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
+                           .rmse = std::sqrt(e.mse), .psnr_aa_db = psnr_db(aa.mse), .rmse_aa = std::sqrt(aa.mse),
+                           .map_psnr_db = *map_psnr, .update_ms = update_ms[update_ms.size() / 2],
                            .memory_bytes = memory});
         if (!o.frames_dir.empty())
           save_frame(o.frames_dir / frame_file_stem(method.name, size, parallax), f, reference_display, mask);

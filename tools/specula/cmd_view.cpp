@@ -23,6 +23,8 @@ const specula::cli::SpeculaCommand kView([](CLI::App& app, int& exit_code) {
   cmd->add_option("--input", *input, "Scripted input events (docs/commands/view.md)")->check(CLI::ExistingFile);
   cmd->add_option("--present-mode", *present, "fifo, fifo-relaxed, mailbox or immediate (fifo when unsupported)")
       ->check(CLI::IsMember({"fifo", "fifo-relaxed", "mailbox", "immediate"}))->capture_default_str();
+  cmd->add_option("--msaa", opts->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
+      ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
   cmd->add_flag("--no-panel", *no_panel, "Start with the panel hidden (Tab shows it)");
   auto budget = std::make_shared<specula::cli::BudgetArgs>();
   specula::cli::add_budget_options(cmd, *budget);
@@ -32,7 +34,9 @@ const specula::cli::SpeculaCommand kView([](CLI::App& app, int& exit_code) {
     opts->input = *input;
     opts->panel = !*no_panel;
     if (*frames) opts->frames = *frames;
-    opts->calibration = specula::cli::calibration_options({}, *budget);  // the viewer sets the frame and adapter
+    // The viewer sets the frame and adapter; its panel's batching is not known yet, so the
+    // calibration renders sorted, as the panel starts.
+    opts->calibration = specula::cli::calibration_options({}, *budget, {.msaa = opts->msaa});
     if (!opts->screenshot.empty() && !opts->frames) throw CLI::ValidationError("--screenshot", "needs --frames N");
     for (auto m : {specula::gpu::PresentMode::Fifo, specula::gpu::PresentMode::FifoRelaxed,
                    specula::gpu::PresentMode::Mailbox, specula::gpu::PresentMode::Immediate})
