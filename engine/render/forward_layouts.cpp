@@ -15,7 +15,8 @@ VertexBufferLayout forward_vertex_layout() {
           .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
                          {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
                          {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2},
-                         {VertexFormat::Float32x4, offsetof(ForwardVertex, color), 3}}};
+                         {VertexFormat::Float32x4, offsetof(ForwardVertex, color), 3},
+                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv1), 4}}};
 }
 
 ForwardLayouts make_forward_layouts(const Device& d) {

@@ -57,10 +57,10 @@ MaterialUniforms pack_material_uniforms(const scene::Material& m, const std::opt
   // KHR_texture_transform's 3x3 (column-major) as two rows applied to (u, v, 1).
   const glm::mat3 t = m.base_color_texture.transform.matrix();
   u.uv_transform_s = {t[0][0], t[1][0], t[2][0], 0.0f};
-  u.uv_transform_t = {t[0][1], t[1][1], t[2][1], 0.0f};
+  u.uv_transform_t = {t[0][1], t[1][1], t[2][1], float(m.base_color_texture.tex_coord)};
   const glm::mat3 e = m.emissive_texture.transform.matrix();
   u.emissive_uv_transform_s = {e[0][0], e[1][0], e[2][0], has_emissive_texture ? 1.0f : 0.0f};
-  u.emissive_uv_transform_t = {e[0][1], e[1][1], e[2][1], 0.0f};
+  u.emissive_uv_transform_t = {e[0][1], e[1][1], e[2][1], float(m.emissive_texture.tex_coord)};
   u.flags = {has_texture ? 1.0f : 0.0f, m.double_sided ? 1.0f : 0.0f,
              m.alpha_mode == scene::AlphaMode::Mask ? m.alpha_cutoff : -1.0f,
              reflective && reflective->box_parallax ? 1.0f : 0.0f};

@@ -61,11 +61,11 @@ struct MaterialUniforms {
   glm::vec4 base_color{1.0f};
   glm::vec4 emissive_reflectivity{0.0f};
   glm::vec4 uv_transform_s{1.0f, 0.0f, 0.0f, 0.0f};
-  glm::vec4 uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};
+  glm::vec4 uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};  // w: the texture's uv set (glTF texCoord, 0 or 1)
   // x has texture, y double-sided, z mask cutoff (< 0: none), w box-parallax correction (reflective)
   glm::vec4 flags{0.0f, 0.0f, -1.0f, 0.0f};
   // The emissive texture's KHR_texture_transform rows, as uv_transform_s/t; the w of s is 1 when the
-  // material has an emissive texture (it multiplies emissive_reflectivity.rgb).
+  // material has an emissive texture (it multiplies emissive_reflectivity.rgb); the w of t is its uv set.
   glm::vec4 emissive_uv_transform_s{1.0f, 0.0f, 0.0f, 0.0f};
   glm::vec4 emissive_uv_transform_t{0.0f, 1.0f, 0.0f, 0.0f};
 };

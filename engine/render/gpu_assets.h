@@ -23,6 +23,7 @@ struct ForwardVertex {
   glm::vec3 normal;
   glm::vec2 uv;     // TEXCOORD_0, (0, 0) when absent
   glm::vec4 color;  // COLOR_0, linear RGBA; opaque white when absent (glTF: it multiplies the base colour)
+  glm::vec2 uv1;    // TEXCOORD_1, (0, 0) when absent (a texture whose texCoord is 1 reads it)
 };
 
 struct GpuPrimitive {

@@ -8,7 +8,7 @@ struct BatchMaterial {
   vec4 base_color;             // the fields of lit.frag's Material block
   vec4 emissive_reflectivity;
   vec4 uv_transform_s;
-  vec4 uv_transform_t;
+  vec4 uv_transform_t;         // w: the base colour texture's uv set (mesh.vert picks it)
   vec4 flags;
   vec4 emissive_uv_transform_s;
   vec4 emissive_uv_transform_t;

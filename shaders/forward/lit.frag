@@ -20,11 +20,11 @@ layout(set = 1, binding = 0) uniform Material {
   vec4 base_color;             // linear factor
   vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
   vec4 uv_transform_s;         // KHR_texture_transform rows: u' = dot(s.xyz, (u, v, 1))
-  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1))
+  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1)); w: uv set (texCoord)
   vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque);
                                // w: box-parallax correction of the reflection
   vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
-  vec4 emissive_uv_transform_t;
+  vec4 emissive_uv_transform_t;  // w: its uv set
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
@@ -35,6 +35,13 @@ layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 7) in vec4 v_color;
+layout(location = 8) in vec2 v_uv1;
+
+// A texture's uv: its set (glTF texCoord: TEXCOORD_0 or _1) through its KHR_texture_transform rows.
+vec2 texture_uv(vec4 transform_s, vec4 transform_t) {
+  vec3 uv_h = vec3(transform_t.w != 0.0 ? v_uv1 : v_uv, 1.0);
+  return vec2(dot(transform_s.xyz, uv_h), dot(transform_t.xyz, uv_h));
+}
 layout(location = 0) out vec4 color;
 
 void main() {
@@ -50,9 +57,7 @@ void main() {
                                float(material.sampling.y));
     base *= sample_atlas(tile, v_uv);  // v_uv is transformed
 #else
-    vec3 uv1 = vec3(v_uv, 1.0);
-    vec2 uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
-    base *= texture(sampler2D(base_color_texture, base_color_sampler), uv);
+    base *= texture(sampler2D(base_color_texture, base_color_sampler), texture_uv(material.uv_transform_s, material.uv_transform_t));
 #endif
   }
   base *= v_color;
@@ -60,8 +65,7 @@ void main() {
   vec3 emissive = material.emissive_reflectivity.rgb;
 #ifndef BATCHED
   if (material.emissive_uv_transform_s.w != 0.0) {
-    vec3 uv1 = vec3(v_uv, 1.0);
-    vec2 uv = vec2(dot(material.emissive_uv_transform_s.xyz, uv1), dot(material.emissive_uv_transform_t.xyz, uv1));
+    vec2 uv = texture_uv(material.emissive_uv_transform_s, material.emissive_uv_transform_t);
     emissive *= texture(sampler2D(emissive_texture, emissive_sampler), uv).rgb;
   }
 #endif

@@ -22,10 +22,12 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 color;  // COLOR_0 (white when the mesh has none)
+layout(location = 4) in vec2 uv1;    // TEXCOORD_1 ((0, 0) when the mesh has none)
 layout(location = 0) out vec3 v_world;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec2 v_uv;
 layout(location = 7) out vec4 v_color;
+layout(location = 8) out vec2 v_uv1;
 void main() {
 #ifdef BATCHED
   BatchItem item = batch_items[batch_instance_items[gl_InstanceIndex]];
@@ -40,13 +42,15 @@ void main() {
   v_color = color;
 #ifdef BATCHED
   BatchMaterial material = batch_materials[item.material.x];
-  vec3 uv1 = vec3(uv, 1.0);
-  v_uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
+  vec3 uv_h = vec3(material.uv_transform_t.w != 0.0 ? uv1 : uv, 1.0);  // the base colour texture's uv set
+  v_uv = vec2(dot(material.uv_transform_s.xyz, uv_h), dot(material.uv_transform_t.xyz, uv_h));
+  v_uv1 = uv1;
   v_tile_rect = material.tile;
   v_tile_wrap = material.wrap;
   v_tile_blend = material.sampling.x | (material.sampling.z << 1);  // bit 0: linear mip filter, bit 1: mipmapped
 #else
   v_uv = uv;
+  v_uv1 = uv1;
 #endif
 #ifdef PARABOLOID
   gl_Position = paraboloid_clip_position(world.xyz, object.view.y, gl_ClipDistance[0]);

@@ -102,11 +102,9 @@ TEST(RaytraceParity, CornellMirrorWithTheMirrorMadeDiffuse) {
   }
 }
 
-TEST(RaytraceParity, TexturedGltfScene) {
-  const std::filesystem::path box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
-  ASSERT_TRUE(std::filesystem::exists(box)) << "needs Debian's assimp-testmodels (bash tools/setup.sh test installs it)";
-  const auto dir = fresh_directory("parity_textured");
-  const auto scene = dir / "textured.json";
+// A scene of one glTF model, turned to show three faces, under a sun and a lamp.
+std::filesystem::path model_scene(const std::filesystem::path& dir, const std::string& name, const std::filesystem::path& box) {
+  const auto scene = dir / (name + ".json");
   std::ofstream(scene) << R"({
   "version": 1,
   "assets": {"gltf": {"box": ")" << box.string() << R"("}},
@@ -118,10 +116,56 @@ TEST(RaytraceParity, TexturedGltfScene) {
     {"name": "lamp", "transform": {"translation": [1.5, 1.5, 2]}, "light": {"type": "point", "intensity": 3, "range": 10}}
   ]
 })";
-  const Comparison c = compare_renders(scene, dir, 0);
+  return scene;
+}
+
+constexpr const char* kAssimpModels = "/usr/share/assimp/models/glTF2/";
+
+TEST(RaytraceParity, TexturedGltfScene) {
+  const std::filesystem::path box = std::string(kAssimpModels) + "BoxTextured-glTF/BoxTextured.gltf";
+  ASSERT_TRUE(std::filesystem::exists(box)) << "needs Debian's assimp-testmodels (bash tools/setup.sh test installs it)";
+  const auto dir = fresh_directory("parity_textured");
+  const Comparison c = compare_renders(model_scene(dir, "textured", box), dir, 0);
   EXPECT_GE(c.psnr_db, kMinPsnrDb);
   EXPECT_GT(c.interior_pixels, 1000);
   EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+}
+
+// PSNR over RGB between two images of one size.
+double psnr_between(const std::filesystem::path& a_path, const std::filesystem::path& b_path) {
+  OIIO::ImageBuf a(a_path.string()), b(b_path.string());
+  OIIO::ROI rgb = a.roi();
+  rgb.chbegin = 0, rgb.chend = 3;
+  const auto cr = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f, rgb);
+  return cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error) : 200.0;
+}
+
+// A texture's texCoord: assimp-testmodels' BoxTexcoords has two different uv sets; its base
+// colour texture, switched to TEXCOORD_1, must be read through that set by both renderers. The
+// switch must show (the traced images of the two sets differ), so a renderer that reads
+// TEXCOORD_0 for every texture fails the parity bound.
+TEST(RaytraceParity, ATexturesSecondUvSetIsReadByBoth) {
+  const std::filesystem::path source = std::string(kAssimpModels) + "BoxTexcoords-glTF";
+  ASSERT_TRUE(std::filesystem::exists(source / "boxTexcoords.gltf")) << "needs Debian's assimp-testmodels";
+  const auto dir = fresh_directory("parity_texcoord_1");
+  for (const char* file : {"boxTexcoords.bin", "texture.png"})
+    std::filesystem::copy_file(source / file, dir / file, std::filesystem::copy_options::overwrite_existing);
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(source / "boxTexcoords.gltf"));
+  std::filesystem::path traced[2];
+  for (int set : {0, 1}) {
+    gltf["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = set;
+    const auto model = dir / ("set" + std::to_string(set) + ".gltf");
+    std::ofstream(model) << gltf.dump();
+    const auto scene = model_scene(dir, "set" + std::to_string(set), model);
+    traced[set] = dir / ("traced" + std::to_string(set) + ".png");
+    render_and_trace(scene, dir / "raster.png", traced[set], {"--width", "240", "--height", "136"});
+    if (set == 1) {
+      const Comparison c = compare_renders(scene, dir, 0);
+      EXPECT_GE(c.psnr_db, kMinPsnrDb);
+      EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+    }
+  }
+  EXPECT_LT(psnr_between(traced[0], traced[1]), 30.0) << "the two uv sets must look different";
 }
 
 // glTF's face culling (frame/face_culling.h) in both renderers: the bundled room's walls are
