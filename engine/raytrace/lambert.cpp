@@ -25,23 +25,23 @@ std::vector<ShadingLight> shading_lights(std::span<const frame::LightData> light
   return out;
 }
 
-glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& position, const glm::vec3& normal) {
-  if (light.type == scene::LightType::Directional) return light.radiant * std::max(glm::dot(normal, -light.direction), 0.0f);
-  const glm::vec3 to_light = light.position - position;
+glm::vec3 light_contribution(const ShadingLight& light, const SurfaceSample& s) {
+  const frame::BrdfSurface brdf{.base = s.base_color, .metallic = s.metallic, .roughness = s.roughness};
+  if (light.type == scene::LightType::Directional) return light.radiant * frame::brdf_response(brdf, s.normal, s.to_viewer, -light.direction);
+  const glm::vec3 to_light = light.position - s.position;
   const float distance = std::max(glm::length(to_light), kMinLightDistance);
-  const float inverse = 1.0f / distance;  // one division for both n.l and the inverse square
-  const float n_dot_l = glm::dot(normal, to_light) * inverse;
-  if (!(n_dot_l > 0.0f)) return glm::vec3(0.0f);
+  const float inverse = 1.0f / distance;  // one division for both l and the inverse square
+  const glm::vec3 l = to_light * inverse;
+  if (!(glm::dot(s.normal, l) > 0.0f)) return glm::vec3(0.0f);  // unlit side: no falloff to work out
   float falloff = (light.range > 0.0f ? frame::range_window_ratio(distance * light.inverse_range) : 1.0f) * (inverse * inverse);
-  if (light.type == scene::LightType::Spot)
-    falloff *= frame::spot_factor(glm::dot(-to_light * inverse, light.direction), light.cos_outer, light.cos_inner);
-  return light.radiant * (falloff * n_dot_l);
+  if (light.type == scene::LightType::Spot) falloff *= frame::spot_factor(glm::dot(-l, light.direction), light.cos_outer, light.cos_inner);
+  return (light.radiant * falloff) * frame::brdf_response(brdf, s.normal, s.to_viewer, l);
 }
 
-glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient) {
-  glm::vec3 irradiance = scene_ambient;
-  for (const ShadingLight& light : lights) irradiance += light_contribution(light, surface.position, surface.normal);
-  return surface.emissive + surface.base_color * irradiance;
+glm::vec3 shade_surface(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient) {
+  glm::vec3 direct(0.0f);
+  for (const ShadingLight& light : lights) direct += light_contribution(light, surface);
+  return surface.emissive + surface.base_color * scene_ambient + direct;
 }
 
 }  // namespace specula::raytrace

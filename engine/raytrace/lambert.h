@@ -1,7 +1,8 @@
 #pragma once
 // The shading model of frame/shading_model.h evaluated at one surface point, for the CPU:
-//   radiance = emissive + base * (ambient + sum over lights of max(n.l, 0) * E_light)
-// (ambient: the scene's settings.ambient, FrameData::ambient)
+//   radiance = emissive + base * ambient + sum over lights of E_light * brdf_response(n, v, l)
+// (ambient: the scene's settings.ambient, FrameData::ambient; brdf_response: glTF's appendix-B
+// metallic-roughness BRDF times pi * max(n.l, 0))
 // with E_light as that header defines it (directional lux; point and spot candela / d^2 with the
 // glTF range window; spot smoothstep between the cone cosines). No shadows: the model has none.
 #include <glm/glm.hpp>
@@ -16,7 +17,9 @@ namespace specula::raytrace {
 struct SurfaceSample {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit, on the side the viewer is
+  glm::vec3 to_viewer{0.0f, 0.0f, 1.0f};  // unit, from the point towards the eye
   glm::vec3 base_color{1.0f};          // linear
+  float metallic = 0.0f, roughness = 1.0f;
   glm::vec3 emissive{0.0f};            // linear radiance
 };
 
@@ -39,9 +42,9 @@ struct ShadingLight {
 ShadingLight shading_light(const frame::LightData& light);
 std::vector<ShadingLight> shading_lights(std::span<const frame::LightData> lights);
 
-// Irradiance-like term E_light * max(n.l, 0) of one light.
-glm::vec3 light_contribution(const ShadingLight& light, const glm::vec3& position, const glm::vec3& normal);
+// E_light * brdf_response(n, v, l) of one light.
+glm::vec3 light_contribution(const ShadingLight& light, const SurfaceSample& surface);
 
-glm::vec3 shade_lambert(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient);
+glm::vec3 shade_surface(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient);
 
 }  // namespace specula::raytrace

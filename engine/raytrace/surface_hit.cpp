@@ -75,6 +75,8 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
   const scene::Material& material = instance.draw.material;
   t.has_base_color_uv = corner_uvs(p, index, material.base_color_texture, t.base_color_uv);
   if (material.emissive_texture.present()) t.has_emissive_uv = corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
+  if (material.metallic_roughness_texture.present())
+    t.has_metallic_roughness_uv = corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
   t.has_colors = !p.colors.empty();
   if (t.has_colors)
     for (size_t k = 0; k < 3; ++k) t.colors[k] = p.colors[index[k]];
@@ -105,13 +107,21 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
                      const Hit& hit, const RayFootprint& footprint) {
   // In lit.frag's order: factor, texture, COLOR_0.
   const glm::vec2 b(hit.u, hit.v);
-  const FootprintBarycentrics fb =
-      textures.base_color || textures.emissive ? footprint_barycentrics(t.plane, footprint) : FootprintBarycentrics{};
+  const FootprintBarycentrics fb = textures.base_color || textures.emissive || textures.metallic_roughness
+                                       ? footprint_barycentrics(t.plane, footprint)
+                                       : FootprintBarycentrics{};
   s.base_color = m.base_color_factor;
   if (textures.base_color) s.base_color *= sample_at(*textures.base_color, t.base_color_uv, t.has_base_color_uv, b, fb);
   if (t.has_colors) s.base_color *= interpolate(t.colors, b);
   s.emissive = m.emissive_factor;
   if (textures.emissive) s.emissive *= glm::vec3(sample_at(*textures.emissive, t.emissive_uv, t.has_emissive_uv, b, fb));
+  s.metallic = m.metallic_factor;
+  s.roughness = m.roughness_factor;
+  if (textures.metallic_roughness) {
+    const glm::vec4 texel = sample_at(*textures.metallic_roughness, t.metallic_roughness_uv, t.has_metallic_roughness_uv, b, fb);
+    s.roughness *= texel.g;
+    s.metallic *= texel.b;
+  }
 }
 
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {

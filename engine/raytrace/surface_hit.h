@@ -3,7 +3,7 @@
 // normal, uvs and COLOR_0 interpolated with the hit's barycentrics (the perspective-correct
 // barycentrics a rasterizer uses are exactly these), the normal transformed by the instance's normal
 // matrix before interpolation and normalised after it, and the base colour and emissive textures
-// sampled at the LOD of the ray's footprint (ray_footprint.h, texture_sampler.h).
+// and metallic-roughness textures sampled at the LOD of the ray's footprint (ray_footprint.h, texture_sampler.h).
 //
 // The work is split in two: what every hit on one triangle of one instance shares (its world
 // corners, plane and normals: TriangleSetup) and what each hit adds. Neighbouring rays (a bake's
@@ -33,6 +33,8 @@ struct TriangleSetup {
   bool has_base_color_uv = false;            // false: no uv set (the texture reads uv 0)
   std::array<glm::vec2, 3> emissive_uv{};    // the emissive texture's, likewise
   bool has_emissive_uv = false;
+  std::array<glm::vec2, 3> metallic_roughness_uv{};  // the metallic-roughness texture's, likewise
+  bool has_metallic_roughness_uv = false;
   std::array<glm::vec4, 3> colors{};         // COLOR_0 at the corners
   bool has_colors = false;                   // false: none (white)
 };
@@ -58,12 +60,14 @@ struct SurfaceHit {
   bool front_face = true;
   glm::vec4 base_color{1.0f};  // linear RGBA: factor * base-colour texture * COLOR_0
   glm::vec3 emissive{0.0f};    // linear: factor (with emissive strength) * emissive texture
+  float metallic = 1.0f;       // factor * the metallic-roughness texture's B (glTF defaults: 1, 1)
+  float roughness = 1.0f;      // factor * its G
 };
 
 // The geometry of a hit on `triangle` (position, normals, facing; base_color and emissive left at
 // their defaults), so that a hit the rasterizer would cull is known before the texture is sampled.
 SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray);
-// Then the material: base colour and emission with their textures at the footprint's LOD.
+// Then the material: base colour, emission, metallic and roughness with their textures at the footprint's LOD.
 void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,
                      const InstanceTextures& textures, const Hit& hit, const RayFootprint& footprint);
 

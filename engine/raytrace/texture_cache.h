@@ -1,6 +1,6 @@
 #pragma once
 // The decoded textures a frame's materials sample, shared between instances of the same asset,
-// and per instance the ones the shading model reads (base colour, emissive).
+// and per instance the ones the shading model reads (base colour, emissive, metallic-roughness).
 #include <map>
 #include <utility>
 #include <vector>
@@ -13,6 +13,7 @@ namespace specula::raytrace {
 struct InstanceTextures {
   const LinearTexture* base_color = nullptr;  // nullptr: none (the factor alone)
   const LinearTexture* emissive = nullptr;
+  const LinearTexture* metallic_roughness = nullptr;  // linear: roughness in G, metallic in B
 };
 
 class TextureCache {

@@ -77,12 +77,13 @@ void BatchBuffers::prepare(const frame::FrameData& frame, const MaterialCache& m
   if (materials.size() != atlas_materials_ || !(settings == atlas_settings_)) {
     std::vector<AtlasTexture> textures;
     for (uint32_t id = 0; id < materials.size(); ++id) {
-      // A material has one atlas tile; an emissive texture would need a second, possibly on
-      // another page, so such scenes are drawn unbatched rather than drawn wrong.
-      if (const GpuMaterial& m = materials.at(id); m.emissive_texture >= 0)
-        throw InputError(where, m.asset->source + " has a material with an emissive texture (texture " +
-                                    std::to_string(m.emissive_texture) +
-                                    "), which --batching atlas does not batch; use --batching sorted");
+      // A material has one atlas tile; an emissive or metallic-roughness texture would need a
+      // second, possibly on another page, so such scenes are drawn unbatched rather than drawn wrong.
+      const GpuMaterial& m = materials.at(id);
+      for (const auto& [index, kind] : {std::pair{m.emissive_texture, "an emissive"}, {m.metallic_roughness_texture, "a metallic-roughness"}})
+        if (index >= 0)
+          throw InputError(where, m.asset->source + " has a material with " + kind + " texture (texture " + std::to_string(index) +
+                                      "), which --batching atlas does not batch; use --batching sorted");
       if (auto t = texture_of(materials.at(id))) textures.push_back(t->first);
     }
     if (atlas_.prepare(textures, settings, where)) drop_groups();

@@ -49,19 +49,29 @@ FrameUniforms pack_frame_uniforms(const frame::FrameData& frame, const std::stri
   return u;
 }
 
+namespace {
+
+// KHR_texture_transform's 3x3 (column-major) as two rows applied to (u, v, 1); s.w says whether the
+// texture is bound, t.w is its uv set.
+void texture_rows(const scene::TextureRef& ref, bool present, glm::vec4& s, glm::vec4& t) {
+  const glm::mat3 m = ref.transform.matrix();
+  s = {m[0][0], m[1][0], m[2][0], present ? 1.0f : 0.0f};
+  t = {m[0][1], m[1][1], m[2][1], float(ref.tex_coord)};
+}
+
+}  // namespace
+
 MaterialUniforms pack_material_uniforms(const scene::Material& m, const std::optional<scene::Reflective>& reflective,
-                                        bool has_texture, bool has_emissive_texture) {
+                                        const MaterialTextures& textures) {
   MaterialUniforms u;
   u.base_color = m.base_color_factor;
   u.emissive_reflectivity = glm::vec4(m.emissive_factor, reflective ? reflective->reflectivity : 0.0f);
-  // KHR_texture_transform's 3x3 (column-major) as two rows applied to (u, v, 1).
-  const glm::mat3 t = m.base_color_texture.transform.matrix();
-  u.uv_transform_s = {t[0][0], t[1][0], t[2][0], 0.0f};
-  u.uv_transform_t = {t[0][1], t[1][1], t[2][1], float(m.base_color_texture.tex_coord)};
-  const glm::mat3 e = m.emissive_texture.transform.matrix();
-  u.emissive_uv_transform_s = {e[0][0], e[1][0], e[2][0], has_emissive_texture ? 1.0f : 0.0f};
-  u.emissive_uv_transform_t = {e[0][1], e[1][1], e[2][1], float(m.emissive_texture.tex_coord)};
-  u.flags = {has_texture ? 1.0f : 0.0f, m.double_sided ? 1.0f : 0.0f,
+  texture_rows(m.base_color_texture, false, u.uv_transform_s, u.uv_transform_t);  // flags.x says it
+  texture_rows(m.emissive_texture, textures.emissive, u.emissive_uv_transform_s, u.emissive_uv_transform_t);
+  texture_rows(m.metallic_roughness_texture, textures.metallic_roughness, u.metallic_roughness_uv_transform_s,
+               u.metallic_roughness_uv_transform_t);
+  u.pbr = {m.metallic_factor, m.roughness_factor, 1.0f, 1.0f};
+  u.flags = {textures.base_color ? 1.0f : 0.0f, m.double_sided ? 1.0f : 0.0f,
              m.alpha_mode == scene::AlphaMode::Mask ? m.alpha_cutoff : -1.0f,
              reflective && reflective->box_parallax ? 1.0f : 0.0f};
   return u;

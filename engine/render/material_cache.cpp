@@ -13,20 +13,25 @@ MaterialCache::MaterialCache(const Device& device, Queue& queue, BindGroupLayout
 
 const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& assets) {
   const scene::Material& m = item.material;
-  const bool textured = m.base_color_texture.present();
-  const bool emissive_textured = m.emissive_texture.present();
-  const MaterialUniforms u = pack_material_uniforms(m, item.reflective, textured, emissive_textured);
+  const MaterialTextures present{.base_color = m.base_color_texture.present(), .emissive = m.emissive_texture.present(),
+                                 .metallic_roughness = m.metallic_roughness_texture.present()};
+  const bool textured = present.base_color || present.emissive || present.metallic_roughness;
+  const MaterialUniforms u = pack_material_uniforms(m, item.reflective, present);
   // The key: the uniform bytes, plus which textures (asset and glTF texture indices) when textured.
   Key key{};
   std::memcpy(key.data(), &u, sizeof(u));
-  const int texture = textured ? m.base_color_texture.texture : -1;
-  const int emissive_texture = emissive_textured ? m.emissive_texture.texture : -1;
-  if (textured || emissive_textured) {
+  const int texture = present.base_color ? m.base_color_texture.texture : -1;
+  const int emissive_texture = present.emissive ? m.emissive_texture.texture : -1;
+  const int metallic_roughness_texture = present.metallic_roughness ? m.metallic_roughness_texture.texture : -1;
+  if (textured) {
     const void* asset = item.asset.get();
     std::byte* at = key.data() + sizeof(u);
     std::memcpy(at, &asset, sizeof(asset));
-    std::memcpy(at + sizeof(asset), &texture, sizeof(texture));
-    std::memcpy(at + sizeof(asset) + sizeof(texture), &emissive_texture, sizeof(emissive_texture));
+    at += sizeof(asset);
+    for (const int index : {texture, emissive_texture, metallic_roughness_texture}) {
+      std::memcpy(at, &index, sizeof(index));
+      at += sizeof(index);
+    }
   }
   if (auto it = materials_.find(key); it != materials_.end()) return it->second;
 
@@ -41,14 +46,17 @@ const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& as
   };
   const auto [view, sampler] = bound(texture);
   const auto [emissive_view, emissive_sampler] = bound(emissive_texture);
+  const auto [metallic_roughness_view, metallic_roughness_sampler] = bound(metallic_roughness_texture);
   BindGroup group = device_.create_bind_group({.label = label, .layout = layout_,
                                                .entries = {{0, BufferBinding{buffer}}, {1, view}, {2, sampler},
-                                                           {3, emissive_view}, {4, emissive_sampler}}});
+                                                           {3, emissive_view}, {4, emissive_sampler},
+                                                           {5, metallic_roughness_view}, {6, metallic_roughness_sampler}}});
   const GpuMaterial& made =
       materials_
           .emplace(key, GpuMaterial{.id = uint32_t(materials_.size()), .bind_group = group, .uniforms = u,
-                                    .asset = textured || emissive_textured ? item.asset.get() : nullptr,
-                                    .texture = texture, .emissive_texture = emissive_texture})
+                                    .asset = textured ? item.asset.get() : nullptr, .texture = texture,
+                                    .emissive_texture = emissive_texture,
+                                    .metallic_roughness_texture = metallic_roughness_texture})
           .first->second;
   by_id_.push_back(&made);
   return made;

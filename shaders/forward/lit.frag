@@ -1,5 +1,5 @@
 #version 460
-// Forward pass fragment shader: Lambert lights and ambient (shading.glsl), base colour = factor ×
+// Forward pass fragment shader: glTF metallic-roughness lights and ambient (shading.glsl), base colour = factor ×
 // base-colour texture × COLOR_0, emission = factor × emissive texture (glTF), and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
 // distant environment) mixed in by reflectivity. Outputs tone-mapped linear colour; the sRGB
 // target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
@@ -25,11 +25,16 @@ layout(set = 1, binding = 0) uniform Material {
                                // w: box-parallax correction of the reflection
   vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
   vec4 emissive_uv_transform_t;  // w: its uv set
+  vec4 pbr;                      // x: metallic factor, y: roughness factor
+  vec4 metallic_roughness_uv_transform_s;  // as above; w: has metallic-roughness texture (linear: G roughness, B metallic)
+  vec4 metallic_roughness_uv_transform_t;  // w: its uv set
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
 layout(set = 1, binding = 3) uniform texture2D emissive_texture;
 layout(set = 1, binding = 4) uniform sampler emissive_sampler;
+layout(set = 1, binding = 5) uniform texture2D metallic_roughness_texture;
+layout(set = 1, binding = 6) uniform sampler metallic_roughness_sampler;
 #endif
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
@@ -69,10 +74,21 @@ void main() {
     emissive *= texture(sampler2D(emissive_texture, emissive_sampler), uv).rgb;
   }
 #endif
-  vec3 sum = vec3(0.0);
-  for (int i = 0; i < frame.light_count.x; ++i) sum += light_contribution(frame.lights[i], v_world, n);
-  for (int i = 0; i < frame.projector_count.x; ++i) sum += projector_contribution(i, v_world, n);
-  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + sum);
+  BrdfSurface surface = BrdfSurface(base.rgb, material.pbr.x, material.pbr.y);
+#ifndef BATCHED
+  if (material.metallic_roughness_uv_transform_s.w != 0.0) {
+    vec2 uv = texture_uv(material.metallic_roughness_uv_transform_s, material.metallic_roughness_uv_transform_t);
+    vec4 texel = texture(sampler2D(metallic_roughness_texture, metallic_roughness_sampler), uv);
+    surface.roughness *= texel.g;
+    surface.metallic *= texel.b;
+  }
+#endif
+  vec3 to_viewer = normalize(frame.camera_position.xyz - v_world);
+  vec3 direct = vec3(0.0);
+  for (int i = 0; i < frame.light_count.x; ++i) direct += light_contribution(frame.lights[i], surface, v_world, n, to_viewer);
+  vec3 projected = vec3(0.0);
+  for (int i = 0; i < frame.projector_count.x; ++i) projected += projector_contribution(i, v_world, n);
+  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + projected) + direct;
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
   vec3 r = reflect(v, n);

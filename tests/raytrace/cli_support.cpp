@@ -26,7 +26,11 @@ std::filesystem::path scene_variant(const std::string& name, const std::filesyst
       if (p.is_relative()) asset.value() = (scenes / p).lexically_normal().string();
     }
   for (auto& entity : scene["entities"])
-    if (diffuse && entity.contains("material_override")) entity["material_override"].erase("reflective");
+    if (diffuse && entity.contains("material_override")) {  // a matte dielectric instead of the mirror's metal
+      nlohmann::json& o = entity["material_override"];
+      if (o.contains("reflective")) o["metallic"] = 0.0, o["roughness"] = 1.0;
+      o.erase("reflective");
+    }
   for (int i = 0; i < extra_probes; ++i)
     scene["entities"].push_back({{"name", "probe_" + std::to_string(i)},
                                  {"transform", {{"translation", {-1.0 + 0.6 * i, 1.0 + 0.2 * i, 0.5 - 0.3 * i}}}},

@@ -1,4 +1,5 @@
-// The shading model on a plane, against its formula evaluated by hand (frame/shading_model.h).
+// The shading model on a plane, against its formula evaluated by hand (frame/shading_model.h; the
+// BRDF from brdf_by_hand.h).
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -6,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/brdf_by_hand.h"
 #include "raytrace/frame_tracer.h"
-#include "raytrace/trace_image.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
@@ -17,9 +18,14 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // The scene's settings.ambient on every test plane: the only fill light there is.
 constexpr float kFill = 0.08f;
 
+// A dielectric of roughness 0.6 unless a test says otherwise (glTF's default material is a metal).
+constexpr float kRoughness = 0.6f;
+
 frame::FrameData plane_frame(const glm::vec3& base) {
   frame::FrameData frame;
   frame.draws.push_back(test::draw_of(test::asset_from_mesh(test::make_quad(50.0f)), glm::mat4(1.0f), base));
+  frame.draws.back().material.metallic_factor = 0.0f;
+  frame.draws.back().material.roughness_factor = kRoughness;
   frame.camera = test::look_at_camera({0, 3, 3}, {0, 0, 0}, 32, 24);
   frame.ambient = glm::vec3(kFill);
   return frame;
@@ -36,13 +42,22 @@ float cone_by_hand(float cos_angle, float cos_outer, float cos_inner) {
   return t * t * (3.0f - 2.0f * t);  // smoothstep
 }
 
-glm::vec3 radiance_down_at(const FrameTracer& t, const glm::vec3& point) {
-  const Ray ray{.origin = point + glm::vec3(0, 5, 0), .direction = {0, -1, 0}};
+glm::vec3 radiance_from(const FrameTracer& t, const glm::vec3& eye, const glm::vec3& point) {
+  const Ray ray{.origin = eye, .direction = glm::normalize(point - eye)};
   return t.tracer().radiance(ray, 0.0f, kInf, {});
 }
 
-TEST(RaytraceLambert, DirectionalLightOnPlaneIsBaseTimesAmbientPlusCosine) {
-  frame::FrameData frame = plane_frame({0.8f, 0.5f, 0.2f});
+glm::vec3 radiance_down_at(const FrameTracer& t, const glm::vec3& point) { return radiance_from(t, point + glm::vec3(0, 5, 0), point); }
+
+// The plane's BRDF response (white, roughness kRoughness) seen from `eye`, lit from `to_light`.
+double response(const glm::vec3& point, const glm::vec3& eye, const glm::vec3& to_light, double base = 1.0) {
+  return test_support::brdf_by_hand({.base = {base, base, base}, .metallic = 0.0, .roughness = kRoughness}, {0, 1, 0},
+                            glm::dvec3(eye - point), glm::dvec3(to_light))[0];
+}
+
+TEST(RaytraceLambert, DirectionalLightOnPlaneIsBaseTimesAmbientPlusTheBrdf) {
+  const glm::vec3 base(0.8f, 0.5f, 0.2f);
+  frame::FrameData frame = plane_frame(base);
   frame::LightData sun;
   sun.light.type = scene::LightType::Directional;
   sun.light.intensity = 3.0f;
@@ -50,19 +65,14 @@ TEST(RaytraceLambert, DirectionalLightOnPlaneIsBaseTimesAmbientPlusCosine) {
   sun.direction = glm::normalize(glm::vec3(-1, -2, 0));
   frame.lights.push_back(sun);
   const FrameTracer tracer(frame);
-  const float cosine = glm::dot(glm::vec3(0, 1, 0), -sun.direction);
-  const glm::vec3 expected = glm::vec3(0.8f, 0.5f, 0.2f) * (kFill + 3.0f * cosine * sun.light.color);
-
-  const Image image = trace_image(tracer);
-  int hits = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const float* p = image.at(x, y);
-      if (p[0] == 0.0f) continue;  // sky: no environment, black
-      ++hits;
-      for (int c = 0; c < 3; ++c) ASSERT_NEAR(p[c], expected[c], 1e-5f) << x << "," << y;
-    }
-  EXPECT_GT(hits, image.width * image.height / 2);
+  const glm::vec3 eye(0, 3, 3);
+  for (const glm::vec3 point : {glm::vec3(0, 0, 0), glm::vec3(2, 0, -1), glm::vec3(-4, 0, 1), glm::vec3(1, 0, 2.5f)}) {
+    const glm::vec3 got = radiance_from(tracer, eye, point);
+    const auto brdf = test_support::brdf_by_hand({.base = {base.r, base.g, base.b}, .roughness = kRoughness}, {0, 1, 0},
+                                         glm::dvec3(eye - point), glm::dvec3(-sun.direction));
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(got[c], base[c] * kFill + 3.0 * sun.light.color[c] * brdf[size_t(c)], 1e-5) << point.x << "," << point.z;
+  }
 }
 
 TEST(RaytraceLambert, PointLightFallsOffWithInverseSquareAndCosine) {
@@ -76,8 +86,7 @@ TEST(RaytraceLambert, PointLightFallsOffWithInverseSquareAndCosine) {
   for (const glm::vec3 point : {glm::vec3(0, 0, 0), glm::vec3(0.5f, 0, 0.3f), glm::vec3(-3, 0, 1)}) {
     const glm::vec3 to_light = bulb.position - point;
     const float d2 = glm::dot(to_light, to_light);
-    const float cosine = to_light.y / std::sqrt(d2);
-    EXPECT_NEAR(radiance_down_at(tracer, point).g, kFill + 10.0f / d2 * cosine, 1e-5f);
+    EXPECT_NEAR(radiance_down_at(tracer, point).g, kFill + 10.0f / d2 * response(point, point + glm::vec3(0, 5, 0), to_light), 1e-5f);
   }
 }
 
@@ -94,15 +103,16 @@ TEST(RaytraceLambert, SpotConeAndRangeWindowFollowTheShadingModel) {
   frame.lights.push_back(spot);
   const FrameTracer tracer(frame);
   // Directly below: inside the inner cone, d = 2.
-  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r, kFill + 8.0f / 4.0f * window_by_hand(2.0f, 5.0f),
-              1e-5f);
+  const glm::vec3 above(0, 5, 0);
+  EXPECT_NEAR(radiance_down_at(tracer, {0, 0, 0}).r,
+              kFill + 8.0f / 4.0f * window_by_hand(2.0f, 5.0f) * response({0, 0, 0}, above, {0, 1, 0}), 1e-5f);
   // 20 degrees off axis: halfway between the cone cosines' smoothstep.
   const float x = 2.0f * std::tan(glm::radians(20.0f));
   const float d = std::sqrt(4.0f + x * x);
-  const float expected = kFill + 8.0f / (d * d) * (2.0f / d) * window_by_hand(d, 5.0f) *
-                                                cone_by_hand(2.0f / d, std::cos(glm::radians(30.0f)),
-                                                             std::cos(glm::radians(10.0f)));
-  EXPECT_NEAR(radiance_down_at(tracer, {x, 0, 0}).r, expected, 1e-5f);
+  const glm::vec3 point(x, 0, 0);
+  const double expected = kFill + 8.0f / (d * d) * response(point, point + above, spot.position - point) * window_by_hand(d, 5.0f) *
+                                      cone_by_hand(2.0f / d, std::cos(glm::radians(30.0f)), std::cos(glm::radians(10.0f)));
+  EXPECT_NEAR(radiance_down_at(tracer, point).r, expected, 1e-5f);
   // Outside the outer cone: ambient only.
   EXPECT_NEAR(radiance_down_at(tracer, {2, 0, 0}).r, kFill, 1e-6f);
 }

@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <fstream>
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/brdf_by_hand.h"
 #include "cli_support.h"
 #include "support/cli.h"
 
@@ -311,10 +313,11 @@ TEST(RaytraceParity, AnEmissiveOnlyFramesPixelIsItsEmission) {
   }
 }
 
-// A floor quad (base colour 0.5) and, in the glTF file, a point light of 8 cd with range 5 placed
-// 2 m above the floor's centre by a child node (parent and child each translate 1 m), and a
-// directional light of 0.6 lux shining straight down. Below the point: E = 8 / 2^2 x window(2 / 5),
-// window(r) = (1 - r^4)^2, plus 0.6 (n.l = 1 for both).
+// A floor quad (base colour 0.5, a dielectric of roughness 1) and, in the glTF file, a point light
+// of 8 cd with range 5 placed 2 m above the floor's centre by a child node (parent and child each
+// translate 1 m), and a directional light of 0.6 lux shining straight down. Below the point:
+// E = 8 / 2^2 x window(2 / 5), window(r) = (1 - r^4)^2, plus 0.6, times the BRDF's response with
+// n = v = l.
 std::filesystem::path write_lit_floor(const std::filesystem::path& dir) {
   // Positions, normals (+Y), then u16 indices: the quad [-5, 5]^2 at y = 0, facing +Y.
   const float vertices[] = {-5, 0, -5, 5, 0, -5, 5, 0, 5, -5, 0, 5, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
@@ -359,12 +362,83 @@ TEST(RaytraceParity, PunctualLightsOfTheGltfFileLightAtTheirDistance) {
   const auto gltf = write_lit_floor(dir);
   const double window = std::pow(1.0 - std::pow(2.0 / 5.0, 4.0), 2.0);
   const double irradiance = 8.0 / 4.0 * window + 0.6;
-  expect_centre(lit_floor_scene(dir, gltf, "file-lights", "", ""), dir, {0.5 * irradiance, 0.5 * irradiance, 0.5 * irradiance});
+  const double response = test_support::brdf_by_hand({.base = {0.5, 0.5, 0.5}}, {0, 1, 0}, {0, 1, 0}, {0, 1, 0})[0];
+  const double lit = response * irradiance;
+  expect_centre(lit_floor_scene(dir, gltf, "file-lights", "", ""), dir, {lit, lit, lit});
   // The scene file can replace them: without the file's lights, only its own 0.7 lux sun.
   expect_centre(lit_floor_scene(dir, gltf, "scene-lights", R"(, "lights": false)",
                                 R"(
     {"name": "sun", "transform": {"rotation": [-0.7071068, 0, 0, 0.7071068]}, "light": {"type": "directional", "intensity": 0.7}},)"),
-                dir, {0.35, 0.35, 0.35});
+                dir, {0.7 * response, 0.7 * response, 0.7 * response});
+}
+
+// glTF's metallic-roughness BRDF (appendix B) in both renderers: the floor of write_lit_floor
+// without its lights under a 2 lux sun, seen from (0, 2, 2) near the sun's mirror direction.
+const glm::dvec3 kSunColour{1.0, 0.9, 0.8};
+constexpr double kSunLux = 2.0;
+
+glm::dvec3 to_brdf_sun() {
+  const glm::dquat rotation(0.4425897, -0.8589061, 0.2576718, 0.0);  // the scene's, glm's order (w first)
+  return -(rotation * glm::dvec3(0, 0, -1));                           // the light travels down its -Z
+}
+
+// The floor `gltf` as file `name`.gltf beside a scene `name`.json that shows it with the sun.
+std::filesystem::path brdf_floor_scene(const std::filesystem::path& dir, const std::string& name, nlohmann::json gltf) {
+  gltf["scenes"][0]["nodes"] = {0};  // the floor without the file's lights
+  const auto file = dir / (name + ".gltf");
+  std::ofstream(file) << gltf.dump();
+  const auto scene = dir / (name + ".json");
+  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"floor": ")" << file.string() << R"("}},
+  "entities": [
+    {"name": "floor", "mesh": {"asset": "floor", "lights": false}},
+    {"name": "sun", "transform": {"rotation": [-0.8589061, 0.2576718, 0, 0.4425897]}, "light": {"type": "directional", "intensity": 2, "color": [1, 0.9, 0.8]}},
+    {"name": "camera", "transform": {"translation": [0, 2, 2], "rotation": [-0.3826834, 0, 0, 0.9238795]},
+     "camera": {"fov_y_degrees": 30, "near": 0.05, "far": 50}}
+  ]})";
+  return scene;
+}
+
+// E x brdf_by_hand at the centre pixel (the origin, seen from (0, 2, 2)).
+std::array<double, 3> sunlit_floor_radiance(const test_support::HandSurface& surface) {
+  const auto brdf = test_support::brdf_by_hand(surface, {0, 1, 0}, {0, 2, 2}, to_brdf_sun());
+  std::printf("metallic %.2f roughness %.2f: centre radiance %.4f %.4f %.4f\n", surface.metallic, surface.roughness,
+              kSunLux * kSunColour.r * brdf[0], kSunLux * kSunColour.g * brdf[1], kSunLux * kSunColour.b * brdf[2]);
+  return {kSunLux * kSunColour.r * brdf[0], kSunLux * kSunColour.g * brdf[1], kSunLux * kSunColour.b * brdf[2]};
+}
+
+// Four materials (a rough and a smoother dielectric, a metal, half of each).
+TEST(RaytraceParity, ADirectionalLightOnTheFloorShowsTheAppendixBBrdf) {
+  const auto dir = fresh_directory("brdf_floor");
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
+  int index = 0;
+  for (const test_support::HandSurface& c :
+       {test_support::HandSurface{{0.8, 0.5, 0.3}, 0.0, 1.0}, test_support::HandSurface{{0.8, 0.5, 0.3}, 0.0, 0.5},
+        test_support::HandSurface{{0.9, 0.6, 0.3}, 1.0, 0.4}, test_support::HandSurface{{0.7, 0.7, 0.7}, 0.5, 0.7}}) {
+    gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {c.base[0], c.base[1], c.base[2], 1.0}},
+                                                    {"metallicFactor", c.metallic}, {"roughnessFactor", c.roughness}};
+    expect_centre(brdf_floor_scene(dir, "brdf-" + std::to_string(index++), gltf), dir, sunlit_floor_radiance(c));
+  }
+}
+
+// The metallic-roughness texture: linear, roughness in G, metallic in B, times the factors. A
+// uniform 4 x 4 texture (R 30, G 160, B 204) on the floor; an sRGB decode or swapped channels
+// would give another pixel.
+TEST(RaytraceParity, AMetallicRoughnessTextureIsLinearRoughnessInGreenMetallicInBlue) {
+  const auto dir = fresh_directory("brdf_floor_texture");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::UINT8));
+  const float texel[3] = {30.0f / 255.0f, 160.0f / 255.0f, 204.0f / 255.0f};
+  OIIO::ImageBufAlgo::fill(texels, texel);
+  ASSERT_TRUE(texels.write((dir / "metal-rough.png").string()));
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
+  // TEXCOORD_0 (the texture needs one; it is uniform, so any uvs do): the positions' first 32 bytes.
+  gltf["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+  gltf["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = gltf["accessors"].size() - 1;
+  gltf["images"] = {{{"uri", "metal-rough.png"}}};
+  gltf["textures"] = {{{"source", 0}}};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}}, {"metallicFactor", 0.9},
+                                                  {"roughnessFactor", 0.8}, {"metallicRoughnessTexture", {{"index", 0}}}};
+  expect_centre(brdf_floor_scene(dir, "textured", gltf), dir,
+                sunlit_floor_radiance({{0.9, 0.6, 0.3}, 0.9 * 204.0 / 255.0, 0.8 * 160.0 / 255.0}));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "render_test_support.h"
@@ -52,6 +53,27 @@ TEST(BatchingCli, AtlasRefusesEmissiveTexturesInOneLine) {
   EXPECT_EQ(atlas.output().find('\n'), atlas.output().size() - 1) << atlas.output();
   EXPECT_NE(atlas.output().find("emissive.gltf"), std::string::npos) << atlas.output();
   EXPECT_NE(atlas.output().find("--batching sorted"), std::string::npos) << atlas.output();
+}
+
+// Likewise a metallic-roughness texture (assimp-testmodels' BoxTexcoords has one).
+TEST(BatchingCli, AtlasRefusesMetallicRoughnessTexturesInOneLine) {
+  const std::string model = "/usr/share/assimp/models/glTF2/BoxTexcoords-glTF/boxTexcoords.gltf";
+  ASSERT_TRUE(std::filesystem::exists(model)) << "needs Debian's assimp-testmodels";
+  const auto dir = std::filesystem::path(SPECULA_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(dir);
+  const auto scene = dir / "metal-rough-atlas.json";
+  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"box": ")" << model << R"("}},
+  "entities": [{"name": "box", "mesh": {"asset": "box"}},
+               {"name": "camera", "transform": {"translation": [0, 0, 5]}, "camera": {}}]})";
+  const auto out = dir / "metal-rough-atlas.png";
+  const CliResult sorted = run_specula({"render", scene.string(), "-o", out.string(), "--width", "64", "--height", "36"});
+  EXPECT_EQ(sorted.exit_code, 0) << sorted.output();
+  const CliResult atlas =
+      run_specula({"render", scene.string(), "-o", out.string(), "--width", "64", "--height", "36", "--batching", "atlas"});
+  EXPECT_EQ(atlas.exit_code, 2) << atlas.output();
+  EXPECT_EQ(atlas.output().find('\n'), atlas.output().size() - 1) << atlas.output();
+  EXPECT_NE(atlas.output().find("boxTexcoords.gltf"), std::string::npos) << atlas.output();
+  EXPECT_NE(atlas.output().find("metallic-roughness texture"), std::string::npos) << atlas.output();
 }
 
 TEST(BatchingCli, AtlasGuttersWritesResultsChartAndErrorMaps) {
