@@ -2,7 +2,8 @@
 // The one shading model of Specula, written once here for the CPU (the ray tracer calls these)
 // and once in shaders/forward/shading.glsl for the rasterizer; tests hold the two together.
 //
-//   radiance = emissive + base * ambient + sum over lights of E_light * brdf_response(n, v, l)
+//   radiance = emissive + base * ambient * occlusion + sum over lights of E_light * brdf_response(n, v, l)
+//   occlusion = 1 + strength * (occlusion texture's R - 1), 1 without one: indirect light only
 //   brdf_response = pi * f(l, v) * max(n.l, 0), f the BRDF of the glTF 2.0 specification's appendix B:
 //     c_diff = mix(base, 0, metallic)        F0 = mix(0.04, base, metallic)       alpha = roughness^2
 //     F = F0 + (1 - F0) * (1 - v.h)^5                                              (Fresnel-Schlick)

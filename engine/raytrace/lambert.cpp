@@ -41,7 +41,7 @@ glm::vec3 light_contribution(const ShadingLight& light, const SurfaceSample& s) 
 glm::vec3 shade_surface(const SurfaceSample& surface, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient) {
   glm::vec3 direct(0.0f);
   for (const ShadingLight& light : lights) direct += light_contribution(light, surface);
-  return surface.emissive + surface.base_color * scene_ambient + direct;
+  return surface.emissive + surface.base_color * (scene_ambient * surface.occlusion) + direct;
 }
 
 }  // namespace specula::raytrace

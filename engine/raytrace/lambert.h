@@ -1,6 +1,6 @@
 #pragma once
 // The shading model of frame/shading_model.h evaluated at one surface point, for the CPU:
-//   radiance = emissive + base * ambient + sum over lights of E_light * brdf_response(n, v, l)
+//   radiance = emissive + base * ambient * occlusion + sum over lights of E_light * brdf_response(n, v, l)
 // (ambient: the scene's settings.ambient, FrameData::ambient; brdf_response: glTF's appendix-B
 // metallic-roughness BRDF times pi * max(n.l, 0))
 // with E_light as that header defines it (directional lux; point and spot candela / d^2 with the
@@ -20,6 +20,7 @@ struct SurfaceSample {
   glm::vec3 to_viewer{0.0f, 0.0f, 1.0f};  // unit, from the point towards the eye
   glm::vec3 base_color{1.0f};          // linear
   float metallic = 0.0f, roughness = 1.0f;
+  float occlusion = 1.0f;              // of the ambient term (glTF: indirect light only)
   glm::vec3 emissive{0.0f};            // linear radiance
 };
 

@@ -77,6 +77,7 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
   if (material.emissive_texture.present()) t.has_emissive_uv = corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
   if (material.metallic_roughness_texture.present())
     t.has_metallic_roughness_uv = corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
+  if (material.occlusion_texture.present()) t.has_occlusion_uv = corner_uvs(p, index, material.occlusion_texture, t.occlusion_uv);
   t.has_colors = !p.colors.empty();
   if (t.has_colors)
     for (size_t k = 0; k < 3; ++k) t.colors[k] = p.colors[index[k]];
@@ -107,7 +108,7 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
                      const Hit& hit, const RayFootprint& footprint) {
   // In lit.frag's order: factor, texture, COLOR_0.
   const glm::vec2 b(hit.u, hit.v);
-  const FootprintBarycentrics fb = textures.base_color || textures.emissive || textures.metallic_roughness
+  const FootprintBarycentrics fb = textures.base_color || textures.emissive || textures.metallic_roughness || textures.occlusion
                                        ? footprint_barycentrics(t.plane, footprint)
                                        : FootprintBarycentrics{};
   s.base_color = m.base_color_factor;
@@ -122,6 +123,9 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
     s.roughness *= texel.g;
     s.metallic *= texel.b;
   }
+  s.occlusion = 1.0f;
+  if (textures.occlusion)
+    s.occlusion += m.occlusion_strength * (sample_at(*textures.occlusion, t.occlusion_uv, t.has_occlusion_uv, b, fb).r - 1.0f);
 }
 
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {

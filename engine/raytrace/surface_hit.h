@@ -35,6 +35,8 @@ struct TriangleSetup {
   bool has_emissive_uv = false;
   std::array<glm::vec2, 3> metallic_roughness_uv{};  // the metallic-roughness texture's, likewise
   bool has_metallic_roughness_uv = false;
+  std::array<glm::vec2, 3> occlusion_uv{};  // the occlusion texture's, likewise
+  bool has_occlusion_uv = false;
   std::array<glm::vec4, 3> colors{};         // COLOR_0 at the corners
   bool has_colors = false;                   // false: none (white)
 };
@@ -62,12 +64,13 @@ struct SurfaceHit {
   glm::vec3 emissive{0.0f};    // linear: factor (with emissive strength) * emissive texture
   float metallic = 1.0f;       // factor * the metallic-roughness texture's B (glTF defaults: 1, 1)
   float roughness = 1.0f;      // factor * its G
+  float occlusion = 1.0f;      // 1 + strength * (occlusion texture's R - 1); 1 without one
 };
 
 // The geometry of a hit on `triangle` (position, normals, facing; base_color and emissive left at
 // their defaults), so that a hit the rasterizer would cull is known before the texture is sampled.
 SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray);
-// Then the material: base colour, emission, metallic and roughness with their textures at the footprint's LOD.
+// Then the material: base colour, emission, metallic, roughness and occlusion with their textures at the footprint's LOD.
 void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,
                      const InstanceTextures& textures, const Hit& hit, const RayFootprint& footprint);
 

@@ -11,6 +11,7 @@ TextureCache::TextureCache(const TraceScene& scene) {
     per_instance_[i].base_color = texture(asset, instance.draw.material.base_color_texture);
     per_instance_[i].emissive = texture(asset, instance.draw.material.emissive_texture);
     per_instance_[i].metallic_roughness = texture(asset, instance.draw.material.metallic_roughness_texture);
+    per_instance_[i].occlusion = texture(asset, instance.draw.material.occlusion_texture);
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The decoded textures a frame's materials sample, shared between instances of the same asset,
-// and per instance the ones the shading model reads (base colour, emissive, metallic-roughness).
+// and per instance the ones the shading model reads (base colour, emissive, metallic-roughness, occlusion).
 #include <map>
 #include <utility>
 #include <vector>
@@ -14,6 +14,7 @@ struct InstanceTextures {
   const LinearTexture* base_color = nullptr;  // nullptr: none (the factor alone)
   const LinearTexture* emissive = nullptr;
   const LinearTexture* metallic_roughness = nullptr;  // linear: roughness in G, metallic in B
+  const LinearTexture* occlusion = nullptr;           // linear: occlusion in R
 };
 
 class TextureCache {

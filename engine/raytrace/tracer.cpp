@@ -124,7 +124,7 @@ glm::vec3 Tracer::shade(const Ray& ray, const VisibleHit& visible, const Triangl
   const TraceInstance& instance = scene_.instance(visible.hit.instance);
   glm::vec3 shaded = shade_surface({.position = surface.position, .normal = surface.shading_normal, .to_viewer = -ray.direction,
                                     .base_color = glm::vec3(surface.base_color), .metallic = surface.metallic,
-                                    .roughness = surface.roughness, .emissive = surface.emissive},
+                                    .roughness = surface.roughness, .occlusion = surface.occlusion, .emissive = surface.emissive},
                                    *lights_, scene_ambient_);
   if (!projectors_.empty()) {
     glm::vec3 projected(0.0f);

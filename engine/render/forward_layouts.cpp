@@ -40,7 +40,9 @@ ForwardLayouts make_forward_layouts(const Device& d) {
                    {3, ShaderStage::Fragment, TextureBindingLayout{}},
                    {4, ShaderStage::Fragment, SamplerBindingLayout{}},
                    {5, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {6, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+                   {6, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {7, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {8, ShaderStage::Fragment, SamplerBindingLayout{}}}});
   l.probe = d.create_bind_group_layout(
       {.label = "forward probe lookup",
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(ProbeLookupUniforms)}},

@@ -1,6 +1,6 @@
 #pragma once
 // One bind group per distinct resolved material (factors after overrides, base-colour, emissive and
-// metallic-roughness textures and their samplers): draws that look the same share a bind, so sorting by material id saves binds. Ids
+// metallic-roughness and occlusion textures and their samplers): draws that look the same share a bind, so sorting by material id saves binds. Ids
 // are dense, in first-use order, and go into the sort key's material field.
 #include <array>
 #include <cstddef>
@@ -24,6 +24,7 @@ struct GpuMaterial {
   int texture = -1;
   int emissive_texture = -1;
   int metallic_roughness_texture = -1;
+  int occlusion_texture = -1;
 };
 
 class MaterialCache {
@@ -40,9 +41,9 @@ class MaterialCache {
   gpu::Queue& queue_;
   gpu::BindGroupLayout layout_;
   // The bytes of what the bind group holds: the uniforms, then (textured) which asset and glTF
-  // textures (base colour, emissive, metallic-roughness); fixed-size, so that looking an item's
+  // textures (base colour, emissive, metallic-roughness, occlusion); fixed-size, so that looking an item's
   // material up allocates nothing.
-  using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + 3 * sizeof(int)>;
+  using Key = std::array<std::byte, sizeof(MaterialUniforms) + sizeof(const void*) + 4 * sizeof(int)>;
   std::map<Key, GpuMaterial> materials_;
   std::vector<const GpuMaterial*> by_id_;  // map nodes stay where they are
 };

@@ -96,6 +96,8 @@ std::vector<Material> convert_materials(const ConvertContext& context) {
     out.metallic_roughness_texture = texture_ref(pbr.metallicRoughnessTexture);
     out.normal_texture = texture_ref(m.normalTexture);
     out.normal_scale = float(m.normalTexture.scale);
+    out.occlusion_texture = texture_ref(m.occlusionTexture);
+    out.occlusion_strength = float(m.occlusionTexture.strength);
     out.emissive_texture = texture_ref(m.emissiveTexture);
     if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
       out.emissive_strength = float(number_or(it->second, "emissiveStrength", 1.0));

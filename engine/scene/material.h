@@ -43,6 +43,8 @@ struct Material {
   TextureRef metallic_roughness_texture;  // linear: roughness in G, metallic in B
   TextureRef normal_texture;
   float normal_scale = 1.0f;
+  TextureRef occlusion_texture;     // linear: occlusion in R; it darkens the ambient term only
+  float occlusion_strength = 1.0f;  // occlusion = 1 + strength * (R - 1)
   glm::vec3 emissive_factor{0.0f};  // linear RGB, already multiplied by emissive_strength
   float emissive_strength = 1.0f;   // KHR_materials_emissive_strength (kept for reference)
   TextureRef emissive_texture;      // sRGB-encoded RGB

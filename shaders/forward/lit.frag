@@ -25,9 +25,11 @@ layout(set = 1, binding = 0) uniform Material {
                                // w: box-parallax correction of the reflection
   vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
   vec4 emissive_uv_transform_t;  // w: its uv set
-  vec4 pbr;                      // x: metallic factor, y: roughness factor
+  vec4 pbr;                      // x: metallic factor, y: roughness factor, w: occlusion strength
   vec4 metallic_roughness_uv_transform_s;  // as above; w: has metallic-roughness texture (linear: G roughness, B metallic)
   vec4 metallic_roughness_uv_transform_t;  // w: its uv set
+  vec4 occlusion_uv_transform_s;  // as above; w: has occlusion texture (linear: R)
+  vec4 occlusion_uv_transform_t;  // w: its uv set
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
@@ -35,6 +37,8 @@ layout(set = 1, binding = 3) uniform texture2D emissive_texture;
 layout(set = 1, binding = 4) uniform sampler emissive_sampler;
 layout(set = 1, binding = 5) uniform texture2D metallic_roughness_texture;
 layout(set = 1, binding = 6) uniform sampler metallic_roughness_sampler;
+layout(set = 1, binding = 7) uniform texture2D occlusion_texture;
+layout(set = 1, binding = 8) uniform sampler occlusion_sampler;
 #endif
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
@@ -83,12 +87,19 @@ void main() {
     surface.metallic *= texel.b;
   }
 #endif
+  float occlusion = 1.0;  // of the ambient term only (glTF: indirect light)
+#ifndef BATCHED
+  if (material.occlusion_uv_transform_s.w != 0.0) {
+    vec2 uv = texture_uv(material.occlusion_uv_transform_s, material.occlusion_uv_transform_t);
+    occlusion += material.pbr.w * (texture(sampler2D(occlusion_texture, occlusion_sampler), uv).r - 1.0);
+  }
+#endif
   vec3 to_viewer = normalize(frame.camera_position.xyz - v_world);
   vec3 direct = vec3(0.0);
   for (int i = 0; i < frame.light_count.x; ++i) direct += light_contribution(frame.lights[i], surface, v_world, n, to_viewer);
   vec3 projected = vec3(0.0);
   for (int i = 0; i < frame.projector_count.x; ++i) projected += projector_contribution(i, v_world, n);
-  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + projected) + direct;
+  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb * occlusion + projected) + direct;
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
   vec3 r = reflect(v, n);

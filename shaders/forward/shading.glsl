@@ -2,7 +2,8 @@
 // Same formulas, same constants, same order of operations; change both or neither (the ray
 // tracer implements the CPU side and a parity test compares the two images).
 //
-//   radiance = emissive + base * ambient + sum over lights of E_light * brdf_response(n, v, l)
+//   radiance = emissive + base * ambient * occlusion + sum over lights of E_light * brdf_response(n, v, l)
+//   occlusion = 1 + strength * (occlusion texture's R - 1), 1 without one: indirect light only
 //   brdf_response = pi * f(l, v) * max(n.l, 0), f the glTF 2.0 appendix-B BRDF written out in
 //   shading_model.h (metal/dielectric mix, Fresnel-Schlick, GGX D with alpha = roughness^2, Smith
 //   height-correlated V, Lambert diffuse); projectors light the base colour alone.

@@ -244,6 +244,12 @@ TEST(RaytraceParity, PunctualLightsAndVertexColoursOfTheGltfFile) {
   expect_parity(scene_variant("lamps", dir, false), dir);
 }
 
+// Dielectric and metal spheres at four roughnesses under a sun and a point light.
+TEST(RaytraceParity, MetallicRoughnessSpheres) {
+  const auto dir = fresh_directory("parity_metal_rough");
+  expect_parity(scene_variant("metal-rough", dir, false), dir);
+}
+
 // The analytic checks below look at the centre pixel of a 65 x 65 image, whose ray is the camera's axis.
 constexpr int kCentreSize = 65;
 
@@ -383,12 +389,13 @@ glm::dvec3 to_brdf_sun() {
 }
 
 // The floor `gltf` as file `name`.gltf beside a scene `name`.json that shows it with the sun.
-std::filesystem::path brdf_floor_scene(const std::filesystem::path& dir, const std::string& name, nlohmann::json gltf) {
+std::filesystem::path brdf_floor_scene(const std::filesystem::path& dir, const std::string& name, nlohmann::json gltf,
+                                       const std::string& settings = "") {
   gltf["scenes"][0]["nodes"] = {0};  // the floor without the file's lights
   const auto file = dir / (name + ".gltf");
   std::ofstream(file) << gltf.dump();
   const auto scene = dir / (name + ".json");
-  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"floor": ")" << file.string() << R"("}},
+  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"floor": ")" << file.string() << R"("}},)" << settings << R"(
   "entities": [
     {"name": "floor", "mesh": {"asset": "floor", "lights": false}},
     {"name": "sun", "transform": {"rotation": [-0.8589061, 0.2576718, 0, 0.4425897]}, "light": {"type": "directional", "intensity": 2, "color": [1, 0.9, 0.8]}},
@@ -420,6 +427,15 @@ TEST(RaytraceParity, ADirectionalLightOnTheFloorShowsTheAppendixBBrdf) {
   }
 }
 
+// The lit floor with a TEXCOORD_0 (a texture needs one): the positions' first 32 bytes read as
+// uvs, so the floor's two triangles map the texture each its own way.
+nlohmann::json textured_floor(const std::filesystem::path& dir) {
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
+  gltf["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+  gltf["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = gltf["accessors"].size() - 1;
+  return gltf;
+}
+
 // The metallic-roughness texture: linear, roughness in G, metallic in B, times the factors. A
 // uniform 4 x 4 texture (R 30, G 160, B 204) on the floor; an sRGB decode or swapped channels
 // would give another pixel.
@@ -429,16 +445,55 @@ TEST(RaytraceParity, AMetallicRoughnessTextureIsLinearRoughnessInGreenMetallicIn
   const float texel[3] = {30.0f / 255.0f, 160.0f / 255.0f, 204.0f / 255.0f};
   OIIO::ImageBufAlgo::fill(texels, texel);
   ASSERT_TRUE(texels.write((dir / "metal-rough.png").string()));
-  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
-  // TEXCOORD_0 (the texture needs one; it is uniform, so any uvs do): the positions' first 32 bytes.
-  gltf["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
-  gltf["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = gltf["accessors"].size() - 1;
+  nlohmann::json gltf = textured_floor(dir);
   gltf["images"] = {{{"uri", "metal-rough.png"}}};
   gltf["textures"] = {{{"source", 0}}};
   gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}}, {"metallicFactor", 0.9},
                                                   {"roughnessFactor", 0.8}, {"metallicRoughnessTexture", {{"index", 0}}}};
   expect_centre(brdf_floor_scene(dir, "textured", gltf), dir,
                 sunlit_floor_radiance({{0.9, 0.6, 0.3}, 0.9 * 204.0 / 255.0, 0.8 * 160.0 / 255.0}));
+}
+
+// The occlusion texture (linear, R, with its strength) darkens the ambient term only (glTF: it
+// applies to indirect light), not the sun: a uniform R of 100 at strength 0.7 under an ambient of
+// 0.4 and the sun gives base x 0.4 x (1 + 0.7 (100/255 - 1)) + the sun's term.
+TEST(RaytraceParity, AnOcclusionTextureDarkensTheAmbientTermOnly) {
+  const auto dir = fresh_directory("occlusion_floor");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::UINT8));
+  const float texel[3] = {100.0f / 255.0f, 1.0f, 1.0f};
+  OIIO::ImageBufAlgo::fill(texels, texel);
+  ASSERT_TRUE(texels.write((dir / "occlusion.png").string()));
+  nlohmann::json gltf = textured_floor(dir);
+  gltf["images"] = {{{"uri", "occlusion.png"}}};
+  gltf["textures"] = {{{"source", 0}}};
+  const std::array<double, 3> base = {0.8, 0.5, 0.3};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {base[0], base[1], base[2], 1.0}}, {"metallicFactor", 0.0},
+                                                  {"roughnessFactor", 0.6}};
+  gltf["materials"][0]["occlusionTexture"] = {{"index", 0}, {"strength", 0.7}};
+  const std::array<double, 3> sun = sunlit_floor_radiance({base, 0.0, 0.6});
+  const double occlusion = 1.0 + 0.7 * (100.0 / 255.0 - 1.0);
+  std::array<double, 3> radiance;
+  for (int c = 0; c < 3; ++c) radiance[size_t(c)] = base[size_t(c)] * 0.4 * occlusion + sun[size_t(c)];
+  expect_centre(brdf_floor_scene(dir, "occluded", gltf, R"( "settings": {"ambient": [0.4, 0.4, 0.4]},)"), dir, radiance);
+}
+
+// And both renderers agree on a varying one: a smooth gradient in R over the floor.
+TEST(RaytraceParity, AnOcclusionTexturedFloor) {
+  const auto dir = fresh_directory("parity_occlusion");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::UINT8));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const float v[3] = {0.2f + 0.8f * float(x + y) / 62.0f, 1.0f, 1.0f};
+      texels.setpixel(x, y, v, 3);
+    }
+  ASSERT_TRUE(texels.write((dir / "occlusion.png").string()));
+  nlohmann::json gltf = textured_floor(dir);
+  gltf["images"] = {{{"uri", "occlusion.png"}}};
+  gltf["samplers"] = {{{"wrapS", 33648}, {"wrapT", 33648}}};  // mirrored repeat: no seam where the gradient starts again
+  gltf["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}}, {"metallicFactor", 0.0}};
+  gltf["materials"][0]["occlusionTexture"] = {{"index", 0}};
+  expect_parity(brdf_floor_scene(dir, "occluded", gltf, R"( "settings": {"ambient": [0.6, 0.6, 0.6]},)"), dir);
 }
 
 }  // namespace
