@@ -15,7 +15,8 @@ VertexBufferLayout forward_vertex_layout() {
           .attributes = {{VertexFormat::Float32x3, offsetof(ForwardVertex, position), 0},
                          {VertexFormat::Float32x3, offsetof(ForwardVertex, normal), 1},
                          {VertexFormat::Float32x2, offsetof(ForwardVertex, uv), 2},
-                         {VertexFormat::Float32x4, offsetof(ForwardVertex, color), 3}}};
+                         {VertexFormat::Float32x4, offsetof(ForwardVertex, color), 3},
+                         {VertexFormat::Float32x2, offsetof(ForwardVertex, uv1), 4}}};
 }
 
 ForwardLayouts make_forward_layouts(const Device& d) {
@@ -37,7 +38,11 @@ ForwardLayouts make_forward_layouts(const Device& d) {
                    {1, ShaderStage::Fragment, TextureBindingLayout{}},
                    {2, ShaderStage::Fragment, SamplerBindingLayout{}},
                    {3, ShaderStage::Fragment, TextureBindingLayout{}},
-                   {4, ShaderStage::Fragment, SamplerBindingLayout{}}}});
+                   {4, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {5, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {6, ShaderStage::Fragment, SamplerBindingLayout{}},
+                   {7, ShaderStage::Fragment, TextureBindingLayout{}},
+                   {8, ShaderStage::Fragment, SamplerBindingLayout{}}}});
   l.probe = d.create_bind_group_layout(
       {.label = "forward probe lookup",
        .entries = {{0, ShaderStage::Fragment, BufferBindingLayout{.min_binding_size = sizeof(ProbeLookupUniforms)}},

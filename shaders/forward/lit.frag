@@ -1,8 +1,8 @@
 #version 460
-// Forward pass fragment shader: Lambert lights and ambient (shading.glsl), base colour = factor ×
+// Forward pass fragment shader: glTF metallic-roughness lights and ambient (shading.glsl), base colour = factor ×
 // base-colour texture × COLOR_0, emission = factor × emissive texture (glTF), and for reflective materials (REFLECTIVE defined) the probe's reflection (or the
 // distant environment) mixed in by reflectivity: the reflection term of frame/glossy_reflection.h,
-// split-sum (probe_lookup.glsl), its roughness in uv_transform_t.w. Outputs tone-mapped linear colour; the sRGB
+// split-sum (probe_lookup.glsl), at the material's roughness factor (pbr.y). Outputs tone-mapped linear colour; the sRGB
 // target encodes it. LINEAR_OUTPUT (probe passes): linear radiance, tone mapped when looked up.
 // BATCHED: the material from set 1's table and the texture from its atlas tile (batch.glsl); such
 // passes never see an emissive texture (batch_buffers.cpp refuses them).
@@ -21,21 +21,37 @@ layout(set = 1, binding = 0) uniform Material {
   vec4 base_color;             // linear factor
   vec4 emissive_reflectivity;  // rgb: emissive; a: reflectivity (0 unless reflective)
   vec4 uv_transform_s;         // KHR_texture_transform rows: u' = dot(s.xyz, (u, v, 1))
-  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1)); w: reflection roughness
+  vec4 uv_transform_t;         //                             v' = dot(t.xyz, (u, v, 1)); w: uv set (texCoord)
   vec4 flags;                  // x: has base texture; y: double-sided; z: alpha mask cutoff (< 0: opaque);
                                // w: box-parallax correction of the reflection
   vec4 emissive_uv_transform_s;  // the emissive texture's rows as above; w: has emissive texture
-  vec4 emissive_uv_transform_t;
+  vec4 emissive_uv_transform_t;  // w: its uv set
+  vec4 pbr;                      // x: metallic factor, y: roughness factor, w: occlusion strength
+  vec4 metallic_roughness_uv_transform_s;  // as above; w: has metallic-roughness texture (linear: G roughness, B metallic)
+  vec4 metallic_roughness_uv_transform_t;  // w: its uv set
+  vec4 occlusion_uv_transform_s;  // as above; w: has occlusion texture (linear: R)
+  vec4 occlusion_uv_transform_t;  // w: its uv set
 } material;
 layout(set = 1, binding = 1) uniform texture2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler base_color_sampler;
 layout(set = 1, binding = 3) uniform texture2D emissive_texture;
 layout(set = 1, binding = 4) uniform sampler emissive_sampler;
+layout(set = 1, binding = 5) uniform texture2D metallic_roughness_texture;
+layout(set = 1, binding = 6) uniform sampler metallic_roughness_sampler;
+layout(set = 1, binding = 7) uniform texture2D occlusion_texture;
+layout(set = 1, binding = 8) uniform sampler occlusion_sampler;
 #endif
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
 layout(location = 7) in vec4 v_color;
+layout(location = 8) in vec2 v_uv1;
+
+// A texture's uv: its set (glTF texCoord: TEXCOORD_0 or _1) through its KHR_texture_transform rows.
+vec2 texture_uv(vec4 transform_s, vec4 transform_t) {
+  vec3 uv_h = vec3(transform_t.w != 0.0 ? v_uv1 : v_uv, 1.0);
+  return vec2(dot(transform_s.xyz, uv_h), dot(transform_t.xyz, uv_h));
+}
 layout(location = 0) out vec4 color;
 
 void main() {
@@ -51,9 +67,7 @@ void main() {
                                float(material.sampling.y));
     base *= sample_atlas(tile, v_uv);  // v_uv is transformed
 #else
-    vec3 uv1 = vec3(v_uv, 1.0);
-    vec2 uv = vec2(dot(material.uv_transform_s.xyz, uv1), dot(material.uv_transform_t.xyz, uv1));
-    base *= texture(sampler2D(base_color_texture, base_color_sampler), uv);
+    base *= texture(sampler2D(base_color_texture, base_color_sampler), texture_uv(material.uv_transform_s, material.uv_transform_t));
 #endif
   }
   base *= v_color;
@@ -61,18 +75,36 @@ void main() {
   vec3 emissive = material.emissive_reflectivity.rgb;
 #ifndef BATCHED
   if (material.emissive_uv_transform_s.w != 0.0) {
-    vec3 uv1 = vec3(v_uv, 1.0);
-    vec2 uv = vec2(dot(material.emissive_uv_transform_s.xyz, uv1), dot(material.emissive_uv_transform_t.xyz, uv1));
+    vec2 uv = texture_uv(material.emissive_uv_transform_s, material.emissive_uv_transform_t);
     emissive *= texture(sampler2D(emissive_texture, emissive_sampler), uv).rgb;
   }
 #endif
-  vec3 sum = vec3(0.0);
-  for (int i = 0; i < frame.light_count.x; ++i) sum += light_contribution(frame.lights[i], v_world, n);
-  for (int i = 0; i < frame.projector_count.x; ++i) sum += projector_contribution(i, v_world, n);
-  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb + sum);
+  BrdfSurface surface = BrdfSurface(base.rgb, material.pbr.x, material.pbr.y);
+#ifndef BATCHED
+  if (material.metallic_roughness_uv_transform_s.w != 0.0) {
+    vec2 uv = texture_uv(material.metallic_roughness_uv_transform_s, material.metallic_roughness_uv_transform_t);
+    vec4 texel = texture(sampler2D(metallic_roughness_texture, metallic_roughness_sampler), uv);
+    surface.roughness *= texel.g;
+    surface.metallic *= texel.b;
+  }
+#endif
+  float occlusion = 1.0;  // of the ambient term only (glTF: indirect light)
+#ifndef BATCHED
+  if (material.occlusion_uv_transform_s.w != 0.0) {
+    vec2 uv = texture_uv(material.occlusion_uv_transform_s, material.occlusion_uv_transform_t);
+    occlusion += material.pbr.w * (texture(sampler2D(occlusion_texture, occlusion_sampler), uv).r - 1.0);
+  }
+#endif
+  vec3 to_viewer = normalize(frame.camera_position.xyz - v_world);
+  vec3 direct = vec3(0.0);
+  for (int i = 0; i < frame.light_count.x; ++i) direct += light_contribution(frame.lights[i], surface, v_world, n, to_viewer);
+  vec3 projected = vec3(0.0);
+  for (int i = 0; i < frame.projector_count.x; ++i) projected += projector_contribution(i, v_world, n);
+  vec3 radiance = emissive + base.rgb * (frame.ambient.rgb * occlusion + projected) + direct;
 #ifdef REFLECTIVE
   vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
-  const float roughness = material.uv_transform_t.w;
+  // The reflection term's roughness is the material's factor, as the tracer's (frame/glossy_reflection.h).
+  const float roughness = material.pbr.y;
   radiance = mix(radiance, probe_reflection(v_world, n, v, material.flags.w != 0.0, roughness), material.emissive_reflectivity.a);
 #endif
 #ifdef LINEAR_OUTPUT

@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <fstream>
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "support/brdf_by_hand.h"
 #include "cli_support.h"
 #include "support/cli.h"
 
@@ -102,11 +104,9 @@ TEST(RaytraceParity, CornellMirrorWithTheMirrorMadeDiffuse) {
   }
 }
 
-TEST(RaytraceParity, TexturedGltfScene) {
-  const std::filesystem::path box = "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
-  ASSERT_TRUE(std::filesystem::exists(box)) << "needs Debian's assimp-testmodels (bash tools/setup.sh test installs it)";
-  const auto dir = fresh_directory("parity_textured");
-  const auto scene = dir / "textured.json";
+// A scene of one glTF model, turned to show three faces, under a sun and a lamp.
+std::filesystem::path model_scene(const std::filesystem::path& dir, const std::string& name, const std::filesystem::path& box) {
+  const auto scene = dir / (name + ".json");
   std::ofstream(scene) << R"({
   "version": 1,
   "assets": {"gltf": {"box": ")" << box.string() << R"("}},
@@ -118,10 +118,56 @@ TEST(RaytraceParity, TexturedGltfScene) {
     {"name": "lamp", "transform": {"translation": [1.5, 1.5, 2]}, "light": {"type": "point", "intensity": 3, "range": 10}}
   ]
 })";
-  const Comparison c = compare_renders(scene, dir, 0);
+  return scene;
+}
+
+constexpr const char* kAssimpModels = "/usr/share/assimp/models/glTF2/";
+
+TEST(RaytraceParity, TexturedGltfScene) {
+  const std::filesystem::path box = std::string(kAssimpModels) + "BoxTextured-glTF/BoxTextured.gltf";
+  ASSERT_TRUE(std::filesystem::exists(box)) << "needs Debian's assimp-testmodels (bash tools/setup.sh test installs it)";
+  const auto dir = fresh_directory("parity_textured");
+  const Comparison c = compare_renders(model_scene(dir, "textured", box), dir, 0);
   EXPECT_GE(c.psnr_db, kMinPsnrDb);
   EXPECT_GT(c.interior_pixels, 1000);
   EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+}
+
+// PSNR over RGB between two images of one size.
+double psnr_between(const std::filesystem::path& a_path, const std::filesystem::path& b_path) {
+  OIIO::ImageBuf a(a_path.string()), b(b_path.string());
+  OIIO::ROI rgb = a.roi();
+  rgb.chbegin = 0, rgb.chend = 3;
+  const auto cr = OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f, rgb);
+  return cr.rms_error > 0 ? 20.0 * std::log10(1.0 / cr.rms_error) : 200.0;
+}
+
+// A texture's texCoord: assimp-testmodels' BoxTexcoords has two different uv sets; its base
+// colour texture, switched to TEXCOORD_1, must be read through that set by both renderers. The
+// switch must show (the traced images of the two sets differ), so a renderer that reads
+// TEXCOORD_0 for every texture fails the parity bound.
+TEST(RaytraceParity, ATexturesSecondUvSetIsReadByBoth) {
+  const std::filesystem::path source = std::string(kAssimpModels) + "BoxTexcoords-glTF";
+  ASSERT_TRUE(std::filesystem::exists(source / "boxTexcoords.gltf")) << "needs Debian's assimp-testmodels";
+  const auto dir = fresh_directory("parity_texcoord_1");
+  for (const char* file : {"boxTexcoords.bin", "texture.png"})
+    std::filesystem::copy_file(source / file, dir / file, std::filesystem::copy_options::overwrite_existing);
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(source / "boxTexcoords.gltf"));
+  std::filesystem::path traced[2];
+  for (int set : {0, 1}) {
+    gltf["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = set;
+    const auto model = dir / ("set" + std::to_string(set) + ".gltf");
+    std::ofstream(model) << gltf.dump();
+    const auto scene = model_scene(dir, "set" + std::to_string(set), model);
+    traced[set] = dir / ("traced" + std::to_string(set) + ".png");
+    render_and_trace(scene, dir / "raster.png", traced[set], {"--width", "240", "--height", "136"});
+    if (set == 1) {
+      const Comparison c = compare_renders(scene, dir, 0);
+      EXPECT_GE(c.psnr_db, kMinPsnrDb);
+      EXPECT_LE(c.max_interior_difference, kMaxInteriorDifference);
+    }
+  }
+  EXPECT_LT(psnr_between(traced[0], traced[1]), 30.0) << "the two uv sets must look different";
 }
 
 // glTF's face culling (frame/face_culling.h) in both renderers: the bundled room's walls are
@@ -198,6 +244,12 @@ TEST(RaytraceParity, PunctualLightsAndVertexColoursOfTheGltfFile) {
   expect_parity(scene_variant("lamps", dir, false), dir);
 }
 
+// Dielectric and metal spheres at four roughnesses under a sun and a point light.
+TEST(RaytraceParity, MetallicRoughnessSpheres) {
+  const auto dir = fresh_directory("parity_metal_rough");
+  expect_parity(scene_variant("metal-rough", dir, false), dir);
+}
+
 // The analytic checks below look at the centre pixel of a 65 x 65 image, whose ray is the camera's axis.
 constexpr int kCentreSize = 65;
 
@@ -267,10 +319,11 @@ TEST(RaytraceParity, AnEmissiveOnlyFramesPixelIsItsEmission) {
   }
 }
 
-// A floor quad (base colour 0.5) and, in the glTF file, a point light of 8 cd with range 5 placed
-// 2 m above the floor's centre by a child node (parent and child each translate 1 m), and a
-// directional light of 0.6 lux shining straight down. Below the point: E = 8 / 2^2 x window(2 / 5),
-// window(r) = (1 - r^4)^2, plus 0.6 (n.l = 1 for both).
+// A floor quad (base colour 0.5, a dielectric of roughness 1) and, in the glTF file, a point light
+// of 8 cd with range 5 placed 2 m above the floor's centre by a child node (parent and child each
+// translate 1 m), and a directional light of 0.6 lux shining straight down. Below the point:
+// E = 8 / 2^2 x window(2 / 5), window(r) = (1 - r^4)^2, plus 0.6, times the BRDF's response with
+// n = v = l.
 std::filesystem::path write_lit_floor(const std::filesystem::path& dir) {
   // Positions, normals (+Y), then u16 indices: the quad [-5, 5]^2 at y = 0, facing +Y.
   const float vertices[] = {-5, 0, -5, 5, 0, -5, 5, 0, 5, -5, 0, 5, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
@@ -315,12 +368,132 @@ TEST(RaytraceParity, PunctualLightsOfTheGltfFileLightAtTheirDistance) {
   const auto gltf = write_lit_floor(dir);
   const double window = std::pow(1.0 - std::pow(2.0 / 5.0, 4.0), 2.0);
   const double irradiance = 8.0 / 4.0 * window + 0.6;
-  expect_centre(lit_floor_scene(dir, gltf, "file-lights", "", ""), dir, {0.5 * irradiance, 0.5 * irradiance, 0.5 * irradiance});
+  const double response = test_support::brdf_by_hand({.base = {0.5, 0.5, 0.5}}, {0, 1, 0}, {0, 1, 0}, {0, 1, 0})[0];
+  const double lit = response * irradiance;
+  expect_centre(lit_floor_scene(dir, gltf, "file-lights", "", ""), dir, {lit, lit, lit});
   // The scene file can replace them: without the file's lights, only its own 0.7 lux sun.
   expect_centre(lit_floor_scene(dir, gltf, "scene-lights", R"(, "lights": false)",
                                 R"(
     {"name": "sun", "transform": {"rotation": [-0.7071068, 0, 0, 0.7071068]}, "light": {"type": "directional", "intensity": 0.7}},)"),
-                dir, {0.35, 0.35, 0.35});
+                dir, {0.7 * response, 0.7 * response, 0.7 * response});
+}
+
+// glTF's metallic-roughness BRDF (appendix B) in both renderers: the floor of write_lit_floor
+// without its lights under a 2 lux sun, seen from (0, 2, 2) near the sun's mirror direction.
+const glm::dvec3 kSunColour{1.0, 0.9, 0.8};
+constexpr double kSunLux = 2.0;
+
+glm::dvec3 to_brdf_sun() {
+  const glm::dquat rotation(0.4425897, -0.8589061, 0.2576718, 0.0);  // the scene's, glm's order (w first)
+  return -(rotation * glm::dvec3(0, 0, -1));                           // the light travels down its -Z
+}
+
+// The floor `gltf` as file `name`.gltf beside a scene `name`.json that shows it with the sun.
+std::filesystem::path brdf_floor_scene(const std::filesystem::path& dir, const std::string& name, nlohmann::json gltf,
+                                       const std::string& settings = "") {
+  gltf["scenes"][0]["nodes"] = {0};  // the floor without the file's lights
+  const auto file = dir / (name + ".gltf");
+  std::ofstream(file) << gltf.dump();
+  const auto scene = dir / (name + ".json");
+  std::ofstream(scene) << R"({"version": 1, "assets": {"gltf": {"floor": ")" << file.string() << R"("}},)" << settings << R"(
+  "entities": [
+    {"name": "floor", "mesh": {"asset": "floor", "lights": false}},
+    {"name": "sun", "transform": {"rotation": [-0.8589061, 0.2576718, 0, 0.4425897]}, "light": {"type": "directional", "intensity": 2, "color": [1, 0.9, 0.8]}},
+    {"name": "camera", "transform": {"translation": [0, 2, 2], "rotation": [-0.3826834, 0, 0, 0.9238795]},
+     "camera": {"fov_y_degrees": 30, "near": 0.05, "far": 50}}
+  ]})";
+  return scene;
+}
+
+// E x brdf_by_hand at the centre pixel (the origin, seen from (0, 2, 2)).
+std::array<double, 3> sunlit_floor_radiance(const test_support::HandSurface& surface) {
+  const auto brdf = test_support::brdf_by_hand(surface, {0, 1, 0}, {0, 2, 2}, to_brdf_sun());
+  std::printf("metallic %.2f roughness %.2f: centre radiance %.4f %.4f %.4f\n", surface.metallic, surface.roughness,
+              kSunLux * kSunColour.r * brdf[0], kSunLux * kSunColour.g * brdf[1], kSunLux * kSunColour.b * brdf[2]);
+  return {kSunLux * kSunColour.r * brdf[0], kSunLux * kSunColour.g * brdf[1], kSunLux * kSunColour.b * brdf[2]};
+}
+
+// Four materials (a rough and a smoother dielectric, a metal, half of each).
+TEST(RaytraceParity, ADirectionalLightOnTheFloorShowsTheAppendixBBrdf) {
+  const auto dir = fresh_directory("brdf_floor");
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
+  int index = 0;
+  for (const test_support::HandSurface& c :
+       {test_support::HandSurface{{0.8, 0.5, 0.3}, 0.0, 1.0}, test_support::HandSurface{{0.8, 0.5, 0.3}, 0.0, 0.5},
+        test_support::HandSurface{{0.9, 0.6, 0.3}, 1.0, 0.4}, test_support::HandSurface{{0.7, 0.7, 0.7}, 0.5, 0.7}}) {
+    gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {c.base[0], c.base[1], c.base[2], 1.0}},
+                                                    {"metallicFactor", c.metallic}, {"roughnessFactor", c.roughness}};
+    expect_centre(brdf_floor_scene(dir, "brdf-" + std::to_string(index++), gltf), dir, sunlit_floor_radiance(c));
+  }
+}
+
+// The lit floor with a TEXCOORD_0 (a texture needs one): the positions' first 32 bytes read as
+// uvs, so the floor's two triangles map the texture each its own way.
+nlohmann::json textured_floor(const std::filesystem::path& dir) {
+  nlohmann::json gltf = nlohmann::json::parse(std::ifstream(write_lit_floor(dir)));
+  gltf["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+  gltf["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = gltf["accessors"].size() - 1;
+  return gltf;
+}
+
+// The metallic-roughness texture: linear, roughness in G, metallic in B, times the factors. A
+// uniform 4 x 4 texture (R 30, G 160, B 204) on the floor; an sRGB decode or swapped channels
+// would give another pixel.
+TEST(RaytraceParity, AMetallicRoughnessTextureIsLinearRoughnessInGreenMetallicInBlue) {
+  const auto dir = fresh_directory("brdf_floor_texture");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::UINT8));
+  const float texel[3] = {30.0f / 255.0f, 160.0f / 255.0f, 204.0f / 255.0f};
+  OIIO::ImageBufAlgo::fill(texels, texel);
+  ASSERT_TRUE(texels.write((dir / "metal-rough.png").string()));
+  nlohmann::json gltf = textured_floor(dir);
+  gltf["images"] = {{{"uri", "metal-rough.png"}}};
+  gltf["textures"] = {{{"source", 0}}};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}}, {"metallicFactor", 0.9},
+                                                  {"roughnessFactor", 0.8}, {"metallicRoughnessTexture", {{"index", 0}}}};
+  expect_centre(brdf_floor_scene(dir, "textured", gltf), dir,
+                sunlit_floor_radiance({{0.9, 0.6, 0.3}, 0.9 * 204.0 / 255.0, 0.8 * 160.0 / 255.0}));
+}
+
+// The occlusion texture (linear, R, with its strength) darkens the ambient term only (glTF: it
+// applies to indirect light), not the sun: a uniform R of 100 at strength 0.7 under an ambient of
+// 0.4 and the sun gives base x 0.4 x (1 + 0.7 (100/255 - 1)) + the sun's term.
+TEST(RaytraceParity, AnOcclusionTextureDarkensTheAmbientTermOnly) {
+  const auto dir = fresh_directory("occlusion_floor");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::UINT8));
+  const float texel[3] = {100.0f / 255.0f, 1.0f, 1.0f};
+  OIIO::ImageBufAlgo::fill(texels, texel);
+  ASSERT_TRUE(texels.write((dir / "occlusion.png").string()));
+  nlohmann::json gltf = textured_floor(dir);
+  gltf["images"] = {{{"uri", "occlusion.png"}}};
+  gltf["textures"] = {{{"source", 0}}};
+  const std::array<double, 3> base = {0.8, 0.5, 0.3};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {base[0], base[1], base[2], 1.0}}, {"metallicFactor", 0.0},
+                                                  {"roughnessFactor", 0.6}};
+  gltf["materials"][0]["occlusionTexture"] = {{"index", 0}, {"strength", 0.7}};
+  const std::array<double, 3> sun = sunlit_floor_radiance({base, 0.0, 0.6});
+  const double occlusion = 1.0 + 0.7 * (100.0 / 255.0 - 1.0);
+  std::array<double, 3> radiance;
+  for (int c = 0; c < 3; ++c) radiance[size_t(c)] = base[size_t(c)] * 0.4 * occlusion + sun[size_t(c)];
+  expect_centre(brdf_floor_scene(dir, "occluded", gltf, R"( "settings": {"ambient": [0.4, 0.4, 0.4]},)"), dir, radiance);
+}
+
+// And both renderers agree on a varying one: a smooth gradient in R over the floor.
+TEST(RaytraceParity, AnOcclusionTexturedFloor) {
+  const auto dir = fresh_directory("parity_occlusion");
+  OIIO::ImageBuf texels(OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::UINT8));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const float v[3] = {0.2f + 0.8f * float(x + y) / 62.0f, 1.0f, 1.0f};
+      texels.setpixel(x, y, v, 3);
+    }
+  ASSERT_TRUE(texels.write((dir / "occlusion.png").string()));
+  nlohmann::json gltf = textured_floor(dir);
+  gltf["images"] = {{{"uri", "occlusion.png"}}};
+  gltf["samplers"] = {{{"wrapS", 33648}, {"wrapT", 33648}}};  // mirrored repeat: no seam where the gradient starts again
+  gltf["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  gltf["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}}, {"metallicFactor", 0.0}};
+  gltf["materials"][0]["occlusionTexture"] = {{"index", 0}};
+  expect_parity(brdf_floor_scene(dir, "occluded", gltf, R"( "settings": {"ambient": [0.6, 0.6, 0.6]},)"), dir);
 }
 
 }  // namespace
