@@ -32,6 +32,7 @@ std::string evaluation_manifest(const EvaluationOptions& o) {
   m["methods"] = methods;
   m["parallax"] = o.parallax;
   m["turn_degrees"] = o.turn_degrees;
+  if (!o.roughness.empty()) m["roughness"] = o.roughness;
   m["trace_spp"] = o.trace_spp;
   m["bake_spp"] = o.bake_spp;
   m["update_repeats"] = o.update_repeats;

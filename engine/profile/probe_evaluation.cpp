@@ -97,6 +97,16 @@ void save_frame(const std::filesystem::path& stem, const render::RenderedFrame& 
   save_image(stem.string() + "-error.png", error, Encoding::Linear);
 }
 
+// Every reflective draw that reads a probe gets the roughness (its glTF roughness factor, which
+// both renderers read for the reflection term).
+void set_mirror_roughness(frame::FrameData& frame, float roughness) {
+  for (frame::DrawItem& d : frame.draws)
+    if (d.reflective && d.probe >= 0) d.material.roughness_factor = roughness;
+}
+
+std::vector<MethodResult> evaluate_at(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o,
+                                      std::optional<double> roughness);
+
 }  // namespace
 
 scene::ProbeRender render_of(const ProbeMethod& m) {
@@ -136,8 +146,25 @@ ProbeMethod parse_probe_method(const std::string& name) {
 }
 
 std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o) {
+  if (o.roughness.empty()) return evaluate_at(device, queue, o, std::nullopt);
+  std::vector<MethodResult> results;
+  for (double r : o.roughness) {
+    if (o.progress) std::fprintf(stderr, "evaluate: roughness %g\n", r);
+    for (MethodResult& m : evaluate_at(device, queue, o, r)) {
+      m.roughness = r;
+      results.push_back(std::move(m));
+    }
+  }
+  return results;
+}
+
+namespace {
+
+std::vector<MethodResult> evaluate_at(const gpu::Device& device, gpu::Queue& queue, const EvaluationOptions& o,
+                                      std::optional<double> roughness) {
   const std::string where = o.scene.string();
-  const frame::FrameData base = frame::load_frame(o.scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
+  frame::FrameData base = frame::load_frame(o.scene, {.frame = o.frame, .width = o.width, .height = o.height, .camera = o.camera});
+  if (roughness) set_mirror_roughness(base, float(*roughness));
   if (base.probes.empty()) throw InputError(where, "the scene has no probes to evaluate");
   if (std::none_of(base.draws.begin(), base.draws.end(), [](const frame::DrawItem& d) { return d.reflective && d.probe >= 0; }))
     throw InputError(where, "no reflective surface reads a probe");
@@ -232,5 +259,7 @@ std::vector<MethodResult> evaluate_probe_methods(const gpu::Device& device, gpu:
     }
   return results;
 }
+
+}  // namespace
 
 }  // namespace specula::profile

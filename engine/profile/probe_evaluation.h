@@ -58,6 +58,9 @@ struct EvaluationOptions {
   std::vector<ProbeMethod> methods = all_probe_methods();
   std::vector<bool> parallax = {false, true};
   float turn_degrees = 0.0f;   // camera yaw after the probe update
+  // Empty: the materials as the scene says. Otherwise the whole evaluation (reference included)
+  // once per value, every reflective draw that reads a probe given that glTF roughness.
+  std::vector<double> roughness;
   uint32_t trace_spp = 1;      // reference: 1 = the pixel centres the rasterizer samples
   uint32_t bake_spp = 1;       // S x S rays per bake texel
   int update_repeats = 3;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -76,6 +77,7 @@ std::vector<MethodResult> read_results_json(const std::filesystem::path& path) {
     r.rmse = read_number(row, "rmse", kNaN, where);
     r.map_psnr_db = read_number(row, "map_psnr_db", kNaN, where);  // null: not measured (a calibration's)
     r.update_ms = read_number(row, "update_ms", kNaN, where);
+    if (row.contains("roughness")) r.roughness = read_number(row, "roughness", kNaN, where);
     results.push_back(std::move(r));
   }
   return results;
@@ -90,6 +92,7 @@ void write_results_json(const std::filesystem::path& path, const std::vector<Met
                     {"rmse", finite_or_null(r.rmse)}, {"map_psnr_db", finite_or_null(r.map_psnr_db)},
                     {"update_ms", finite_or_null(r.update_ms)}, {"memory_bytes", r.memory_bytes},
                     {"pareto", bool(pareto[i])}});
+    if (r.roughness) rows.back()["roughness"] = *r.roughness;
   }
   write_text_atomically(path, rows.dump(2) + "\n");
 }
@@ -98,13 +101,15 @@ void write_results_csv(const std::filesystem::path& path, const std::vector<Meth
   const std::vector<bool> pareto = pareto_flags(results);
   std::string text;
   for (const char* key : kResultKeys) text += fmt::format("{}{}", text.empty() ? "" : ",", key);
-  text += "\n";
+  const bool rough = std::any_of(results.begin(), results.end(), [](const MethodResult& r) { return r.roughness.has_value(); });
+  text += rough ? ",roughness\n" : "\n";
   for (size_t i = 0; i < results.size(); ++i) {
     const MethodResult& r = results[i];
     // In kResultKeys order.
     text += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_text(r.mapping), r.size, r.parallax, csv_number(r.psnr_db),
                         csv_number(r.rmse), csv_number(r.map_psnr_db), csv_number(r.update_ms), r.memory_bytes,
                         bool(pareto[i]));
+    if (rough) text.insert(text.size() - 1, "," + (r.roughness ? csv_number(*r.roughness) : std::string()));
   }
   write_text_atomically(path, text);
 }

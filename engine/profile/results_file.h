@@ -13,7 +13,8 @@ inline constexpr const char* kResultKeys[] = {"mapping", "size", "parallax", "ps
                                               "map_psnr_db", "update_ms", "memory_bytes", "pareto"};
 
 // A JSON array of objects with exactly the keys of kResultKeys: the MethodResult fields plus
-// "pareto": bool. Non-finite numbers (the infinite PSNR of identical images) are null, which is
+// "pareto": bool, and "roughness" in the rows of a roughness sweep (MethodResult::roughness set;
+// a trailing CSV column then). Non-finite numbers (the infinite PSNR of identical images) are null, which is
 // all JSON can say. Written atomically (core/atomic_file.h). Throws InputError naming the path
 // when it cannot be written.
 void write_results_json(const std::filesystem::path& path, const std::vector<MethodResult>& results);

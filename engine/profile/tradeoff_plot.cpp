@@ -76,13 +76,19 @@ std::string script(const std::filesystem::path& dir, const std::filesystem::path
 
 }  // namespace
 
-void plot_tradeoff(const std::filesystem::path& output, const std::vector<MethodResult>& results, const std::string& title,
-                   PlotSize size) {
+std::string results_chart_terminal(const std::filesystem::path& output, const std::vector<MethodResult>& results, PlotSize size) {
   const std::string where = output.string();
   const std::string term = gnuplot_terminal(output, size.width, size.height);
   if (results.empty()) throw InputError(where, "no results to chart");
   if (size.width < kMinSide || size.width > kMaxSide || size.height < kMinSide || size.height > kMaxSide)
     throw InputError(where, fmt::format("chart size {}x{} is outside [{}, {}]", size.width, size.height, kMinSide, kMaxSide));
+  return term;
+}
+
+void plot_tradeoff(const std::filesystem::path& output, const std::vector<MethodResult>& results, const std::string& title,
+                   PlotSize size) {
+  const std::string where = output.string();
+  const std::string term = results_chart_terminal(output, results, size);
   int min_size = results[0].size;
   for (const MethodResult& r : results) {
     if (!std::isfinite(r.update_ms) || !std::isfinite(r.rmse))

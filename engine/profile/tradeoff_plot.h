@@ -13,6 +13,10 @@ struct PlotSize {
   int width = 960, height = 600;  // pixels (PNG) or SVG user units; each in [64, 8192]
 };
 
+// The gnuplot terminal line of a results chart (gnuplot_terminal), after its checks: InputError
+// naming `output` for no results or a size outside [64, 8192]. Shared with roughness_plot.h.
+std::string results_chart_terminal(const std::filesystem::path& output, const std::vector<MethodResult>& results, PlotSize size);
+
 // A chart of error (RMSE, y) against update time per frame (ms, x), one point per result:
 // colour by mapping, marker by parallax (circle: off, triangle: on), point size by map size; the
 // Pareto front as a black line through its points, which get a ring and their map size as a

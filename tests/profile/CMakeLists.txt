@@ -6,10 +6,10 @@ specula_test(test_profile
   DEPS specula_profile specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 
 # `specula evaluate` on cornell-mirror (names ProbeEvaluate*): parallax against none, the
-# hemispherical map's view dependence, each method's map error within its documented bound, and
-# the dual-paraboloid warp's tessellation error.
+# hemispherical map's view dependence, each method's map error within its documented bound,
+# the dual-paraboloid warp's tessellation error, and --roughness.
 specula_test(test_probe_evaluate
-  SOURCES probe_evaluate_test.cpp
+  SOURCES probe_evaluate_test.cpp evaluate_roughness_test.cpp
   DEPS specula_core specula_test_support nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(test_probe_evaluate specula)
 

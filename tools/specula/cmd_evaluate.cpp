@@ -25,17 +25,18 @@ int run_evaluate(const EvaluateArgs& a) {
   const std::filesystem::path out = specula::cli::output_directory(a.out);
   if (a.frames) o.frames_dir = out / "frames";
   const std::vector<profile::MethodResult> results = specula::cli::evaluate_and_write(o, out, a.scene);
-  fmt::print("{:<24} {:>5} {:>8} {:>9} {:>8} {:>10} {:>10} {:>12} {}\n", "method", "size", "parallax", "psnr_db", "rmse",
-             "map_psnr", "update_ms", "memory", "pareto");
+  fmt::print("{:<24} {:>5} {:>8} {:>9} {:>8} {:>10} {:>10} {:>12} {}{}\n", "method", "size", "parallax", "psnr_db", "rmse",
+             "map_psnr", "update_ms", "memory", "pareto", o.roughness.empty() ? "" : " roughness");
   const std::vector<size_t> front = profile::pareto_front(results);
   for (size_t i = 0; i < results.size(); ++i) {
     const profile::MethodResult& r = results[i];
     const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
-    fmt::print("{:<24} {:>5} {:>8} {:>9.2f} {:>8.4f} {:>10.2f} {:>10.3f} {:>12} {}\n", r.mapping, r.size,
+    fmt::print("{:<24} {:>5} {:>8} {:>9.2f} {:>8.4f} {:>10.2f} {:>10.3f} {:>12} {:<6}{}\n", r.mapping, r.size,
                r.parallax ? "on" : "off", r.psnr_db, r.rmse, r.map_psnr_db, r.update_ms, r.memory_bytes,
-               on_front ? "*" : "");
+               on_front ? "*" : "", r.roughness ? fmt::format(" {:>9}", *r.roughness) : "");
   }
-  fmt::print("wrote {}/results.json, results.csv, tradeoff.png\n", out.string());
+  fmt::print("wrote {}/results.json, results.csv, tradeoff.png{}\n", out.string(),
+             o.roughness.size() > 1 ? ", roughness.png" : "");
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "profile/evaluation_manifest.h"
 #include "profile/results_file.h"
 #include "probe_budget_options.h"
+#include "profile/roughness_plot.h"
 #include "profile/tradeoff_plot.h"
 
 namespace specula::cli {
@@ -38,6 +39,8 @@ void add_evaluation_options(CLI::App* cmd, EvaluationArgs& a, const std::string&
       ->check(CLI::IsMember({"off", "on", "both"}))->capture_default_str();
   cmd->add_option("--turn", a.turn_degrees, "Camera yaw in degrees after the probe update (view dependence)")
       ->check(CLI::Range(-180.0f, 180.0f))->capture_default_str();
+  cmd->add_option("--roughness", a.roughness, "Roughness values, comma separated (e.g. 0,0.1,0.25,0.5,0.8): "
+                                              "everything once per value, every mirror that reads a probe given it");
   cmd->add_option("--width", a.width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", a.height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--trace-spp", a.trace_spp, "Reference rays per pixel")->check(CLI::Range(1u, 1024u))->capture_default_str();
@@ -61,6 +64,19 @@ profile::EvaluationOptions evaluation_options(const EvaluationArgs& a) {
   if (o.methods.empty()) throw InputError("--methods", "no method given");
   o.parallax = a.parallax == "both" ? std::vector<bool>{false, true} : std::vector<bool>{a.parallax == "on"};
   o.turn_degrees = a.turn_degrees;
+  for (const std::string& item : split(a.roughness)) {
+    size_t used = 0;
+    double r = -1.0;
+    try {
+      r = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(r >= 0.0 && r <= 1.0))
+      throw InputError("--roughness", "'" + item + "' is not a roughness in [0, 1]");
+    o.roughness.push_back(r);
+  }
+  if (!a.roughness.empty() && o.roughness.empty()) throw InputError("--roughness", "no roughness given");
   o.trace_spp = a.trace_spp;
   o.bake_spp = a.bake_spp;
   o.threads = a.threads;
@@ -89,6 +105,9 @@ std::vector<profile::MethodResult> evaluate_and_write(const profile::EvaluationO
   profile::write_results_csv(out / "results.csv", results);
   profile::plot_tradeoff(out / "tradeoff.png", results,
                          fmt::format("{} frame {}: reflection error against probe update time", scene_label, o.frame));
+  if (o.roughness.size() > 1)
+    profile::plot_roughness(out / "roughness.png", results,
+                            fmt::format("{} frame {}: reflection PSNR against roughness", scene_label, o.frame));
   profile::write_manifest(out, manifest);
   return results;
 }

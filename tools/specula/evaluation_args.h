@@ -19,6 +19,7 @@ struct EvaluationArgs {
   std::string methods;  // empty: all
   std::string parallax = "both";
   float turn_degrees = 0.0f;
+  std::string roughness;  // empty: the scene's materials
   uint32_t width = 320, height = 180, trace_spp = 1, bake_spp = 1;
   int threads = 0;
 };
@@ -26,13 +27,14 @@ struct EvaluationArgs {
 // SCENE, -o and every option of EvaluationArgs on `cmd`; `outputs` describes what -o receives.
 void add_evaluation_options(CLI::App* cmd, EvaluationArgs& args, const std::string& outputs);
 
-// The options parsed; InputError naming --sizes or --methods for a bad entry. No frames_dir.
+// The options parsed; InputError naming --sizes, --methods or --roughness for a bad entry. No frames_dir.
 profile::EvaluationOptions evaluation_options(const EvaluationArgs& args);
 
 // Creates the output directory before any work, so a bad -o fails before minutes of it.
 std::filesystem::path output_directory(const std::string& out);
 
-// Evaluates on a new device and writes DIR/results.json, results.csv, tradeoff.png and (with
+// Evaluates on a new device and writes DIR/results.json, results.csv, tradeoff.png, with more
+// than one --roughness value roughness.png (profile/roughness_plot.h), and (with
 // options.frames_dir) the frames; the manifest (profile/evaluation_manifest.h) is removed first
 // and written last, so it only ever describes complete results.
 std::vector<profile::MethodResult> evaluate_and_write(const profile::EvaluationOptions& options, const std::filesystem::path& out,
