@@ -35,6 +35,7 @@ std::string evaluation_manifest(const EvaluationOptions& o) {
   m["reference_spp"] = o.reference_spp;
   m["msaa"] = o.render.msaa;
   m["render"] = render_settings(o.render);
+  if (!o.roughness.empty()) m["roughness"] = o.roughness;
   m["bake_spp"] = o.bake_spp;
   m["update_repeats"] = o.update_repeats;
   m["frames"] = !o.frames_dir.empty();

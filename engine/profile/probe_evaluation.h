@@ -62,6 +62,9 @@ struct EvaluationOptions {
   std::vector<ProbeMethod> methods = all_probe_methods();
   std::vector<bool> parallax = {false, true};
   float turn_degrees = 0.0f;   // camera yaw after the probe update
+  // Empty: the materials as the scene says. Otherwise the whole evaluation (reference included)
+  // once per value, every reflective draw that reads a probe given that glTF roughness.
+  std::vector<double> roughness;
   uint32_t reference_spp = 16;  // rays per pixel of the antialiased reference (the centre-ray one has 1)
   uint32_t bake_spp = 1;       // S x S rays per bake texel
   // How every frame is rendered (msaa, batching, probe faces, culling and levels of detail, the
