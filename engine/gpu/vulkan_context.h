@@ -5,13 +5,14 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "gpu/in_flight_queue.h"
 
 namespace specula::gpu::detail {
 
@@ -56,7 +57,7 @@ struct DeviceShared {
     std::vector<std::shared_ptr<const void>> retained;  // resources the submission uses
     std::vector<std::function<void()>> on_done;
   };
-  std::deque<InFlight> in_flight;
+  InFlightQueue<InFlight> in_flight;
 
   // Finished passes' recordings, kept for their capacity (pass_recording.h).
   std::mutex recordings_mutex;
