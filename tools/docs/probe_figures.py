@@ -39,6 +39,8 @@ METHODS = [
     ("dual-paraboloid-direct", "dual-paraboloid-direct"),
     ("hemispherical", "hemispherical"),
 ]
+# Maps the tracer bakes on the frame's scene ("render": "traced"), which evaluate measures by default.
+TRACED = [("cube-traced", "cube-traced"), ("octahedral-traced", "octahedral-traced")]
 # Maps resampled from the rendered cube by the conversion shader.
 CONVERTED = ["cylindrical", "equirect", "octahedral", "spherical", "dual-paraboloid", "hemispherical"]
 
@@ -168,11 +170,12 @@ def bounds(args):
     if not m:
         fail(f"{args.test}: no kMapPsnrBound")
     found = dict((k, (a, b)) for k, a, b in re.findall(r'\{"([a-z-]+)",\s*\{([0-9.]+),\s*([0-9.]+)\}\}', m.group(1)))
-    if sorted(found) != sorted(k for k, _ in METHODS):
-        fail(f"{args.test}: kMapPsnrBound names {sorted(found)}, expected the eight methods")
+    methods = METHODS + TRACED
+    if sorted(found) != sorted(k for k, _ in methods):
+        fail(f"{args.test}: kMapPsnrBound names {sorted(found)}, expected {sorted(k for k, _ in methods)}")
     print("| method | size 64 | size 128 |")
     print("|---|---|---|")
-    for key, name in METHODS:
+    for key, name in methods:
         cells = [f"{b} ({get(r, key, s, False)['map_psnr_db']:.1f})" for s, b in zip((64, 128), found[key])]
         print(f"| {name} | {cells[0]} | {cells[1]} |")
 
