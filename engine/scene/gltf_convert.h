@@ -26,9 +26,15 @@ std::vector<Light> convert_lights(const ConvertContext& context);         // glt
 int node_light(const tinygltf::Node& node);                               // gltf_lights.cpp
 // Fills scene.nodes (with world transforms) and scene.root_nodes.
 void convert_nodes(const ConvertContext& context, ImportedScene& scene);  // gltf_nodes.cpp
-// color_spaces[i] says how /images/i is used (sRGB colour or linear data).
+// One decoded image: /images/source in one colour space (an image used both as sRGB colour and as
+// linear data is decoded once for each).
+struct ImageUse {
+  std::size_t source = 0;
+  ColorSpace color_space = ColorSpace::Linear;
+};
+// ImportedScene::images[k] is uses[k] decoded.
 std::vector<ImportedImage> decode_images(const ConvertContext& context, const LoadedModel& loaded,
-                                         const std::vector<ColorSpace>& color_spaces, const GltfImportOptions& options);  // gltf_images.cpp
+                                         const std::vector<ImageUse>& uses, const GltfImportOptions& options);  // gltf_images.cpp
 // Counts on the checked JSON document, with the glTF-Validator's meaning.
 GltfStats compute_gltf_stats(const nlohmann::json& document);  // gltf_stats.cpp
 

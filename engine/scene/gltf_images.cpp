@@ -108,14 +108,15 @@ MipLevel encode(const FloatLevel& level, PixelFormat format, ColorSpace space) {
 
 }  // namespace
 
-std::vector<ImportedImage> decode_images(const ConvertContext& c, const LoadedModel& loaded, const std::vector<ColorSpace>& color_spaces,
+std::vector<ImportedImage> decode_images(const ConvertContext& c, const LoadedModel& loaded, const std::vector<ImageUse>& uses,
                                          const GltfImportOptions& options) {
-  std::vector<ImportedImage> images(c.model.images.size());
-  for (std::size_t i = 0; i < images.size(); ++i) {
+  std::vector<ImportedImage> images(uses.size());
+  for (std::size_t u = 0; u < images.size(); ++u) {
+    const std::size_t i = uses[u].source;
     const auto& source = c.model.images[i];
-    auto& image = images[i];
+    auto& image = images[u];
     image.name = !source.name.empty() ? source.name : !source.uri.empty() && source.uri.rfind("data:", 0) != 0 ? source.uri : fmt::format("image {}", i);
-    image.color_space = color_spaces[i];
+    image.color_space = uses[u].color_space;
     const auto& bytes = loaded.encoded_images[i];
     if (bytes.empty()) fail_at(c.file, fmt::format("/images/{}", i), "image data is missing or empty");
     if (!options.decode_images) continue;

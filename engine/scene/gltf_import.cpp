@@ -37,13 +37,48 @@ nlohmann::json parse_json(const detail::GltfSource& source) {
 }
 
 // Base colour and emissive textures hold sRGB-encoded colour; every other use is linear data.
-std::vector<ColorSpace> image_color_spaces(const std::vector<Material>& materials, const std::vector<Texture>& textures, std::size_t image_count) {
-  std::vector<ColorSpace> spaces(image_count, ColorSpace::Linear);
-  for (const auto& m : materials)
+// Each image is decoded in the space its uses need. An image used both ways (BoxTexcoords shares
+// one between base colour and metallic-roughness) is decoded once more, linear, as an image
+// appended after the file's, and its linear uses are pointed at a copy of their texture that
+// samples that image, so no texture reads data through the sRGB curve or colour without it.
+std::vector<detail::ImageUse> assign_image_spaces(std::vector<Material>& materials, std::vector<Texture>& textures,
+                                                  std::size_t image_count) {
+  std::vector<detail::ImageUse> uses(image_count);
+  for (std::size_t i = 0; i < image_count; ++i) uses[i].source = i;
+  const auto image_of = [&](const TextureRef& ref) {
+    const int i = ref.present() && ref.texture < int(textures.size()) ? textures[std::size_t(ref.texture)].image : -1;
+    return i < int(image_count) ? i : -1;
+  };
+  std::vector<bool> colour(image_count, false), data(image_count, false);
+  for (const Material& m : materials) {
     for (const TextureRef* ref : {&m.base_color_texture, &m.emissive_texture})
-      if (ref->present() && textures[std::size_t(ref->texture)].image >= 0)
-        spaces[std::size_t(textures[std::size_t(ref->texture)].image)] = ColorSpace::Srgb;
-  return spaces;
+      if (const int i = image_of(*ref); i >= 0) colour[std::size_t(i)] = true;
+    for (const TextureRef* ref : {&m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture})
+      if (const int i = image_of(*ref); i >= 0) data[std::size_t(i)] = true;
+  }
+  std::vector<int> linear_image(image_count, -1);  // the linear decode of an image used both ways
+  for (std::size_t i = 0; i < image_count; ++i) {
+    if (!colour[i]) continue;
+    uses[i].color_space = ColorSpace::Srgb;
+    if (!data[i]) continue;
+    linear_image[i] = int(uses.size());
+    uses.push_back({.source = i, .color_space = ColorSpace::Linear});
+  }
+  std::vector<int> linear_texture(textures.size(), -1);  // a texture's copy sampling the linear decode
+  for (Material& m : materials)
+    for (TextureRef* ref : {&m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture}) {
+      const int i = image_of(*ref);
+      if (i < 0 || linear_image[std::size_t(i)] < 0) continue;
+      int& copy = linear_texture[std::size_t(ref->texture)];
+      if (copy < 0) {
+        copy = int(textures.size());
+        Texture t = textures[std::size_t(ref->texture)];
+        t.image = linear_image[std::size_t(i)];
+        textures.push_back(t);
+      }
+      ref->texture = copy;
+    }
+  return uses;
 }
 
 // Extensions whose data the importer reads. Other required extensions give a warning, not an error:
@@ -78,7 +113,7 @@ ImportedScene import_gltf_source(const detail::GltfSource& source, const GltfImp
   scene.cameras = detail::convert_cameras(context);
   scene.lights = detail::convert_lights(context);
   detail::convert_nodes(context, scene);
-  scene.images = detail::decode_images(context, loaded, image_color_spaces(scene.materials, scene.textures, loaded.model.images.size()), options);
+  scene.images = detail::decode_images(context, loaded, assign_image_spaces(scene.materials, scene.textures, loaded.model.images.size()), options);
   return scene;
 }
 

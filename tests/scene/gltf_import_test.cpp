@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "scene/gltf_import.h"
 #include "scene/gltf_test_support.h"
@@ -219,6 +221,43 @@ TEST(GltfImport, VertexColoursDecodeNormalizedIntegers) {
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(colors[0][k], expected[k], 1e-6f) << component;
     EXPECT_EQ(colors[1], glm::vec4(0.0f));
   }
+}
+
+// BoxTexcoords samples one image as base colour (sRGB colour) and as metallic-roughness (linear
+// data). Each use must see its own decode: the metallic-roughness levels are box averages of the
+// stored bytes themselves (checked here against the file's level 0), the base colour's are averaged
+// in linear light, so the two chains differ from level 1 on.
+TEST(GltfImport, AnImageUsedAsColourAndAsDataIsDecodedOnceForEach) {
+  ASSERT_EQ(missing_data_message(), "");
+  const auto scene = import_gltf(kModelDir / "BoxTexcoords-glTF/boxTexcoords.gltf");
+  ASSERT_EQ(scene.materials.size(), 1u);
+  const Material& m = scene.materials[0];
+  const auto image_of = [&](const TextureRef& ref) -> const ImportedImage& {
+    return scene.images.at(std::size_t(scene.textures.at(std::size_t(ref.texture)).image));
+  };
+  const ImportedImage& colour = image_of(m.base_color_texture);
+  const ImportedImage& data = image_of(m.metallic_roughness_texture);
+  EXPECT_EQ(colour.color_space, ColorSpace::Srgb);
+  EXPECT_EQ(data.color_space, ColorSpace::Linear);
+  ASSERT_GE(data.mips.size(), 2u);
+  EXPECT_EQ(colour.mips[0].rgba8, data.mips[0].rgba8);  // the same stored bytes
+  // Level 1 of linear data: each texel the mean of its 2x2 texels at level 0 (even sizes here).
+  const MipLevel& l0 = data.mips[0];
+  const MipLevel& l1 = data.mips[1];
+  ASSERT_EQ(l1.width * 2, l0.width);
+  int worst = 0, colour_differs = 0;
+  for (int y = 0; y < l1.height; ++y)
+    for (int x = 0; x < l1.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) sum += l0.rgba8[std::size_t(((2 * y + dy) * l0.width + 2 * x + dx) * 4 + c)];
+        const std::size_t at = std::size_t((y * l1.width + x) * 4 + c);
+        worst = std::max(worst, std::abs(int(l1.rgba8[at]) - (sum + 2) / 4));
+        colour_differs += colour.mips[1].rgba8[at] != l1.rgba8[at];
+      }
+  EXPECT_LE(worst, 1) << "linear data is averaged as stored";
+  EXPECT_GT(colour_differs, 0) << "colour is averaged in linear light";
 }
 
 }  // namespace
