@@ -38,8 +38,7 @@ int unquantize(int value, int bits) {
 }  // namespace
 
 void decode_bc7_block(const uint8_t block[16], uint8_t rgba[64]) {
-  int mode = 0;
-  while (mode < 8 && !((block[0] >> mode) & 1)) ++mode;
+  const int mode = bc7_block_mode(block);
   if (mode == 8) {  // reserved: the spec decodes it as zero in every channel
     std::memset(rgba, 0, 64);
     return;

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "compress/bc_format.h"
+#include "compress/block_decoder.h"  // bc7_block_mode
 
 namespace specula::compress {
 
@@ -16,12 +17,5 @@ inline constexpr unsigned kBc7Modes = kBc7Mode1 | kBc7Mode5 | kBc7Mode6;
 // `rgba`: 16 texels, row-major. Writes 16 bytes. `modes` narrows the modes tried (tests); a set
 // the quality level tries none of falls back to mode 6.
 void encode_bc7_block(const uint8_t rgba[64], Quality quality, uint8_t out[16], unsigned modes = kBc7Modes);
-
-// The mode of a BC7 block: the position of the lowest set bit of its first byte (8: reserved).
-inline int bc7_block_mode(const uint8_t block[16]) {
-  int mode = 0;
-  while (mode < 8 && !((block[0] >> mode) & 1)) ++mode;
-  return mode;
-}
 
 }  // namespace specula::compress

@@ -52,6 +52,13 @@ void decode_bc4_block(const uint8_t block[8], uint8_t values[16]);
 // BC3: alpha block then colour block. BC5: red block then green block (blue 0, alpha 255).
 void decode_bc3_block(const uint8_t block[16], uint8_t rgba[64]);
 void decode_bc5_block(const uint8_t block[16], uint8_t rgba[64]);
+// The mode of a BC7 block: the position of the lowest set bit of its first byte (8: reserved).
+inline int bc7_block_mode(const uint8_t block[16]) {
+  int mode = 0;
+  while (mode < 8 && !((block[0] >> mode) & 1)) ++mode;
+  return mode;
+}
+
 // BC7, every mode (bc7_decoder.cpp, the tables in bc7_tables.h); the reserved mode decodes to zero.
 void decode_bc7_block(const uint8_t block[16], uint8_t rgba[64]);
 

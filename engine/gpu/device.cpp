@@ -115,7 +115,7 @@ Texture Device::create_texture(const TextureDescriptor& desc) const {
     // A multisampled texture is only drawn into and resolved (WebGPU also lets shaders read it; nothing here does).
     const VkSampleCountFlags supported = f.depth ? d->properties.limits.framebufferDepthSampleCounts
                                                  : d->properties.limits.framebufferColorSampleCounts;
-    if ((desc.sample_count & (desc.sample_count - 1)) || desc.sample_count > 64 || !(supported & desc.sample_count))
+    if (!detail::sample_count_in(supported, desc.sample_count))
       fail(ErrorKind::InvalidDescriptor, fmt::format("sample_count {} is not supported for {} attachments on '{}'",
                                                      desc.sample_count, f.depth ? "depth" : "colour", adapter_.info().name));
     if (desc.usage != TextureUsage::RenderAttachment)

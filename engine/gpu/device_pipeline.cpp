@@ -22,9 +22,10 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
   if (desc.vertex.buffers.size() > 8) fail(ErrorKind::InvalidDescriptor, "more than 8 vertex buffers");
   if (desc.multiview_mask && uint32_t(32 - __builtin_clz(desc.multiview_mask)) > limits_.max_multiview_view_count)
     fail(ErrorKind::InvalidDescriptor, "multiview_mask uses more views than the device supports");
-  if (desc.sample_count == 0 || (desc.sample_count & (desc.sample_count - 1)) || desc.sample_count > 64 ||
-      !(d->properties.limits.framebufferColorSampleCounts & d->properties.limits.framebufferDepthSampleCounts &
-        desc.sample_count))
+  // A pipeline may draw into colour and depth at once: both must have the count.
+  if (!detail::sample_count_in(
+          d->properties.limits.framebufferColorSampleCounts & d->properties.limits.framebufferDepthSampleCounts,
+          desc.sample_count))
     fail(ErrorKind::InvalidDescriptor, fmt::format("sample_count {} is not supported", desc.sample_count));
 
   std::vector<VkVertexInputBindingDescription> bindings;

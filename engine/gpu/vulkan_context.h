@@ -16,6 +16,12 @@
 
 namespace specula::gpu::detail {
 
+// Whether `count` is a sample count Vulkan can express (a power of two up to 64) and `supported`
+// (a VkSampleCountFlags limit, or several and-ed together) has it.
+inline bool sample_count_in(VkSampleCountFlags supported, uint32_t count) {
+  return count != 0 && (count & (count - 1)) == 0 && count <= 64 && (supported & count) != 0;
+}
+
 // Throws Error(Vulkan) naming the object when a Vulkan call fails.
 void check(VkResult result, std::string_view call, std::string_view object_type, std::string_view label);
 

@@ -11,9 +11,13 @@ std::vector<frame::ProjectorLight> projector_lights(const frame::FrameData& fram
 // Whether draws a and b are one primitive with the same decoded textures (TextureCache keys them
 // by asset and texture index): a refit may keep that instance's BVH and texture pointers.
 bool same_traced_draw(const frame::DrawItem& a, const frame::DrawItem& b) {
+  const auto& x = a.material;
+  const auto& y = b.material;
   return a.asset == b.asset && a.mesh == b.mesh && a.primitive == b.primitive &&
-         a.material.base_color_texture.texture == b.material.base_color_texture.texture &&
-         a.material.emissive_texture.texture == b.material.emissive_texture.texture;
+         x.base_color_texture.texture == y.base_color_texture.texture &&
+         x.emissive_texture.texture == y.emissive_texture.texture &&
+         x.metallic_roughness_texture.texture == y.metallic_roughness_texture.texture &&
+         x.occlusion_texture.texture == y.occlusion_texture.texture;
 }
 
 bool same_environment(const std::optional<frame::EnvironmentData>& a, const std::optional<frame::EnvironmentData>& b) {

@@ -20,7 +20,8 @@ std::vector<float> environment_brdf_values(int side, int samples) {
 
 gpu::Texture create_environment_brdf_table(const gpu::Device& device, gpu::Queue& queue) {
   const int side = kEnvironmentBrdfSide;
-  const std::vector<float> values = environment_brdf_values(side);
+  // About a million lobe samples: made once per process, however many renderers (and tests) start.
+  static const std::vector<float> values = environment_brdf_values(side);
   Image image(side, side, 3);
   for (int j = 0; j < side; ++j)
     for (int i = 0; i < side; ++i) {

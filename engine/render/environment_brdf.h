@@ -1,7 +1,7 @@
 #pragma once
 // The split sum's environment BRDF table (frame/glossy_reflection.h, docs/probes.md "Glossy
 // reflections"): E(n.v, roughness), the reflection term over a uniform white environment, made
-// once on the CPU at start-up and read by the reflective lookup (probe_lookup.glsl, binding 4).
+// once per process on the CPU (the first renderer's start-up) and read by the reflective lookup (probe_lookup.glsl, binding 4).
 // Texel (i, j) holds E at n.v = i / (side - 1), roughness = j / (side - 1), in red, so a linear
 // lookup at (x (side - 1) + 0.5) / side interpolates between exact samples; row 0 is exactly 1.
 #include <vector>

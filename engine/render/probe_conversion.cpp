@@ -46,6 +46,14 @@ int probe_size_of(const gpu::Texture& texture, envmap::Mapping mapping, const ch
 
 }  // namespace
 
+void require_probe_compute_texture(const gpu::Texture& texture, std::string_view work) {
+  require(texture.format() == kProbeFormat, "Texture", texture.label(),
+          fmt::format("{} need RGBA16Float, the texture is {}", work, gpu::format_info(texture.format()).name));
+  const gpu::TextureUsage needed = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
+  require((texture.descriptor().usage & needed) == needed, "Texture", texture.label(),
+          fmt::format("{} need usage TextureBinding | StorageBinding", work));
+}
+
 uint32_t full_mip_count(uint32_t width, uint32_t height) {
   uint32_t levels = 1;
   for (uint32_t side = std::max(width, height); side > 1; side >>= 1) ++levels;

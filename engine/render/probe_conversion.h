@@ -16,6 +16,7 @@
 // a texel either side of the centre.
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include <glm/glm.hpp>
 
@@ -29,6 +30,11 @@
 namespace specula::render {
 
 inline constexpr gpu::TextureFormat kProbeFormat = gpu::TextureFormat::RGBA16Float;
+
+// Throws gpu::Error(InvalidDescriptor) naming the texture unless it is kProbeFormat with usage
+// TextureBinding | StorageBinding: what a compute pass reading and writing a probe's levels needs.
+// `work` names the pass in the message ("probe mips", "probe prefiltering").
+void require_probe_compute_texture(const gpu::Texture& texture, std::string_view work);
 
 // Mip levels of a full chain for a w×h image: floor(log2(max(w, h))) + 1.
 uint32_t full_mip_count(uint32_t width, uint32_t height);

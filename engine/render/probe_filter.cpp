@@ -65,10 +65,7 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
   auto fail = [&](const std::string& rule) {
     throw gpu::Error(gpu::ErrorKind::InvalidDescriptor, "Texture", map.label(), rule);
   };
-  if (map.format() != kProbeFormat)
-    fail(fmt::format("probe prefiltering needs RGBA16Float, the texture is {}", gpu::format_info(map.format()).name));
-  const gpu::TextureUsage needed = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
-  if ((map.descriptor().usage & needed) != needed) fail("probe prefiltering needs usage TextureBinding | StorageBinding");
+  require_probe_compute_texture(map, "probe prefiltering");
   if (pyramid.width() != map.width() || pyramid.height() != map.height() || pyramid.layer_count() != map.layer_count() ||
       pyramid.mip_level_count() != map.mip_level_count())
     fail("the prefilter pyramid must have the map's size, layers and levels (create_prefilter_pyramid)");

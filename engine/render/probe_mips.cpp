@@ -29,13 +29,7 @@ ProbeMipBuilder::ProbeMipBuilder(const gpu::Device& device) : device_(device) {
 }
 
 void ProbeMipBuilder::build(gpu::CommandEncoder& encoder, const gpu::Texture& texture) {
-  auto fail = [&](const std::string& rule) {
-    throw gpu::Error(gpu::ErrorKind::InvalidDescriptor, "Texture", texture.label(), rule);
-  };
-  if (texture.format() != kProbeFormat)
-    fail(fmt::format("probe mips need RGBA16Float, the texture is {}", gpu::format_info(texture.format()).name));
-  const gpu::TextureUsage needed = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
-  if ((texture.descriptor().usage & needed) != needed) fail("probe mips need usage TextureBinding | StorageBinding");
+  require_probe_compute_texture(texture, "probe mips");
 
   for (uint32_t level = 1; level < texture.mip_level_count(); ++level) {
     // Level L-1 is sampled, level L written: two views of one mip each, so one pass holds them in

@@ -356,8 +356,9 @@ void ProbePasses::render_faces(CommandEncoder& encoder, const frame::FrameData& 
 
 // Conversion: after any face update, and for hemispherical maps whenever the camera turned (the
 // map lives in eye space, so it is rebuilt for each camera view); then the lookup's uniforms.
-void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
+void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame, int p,
                           ProbeResources& res, uint32_t faces, ProbeReport& report) {
+  const frame::ProbeData& probe = frame.probes[size_t(p)];
   const glm::mat3 view_rotation = world_from_eye(frame);
   const bool hemispherical = probe.probe.mapping == envmap::Mapping::Hemispherical;
   const bool turned = hemispherical && res.schedule.ever_rendered && res.converted_for_view != view_rotation;
@@ -366,20 +367,18 @@ void ProbePasses::convert(CommandEncoder& encoder, const frame::FrameData& frame
   // The cube's box mips serve the conversion; a cube probe's own levels are the prefilter's.
   if (res.cube && res.map != res.cube && faces != 0) pipelines_->mips.build(encoder, res.cube);
   if (res.cube && res.map != res.cube) pipelines_->converter.convert(encoder, res.cube, res.map, probe.probe.mapping, world_from_map);
-  prefilter(encoder, frame, probe, res);
+  prefilter(encoder, frame, p, res);
   res.converted_for_view = view_rotation;
   report.converted = true;
   const ProbeLookupUniforms lookup = pack_probe_lookup(probe, glm::transpose(world_from_map), res.map.mip_level_count());
   queue_.write_buffer(res.lookup_buffer, 0, std::as_bytes(std::span(&lookup, 1)));
 }
 
-void ProbePasses::prefilter(CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
-                            ProbeResources& res) {
+void ProbePasses::prefilter(CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res) {
   // The lobe passes cost far more than the probe's faces on lavapipe: only a probe that a rough
   // surface reads gets them. Its mirrors' pyramid is built either way.
   const bool glossy_reader = std::any_of(frame.draws.begin(), frame.draws.end(), [&](const frame::DrawItem& d) {
-    return d.reflective && d.reflective->reflectivity > 0.0f && d.material.roughness_factor > 0.0f && d.probe >= 0 &&
-           size_t(d.probe) < frame.probes.size() && frame.probes[size_t(d.probe)].name == probe.name;
+    return d.probe == p && d.reflective && d.reflective->reflectivity > 0.0f && d.material.roughness_factor > 0.0f;
   });
   pipelines_->filter.filter(encoder, res.map, res.filter_pyramid, res.mapping,
                             glossy_reader ? ProbeFilter::Levels::Prefiltered : ProbeFilter::Levels::PyramidOnly);
@@ -401,7 +400,7 @@ void ProbePasses::upload_traced(CommandEncoder& encoder, const frame::FrameData&
   if (!pipelines_)
     pipelines_.emplace(
         Pipelines{.converter = ProbeConverter(device_), .mips = ProbeMipBuilder(device_), .filter = ProbeFilter(device_)});
-  prefilter(encoder, frame, probe, res);
+  prefilter(encoder, frame, p, res);
   report.traced = report.converted = true;
   res.converted_for_view = world_from_eye(frame);
   const ProbeLookupUniforms lookup = pack_probe_lookup(probe, map.world_to_map, res.map.mip_level_count());
@@ -445,7 +444,7 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
     const uint32_t face_count = res.direct ? frame::kDualParaboloidProbeFaces : frame::kCubeProbeFaces;
     const uint32_t faces = frame::plan_probe_update(frame, p, face_count, true, res.schedule);
     if (faces != 0) render_faces(encoder, frame, prepared, bindings, batch, p, res, faces, options, where, report);
-    convert(encoder, frame, probe, res, faces, report);
+    convert(encoder, frame, p, res, faces, report);
   }
   for (size_t i = 0; i < reports.size(); ++i)
     reports[i].pass_end = i + 1 < reports.size() ? reports[i + 1].first_pass : encoder.passes_recorded();

@@ -74,11 +74,10 @@ class ProbePasses {
   std::optional<envmap::EnvMap> read(const std::string& name) const;
 
  private:
-  // A traced probe's map from `source`, uploaded; its mips and lookup.
   // Levels 1.. of res.map prefiltered from its level 0 (probe_filter.h) when a rough surface of
-  // the frame reads the probe; its mirrors' pyramid always.
-  void prefilter(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
-                 ProbeResources& res);
+  // the frame reads probe p; its mirrors' pyramid always.
+  void prefilter(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res);
+  // A traced probe's map from `source`, uploaded; its mips and lookup.
   void upload_traced(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res,
                      ProbeTexelSource& source, ProbeReport& report);
   // One face per pass; six faces in one pass; the direct dual-paraboloid halves.
@@ -104,8 +103,8 @@ class ProbePasses {
   void render_faces(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const std::vector<PreparedDraw>& prepared,
                     FrameBindings& bindings, BatchBuffers* batch, int p, ProbeResources& res, uint32_t faces,
                     const RenderOptions& options, const std::string& where, ProbeReport& report);
-  void convert(gpu::CommandEncoder& encoder, const frame::FrameData& frame, const frame::ProbeData& probe,
-               ProbeResources& res, uint32_t faces, ProbeReport& report);
+  void convert(gpu::CommandEncoder& encoder, const frame::FrameData& frame, int p, ProbeResources& res, uint32_t faces,
+               ProbeReport& report);
   // The probe's resources, made (and their render targets cleared through `encoder`) when it is
   // first used or its mapping, size or method (`direct`: the dual-paraboloid warp) changed.
   ProbeResources& resources(gpu::CommandEncoder& encoder, const frame::ProbeData& probe, bool direct,

@@ -102,7 +102,7 @@ void main() {
   for (int i = 0; i < frame.projector_count.x; ++i) projected += projector_contribution(i, v_world, n);
   vec3 radiance = emissive + base.rgb * (frame.ambient.rgb * occlusion + projected) + direct;
 #ifdef REFLECTIVE
-  vec3 v = normalize(v_world - frame.camera_position.xyz);  // eye -> surface
+  vec3 v = -to_viewer;  // eye -> surface
   // The reflection term's roughness is the material's factor, as the tracer's (frame/glossy_reflection.h).
   const float roughness = material.pbr.y;
   radiance = mix(radiance, probe_reflection(v_world, n, v, material.flags.w != 0.0, roughness), material.emissive_reflectivity.a);

@@ -1,6 +1,7 @@
 // `specula evaluate --roughness` on scenes/cornell-mirror.json (whose mirror is a perfect one):
-// roughness 0 is the mirror evaluation itself, and a rough evaluation traces and renders the
-// glossy reflection term instead (docs/commands/evaluate.md). Small images and one cube size
+// roughness 0 on a copy whose mirror the file makes rough is the mirror evaluation itself, and a
+// rough evaluation traces and renders the glossy reflection term instead
+// (docs/commands/evaluate.md). Small images and one cube size
 // keep each run to a few seconds.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
@@ -26,13 +27,38 @@ struct Evaluation {
   bool chart = false;      // roughness.png written
 };
 
-Evaluation evaluate(const std::string& name, const std::vector<std::string>& args) {
-  // Under this build tree, not /tmp: another checkout's ctest may run the same test at once.
-  const std::filesystem::path dir = std::filesystem::path(SPECULA_BINARY_DIR) / "tests/profile/scratch" / ("roughness-" + name);
+const std::filesystem::path kCornell = std::filesystem::path(SPECULA_SOURCE_DIR) / "scenes/cornell-mirror.json";
+
+// Under this build tree, not /tmp: another checkout's ctest may run the same test at once.
+std::filesystem::path scratch(const std::string& name) {
+  return std::filesystem::path(SPECULA_BINARY_DIR) / "tests/profile/scratch" / ("roughness-" + name);
+}
+
+// cornell-mirror.json with its mirror's roughness set to `roughness` in the file, assets by
+// absolute path so the copy loads from the scratch folder.
+std::filesystem::path cornell_with_mirror_roughness(double roughness) {
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(kCornell));
+  for (auto& [name, path] : scene["assets"]["gltf"].items()) path = (kCornell.parent_path() / path.get<std::string>()).string();
+  int mirrors = 0;
+  for (auto& entity : scene["entities"])
+    if (entity.contains("material_override") && entity["material_override"].contains("reflective")) {
+      entity["material_override"]["roughness"] = roughness;
+      ++mirrors;
+    }
+  EXPECT_EQ(mirrors, 1);
+  const std::filesystem::path dir = scratch("scene");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path out = dir / "cornell-rough-mirror.json";
+  std::ofstream(out) << scene.dump(2);
+  return out;
+}
+
+Evaluation evaluate(const std::string& name, const std::vector<std::string>& args,
+                    const std::filesystem::path& scene = kCornell) {
+  const std::filesystem::path dir = scratch(name);
   std::filesystem::remove_all(dir);
-  std::vector<std::string> command = {"evaluate", fmt::format("{}/scenes/cornell-mirror.json", SPECULA_SOURCE_DIR), "-o",
-                                      dir.string(), "--width", "160", "--height", "90", "--methods", "cube", "--sizes", "32",
-                                      "--parallax", "off", "--reference-spp", "8"};
+  std::vector<std::string> command = {"evaluate", scene.string(), "-o", dir.string(), "--width", "160", "--height", "90",
+                                      "--methods", "cube", "--sizes", "32", "--parallax", "off", "--reference-spp", "8"};
   command.insert(command.end(), args.begin(), args.end());
   const auto r = run_specula(command);
   Evaluation run{r.exit_code, r.output(), nullptr, std::filesystem::exists(dir / "roughness.png")};
@@ -43,7 +69,8 @@ Evaluation evaluate(const std::string& name, const std::vector<std::string>& arg
 
 TEST(ProbeEvaluate, RoughnessZeroIsTheMirrorEvaluation) {
   const Evaluation mirror = evaluate("mirror", {});
-  const Evaluation zero = evaluate("zero", {"--roughness", "0"});
+  // The option must override the file: its mirror here is rough, the evaluation must not be.
+  const Evaluation zero = evaluate("zero", {"--roughness", "0"}, cornell_with_mirror_roughness(0.5));
   ASSERT_EQ(mirror.exit_code, 0) << mirror.output;
   ASSERT_EQ(zero.exit_code, 0) << zero.output;
   ASSERT_EQ(mirror.results.size(), 1u);
