@@ -28,6 +28,17 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
           desc.sample_count))
     fail(ErrorKind::InvalidDescriptor, fmt::format("sample_count {} is not supported", desc.sample_count));
 
+  auto check_constants = [&](const char* stage, const std::vector<SpecializationConstant>& constants) {
+    std::set<uint32_t> ids;
+    for (const SpecializationConstant& c : constants) {
+      if (c.id == detail::kSpecMultiviewEmulated || c.id == detail::kSpecEmulatedViewIndex)
+        fail(ErrorKind::InvalidDescriptor, fmt::format("{}.constants: id {} is the multiview emulation's", stage, c.id));
+      if (!ids.insert(c.id).second) fail(ErrorKind::InvalidDescriptor, fmt::format("{}.constants: id {} is set twice", stage, c.id));
+    }
+  };
+  check_constants("vertex", desc.vertex.constants);
+  if (desc.fragment) check_constants("fragment", desc.fragment->constants);
+
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
   std::set<uint32_t> locations;
@@ -137,9 +148,11 @@ RenderPipeline Device::create_render_pipeline(const RenderPipelineDescriptor& de
   s->desc = desc;
   s->layout = desc.layout.state();
   auto create = [&](bool emulated, uint32_t view) {
-    detail::MultiviewSpecialization spec(emulated, view);
-    stages[0].pSpecializationInfo = &spec.info;
-    stages[1].pSpecializationInfo = &spec.info;
+    const detail::StageSpecialization vertex_spec(emulated, view, desc.vertex.constants);
+    const detail::StageSpecialization fragment_spec(emulated, view, desc.fragment ? desc.fragment->constants
+                                                                                  : std::vector<SpecializationConstant>{});
+    stages[0].pSpecializationInfo = &vertex_spec.info;
+    stages[1].pSpecializationInfo = &fragment_spec.info;
     VkPipeline pipeline = VK_NULL_HANDLE;
     detail::check(vkCreateGraphicsPipelines(d->device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
                   "vkCreateGraphicsPipelines", "RenderPipeline", desc.label);

@@ -1,5 +1,8 @@
 #include "gpu/multiview_emulation.h"
 
+#include <bit>
+#include <type_traits>
+
 #include "gpu/device.h"
 #include "gpu/error.h"
 #include "gpu/queue.h"
@@ -61,10 +64,19 @@ bool multiview_is_native(const Device& device) {
   return shared.multiview_native;
 }
 
-MultiviewSpecialization::MultiviewSpecialization(bool emulated, uint32_t view) {
+StageSpecialization::StageSpecialization(bool emulated, uint32_t view, const std::vector<SpecializationConstant>& constants) {
   values = {emulated ? 1u : 0u, view};
   entries = {VkSpecializationMapEntry{kSpecMultiviewEmulated, 0, 4}, VkSpecializationMapEntry{kSpecEmulatedViewIndex, 4, 4}};
-  info = {2, entries.data(), sizeof(values), values.data()};
+  for (const SpecializationConstant& c : constants) {
+    entries.push_back({c.id, uint32_t(values.size() * 4), 4});
+    values.push_back(std::visit(
+        [](auto v) -> uint32_t {
+          if constexpr (std::is_same_v<decltype(v), bool>) return v ? 1u : 0u;
+          else return std::bit_cast<uint32_t>(v);
+        },
+        c.value));
+  }
+  info = {uint32_t(entries.size()), entries.data(), values.size() * 4, values.data()};
 }
 
 std::vector<std::vector<VkImageView>> create_layer_views(EncoderState& encoder, const RenderPassDescriptor& desc,

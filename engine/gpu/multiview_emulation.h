@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gpu/command_encoder.h"
+#include "gpu/pipeline.h"
 
 namespace specula::gpu {
 class Device;
@@ -26,13 +27,14 @@ inline constexpr uint32_t kSpecEmulatedViewIndex = 201;
 // True if the device renders view i of a multiview pass into layer i (probed once per device).
 bool multiview_is_native(const Device& device);
 
-// Specialization data for shaders/common/multiview.glsl; keep it alive while the info is used.
-struct MultiviewSpecialization {
-  std::array<uint32_t, 2> values{};  // VkBool32 emulated, int view index
-  std::array<VkSpecializationMapEntry, 2> entries{};
+// Specialization data of one stage: shaders/common/multiview.glsl's two constants, then the
+// pipeline's own for that stage (pipeline.h); keep it alive while the info is used.
+struct StageSpecialization {
+  std::vector<uint32_t> values;  // one 32-bit word per constant (VkBool32, int, uint or float bits)
+  std::vector<VkSpecializationMapEntry> entries;
   VkSpecializationInfo info{};
-  MultiviewSpecialization(bool emulated, uint32_t view);
-  MultiviewSpecialization(const MultiviewSpecialization&) = delete;
+  StageSpecialization(bool emulated, uint32_t view, const std::vector<SpecializationConstant>& constants);
+  StageSpecialization(const StageSpecialization&) = delete;
 };
 
 // For every view bit in `mask`, a single-layer image view of each attachment at that layer

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "gpu/bind_group.h"
@@ -25,9 +26,19 @@ struct VertexBufferLayout {
   VertexStepMode step_mode = VertexStepMode::Vertex;
   std::vector<VertexAttribute> attributes;
 };
+// The value one pipeline gives a shader's `layout(constant_id = id) const` (a specialization
+// constant; WebGPU's pipeline-overridable constant): the driver compiles the stage with it folded
+// in, so branches and loop bounds it decides cost nothing. Its type must be the declaration's
+// (bool, int, uint, float). Ids 200 and 201 belong to the multiview emulation (multiview_emulation.h).
+struct SpecializationConstant {
+  uint32_t id = 0;
+  std::variant<bool, int32_t, uint32_t, float> value = false;
+};
+
 struct VertexState {
   ShaderModule module;
   std::vector<VertexBufferLayout> buffers;
+  std::vector<SpecializationConstant> constants;
 };
 
 struct BlendComponent {
@@ -50,6 +61,7 @@ struct ColorTargetState {
 struct FragmentState {
   ShaderModule module;
   std::vector<ColorTargetState> targets;
+  std::vector<SpecializationConstant> constants;
 };
 struct PrimitiveState {
   PrimitiveTopology topology = PrimitiveTopology::TriangleList;

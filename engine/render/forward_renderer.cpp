@@ -34,10 +34,11 @@ SurfacePipelines camera_surface(const Device& device, std::string label, Pipelin
                                 ShaderModule fragment, uint32_t samples) {
   return SurfacePipelines(
       [&device, label = std::move(label), layout = std::move(layout), vertex = std::move(vertex),
-       fragment = std::move(fragment), samples](const PrimitiveState& primitive) {
+       fragment = std::move(fragment), samples](const PrimitiveState& primitive, std::vector<SpecializationConstant> constants) {
         return device.create_render_pipeline(
             {.label = label, .layout = layout, .vertex = {.module = vertex, .buffers = {forward_vertex_layout()}},
-             .fragment = FragmentState{.module = fragment, .targets = {{.format = kColorFormat}}},
+             .fragment = FragmentState{.module = fragment, .targets = {{.format = kColorFormat}},
+                                       .constants = std::move(constants)},
              .primitive = primitive,
              .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
              .sample_count = samples});
@@ -169,6 +170,8 @@ struct ForwardRenderer::Resources {
     const bool batched = options.materials == MaterialBinding::Atlas;
     if (batched) camera->prepare_batched(device, layouts);
     material_ids.resize(frame.draws.size());
+    // Batched passes keep one uber-shader: their materials come from a table, not a bind group.
+    const FrameVariant variant = frame_variant(frame, options.shader_variants && !batched);
     for (size_t i = 0; i < frame.draws.size(); ++i) {
       const frame::DrawItem& item = frame.draws[i];
       const GpuAsset& asset = assets.prepare(item.asset);
@@ -176,9 +179,9 @@ struct ForwardRenderer::Resources {
       PreparedDraw& d = prepared[i];
       d = {.vertices = &asset.vertices, .indices = &asset.indices, .primitive = &asset.primitives[item.mesh][item.primitive],
            .material = &material.bind_group, .material_id = material.id, .lookup = nullptr, .blend_lookup = nullptr,
-           .culling = frame::face_culling(item), .mirror = item.is_mirror()};
+           .culling = frame::face_culling(item), .variant = variant.of(material.features), .mirror = item.is_mirror()};
       material_ids[i] = material.id;
-      surface(d.mirror, options).prepare(d.culling);
+      surface(d.mirror, options).prepare(d.culling, d.variant);
     }
     if (batched) batch.prepare(frame, materials, material_ids, prepared, max_passes(frame, options), options.atlas, options.label);
   }
@@ -200,6 +203,15 @@ struct ForwardRenderer::Resources {
   }
 
   void queue_camera(const frame::FrameData& frame, const RenderOptions& options, FrameStats& stats);
+
+  uint32_t surface_pipeline_count() const {
+    size_t n = probes.surface_pipeline_count();
+    for (const auto* c : {&single_sampled, &multisampled})
+      if (*c)
+        n += (*c)->lit.size() + (*c)->reflective.size() + ((*c)->batched_lit ? (*c)->batched_lit->size() : 0) +
+             ((*c)->batched_reflective ? (*c)->batched_reflective->size() : 0);
+    return uint32_t(n);
+  }
 
   // Mirrors read the lookup groups of their probes as the probes stage left them: their own, and
   // the one blended in (or, without one, a group that says so).
@@ -231,10 +243,10 @@ void ForwardRenderer::Resources::queue_camera(const frame::FrameData& frame, con
     const float view_depth = -(view * glm::vec4(centre, 1.0f)).z;
     const ForwardPipeline kind = d.mirror ? ForwardPipeline::Reflective : ForwardPipeline::Lit;
     commands.push_back({.key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                                .pipeline = pipeline_key(kind, d.culling.index()),
+                                                .pipeline = pipeline_key(kind, d.culling.index(), d.variant.material_features),
                                                 .material = d.material_id, .depth = view_depth}),
                         .item = i,
-                        .pipeline = &surface(d.mirror, options).prepared(d.culling.index()),
+                        .pipeline = &surface(d.mirror, options).prepared(d.culling, d.variant),
                         .draw = &d, .reads_probe = d.mirror});
   }
   if (frame.environment)
@@ -255,6 +267,24 @@ ForwardRenderer::~ForwardRenderer() = default;
 std::optional<envmap::EnvMap> ForwardRenderer::read_probe(const std::string& name) const { return r_->probes.read(name); }
 
 const Texture& ForwardRenderer::color_target() const { return r_->color; }
+
+std::vector<SurfaceVariant> ForwardRenderer::surface_variants() const {
+  std::vector<SurfaceVariant> out;
+  auto add = [&](const std::string& name, const SurfacePipelines* s) {
+    if (!s) return;
+    for (const SurfacePipelines::Made& m : s->made()) out.push_back({name, m.culling, m.variant});
+  };
+  for (const auto* camera : {&r_->single_sampled, &r_->multisampled}) {
+    if (!*camera) continue;
+    const std::string samples = camera == &r_->multisampled ? " x4" : "";
+    add("camera lit" + samples, &(*camera)->lit);
+    add("camera reflective" + samples, &(*camera)->reflective);
+    add("camera batched lit" + samples, (*camera)->batched_lit ? &*(*camera)->batched_lit : nullptr);
+    add("camera batched reflective" + samples, (*camera)->batched_reflective ? &*(*camera)->batched_reflective : nullptr);
+  }
+  r_->probes.surface_variants(out);
+  return out;
+}
 
 const TextureCompressionStats& ForwardRenderer::texture_compression() const { return r_->assets.compression_stats(); }
 
@@ -322,6 +352,7 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
     if (options.read_back) out.rgba = r.queue.read_texture(r.color);
   });
   out.passes = commands.pass_reports();
+  out.stats.surface_pipelines = r.surface_pipeline_count();
   // Each probe's GPU time: the passes recorded while it was updated.
   for (ProbeReport& p : out.probes)
     for (size_t i = p.first_pass; i < p.pass_end; ++i) {

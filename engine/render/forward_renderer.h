@@ -29,6 +29,7 @@
 #include "render/probe_texel_source.h"
 #include "render/texture_compression.h"
 #include "render/draw_list.h"
+#include "render/shader_variant.h"
 
 namespace specula::render {
 
@@ -89,6 +90,9 @@ struct RenderOptions {
   // Rough mirrors without a probe read the environment prefiltered (render/environment_reflection.h);
   // false: its level 0 along the mirror direction, unfiltered (the baseline tests measure against).
   bool prefilter_environment = true;
+  // Surface pipelines specialized per material feature set and the frame's light and projector
+  // counts (shader_variant.h); false: one uber-shader that reads them from uniforms (same images).
+  bool shader_variants = true;
   bool read_back = true;       // false: leave RenderedFrame::rgba empty (profiling)
   std::string label = "frame";  // names the scene in errors
   FrameStageObserver* stage_observer = nullptr;
@@ -108,6 +112,7 @@ struct FrameStats {
   uint64_t atlas_bytes = 0;
   uint64_t atlas_texture_bytes = 0;  // ... what its textures take as separate textures
   uint64_t texture_bytes = 0;   // every level of every glTF texture uploaded so far (compressed or RGBA8)
+  uint32_t surface_pipelines = 0;  // surface pipeline variants made so far (camera and probe passes)
 };
 
 // The sort mode and material binding of a batching strategy (batching.h).
@@ -151,13 +156,22 @@ struct RenderedFrame {
 
 // The kinds of forward pipeline, in the order they are drawn.
 enum class ForwardPipeline : uint32_t { Lit = 0, Reflective = 1, Background = 2 };
-// The sort-key pipeline id (the 8-bit field of sort_key.h) of a kind in one of its face-culling
-// variants (frame/face_culling.h), so draws group by kind first.
-inline uint32_t pipeline_key(ForwardPipeline kind, uint32_t variant = 0) {
-  return uint32_t(kind) * frame::kFaceCullingVariants + variant;
+// The sort-key pipeline id (the 10-bit field of sort_key.h) of a kind in one of its face-culling
+// variants (frame/face_culling.h) and shader variants (its material's features, shader_variant.h),
+// so draws group by kind first and the draws of one pipeline stay together. Every draw of a frame
+// shares the frame's light and projector counts, and an unspecialized frame's features are unused.
+inline uint32_t pipeline_key(ForwardPipeline kind, uint32_t culling = 0, uint32_t material_features = 0) {
+  return (uint32_t(kind) * frame::kFaceCullingVariants + culling) << kMaterialFeatureBits | material_features;
 }
 // Sort-key passes: surfaces first, then the background behind them.
 enum class ForwardPass : uint32_t { Opaque = 0, Background = 1 };
+
+// One surface pipeline a renderer made (ForwardRenderer::surface_variants).
+struct SurfaceVariant {
+  std::string pipelines;  // which: "camera lit", "camera reflective" (x4 with MSAA), "probe face"...
+  frame::FaceCulling culling;
+  ShaderVariant variant;
+};
 
 class ForwardRenderer {
  public:
@@ -175,6 +189,8 @@ class ForwardRenderer {
   // The colour target of the last frame (RGBA8UnormSrgb, the camera's size), for a caller that
   // shows it without a read-back (`specula view` draws it into a window); empty before one.
   const gpu::Texture& color_target() const;
+  // Every surface pipeline made so far, each kind's in key order.
+  std::vector<SurfaceVariant> surface_variants() const;
   // What texture compression did so far: textures encoded or read from the cache, and its time.
   const TextureCompressionStats& texture_compression() const;
   // The same for the atlas pages of batched frames (MaterialBinding::Atlas).

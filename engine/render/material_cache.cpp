@@ -3,6 +3,8 @@
 #include <cstring>
 #include <string>
 
+#include "render/shader_variant.h"
+
 
 namespace specula::render {
 
@@ -64,7 +66,8 @@ const GpuMaterial& MaterialCache::get(const frame::DrawItem& item, GpuAssets& as
                                     .asset = textured ? item.asset.get() : nullptr, .texture = texture,
                                     .emissive_texture = emissive_texture,
                                     .metallic_roughness_texture = metallic_roughness_texture,
-                                    .occlusion_texture = occlusion_texture, .normal_texture = normal_texture})
+                                    .occlusion_texture = occlusion_texture, .normal_texture = normal_texture,
+                                    .features = material_features(u)})
           .first->second;
   by_id_.push_back(&made);
   return made;

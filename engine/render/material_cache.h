@@ -26,6 +26,7 @@ struct GpuMaterial {
   int metallic_roughness_texture = -1;
   int occlusion_texture = -1;
   int normal_texture = -1;
+  uint32_t features = 0;  // what its shader variant compiles in (shader_variant.h's MaterialFeature bits)
 };
 
 class MaterialCache {

@@ -11,6 +11,7 @@
 #include "gpu/bind_group.h"
 #include "gpu/buffer.h"
 #include "render/gpu_assets.h"
+#include "render/shader_variant.h"
 
 namespace specula::render {
 
@@ -23,6 +24,7 @@ struct PreparedDraw {
   const gpu::BindGroup* lookup = nullptr;  // mirrors: the probe's (or the environment's) lookup group
   const gpu::BindGroup* blend_lookup = nullptr;  // mirrors: the blended second probe's, or one with no probe (mode.x 0)
   frame::FaceCulling culling;
+  ShaderVariant variant;            // of its surface pipelines, in every pass of this frame
   bool mirror = false;              // drawn with the reflective pipeline in the camera's view
 };
 

@@ -137,11 +137,13 @@ ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind, bool batched)
   const ShaderModule fragment = module(ShaderStage::Fragment, "forward/lit.frag");
   Pipelines::Pair pair{
       .lit = SurfacePipelines(
-          [this, label, vertex, fragment, vertex_layout, mask, surface_layout](const PrimitiveState& primitive) {
+          [this, label, vertex, fragment, vertex_layout, mask, surface_layout](const PrimitiveState& primitive,
+                                                                               std::vector<SpecializationConstant> constants) {
             return device_.create_render_pipeline(
                 {.label = "probe lit " + label, .layout = surface_layout,
                  .vertex = {.module = vertex, .buffers = {vertex_layout}},
-                 .fragment = FragmentState{.module = fragment, .targets = {{.format = kProbeFormat}}},
+                 .fragment = FragmentState{.module = fragment, .targets = {{.format = kProbeFormat}},
+                                           .constants = std::move(constants)},
                  .primitive = primitive,
                  .depth_stencil = DepthStencilState{.format = kDepthFormat, .depth_compare = CompareFunction::Less},
                  .multiview_mask = mask});
@@ -155,6 +157,23 @@ ProbePasses::Pipelines::Pair& ProbePasses::pipeline(PassKind kind, bool batched)
                                           .depth_compare = CompareFunction::LessEqual},
        .multiview_mask = mask});
   return *(slot = std::move(pair));
+}
+
+void ProbePasses::surface_variants(std::vector<SurfaceVariant>& out) const {
+  if (!pipelines_) return;
+  static const char* const kinds[kPassKinds] = {"face", "multiview", "paraboloid front", "paraboloid back"};
+  for (size_t slot = 0; slot < pipelines_->pairs.size(); ++slot) {
+    if (!pipelines_->pairs[slot]) continue;
+    const std::string name = std::string("probe ") + (slot % 2 ? "batched " : "") + kinds[slot / 2];
+    for (const SurfacePipelines::Made& m : pipelines_->pairs[slot]->lit.made()) out.push_back({name, m.culling, m.variant});
+  }
+}
+
+size_t ProbePasses::surface_pipeline_count() const {
+  size_t n = 0;
+  if (pipelines_)
+    for (const auto& pair : pipelines_->pairs) n += pair ? pair->lit.size() : 0;
+  return n;
 }
 
 ProbeResources& ProbePasses::resources(CommandEncoder& encoder, const frame::ProbeData& probe, bool direct,
@@ -235,7 +254,8 @@ void items_in_range(const frame::FrameData& frame, const std::vector<PreparedDra
     const GpuPrimitive& prim = *d.primitive;
     const glm::vec3 centre = 0.5f * (item.world_bounds.min + item.world_bounds.max);
     const uint64_t key = encode_sort_key({.pass = uint32_t(ForwardPass::Opaque),
-                                          .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index()),
+                                          .pipeline = pipeline_key(ForwardPipeline::Lit, d.culling.index(),
+                                                                   d.variant.material_features),
                                           .material = d.material_id, .depth = glm::distance(centre, probe.position)});
     const int level = texel_angle > 0.0f && !prim.lods.empty()
                           ? choose_lod(prim.lods, max_scale(item.world), item.world_bounds, probe.position, texel_angle)
@@ -289,8 +309,8 @@ void queue_face(const frame::FrameData& frame, const std::vector<PreparedDraw>& 
   for (const InRange& candidate : items.in_range) {
     const uint32_t i = candidate.item;
     if (frustum && !frame::intersects(*frustum, frame.draws[i].world_bounds)) continue;
-    const RenderPipeline* pipeline = &lit.prepare(candidate.culling);
     const PreparedDraw* draw = &prepared[i];
+    const RenderPipeline* pipeline = &lit.prepare(candidate.culling, draw->variant);
     const std::vector<MeshCluster>& clusters = *candidate.clusters;
     const auto faces_probe = [&](size_t k) {
       return !candidate.first_facing || items.cluster_facing[*candidate.first_facing + k] != 0;

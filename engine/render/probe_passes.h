@@ -74,6 +74,9 @@ class ProbePasses {
   // prefiltered environment's once a rough surface has read it, unless the options turned it
   // off). At set 3, for the probe it blends in, any group but a probe's (mode.x 1) means none.
   const gpu::BindGroup& lookup_group(const frame::FrameData& frame, int probe) const;
+  // Appends the surface pipelines its passes made so far (ForwardRenderer::surface_variants).
+  void surface_variants(std::vector<SurfaceVariant>& out) const;
+  size_t surface_pipeline_count() const;
   // ForwardRenderer::read_probe.
   std::optional<envmap::EnvMap> read(const std::string& name) const;
 

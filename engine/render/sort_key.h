@@ -3,10 +3,10 @@
 // by pass, then pipeline, then material bind group, and orders each group front to back, so the
 // submit loop changes the most expensive state least often (docs/rendering.md).
 //
-//   63    60 59       52 51                      32 31                                   0
+//   63    60 59       50 49                      32 31                                   0
 //   +-------+-----------+-------------------------+--------------------------------------+
 //   | pass  | pipeline  | material (bind group 1) | depth: bits of the float view depth  |
-//   | 4 bit | 8 bit     | 20 bit                  | 32 bit, >= 0, so the bits sort as it |
+//   | 4 bit | 10 bit    | 18 bit                  | 32 bit, >= 0, so the bits sort as it |
 //   +-------+-----------+-------------------------+--------------------------------------+
 //
 // Pass is the most significant field: every draw of pass 0 precedes every draw of pass 1. Depth
@@ -19,16 +19,16 @@ namespace specula::render {
 
 struct SortKeyFields {
   uint32_t pass = 0;      // < 2^4
-  uint32_t pipeline = 0;  // < 2^8
-  uint32_t material = 0;  // < 2^20
+  uint32_t pipeline = 0;  // < 2^10
+  uint32_t material = 0;  // < 2^18
   float depth = 0.0f;     // metres along the view axis; negative values are clamped to 0
   friend bool operator==(const SortKeyFields&, const SortKeyFields&) = default;
 };
 
 namespace sort_key {
 inline constexpr int kDepthShift = 0, kDepthBits = 32;
-inline constexpr int kMaterialShift = 32, kMaterialBits = 20;
-inline constexpr int kPipelineShift = 52, kPipelineBits = 8;
+inline constexpr int kMaterialShift = 32, kMaterialBits = 18;
+inline constexpr int kPipelineShift = 50, kPipelineBits = 10;
 inline constexpr int kPassShift = 60, kPassBits = 4;
 
 constexpr uint64_t mask(int shift, int bits) { return ((uint64_t{1} << bits) - 1) << shift; }

@@ -11,16 +11,25 @@ gpu::PrimitiveState face_culling_state(frame::FaceCulling culling, gpu::FrontFac
           .cull_mode = culling.cull_back ? gpu::CullMode::Back : gpu::CullMode::None};
 }
 
-const gpu::RenderPipeline& SurfacePipelines::prepare(frame::FaceCulling culling) {
-  std::optional<gpu::RenderPipeline>& slot = variants_[culling.index()];
-  if (!slot) slot = make_(face_culling_state(culling, pass_front_));
-  return *slot;
+const gpu::RenderPipeline& SurfacePipelines::prepare(frame::FaceCulling culling, const ShaderVariant& variant) {
+  const uint64_t k = key(culling, variant);
+  if (auto it = pipelines_.find(k); it != pipelines_.end()) return it->second.pipeline;
+  gpu::RenderPipeline pipeline = make_(face_culling_state(culling, pass_front_), specialization_constants(variant, culling));
+  return pipelines_.emplace(k, Entry{{culling, variant}, std::move(pipeline)}).first->second.pipeline;
 }
 
-const gpu::RenderPipeline& SurfacePipelines::prepared(uint32_t variant) const {
-  if (variant >= variants_.size() || !variants_[variant])
-    throw std::logic_error("surface pipeline variant " + std::to_string(variant) + " was not prepared");
-  return *variants_[variant];
+const gpu::RenderPipeline& SurfacePipelines::prepared(frame::FaceCulling culling, const ShaderVariant& variant) const {
+  const auto it = pipelines_.find(key(culling, variant));
+  if (it == pipelines_.end())
+    throw std::logic_error("surface pipeline variant " + std::to_string(culling.index()) + "/" +
+                           std::to_string(variant.key()) + " was not prepared");
+  return it->second.pipeline;
+}
+
+std::vector<SurfacePipelines::Made> SurfacePipelines::made() const {
+  std::vector<Made> out;
+  for (const auto& [k, e] : pipelines_) out.push_back(e.made);
+  return out;
 }
 
 }  // namespace specula::render

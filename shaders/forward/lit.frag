@@ -46,6 +46,23 @@ layout(set = 1, binding = 8) uniform sampler occlusion_sampler;
 layout(set = 1, binding = 9) uniform texture2D normal_texture;
 layout(set = 1, binding = 10) uniform sampler normal_sampler;
 #endif
+// Shader variants (engine/render/shader_variant.h): a pipeline made for one material feature set
+// and one frame's light and projector counts folds these in, so what a material lacks is compiled
+// out (llvmpipe pays for an untaken uniform branch: it runs it masked) and the light loops unroll.
+// The defaults (-1) read the uniforms, as an unspecialized pipeline does; the results are the same.
+layout(constant_id = 0) const int MATERIAL_FEATURES = -1;  // FEATURE_* bits; -1: the material's uniforms say
+layout(constant_id = 1) const int LIGHT_COUNT = -1;        // -1: frame.light_count.x
+layout(constant_id = 2) const int PROJECTOR_COUNT = -1;    // -1: frame.projector_count.x
+const int FEATURE_BASE_TEXTURE = 1;
+const int FEATURE_EMISSIVE_TEXTURE = 2;
+const int FEATURE_METALLIC_ROUGHNESS_TEXTURE = 4;
+const int FEATURE_OCCLUSION_TEXTURE = 8;
+const int FEATURE_NORMAL_TEXTURE = 16;
+const int FEATURE_ALPHA_MASK = 32;
+const int FEATURE_DOUBLE_SIDED = 64;
+// Whether the material has `feature`: the variant's bit, or what its uniforms say (`dynamic`).
+bool has_feature(int feature, bool dynamic) { return MATERIAL_FEATURES < 0 ? dynamic : (MATERIAL_FEATURES & feature) != 0; }
+
 layout(location = 0) in vec3 v_world;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec2 v_uv;
@@ -67,14 +84,14 @@ void main() {
   vec3 n = normalize(v_normal);
 #ifndef BATCHED
   // The normal map perturbs the front face's frame; a back face then turns the result (as the tracer).
-  if (material.normal_uv_transform_s.w != 0.0) {
+  if (has_feature(FEATURE_NORMAL_TEXTURE, material.normal_uv_transform_s.w != 0.0)) {
     vec2 uv = texture_uv(material.normal_uv_transform_s, material.normal_uv_transform_t);
     n = normal_mapped(n, v_tangent, texture(sampler2D(normal_texture, normal_sampler), uv).rgb, material.pbr.z);
   }
 #endif
-  if (material.flags.y != 0.0 && !gl_FrontFacing) n = -n;
+  if (has_feature(FEATURE_DOUBLE_SIDED, material.flags.y != 0.0) && !gl_FrontFacing) n = -n;
   vec4 base = material.base_color;
-  if (material.flags.x != 0.0) {
+  if (has_feature(FEATURE_BASE_TEXTURE, material.flags.x != 0.0)) {
 #ifdef BATCHED
     AtlasTile tile = AtlasTile(v_tile_rect, v_tile_wrap, (v_tile_blend & 1) != 0, (v_tile_blend & 2) != 0, material.mean,
                                float(material.sampling.y));
@@ -84,17 +101,17 @@ void main() {
 #endif
   }
   base *= v_color;
-  if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;
+  if (has_feature(FEATURE_ALPHA_MASK, material.flags.z >= 0.0) && base.a < material.flags.z) discard;
   vec3 emissive = material.emissive_reflectivity.rgb;
 #ifndef BATCHED
-  if (material.emissive_uv_transform_s.w != 0.0) {
+  if (has_feature(FEATURE_EMISSIVE_TEXTURE, material.emissive_uv_transform_s.w != 0.0)) {
     vec2 uv = texture_uv(material.emissive_uv_transform_s, material.emissive_uv_transform_t);
     emissive *= texture(sampler2D(emissive_texture, emissive_sampler), uv).rgb;
   }
 #endif
   BrdfSurface surface = BrdfSurface(base.rgb, material.pbr.x, material.pbr.y);
 #ifndef BATCHED
-  if (material.metallic_roughness_uv_transform_s.w != 0.0) {
+  if (has_feature(FEATURE_METALLIC_ROUGHNESS_TEXTURE, material.metallic_roughness_uv_transform_s.w != 0.0)) {
     vec2 uv = texture_uv(material.metallic_roughness_uv_transform_s, material.metallic_roughness_uv_transform_t);
     vec4 texel = texture(sampler2D(metallic_roughness_texture, metallic_roughness_sampler), uv);
     surface.roughness *= texel.g;
@@ -103,16 +120,18 @@ void main() {
 #endif
   float occlusion = 1.0;  // of the ambient term only (glTF: indirect light)
 #ifndef BATCHED
-  if (material.occlusion_uv_transform_s.w != 0.0) {
+  if (has_feature(FEATURE_OCCLUSION_TEXTURE, material.occlusion_uv_transform_s.w != 0.0)) {
     vec2 uv = texture_uv(material.occlusion_uv_transform_s, material.occlusion_uv_transform_t);
     occlusion += material.pbr.w * (texture(sampler2D(occlusion_texture, occlusion_sampler), uv).r - 1.0);
   }
 #endif
   vec3 to_viewer = normalize(frame.camera_position.xyz - v_world);
   vec3 direct = vec3(0.0);
-  for (int i = 0; i < frame.light_count.x; ++i) direct += light_contribution(frame.lights[i], surface, v_world, n, to_viewer);
+  int light_count = LIGHT_COUNT < 0 ? frame.light_count.x : LIGHT_COUNT;
+  for (int i = 0; i < light_count; ++i) direct += light_contribution(frame.lights[i], surface, v_world, n, to_viewer);
   vec3 projected = vec3(0.0);
-  for (int i = 0; i < frame.projector_count.x; ++i) projected += projector_contribution(i, v_world, n);
+  int projector_count = PROJECTOR_COUNT < 0 ? frame.projector_count.x : PROJECTOR_COUNT;
+  for (int i = 0; i < projector_count; ++i) projected += projector_contribution(i, v_world, n);
   vec3 radiance = emissive + base.rgb * (frame.ambient.rgb * occlusion + projected) + direct;
 #ifdef REFLECTIVE
   vec3 v = -to_viewer;  // eye -> surface

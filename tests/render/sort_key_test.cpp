@@ -13,7 +13,7 @@ namespace {
 TEST(RenderSortKey, RoundTripsEveryField) {
   std::mt19937 rng(7);
   for (int i = 0; i < 1000; ++i) {
-    const SortKeyFields f{uint32_t(rng() % 16), uint32_t(rng() % 256), uint32_t(rng() % (1u << 20)),
+    const SortKeyFields f{uint32_t(rng() % 16), uint32_t(rng() % 1024), uint32_t(rng() % (1u << 18)),
                           std::uniform_real_distribution<float>(0.0f, 1e4f)(rng)};
     EXPECT_EQ(decode_sort_key(encode_sort_key(f)), f);
   }
@@ -21,15 +21,15 @@ TEST(RenderSortKey, RoundTripsEveryField) {
 
 TEST(RenderSortKey, FieldsSitWhereTheDiagramSays) {
   EXPECT_EQ(encode_sort_key({.pass = 1}), uint64_t{1} << 60);
-  EXPECT_EQ(encode_sort_key({.pipeline = 1}), uint64_t{1} << 52);
+  EXPECT_EQ(encode_sort_key({.pipeline = 1}), uint64_t{1} << 50);
   EXPECT_EQ(encode_sort_key({.material = 1}), uint64_t{1} << 32);
   EXPECT_EQ(encode_sort_key({.depth = 1.0f}), uint64_t{0x3F800000});  // IEEE-754 bits of 1.0f
 }
 
 TEST(RenderSortKey, PassBeatsPipelineBeatsMaterialBeatsDepth) {
-  const uint64_t far_pass0 = encode_sort_key({.pass = 0, .pipeline = 255, .material = (1u << 20) - 1, .depth = 1e30f});
+  const uint64_t far_pass0 = encode_sort_key({.pass = 0, .pipeline = 1023, .material = (1u << 18) - 1, .depth = 1e30f});
   EXPECT_LT(far_pass0, encode_sort_key({.pass = 1}));
-  EXPECT_LT(encode_sort_key({.pipeline = 0, .material = (1u << 20) - 1, .depth = 1e30f}), encode_sort_key({.pipeline = 1}));
+  EXPECT_LT(encode_sort_key({.pipeline = 0, .material = (1u << 18) - 1, .depth = 1e30f}), encode_sort_key({.pipeline = 1}));
   EXPECT_LT(encode_sort_key({.material = 3, .depth = 1e30f}), encode_sort_key({.material = 4, .depth = 0.0f}));
 }
 
@@ -44,8 +44,8 @@ TEST(RenderSortKey, DepthSortsFrontToBackAndClampsNegative) {
 
 TEST(RenderSortKey, RejectsFieldsThatDoNotFit) {
   EXPECT_THROW(encode_sort_key({.pass = 16}), std::out_of_range);
-  EXPECT_THROW(encode_sort_key({.pipeline = 256}), std::out_of_range);
-  EXPECT_THROW(encode_sort_key({.material = 1u << 20}), std::out_of_range);
+  EXPECT_THROW(encode_sort_key({.pipeline = 1024}), std::out_of_range);
+  EXPECT_THROW(encode_sort_key({.material = 1u << 18}), std::out_of_range);
 }
 
 TEST(RenderDrawList, NoneKeepsSceneOrderStateSortsStably) {

@@ -28,7 +28,12 @@ TEST_F(RenderSortState, StateSortBindsLessThanSceneOrder) {
   // (no second probe to blend in); and one per pipeline.
   EXPECT_EQ(s.bind_group_binds, state.stats.materials + 3);
   EXPECT_LT(s.bind_group_binds * 2, n.bind_group_binds);
-  EXPECT_LE(s.pipeline_binds, 3u);
+  // One pipeline bind per pipeline at most: the camera's surface pipelines (face-culling and shader
+  // variants, render/surface_pipelines.h) and the sky, so draws sharing a pipeline sort together.
+  size_t camera_pipelines = 0;
+  for (const SurfaceVariant& v : session.renderer().surface_variants()) camera_pipelines += v.pipelines.starts_with("camera");
+  EXPECT_GT(camera_pipelines, 1u);
+  EXPECT_LE(s.pipeline_binds, camera_pipelines + 1);
   EXPECT_LT(s.pipeline_binds, n.pipeline_binds);
   // The submit loop itself skips unchanged state, so the layer sees nothing redundant.
   EXPECT_EQ(s.redundant_bind_group_binds + s.redundant_pipeline_binds, 0u);

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where Specula's probe face pass spends its time (docs/probes.md, "Against Godot"): the 512
 cube of scenes/probe-spheres.json, its reader made a mirror (roughness 0: no prefiltered level,
-the pyramid only), rendered by `specula profile` with one thing varied at a time. Shader variants
+the pyramid only), rendered by `specula profile` with one thing varied at a time. Shader edits
 are copies of shaders/ with one edit to forward/lit.frag's probe pass (LINEAR_OUTPUT), read
 through $SPECULA_SHADER_DIR; the others are profile options. Prints a Markdown table of the
 median face pass (GPU timestamps, frames 1..N) and the other probe passes, with the load average.
@@ -22,17 +22,16 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 # (label, edits of lit.frag as (old, new) pairs, extra profile options)
 PROBE_ONLY = "void main() {\n#ifdef LINEAR_OUTPUT\n"
 VARIANTS = [
-    ("the lit shader as it is (RGBA16F colour, D32 depth, clear, per-face culling, full detail)", [], []),
+    ("the lit shader as it is (RGBA16F colour, D32 depth, clear, per-face culling, full detail, shader variants)", [], []),
+    ("shader variants off (`--shader-variants off`: one uber-shader reading the material's features and the light count)",
+     [], ["--shader-variants", "off"]),
     ("without the alpha-mask `discard`",
-     [("  if (material.flags.z >= 0.0 && base.a < material.flags.z) discard;", "")], []),
+     [("  if (has_feature(FEATURE_ALPHA_MASK, material.flags.z >= 0.0) && base.a < material.flags.z) discard;", "")], []),
     ("without the lights' loop (2 point lights)",
-     [("for (int i = 0; i < frame.light_count.x; ++i) direct +=", "for (int i = 0; i < 0; ++i) direct +=")], []),
+     [("for (int i = 0; i < light_count; ++i) direct +=", "for (int i = 0; i < 0; ++i) direct +=")], []),
     ("without the base-colour texture",
-     [("  if (material.flags.x != 0.0) {\n#ifdef BATCHED", "  if (false) {\n#ifdef BATCHED")], []),
-    ("without the emissive, metallic-roughness and occlusion textures' branches",
-     [("if (material.emissive_uv_transform_s.w != 0.0) {", "if (false) {"),
-      ("if (material.metallic_roughness_uv_transform_s.w != 0.0) {", "if (false) {"),
-      ("if (material.occlusion_uv_transform_s.w != 0.0) {", "if (false) {")], []),
+     [("  if (has_feature(FEATURE_BASE_TEXTURE, material.flags.x != 0.0)) {\n#ifdef BATCHED", "  if (false) {\n#ifdef BATCHED")],
+     []),
     ("a trivial shader: the material's base colour, nothing else (same targets, depth, clears, draws)",
      [("void main() {\n", PROBE_ONLY + "  color = vec4(material.base_color.rgb, 1.0);\n  return;\n#endif\n")], []),
     ("per-face culling off (every item in range to every face)", [], ["--probe-culling", "off"]),

@@ -45,6 +45,7 @@ struct BenchProbesArgs {
   bool lod = false;  // compare levels of detail with full detail instead of the culling modes
   bool clusters = false;  // count what our clusters and meshoptimizer's meshlets cull, on the CPU
   uint32_t bake_spp = 4;  // --lod: S x S rays per bake texel
+  std::string shader_variants = "on";
 };
 
 struct Mode {
@@ -252,6 +253,7 @@ int run_bench_probes(const BenchProbesArgs& args) {
   for (Mode& m : modes) {
     m.options.paraboloid = specula::render::ParaboloidMethod::FromCube;
     m.options.read_back = false;
+    m.options.shader_variants = args.shader_variants == "on";
   }
 
   // Rounds alternate the modes on the same renderer and the same (static) frame, so that load on a
@@ -315,6 +317,9 @@ const specula::cli::SpeculaCommand kBenchProbes([](CLI::App& app, int& exit_code
   cmd->add_option("--probe", args->probe, "Probe entity (default: the first a visible mirror reads)");
   cmd->add_option("--width", args->width, "Camera image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Camera image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
+  cmd->add_option("--shader-variants", args->shader_variants,
+                  "Surface pipelines specialized per material features and light count (off: one uber-shader; same images)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/commands/bench-probes.md)");
   cmd->add_option("--bake-spp", args->bake_spp, "--lod: S x S rays per texel of the bake the maps are measured against")
       ->check(CLI::Range(1u, 16u))->capture_default_str();

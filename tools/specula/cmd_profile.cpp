@@ -36,6 +36,7 @@ struct ProfileArgs {
   std::string probe_culling = "on";
   std::string probe_lod = "on";
   uint32_t msaa = 1;
+  std::string shader_variants = "on";
   bool json = false;
   uint32_t width = 960, height = 540;
   specula::cli::BudgetArgs budget;
@@ -204,6 +205,7 @@ int run_profile(const ProfileArgs& args) {
                                                      : specula::render::ProbeFaces::PerFace,
       .probe_culling = args.probe_culling == "on",
       .probe_lod = args.probe_lod == "on",
+      .shader_variants = args.shader_variants == "on",
       .read_back = false};
   if (args.compare) return run_compare(args, options);
   if (!args.batching.empty()) specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
@@ -235,7 +237,8 @@ int run_profile(const ProfileArgs& args) {
     const auto& s = frame.stats;
     frames.push_back({{"frame", f}, {"time_seconds", specula::frame::frame_time(f)},
                       {"draw_items", s.draw_items}, {"culled", s.culled}, {"draws", s.drawn}, {"triangles", s.triangles},
-                      {"materials", s.materials}, {"atlas_pages", s.atlas_pages}, {"atlas_bytes", s.atlas_bytes},
+                      {"materials", s.materials}, {"surface_pipelines", s.surface_pipelines},
+                      {"atlas_pages", s.atlas_pages}, {"atlas_bytes", s.atlas_bytes},
                       {"texture_bytes", s.texture_bytes},
                       {"prepare_ms", s.cpu_prepare_ms}, {"queue_ms", s.cpu_queue_ms},
                       {"probes_ms", s.cpu_probes_ms}, {"record_ms", s.cpu_record_ms}, {"gpu_time_ms", gpu_ms},
@@ -248,13 +251,15 @@ int run_profile(const ProfileArgs& args) {
                                                                          : args.batching},
                                       {"probe_faces", args.probe_faces}, {"probe_culling", args.probe_culling},
                                       {"probe_lod", args.probe_lod}, {"msaa", args.msaa},
+                                      {"shader_variants", args.shader_variants},
                                       {"width", args.width}, {"height", args.height}, {"frames", frames},
                                       {"probe_choices", specula::cli::choices_json(choices)}}.dump(2));
     return 0;
   }
   specula::cli::print_choices(stdout, choices);
-  fmt::print("{} on {}, sort {}, probes {} (culling {}, lod {}), {}x{}, msaa {}\n", args.scene, adapter.info().name,
-             args.sort, args.probe_faces, args.probe_culling, args.probe_lod, args.width, args.height, args.msaa);
+  fmt::print("{} on {}, sort {}, probes {} (culling {}, lod {}), {}x{}, msaa {}, shader variants {}\n", args.scene,
+             adapter.info().name, args.sort, args.probe_faces, args.probe_culling, args.probe_lod, args.width, args.height,
+             args.msaa, args.shader_variants);
   fmt::print("{:>5} {:>6} {:>6} {:>9} {:>9} {:>10} {:>8} {:>8} {:>10} {:>9} {:>11} {:>9}\n", "frame", "draws", "culled",
              "triangles", "pipelines", "bindgroups", "textures", "vbuffers", "record ms", "gpu ms", "probe faces",
              "probe ms");
@@ -304,6 +309,9 @@ const specula::cli::SpeculaCommand kProfile([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--msaa", args->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
       ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
+  cmd->add_option("--shader-variants", args->shader_variants,
+                  "Surface pipelines specialized per material features and light count (off: one uber-shader; same images)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--width", args->width, "Image width")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_option("--height", args->height, "Image height")->check(CLI::Range(1u, 8192u))->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/commands/profile.md)");

@@ -22,6 +22,7 @@ struct RenderArgs {
   std::string camera;
   std::string batching = "sorted";
   uint32_t msaa = 1;
+  std::string shader_variants = "on";
   uint32_t atlas_gutter = specula::render::AtlasSettings{}.gutter;
   specula::cli::BudgetArgs budget;
   bool json = false;
@@ -43,6 +44,7 @@ int run_render(const RenderArgs& args) {
   specula::render::apply_batching(specula::render::parse_batching(args.batching), options);
   options.atlas.gutter = args.atlas_gutter;
   options.msaa = args.msaa;
+  options.shader_variants = args.shader_variants == "on";
   const std::vector<specula::profile::ProbeChoice> choices = specula::cli::choose_budgeted_probes(
       device, queue,
       {.scene = args.scene, .adapter = adapter.info().name, .camera = args.camera, .frame = args.frame,
@@ -95,6 +97,9 @@ const specula::cli::SpeculaCommand kRender([](CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({0u, 1u, 2u, 4u, 8u, 16u, 32u}))->capture_default_str();
   cmd->add_option("--msaa", args->msaa, "Samples per pixel of the camera pass (4: multisampled, resolved; probe passes take 1)")
       ->check(CLI::IsMember({1u, 4u}))->capture_default_str();
+  cmd->add_option("--shader-variants", args->shader_variants,
+                  "Surface pipelines specialized per material features and light count (off: one uber-shader; same images)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   specula::cli::add_budget_options(cmd, args->budget);
   cmd->add_flag("--json", args->json, "Print JSON instead of lines: frames and probe choices (docs/commands/render.md)");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
