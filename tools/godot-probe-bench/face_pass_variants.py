@@ -25,8 +25,6 @@ VARIANTS = [
     ("the lit shader as it is (RGBA16F colour, D32 depth, clear, per-face culling, full detail, shader variants)", [], []),
     ("shader variants off (`--shader-variants off`: one uber-shader reading the material's features and the light count)",
      [], ["--shader-variants", "off"]),
-    ("without the alpha-mask `discard`",
-     [("  if (has_feature(FEATURE_ALPHA_MASK, material.flags.z >= 0.0) && base.a < material.flags.z) discard;", "")], []),
     ("without the lights' loop (2 point lights)",
      [("for (int i = 0; i < light_count; ++i) direct +=", "for (int i = 0; i < 0; ++i) direct +=")], []),
     ("without the base-colour texture",
