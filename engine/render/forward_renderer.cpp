@@ -170,8 +170,9 @@ struct ForwardRenderer::Resources {
     const bool batched = options.materials == MaterialBinding::Atlas;
     if (batched) camera->prepare_batched(device, layouts);
     material_ids.resize(frame.draws.size());
-    // Batched passes keep one uber-shader: their materials come from a table, not a bind group.
-    const FrameVariant variant = frame_variant(frame, options.shader_variants && !batched);
+    // Batched passes draw every material of a batch with one pipeline: theirs read the features
+    // from the material table and take only the frame's counts.
+    const FrameVariant variant = frame_variant(frame, options.shader_variants, batched);
     for (size_t i = 0; i < frame.draws.size(); ++i) {
       const frame::DrawItem& item = frame.draws[i];
       const GpuAsset& asset = assets.prepare(item.asset);

@@ -5,8 +5,9 @@
 // untaken uniform branch still runs, masked, and a loop over a uniform count runs its body once
 // more: the uber-shader pays every texture tap of every feature any material could have. A
 // variant compiles out what its materials lack and unrolls the loops over the frame's lights.
-// Unspecialized (RenderOptions::shader_variants off, and batched passes) the shader reads the
-// same choices from the uniforms: the two compute the same images (docs/rendering.md).
+// Unspecialized (RenderOptions::shader_variants off) the shader reads the same choices from the
+// uniforms: the two compute the same images (docs/rendering.md). Batched passes draw many
+// materials with one pipeline, so theirs take the frame's counts but read the features per draw.
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +39,7 @@ uint32_t material_features(const MaterialUniforms& uniforms);
 struct ShaderVariant {
   bool specialized = false;        // false: no constants; the shader reads everything from uniforms
   uint32_t material_features = 0;  // MaterialFeature bits (< 1 << kMaterialFeatureBits)
+  bool dynamic_features = false;   // true: the features are read from each draw's material (batched)
   uint32_t lights = 0;             // the frame's light count (<= kMaxLights)
   uint32_t projectors = 0;         // and projector count (<= kMaxProjectors)
 
@@ -49,15 +51,17 @@ struct ShaderVariant {
 // What every surface pipeline of a frame specializes for: the frame's counts, or nothing (`enabled` false).
 struct FrameVariant {
   bool enabled = false;
+  bool dynamic_features = false;  // batched passes: one pipeline for every material of the batch
   uint32_t lights = 0, projectors = 0;
 
   // The variant drawing a material with `features` in this frame.
   ShaderVariant of(uint32_t features) const {
     if (!enabled) return {};
+    if (dynamic_features) return {.specialized = true, .dynamic_features = true, .lights = lights, .projectors = projectors};
     return {.specialized = true, .material_features = features, .lights = lights, .projectors = projectors};
   }
 };
-FrameVariant frame_variant(const frame::FrameData& frame, bool enabled);
+FrameVariant frame_variant(const frame::FrameData& frame, bool enabled, bool dynamic_features);
 
 // lit.frag's specialization constants for `variant` drawn with `culling` (none when unspecialized).
 std::vector<gpu::SpecializationConstant> specialization_constants(const ShaderVariant& variant, frame::FaceCulling culling);

@@ -70,6 +70,30 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RenderShaderVariantsScene,
                            return name;
                          });
 
+// Batched (atlas) passes draw every material of a batch with one pipeline: it takes the frame's
+// light and projector counts and reads the features from the material table, and draws the same
+// image as the uber-shader.
+TEST_F(RenderShaderVariants, BatchedPassesTakeTheFramesCountsAndDrawTheSameImage) {
+  for (const char* scene : {"many-materials.json", "gallery.json"}) {
+    const frame::FrameData frame = load(scene);
+    RenderOptions on{.shader_variants = true}, off{.shader_variants = false};
+    apply_batching(Batching::Atlas, on);
+    apply_batching(Batching::Atlas, off);
+    ForwardRenderer specialized(device, queue), uber(device, queue);
+    const RenderedFrame a = specialized.render(frame, on);
+    EXPECT_EQ(differing_bytes(a, uber.render(frame, off)), 0u) << scene;
+    size_t batched = 0;
+    for (const SurfaceVariant& v : specialized.surface_variants()) {
+      if (v.pipelines.find("batched") == std::string::npos) continue;
+      ++batched;
+      EXPECT_TRUE(v.variant.specialized && v.variant.dynamic_features) << scene << ": " << v.pipelines;
+      EXPECT_EQ(v.variant.lights, frame.lights.size()) << scene;
+      EXPECT_EQ(v.variant.projectors, frame.projectors.size()) << scene;
+    }
+    EXPECT_GT(batched, 0u) << scene;
+  }
+}
+
 // The camera's lit pipelines are exactly one per (feature set, face culling) of the frame's
 // non-mirror items, each specialized for the frame's light and projector counts; with variants
 // off, one per face culling, none specialized.
