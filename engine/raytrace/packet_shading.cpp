@@ -1,59 +1,12 @@
 #include "raytrace/packet_shading.h"
 
-#include <cstring>
-
 #include "frame/shading_model.h"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#else
-#include <cmath>
-#endif
+#include "raytrace/lanes.h"
 
 namespace specula::raytrace {
 namespace {
 
-// Four lanes of floats (GCC/Clang vector extensions: SSE2 registers on x86-64, the generic
-// equivalent elsewhere), and the result of comparing them.
-using Lanes = float __attribute__((vector_size(16)));
-using LaneMask = int __attribute__((vector_size(16)));
-constexpr size_t kWidth = 4;
-
-Lanes splat(float x) { return Lanes{x, x, x, x}; }
-
-Lanes load(const float* p) {
-  Lanes out;
-  std::memcpy(&out, p, sizeof(out));
-  return out;
-}
-
-void store(float* p, Lanes x) { std::memcpy(p, &x, sizeof(x)); }
-
-// The correctly rounded square root per lane, as std::sqrt gives it.
-Lanes sqrt_lanes(Lanes x) {
-#if defined(__SSE2__)
-  return Lanes(_mm_sqrt_ps(__m128(x)));
-#else
-  return Lanes{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
-#endif
-}
-
-Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
-// std::max(a, b) and std::clamp(v, lo, hi) exactly, NaN included: (a < b) ? b : a.
-Lanes max_of(Lanes a, Lanes b) { return select(a < b, b, a); }
-Lanes clamp_of(Lanes v, Lanes lo, Lanes hi) { return select(v < lo, lo, select(hi < v, hi, v)); }
-
-struct V3 {
-  Lanes x, y, z;
-};
-V3 splat3(const glm::vec3& v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
-V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-V3 operator*(const V3& a, Lanes s) { return {a.x * s, a.y * s, a.z * s}; }
-V3 select3(LaneMask m, const V3& a, const V3& b) { return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)}; }
-// glm::dot's order: (x + y) + z.
-Lanes dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+using namespace lanes;
 
 // The light-independent part of brdf_response for four points.
 struct BrdfLanes {

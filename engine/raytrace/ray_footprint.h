@@ -7,6 +7,7 @@
 // normal at its own plane point, so curved mirrors widen the footprint as they should.
 #include <glm/glm.hpp>
 
+#include <array>
 #include <optional>
 
 namespace specula::raytrace {
@@ -39,5 +40,10 @@ TrianglePlane make_triangle_plane(const glm::vec3& p0, const glm::vec3& p1, cons
 // plane or the triangle is degenerate. The intersection may lie behind the origin (helper
 // invocations extrapolate too).
 std::optional<glm::vec2> plane_barycentrics(const TrianglePlane& plane, const Ray& ray);
+
+// plane_barycentrics of a footprint's three rays (base, dx, dy in out[0..2]), to the bit, as one
+// ray per SIMD lane: every hit of a bake needs all three, and one at a time they were the largest
+// single cost of its texture footprint. False when any of them has none (out is then unspecified).
+bool footprint_plane_barycentrics(const TrianglePlane& plane, const RayFootprint& footprint, std::array<glm::vec2, 3>& out);
 
 }  // namespace specula::raytrace

@@ -16,12 +16,9 @@ struct FootprintBarycentrics {
 };
 
 FootprintBarycentrics footprint_barycentrics(const TrianglePlane& plane, const RayFootprint& footprint) {
-  if (!footprint.valid) return {};
-  const auto b = plane_barycentrics(plane, footprint.base);
-  const auto bx = plane_barycentrics(plane, footprint.dx);
-  const auto by = plane_barycentrics(plane, footprint.dy);
-  if (!b || !bx || !by) return {};
-  return {*b, *bx, *by, true};
+  std::array<glm::vec2, 3> b;
+  if (!footprint.valid || !footprint_plane_barycentrics(plane, footprint, b)) return {};
+  return {b[0], b[1], b[2], true};
 }
 
 // A texture at barycentrics b through its corner uvs (none: uv 0), at the footprint's LOD.
@@ -29,12 +26,9 @@ glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>
                     const glm::vec2& b, const FootprintBarycentrics& fb) {
   if (!has_uv) return sample_texture(texture, glm::vec2(0.0f), 0.0f);
   const glm::vec2 uv = interpolate(corner_uv, b);
-  float lod = 0.0f;  // no footprint: the sharpest level
-  if (fb.valid) {
-    const glm::vec2 base = interpolate(corner_uv, fb.base);
-    lod = texture_lod(texture, interpolate(corner_uv, fb.dx) - base, interpolate(corner_uv, fb.dy) - base);
-  }
-  return sample_texture(texture, uv, lod);
+  if (!fb.valid) return sample_texture(texture, uv, 0.0f);  // no footprint: the sharpest level
+  const glm::vec2 base = interpolate(corner_uv, fb.base);
+  return sample_texture(texture, uv, interpolate(corner_uv, fb.dx) - base, interpolate(corner_uv, fb.dy) - base);
 }
 
 // The corner uvs a texture reads: its uv set, then KHR_texture_transform (affine, so transforming
@@ -106,15 +100,13 @@ const TriangleSetup& TriangleCache::get(const TraceScene& scene, uint32_t instan
   return entry;
 }
 
-SurfaceHit surface_geometry(const TriangleSetup& t, const Hit& hit, const Ray& ray) {
+void surface_geometry(const TriangleSetup& t, const Hit& hit, const Ray& ray, SurfaceHit& s) {
   const glm::vec2 b(hit.u, hit.v);
-  SurfaceHit s;
   s.position = t.plane.p0 + b.x * t.plane.e1 + b.y * t.plane.e2;
   s.geometric_normal = t.front_normal != glm::vec3(0.0f) ? t.front_normal : -ray.direction;
   s.front_face = glm::dot(s.geometric_normal, ray.direction) <= 0.0f;
   s.shading_normal = shading_normal_at(t, b, s.geometric_normal);
   if (!s.front_face) s.shading_normal = -s.shading_normal;  // gl_FrontFacing ? n : -n
-  return s;
 }
 
 void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Material& m, const InstanceTextures& textures,
@@ -152,13 +144,15 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {
   if (!footprint.valid) return {};
   const float side = surface.front_face ? 1.0f : -1.0f;
+  std::array<glm::vec2, 3> b;
+  if (!footprint_plane_barycentrics(t.plane, footprint, b)) return {};
   RayFootprint out;
-  for (auto [in, result] : {std::pair{&footprint.base, &out.base}, {&footprint.dx, &out.dx}, {&footprint.dy, &out.dy}}) {
-    const auto b = plane_barycentrics(t.plane, *in);
-    if (!b) return {};
-    const glm::vec3 point = t.plane.p0 + b->x * t.plane.e1 + b->y * t.plane.e2;
-    const glm::vec3 n = side * shading_normal_at(t, *b, surface.geometric_normal);
-    *result = {.origin = point, .direction = glm::reflect(in->direction, n)};
+  const Ray* in[3] = {&footprint.base, &footprint.dx, &footprint.dy};
+  Ray* result[3] = {&out.base, &out.dx, &out.dy};
+  for (size_t k = 0; k < 3; ++k) {
+    const glm::vec3 point = t.plane.p0 + b[k].x * t.plane.e1 + b[k].y * t.plane.e2;
+    const glm::vec3 n = side * shading_normal_at(t, b[k], surface.geometric_normal);
+    *result[k] = {.origin = point, .direction = glm::reflect(in[k]->direction, n)};
   }
   out.valid = true;
   return out;

@@ -73,9 +73,12 @@ struct SurfaceHit {
   float occlusion = 1.0f;      // 1 + strength * (occlusion texture's R - 1); 1 without one
 };
 
-// The geometry of a hit on `triangle` (position, normals, facing; base_color and emissive left at
-// their defaults), so that a hit the rasterizer would cull is known before the texture is sampled.
-SurfaceHit surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray);
+// The geometry of a hit on `triangle` (position, normals, facing) written into `out`, whose
+// material fields are left as they are (sample_material sets every one of them), so that a hit the
+// rasterizer would cull is known before the texture is sampled. Written in place: a SurfaceHit
+// returned and copied reloaded, as vectors, the fields just stored one by one (a store-forwarding
+// stall that cost the bake about 5%).
+void surface_geometry(const TriangleSetup& triangle, const Hit& hit, const Ray& ray, SurfaceHit& out);
 // Then the material: base colour, emission, metallic, roughness and occlusion with their textures at the footprint's LOD,
 // and the shading normal through the normal texture (frame::normal_mapped, on the front face's frame).
 void sample_material(SurfaceHit& surface, const TriangleSetup& triangle, const scene::Material& material,

@@ -30,13 +30,16 @@ int wrap(int i, int size, scene::Wrap mode) {
   return 0;
 }
 
-const glm::vec4& texel(const LinearTexture& texture, const LinearTexture::Level& level, int x, int y) {
+// Inlined: a tap is a few instructions, and the call cost the bilinear filter about a fifth of its time.
+[[gnu::always_inline]] inline const glm::vec4& texel(const LinearTexture& texture, const LinearTexture::Level& level, int x, int y) {
   x = wrap(x, level.width, texture.sampler.wrap_u);
   y = wrap(y, level.height, texture.sampler.wrap_v);
   return level.texels[size_t(y) * size_t(level.width) + size_t(x)];
 }
 
-glm::vec4 sample_level(const LinearTexture& texture, int index, const glm::vec2& uv, scene::Filter filter) {
+// Inlined, uv by value: a vec4 returned by a call comes back through the stack in two halves, and
+// reloading them stalled on the stores just made.
+[[gnu::always_inline]] inline glm::vec4 sample_level(const LinearTexture& texture, int index, glm::vec2 uv, scene::Filter filter) {
   const LinearTexture::Level& level = texture.levels[size_t(index)];
   // Non-finite uvs (degenerate triangles) read texel (0, 0) rather than overflow the index.
   const bool finite = std::isfinite(uv.x) && std::isfinite(uv.y);
@@ -92,7 +95,7 @@ float texture_lod(const LinearTexture& texture, const glm::vec2& duv_dx, const g
   return 0.5f * std::log2(rho2);
 }
 
-glm::vec4 sample_texture(const LinearTexture& texture, const glm::vec2& uv, float lod) {
+glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, float lod) {
   const scene::Sampler& s = texture.sampler;
   if (!(lod > 0.0f)) return sample_level(texture, 0, uv, s.mag_filter);
   const int last = int(texture.levels.size()) - 1;
@@ -108,6 +111,10 @@ glm::vec4 sample_texture(const LinearTexture& texture, const glm::vec2& uv, floa
   const glm::vec4 a = sample_level(texture, low, uv, s.min_filter);
   if (t == 0.0f || high == low) return a;
   return glm::mix(a, sample_level(texture, high, uv, s.min_filter), t);
+}
+
+glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
+  return sample_texture(texture, uv, texture_lod(texture, duv_dx, duv_dy));
 }
 
 }  // namespace specula::raytrace

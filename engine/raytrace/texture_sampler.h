@@ -34,6 +34,9 @@ LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sam
 float texture_lod(const LinearTexture& texture, const glm::vec2& duv_dx, const glm::vec2& duv_dy);
 
 // Filtered texel at `uv` (glTF convention: (0,0) is the top-left corner) and level of detail `lod`.
-glm::vec4 sample_texture(const LinearTexture& texture, const glm::vec2& uv, float lod);
+glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, float lod);
+// The same at the LOD of per-pixel uv derivatives: sample_texture(texture, uv, texture_lod(...)),
+// in one call for the tracer's every texture tap.
+glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, const glm::vec2& duv_dx, const glm::vec2& duv_dy);
 
 }  // namespace specula::raytrace

@@ -116,7 +116,7 @@ const TriangleSetup* Tracer::first_visible(const Ray& ray, float t_near, float t
         triangle = scratch;
       }
       out.hit = *hit;
-      out.surface = surface_geometry(*triangle, *hit, ray);
+      surface_geometry(*triangle, *hit, ray, out.surface);
       SurfaceHit& surface = out.surface;
       if (surface.front_face || !instance.culling.cull_back) {
         sample_material(surface, *triangle, material, textures_.of(hit->instance), *hit, footprint);

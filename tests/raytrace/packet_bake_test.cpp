@@ -138,6 +138,32 @@ TEST(RaytracePacketBake, GlossyTexturedAndProjectorScenesEqualTheRayByRayBake) {
   }
 }
 
+// Normal maps (the shading normal through the texture on the tangent frame) and roughness and
+// metallic from a metallic-roughness texture, on ClearCoatTest's spheres: the lanes' shading
+// inputs come from textures the scenes above do not have.
+TEST(RaytracePacketBake, NormalMappedAndRoughnessTexturedSceneEqualsTheRayByRayBake) {
+  const frame::FrameData frame = frame::load_frame(scene_path("normal-maps"), {});
+  const FrameTracer tracer(frame);
+  const ProbePlacement at{.centre = frame.camera.position, .near = frame.camera.lens.near, .far = frame.camera.lens.far};
+  const BakeOptions options{.mapping = envmap::Mapping::Cube, .size = 48};
+  // What the bake sees through those textures, from the tracer's own first-visible-surface query.
+  const BakeRays rays(tracer.tracer(), options, BakeRays::Sky::OnEscape);
+  size_t normal_mapped = 0, roughness_textured = 0;
+  for (int layer = 0; layer < rays.layers(); ++layer)
+    for (int y = 0; y < rays.height(); ++y)
+      for (int x = 0; x < rays.width(); ++x) {
+        const RayFootprint footprint = rays.footprint(at.centre, layer, x, y);
+        const auto visible = tracer.tracer().visible_hit(footprint.base, at.near, at.far, footprint);
+        if (!visible) continue;
+        const scene::Material& material = tracer.tracer().scene().instance(visible->hit.instance).draw.material;
+        if (material.normal_texture.present()) ++normal_mapped;
+        if (material.metallic_roughness_texture.present()) ++roughness_textured;
+      }
+  ASSERT_GT(normal_mapped, 100u) << "the normal-mapped spheres are in view";
+  ASSERT_GT(roughness_textured, 20u) << "and the one with a metallic-roughness texture: " << roughness_textured;
+  expect_packets_equal_ray_by_ray(tracer, at, options, "normal-maps");
+}
+
 // The kernel alone against shade_surface, on points the scenes may not reach: random positions,
 // normals, view directions (some facing away) and materials, under every kind of light (ranged and
 // not, a spot with a soft cone and one with equal cones, lights on the surface), every packet size.

@@ -4,7 +4,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
+#include <cstring>
+
 #include "raytrace/frame_tracer.h"
+#include "raytrace/ray_footprint.h"
+#include "raytrace/sample_hash.h"
 #include "raytrace/texture_sampler.h"
 #include "raytrace/trace_image.h"
 #include "test_scenes.h"
@@ -93,6 +98,49 @@ TEST(RaytraceTextureLod, CameraFootprintOnAFrontoParallelQuadGivesTheTexelsPerPi
     const float expected = std::max(lambda, 0.0f) * 32.0f / 255.0f;
     for (auto [x, y] : {std::pair{31, 31}, {32, 32}, {10, 50}}) EXPECT_NEAR(image.at(x, y)[0], expected, 1e-5f) << size;
   }
+}
+
+// The footprint's three plane intersections, one SIMD lane each, against plane_barycentrics one ray
+// at a time, bit for bit: random triangles (some degenerate), footprints from one origin (a probe's)
+// and from three, and rays parallel to the plane or nearly so, which have no barycentrics.
+TEST(RaytraceTextureLod, FootprintBarycentricsInLanesEqualThemRayByRay) {
+  uint32_t counter = 0;
+  const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * sample_uniform2(0xba7cu, counter++, 0).x; };
+  const auto point = [&] { return glm::vec3(uniform(-3, 3), uniform(-3, 3), uniform(-3, 3)); };
+  size_t compared = 0, differing = 0, with_barycentrics = 0, without = 0;
+  for (int round = 0; round < 20000; ++round) {
+    const glm::vec3 p0 = point(), p1 = point();
+    // Every tenth triangle degenerate (a repeated corner).
+    const glm::vec3 p2 = round % 10 == 0 ? p1 : point();
+    const TrianglePlane plane = make_triangle_plane(p0, p1, p2);
+    RayFootprint footprint;
+    footprint.valid = true;
+    Ray* rays[3] = {&footprint.base, &footprint.dx, &footprint.dy};
+    const glm::vec3 shared = point();
+    for (int k = 0; k < 3; ++k) {
+      rays[k]->origin = round % 2 == 0 ? shared : point();
+      rays[k]->direction = glm::normalize(point() + 1e-3f);
+      // Every seventh ray runs in the plane (or within rounding of it).
+      if ((round + k) % 7 == 0 && !plane.degenerate)
+        rays[k]->direction = glm::normalize(glm::cross(plane.normal, rays[k]->direction));
+    }
+    std::array<glm::vec2, 3> lanes;
+    const bool found = footprint_plane_barycentrics(plane, footprint, lanes);
+    bool expected_found = true;
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<glm::vec2> one = plane_barycentrics(plane, *rays[k]);
+      expected_found = expected_found && one.has_value();
+      if (found && one) {
+        ++compared;
+        if (std::memcmp(&*one, &lanes[size_t(k)], sizeof(glm::vec2)) != 0) ++differing;
+      }
+    }
+    EXPECT_EQ(found, expected_found) << "round " << round;
+    ++(found ? with_barycentrics : without);
+  }
+  EXPECT_GT(with_barycentrics, 10000u);
+  EXPECT_GT(without, 2000u) << "degenerate triangles and parallel rays were tried";
+  EXPECT_EQ(differing, 0u) << "of " << compared << " barycentrics";
 }
 
 }  // namespace
