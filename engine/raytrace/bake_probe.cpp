@@ -132,27 +132,29 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
                 intersect_tile(tracer.scene(), origin, centres, tile, w, h, placement.near, placement.far, tracer.ray_mask(), hits);
             LaneSlots<RayFootprint> footprints;
             LaneSlots<SampleIndex> samples;
-            glm::vec3 tile_sky[kCoherentRays];
+            // The cached sky's addresses, not its values: only lanes that escape read them.
+            const glm::vec3* tile_sky[kCoherentRays];
             const bool sky = !rays.sky().empty();
             size_t n = 0;
             for (int y = tile.y0; y < tile.y1; ++y)
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
                 rays.footprint(origin, layer, x, y, footprints[n]);
                 samples.emplace(n, {.item = tile.index(x, y, w, h)});
-                if (sky) tile_sky[n] = rays.sky()[tile.index(x, y, w, h)];
+                if (sky) tile_sky[n] = rays.sky().data() + tile.index(x, y, w, h);
               }
             glm::vec3 values[kCoherentRays];
             if (options.shade_packets) {
               tracer.radiance_packet({.footprints = footprints.first(count), .first = std::span(hits, count),
                                       .samples = samples.first(count),
-                                      .sky = sky ? std::span<const glm::vec3>(tile_sky, count) : std::span<const glm::vec3>(),
+                                      .sky = sky ? std::span<const glm::vec3* const>(tile_sky, count)
+                                                 : std::span<const glm::vec3* const>(),
                                       .t_near = placement.near, .t_far = placement.far},
                                      0, cache, values);
             } else {
               for (n = 0; n < count; ++n) {
                 const RayFootprint& footprint = footprints[n];
                 values[n] = sky ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
-                                                        tile_sky[n], cache, samples[n])
+                                                        *tile_sky[n], cache, samples[n])
                                 : tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
                                                         cache, samples[n]);
               }

@@ -50,30 +50,32 @@ glm::vec3 shading_normal_at(const TriangleSetup& t, const glm::vec2& b, const gl
   return length > 1e-20f ? n / length : fallback;
 }
 
-}  // namespace
-
-TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle) {
+// triangle_setup written over `t`, every field it reads set (an array whose has_ flag is false may
+// keep old values): the cache fills its entry in place, where a returned setup was built and then
+// copied whole.
+void fill_triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle, TriangleSetup& t) {
   const scene::Primitive& p = instance.draw.geometry();
   const uint32_t* index = p.indices.data() + 3 * size_t(triangle);
   const glm::mat4& world = instance.draw.world;
   std::array<glm::vec3, 3> corner;
   for (size_t k = 0; k < 3; ++k) corner[k] = glm::vec3(world * glm::vec4(p.positions[index[k]], 1.0f));
 
-  TriangleSetup t;
   t.instance = instance_index;
   t.triangle = triangle;
   t.plane = make_triangle_plane(corner[0], corner[1], corner[2]);
   const float area2 = t.plane.normal_length;
-  if (area2 > 0.0f) t.front_normal = instance.front_face_sign * t.plane.normal / area2;
+  t.front_normal = area2 > 0.0f ? instance.front_face_sign * t.plane.normal / area2 : glm::vec3(0.0f);
   t.has_normals = !p.normals.empty();
   if (t.has_normals)
     for (size_t k = 0; k < 3; ++k) t.normals[k] = instance.normal_matrix * p.normals[index[k]];
   const scene::Material& material = instance.draw.material;
   t.has_base_color_uv = corner_uvs(p, index, material.base_color_texture, t.base_color_uv);
-  if (material.emissive_texture.present()) t.has_emissive_uv = corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
-  if (material.metallic_roughness_texture.present())
-    t.has_metallic_roughness_uv = corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
-  if (material.occlusion_texture.present()) t.has_occlusion_uv = corner_uvs(p, index, material.occlusion_texture, t.occlusion_uv);
+  t.has_emissive_uv = material.emissive_texture.present() && corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
+  t.has_metallic_roughness_uv = material.metallic_roughness_texture.present() &&
+                                corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
+  t.has_occlusion_uv = material.occlusion_texture.present() && corner_uvs(p, index, material.occlusion_texture, t.occlusion_uv);
+  t.has_normal_uv = false;
+  t.has_tangents = false;
   if (material.normal_texture.present()) {
     t.has_normal_uv = corner_uvs(p, index, material.normal_texture, t.normal_uv);
     t.has_tangents = !p.tangents.empty();
@@ -88,6 +90,13 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
   t.has_colors = !p.colors.empty();
   if (t.has_colors)
     for (size_t k = 0; k < 3; ++k) t.colors[k] = p.colors[index[k]];
+}
+
+}  // namespace
+
+TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle) {
+  TriangleSetup t;
+  fill_triangle_setup(instance, instance_index, triangle, t);
   return t;
 }
 
@@ -96,7 +105,7 @@ const TriangleSetup& TriangleCache::get(const TraceScene& scene, uint32_t instan
   const uint32_t hash = (triangle ^ (instance * 0x85EBCA6Bu)) * 0x9E3779B1u;
   TriangleSetup& entry = entries_[hash >> (32 - kEntryBits)];
   if (entry.instance != instance || entry.triangle != triangle)
-    entry = triangle_setup(scene.instance(instance), instance, triangle);
+    fill_triangle_setup(scene.instance(instance), instance, triangle, entry);
   return entry;
 }
 

@@ -54,6 +54,13 @@ int wrap(int i, int size, scene::Wrap mode) {
   return glm::mix(top, bottom, b);
 }
 
+// log2(max(|a|, |b|)) as 0.5 log2(max(|a|^2, |b|^2)): the same lambda without two square roots.
+float rho_squared(const LinearTexture& texture, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
+  const glm::vec2 size(float(texture.levels[0].width), float(texture.levels[0].height));
+  const glm::vec2 a = duv_dx * size, b = duv_dy * size;
+  return std::max(glm::dot(a, a), glm::dot(b, b));
+}
+
 }  // namespace
 
 LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sampler& sampler) {
@@ -87,10 +94,7 @@ LinearTexture decode_texture(const scene::ImportedImage& image, const scene::Sam
 }
 
 float texture_lod(const LinearTexture& texture, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
-  const glm::vec2 size(float(texture.levels[0].width), float(texture.levels[0].height));
-  // log2(max(|a|, |b|)) as 0.5 log2(max(|a|^2, |b|^2)): the same lambda without two square roots.
-  const glm::vec2 a = duv_dx * size, b = duv_dy * size;
-  const float rho2 = std::max(glm::dot(a, a), glm::dot(b, b));
+  const float rho2 = rho_squared(texture, duv_dx, duv_dy);
   if (!(rho2 > 0.0f)) return -std::numeric_limits<float>::infinity();
   return 0.5f * std::log2(rho2);
 }
@@ -114,7 +118,11 @@ glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, float lod) 
 }
 
 glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv, const glm::vec2& duv_dx, const glm::vec2& duv_dy) {
-  return sample_texture(texture, uv, texture_lod(texture, duv_dx, duv_dy));
+  // rho^2 <= 1 makes lambda <= 0 (log2 rises and is exact at 1), which only says "magnify": the
+  // same texel as texture_lod's lambda gives, without the log2 (a fifth of a magnified read).
+  const float rho2 = rho_squared(texture, duv_dx, duv_dy);
+  if (!(rho2 > 1.0f)) return sample_texture(texture, uv, 0.0f);
+  return sample_texture(texture, uv, 0.5f * std::log2(rho2));
 }
 
 }  // namespace specula::raytrace

@@ -215,11 +215,15 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
   VisibleHit visible;
   size_t lit = 0;
   for (size_t i = 0; i < n; ++i) {
+    reflective[i] = false;
+    // A ray with no first hit escapes (first_visible's answer) without the call: in an open
+    // scene most lanes are sky.
+    escaped[i] = !rays.first[i];
+    if (escaped[i]) continue;
     const Ray& ray = ray_of(i);
     const TriangleSetup* triangle =
         first_visible(ray, rays.t_near, rays.t_far, rays.footprints[i], rays.first[i], &cache, nullptr, visible);
     escaped[i] = triangle == nullptr;
-    reflective[i] = false;
     if (escaped[i]) continue;
     packet.set(lit, surface_sample(ray, visible.surface));
     lane_of[lit++] = i;
@@ -276,7 +280,7 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
   }
   for (size_t i = 0; i < n; ++i) {
     if (escaped[i]) {
-      out[i] = rays.sky.empty() ? environment_(ray_of(i).direction) : rays.sky[i];
+      out[i] = rays.sky.empty() ? environment_(ray_of(i).direction) : *rays.sky[i];
       continue;
     }
     if (!reflective[i]) continue;

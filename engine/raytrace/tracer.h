@@ -47,7 +47,9 @@ struct PacketRays {
   std::span<const RayFootprint> footprints;  // each ray's
   std::span<const std::optional<Hit>> first;  // scene().intersect(ray, t_near, t_far, ray_mask()) of each
   std::span<const SampleIndex> samples;
-  std::span<const glm::vec3> sky;            // the environment along each ray, when known; empty: looked up
+  // Where the environment along each ray is kept, when known (a bake's cached sky); empty: looked
+  // up. Pointers, so that only the lanes that escape read it: in a room, none does.
+  std::span<const glm::vec3* const> sky;
   float t_near = 0.0f, t_far = 0.0f;
 };
 

@@ -100,6 +100,36 @@ TEST(RaytraceTextureLod, CameraFootprintOnAFrontoParallelQuadGivesTheTexelsPerPi
   }
 }
 
+// The tracer's one-call read (LOD from the derivatives, magnified reads skipping the log2) against
+// sample_texture at texture_lod's lambda, bit for bit, from strong magnification to past the chain.
+TEST(RaytraceTextureLod, SamplingAtDerivativesEqualsSamplingAtTheirLambda) {
+  scene::ImportedImage image = level_coded_image(64);
+  // Texels that differ within each level, so that taps and blends all show.
+  for (scene::MipLevel& level : image.mips)
+    for (size_t i = 0; i < level.rgba8.size(); ++i) level.rgba8[i] = uint8_t(level.rgba8[i] + (i * 37) % 29);
+  uint32_t counter = 0;
+  const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * sample_uniform2(0x10d5u, counter++, 0).x; };
+  size_t compared = 0, differing = 0, magnified = 0, minified = 0;
+  for (scene::Filter mip : {scene::Filter::Linear, scene::Filter::Nearest}) {
+    const LinearTexture texture = decode_texture(image, {.mip_filter = mip});
+    for (int i = 0; i < 20000; ++i, ++compared) {
+      const glm::vec2 uv(uniform(-1, 2), uniform(-1, 2));
+      // |derivative| * 64 from 2^-4 to 2^8 texels per pixel; every 50th exactly one texel (lambda 0).
+      const float scale = std::exp2(uniform(-4, 8)) / 64.0f;
+      const bool one_texel = i % 50 == 0;
+      const glm::vec2 dx = one_texel ? glm::vec2(1.0f / 64.0f, 0.0f) : scale * glm::vec2(uniform(-1, 1), uniform(-1, 1));
+      const glm::vec2 dy = one_texel ? glm::vec2(0.0f, uniform(-1, 1) / 64.0f) : scale * glm::vec2(uniform(-1, 1), uniform(-1, 1));
+      const float lambda = texture_lod(texture, dx, dy);
+      ++(lambda > 0.0f ? minified : magnified);
+      const glm::vec4 expected = sample_texture(texture, uv, lambda), got = sample_texture(texture, uv, dx, dy);
+      if (std::memcmp(&expected, &got, sizeof(glm::vec4)) != 0) ++differing;
+    }
+  }
+  EXPECT_GT(magnified, compared / 5);
+  EXPECT_GT(minified, compared / 2);
+  EXPECT_EQ(differing, 0u) << "of " << compared << " reads";
+}
+
 // The footprint's three plane intersections, one SIMD lane each, against plane_barycentrics one ray
 // at a time, bit for bit: random triangles (some degenerate), footprints from one origin (a probe's)
 // and from three, and rays parallel to the plane or nearly so, which have no barycentrics.
