@@ -22,7 +22,8 @@ FootprintBarycentrics footprint_barycentrics(const TrianglePlane& plane, const R
 }
 
 // A texture at barycentrics b through its corner uvs (none: uv 0), at the footprint's LOD.
-glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv,
+// Inlined, as shading_normal_at: a vec3 or vec4 returned by a call comes back through the stack.
+[[gnu::always_inline]] inline glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv,
                     const glm::vec2& b, const FootprintBarycentrics& fb) {
   if (!has_uv) return sample_texture(texture, glm::vec2(0.0f), 0.0f);
   const glm::vec2 uv = interpolate(corner_uv, b);
@@ -43,7 +44,7 @@ bool corner_uvs(const scene::Primitive& p, const uint32_t* index, const scene::T
 }
 
 // The unit interpolated normal at barycentrics b, or `fallback` where there is none.
-glm::vec3 shading_normal_at(const TriangleSetup& t, const glm::vec2& b, const glm::vec3& fallback) {
+[[gnu::always_inline]] inline glm::vec3 shading_normal_at(const TriangleSetup& t, const glm::vec2& b, const glm::vec3& fallback) {
   if (!t.has_normals) return fallback;
   const glm::vec3 n = interpolate(t.normals, b);
   const float length = glm::length(n);
