@@ -16,25 +16,20 @@ struct FootprintBarycentrics {
 };
 
 FootprintBarycentrics footprint_barycentrics(const TrianglePlane& plane, const RayFootprint& footprint) {
-  if (!footprint.valid) return {};
-  const auto b = plane_barycentrics(plane, footprint.base);
-  const auto bx = plane_barycentrics(plane, footprint.dx);
-  const auto by = plane_barycentrics(plane, footprint.dy);
-  if (!b || !bx || !by) return {};
-  return {*b, *bx, *by, true};
+  std::array<glm::vec2, 3> b;
+  if (!footprint.valid || !footprint_plane_barycentrics(plane, footprint, b)) return {};
+  return {b[0], b[1], b[2], true};
 }
 
 // A texture at barycentrics b through its corner uvs (none: uv 0), at the footprint's LOD.
-glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv,
+// Inlined, as shading_normal_at: a vec3 or vec4 returned by a call comes back through the stack.
+[[gnu::always_inline]] inline glm::vec4 sample_at(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv,
                     const glm::vec2& b, const FootprintBarycentrics& fb) {
   if (!has_uv) return sample_texture(texture, glm::vec2(0.0f), 0.0f);
   const glm::vec2 uv = interpolate(corner_uv, b);
-  float lod = 0.0f;  // no footprint: the sharpest level
-  if (fb.valid) {
-    const glm::vec2 base = interpolate(corner_uv, fb.base);
-    lod = texture_lod(texture, interpolate(corner_uv, fb.dx) - base, interpolate(corner_uv, fb.dy) - base);
-  }
-  return sample_texture(texture, uv, lod);
+  if (!fb.valid) return sample_texture(texture, uv, 0.0f);  // no footprint: the sharpest level
+  const glm::vec2 base = interpolate(corner_uv, fb.base);
+  return sample_texture(texture, uv, interpolate(corner_uv, fb.dx) - base, interpolate(corner_uv, fb.dy) - base);
 }
 
 // The corner uvs a texture reads: its uv set, then KHR_texture_transform (affine, so transforming
@@ -49,37 +44,39 @@ bool corner_uvs(const scene::Primitive& p, const uint32_t* index, const scene::T
 }
 
 // The unit interpolated normal at barycentrics b, or `fallback` where there is none.
-glm::vec3 shading_normal_at(const TriangleSetup& t, const glm::vec2& b, const glm::vec3& fallback) {
+[[gnu::always_inline]] inline glm::vec3 shading_normal_at(const TriangleSetup& t, const glm::vec2& b, const glm::vec3& fallback) {
   if (!t.has_normals) return fallback;
   const glm::vec3 n = interpolate(t.normals, b);
   const float length = glm::length(n);
   return length > 1e-20f ? n / length : fallback;
 }
 
-}  // namespace
-
-TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle) {
+// triangle_setup written over `t`, every field it reads set (an array whose has_ flag is false may
+// keep old values): the cache fills its entry in place, where a returned setup was built and then
+// copied whole.
+void fill_triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle, TriangleSetup& t) {
   const scene::Primitive& p = instance.draw.geometry();
   const uint32_t* index = p.indices.data() + 3 * size_t(triangle);
   const glm::mat4& world = instance.draw.world;
   std::array<glm::vec3, 3> corner;
   for (size_t k = 0; k < 3; ++k) corner[k] = glm::vec3(world * glm::vec4(p.positions[index[k]], 1.0f));
 
-  TriangleSetup t;
   t.instance = instance_index;
   t.triangle = triangle;
   t.plane = make_triangle_plane(corner[0], corner[1], corner[2]);
   const float area2 = t.plane.normal_length;
-  if (area2 > 0.0f) t.front_normal = instance.front_face_sign * t.plane.normal / area2;
+  t.front_normal = area2 > 0.0f ? instance.front_face_sign * t.plane.normal / area2 : glm::vec3(0.0f);
   t.has_normals = !p.normals.empty();
   if (t.has_normals)
     for (size_t k = 0; k < 3; ++k) t.normals[k] = instance.normal_matrix * p.normals[index[k]];
   const scene::Material& material = instance.draw.material;
   t.has_base_color_uv = corner_uvs(p, index, material.base_color_texture, t.base_color_uv);
-  if (material.emissive_texture.present()) t.has_emissive_uv = corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
-  if (material.metallic_roughness_texture.present())
-    t.has_metallic_roughness_uv = corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
-  if (material.occlusion_texture.present()) t.has_occlusion_uv = corner_uvs(p, index, material.occlusion_texture, t.occlusion_uv);
+  t.has_emissive_uv = material.emissive_texture.present() && corner_uvs(p, index, material.emissive_texture, t.emissive_uv);
+  t.has_metallic_roughness_uv = material.metallic_roughness_texture.present() &&
+                                corner_uvs(p, index, material.metallic_roughness_texture, t.metallic_roughness_uv);
+  t.has_occlusion_uv = material.occlusion_texture.present() && corner_uvs(p, index, material.occlusion_texture, t.occlusion_uv);
+  t.has_normal_uv = false;
+  t.has_tangents = false;
   if (material.normal_texture.present()) {
     t.has_normal_uv = corner_uvs(p, index, material.normal_texture, t.normal_uv);
     t.has_tangents = !p.tangents.empty();
@@ -94,6 +91,13 @@ TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_in
   t.has_colors = !p.colors.empty();
   if (t.has_colors)
     for (size_t k = 0; k < 3; ++k) t.colors[k] = p.colors[index[k]];
+}
+
+}  // namespace
+
+TriangleSetup triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle) {
+  TriangleSetup t;
+  fill_triangle_setup(instance, instance_index, triangle, t);
   return t;
 }
 
@@ -102,19 +106,17 @@ const TriangleSetup& TriangleCache::get(const TraceScene& scene, uint32_t instan
   const uint32_t hash = (triangle ^ (instance * 0x85EBCA6Bu)) * 0x9E3779B1u;
   TriangleSetup& entry = entries_[hash >> (32 - kEntryBits)];
   if (entry.instance != instance || entry.triangle != triangle)
-    entry = triangle_setup(scene.instance(instance), instance, triangle);
+    fill_triangle_setup(scene.instance(instance), instance, triangle, entry);
   return entry;
 }
 
-SurfaceHit surface_geometry(const TriangleSetup& t, const Hit& hit, const Ray& ray) {
+void surface_geometry(const TriangleSetup& t, const Hit& hit, const Ray& ray, SurfaceHit& s) {
   const glm::vec2 b(hit.u, hit.v);
-  SurfaceHit s;
   s.position = t.plane.p0 + b.x * t.plane.e1 + b.y * t.plane.e2;
   s.geometric_normal = t.front_normal != glm::vec3(0.0f) ? t.front_normal : -ray.direction;
   s.front_face = glm::dot(s.geometric_normal, ray.direction) <= 0.0f;
   s.shading_normal = shading_normal_at(t, b, s.geometric_normal);
   if (!s.front_face) s.shading_normal = -s.shading_normal;  // gl_FrontFacing ? n : -n
-  return s;
 }
 
 void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Material& m, const InstanceTextures& textures,
@@ -152,13 +154,15 @@ void sample_material(SurfaceHit& s, const TriangleSetup& t, const scene::Materia
 RayFootprint reflect_footprint(const TriangleSetup& t, const SurfaceHit& surface, const RayFootprint& footprint) {
   if (!footprint.valid) return {};
   const float side = surface.front_face ? 1.0f : -1.0f;
+  std::array<glm::vec2, 3> b;
+  if (!footprint_plane_barycentrics(t.plane, footprint, b)) return {};
   RayFootprint out;
-  for (auto [in, result] : {std::pair{&footprint.base, &out.base}, {&footprint.dx, &out.dx}, {&footprint.dy, &out.dy}}) {
-    const auto b = plane_barycentrics(t.plane, *in);
-    if (!b) return {};
-    const glm::vec3 point = t.plane.p0 + b->x * t.plane.e1 + b->y * t.plane.e2;
-    const glm::vec3 n = side * shading_normal_at(t, *b, surface.geometric_normal);
-    *result = {.origin = point, .direction = glm::reflect(in->direction, n)};
+  const Ray* in[3] = {&footprint.base, &footprint.dx, &footprint.dy};
+  Ray* result[3] = {&out.base, &out.dx, &out.dy};
+  for (size_t k = 0; k < 3; ++k) {
+    const glm::vec3 point = t.plane.p0 + b[k].x * t.plane.e1 + b[k].y * t.plane.e2;
+    const glm::vec3 n = side * shading_normal_at(t, b[k], surface.geometric_normal);
+    *result[k] = {.origin = point, .direction = glm::reflect(in[k]->direction, n)};
   }
   out.valid = true;
   return out;

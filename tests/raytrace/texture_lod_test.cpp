@@ -4,7 +4,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
+#include <cstring>
+
 #include "raytrace/frame_tracer.h"
+#include "raytrace/ray_footprint.h"
+#include "raytrace/sample_hash.h"
 #include "raytrace/texture_sampler.h"
 #include "raytrace/trace_image.h"
 #include "test_scenes.h"
@@ -93,6 +98,79 @@ TEST(RaytraceTextureLod, CameraFootprintOnAFrontoParallelQuadGivesTheTexelsPerPi
     const float expected = std::max(lambda, 0.0f) * 32.0f / 255.0f;
     for (auto [x, y] : {std::pair{31, 31}, {32, 32}, {10, 50}}) EXPECT_NEAR(image.at(x, y)[0], expected, 1e-5f) << size;
   }
+}
+
+// The tracer's one-call read (LOD from the derivatives, magnified reads skipping the log2) against
+// sample_texture at texture_lod's lambda, bit for bit, from strong magnification to past the chain.
+TEST(RaytraceTextureLod, SamplingAtDerivativesEqualsSamplingAtTheirLambda) {
+  scene::ImportedImage image = level_coded_image(64);
+  // Texels that differ within each level, so that taps and blends all show.
+  for (scene::MipLevel& level : image.mips)
+    for (size_t i = 0; i < level.rgba8.size(); ++i) level.rgba8[i] = uint8_t(level.rgba8[i] + (i * 37) % 29);
+  uint32_t counter = 0;
+  const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * sample_uniform2(0x10d5u, counter++, 0).x; };
+  size_t compared = 0, differing = 0, magnified = 0, minified = 0;
+  for (scene::Filter mip : {scene::Filter::Linear, scene::Filter::Nearest}) {
+    const LinearTexture texture = decode_texture(image, {.mip_filter = mip});
+    for (int i = 0; i < 20000; ++i, ++compared) {
+      const glm::vec2 uv(uniform(-1, 2), uniform(-1, 2));
+      // |derivative| * 64 from 2^-4 to 2^8 texels per pixel; every 50th exactly one texel (lambda 0).
+      const float scale = std::exp2(uniform(-4, 8)) / 64.0f;
+      const bool one_texel = i % 50 == 0;
+      const glm::vec2 dx = one_texel ? glm::vec2(1.0f / 64.0f, 0.0f) : scale * glm::vec2(uniform(-1, 1), uniform(-1, 1));
+      const glm::vec2 dy = one_texel ? glm::vec2(0.0f, uniform(-1, 1) / 64.0f) : scale * glm::vec2(uniform(-1, 1), uniform(-1, 1));
+      const float lambda = texture_lod(texture, dx, dy);
+      ++(lambda > 0.0f ? minified : magnified);
+      const glm::vec4 expected = sample_texture(texture, uv, lambda), got = sample_texture(texture, uv, dx, dy);
+      if (std::memcmp(&expected, &got, sizeof(glm::vec4)) != 0) ++differing;
+    }
+  }
+  EXPECT_GT(magnified, compared / 5);
+  EXPECT_GT(minified, compared / 2);
+  EXPECT_EQ(differing, 0u) << "of " << compared << " reads";
+}
+
+// The footprint's three plane intersections, one SIMD lane each, against plane_barycentrics one ray
+// at a time, bit for bit: random triangles (some degenerate), footprints from one origin (a probe's)
+// and from three, and rays parallel to the plane or nearly so, which have no barycentrics.
+TEST(RaytraceTextureLod, FootprintBarycentricsInLanesEqualThemRayByRay) {
+  uint32_t counter = 0;
+  const auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * sample_uniform2(0xba7cu, counter++, 0).x; };
+  const auto point = [&] { return glm::vec3(uniform(-3, 3), uniform(-3, 3), uniform(-3, 3)); };
+  size_t compared = 0, differing = 0, with_barycentrics = 0, without = 0;
+  for (int round = 0; round < 20000; ++round) {
+    const glm::vec3 p0 = point(), p1 = point();
+    // Every tenth triangle degenerate (a repeated corner).
+    const glm::vec3 p2 = round % 10 == 0 ? p1 : point();
+    const TrianglePlane plane = make_triangle_plane(p0, p1, p2);
+    RayFootprint footprint;
+    footprint.valid = true;
+    Ray* rays[3] = {&footprint.base, &footprint.dx, &footprint.dy};
+    const glm::vec3 shared = point();
+    for (int k = 0; k < 3; ++k) {
+      rays[k]->origin = round % 2 == 0 ? shared : point();
+      rays[k]->direction = glm::normalize(point() + 1e-3f);
+      // Every seventh ray runs in the plane (or within rounding of it).
+      if ((round + k) % 7 == 0 && !plane.degenerate)
+        rays[k]->direction = glm::normalize(glm::cross(plane.normal, rays[k]->direction));
+    }
+    std::array<glm::vec2, 3> lanes;
+    const bool found = footprint_plane_barycentrics(plane, footprint, lanes);
+    bool expected_found = true;
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<glm::vec2> one = plane_barycentrics(plane, *rays[k]);
+      expected_found = expected_found && one.has_value();
+      if (found && one) {
+        ++compared;
+        if (std::memcmp(&*one, &lanes[size_t(k)], sizeof(glm::vec2)) != 0) ++differing;
+      }
+    }
+    EXPECT_EQ(found, expected_found) << "round " << round;
+    ++(found ? with_barycentrics : without);
+  }
+  EXPECT_GT(with_barycentrics, 10000u);
+  EXPECT_GT(without, 2000u) << "degenerate triangles and parallel rays were tried";
+  EXPECT_EQ(differing, 0u) << "of " << compared << " barycentrics";
 }
 
 }  // namespace
