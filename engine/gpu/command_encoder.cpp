@@ -64,20 +64,12 @@ VkImageSubresourceLayers layers_of(const ImageCopyTexture& t, uint32_t layer_cou
   return {aspect, t.mip_level, t.origin.z, layer_count};
 }
 
-// Checks a buffer <-> texture copy the way WebGPU does and returns the Vulkan region.
-VkBufferImageCopy check_image_copy(const char* command, const std::string& encoder_label, const ImageCopyBuffer& b,
-                                   const ImageCopyTexture& t, Extent3d size, BufferUsage buffer_usage,
-                                   TextureUsage texture_usage) {
+// The texture side of every copy, as WebGPU checks it: the mip level exists, the region lies in
+// it, and a compressed format's region covers whole blocks.
+void check_texture_region(const char* command, const std::string& encoder_label, const ImageCopyTexture& t, Extent3d size) {
   auto fail = [&](ErrorKind k, const std::string& rule) {
     throw Error(k, "CommandEncoder", encoder_label, fmt::format("{}: {}", command, rule));
   };
-  if (!b.buffer || !t.texture) fail(ErrorKind::InvalidDescriptor, "buffer and texture must be set");
-  if (!has(b.buffer.usage(), buffer_usage))
-    fail(ErrorKind::MissingUsage, fmt::format("buffer '{}' lacks usage {}", b.buffer.label(),
-                                              buffer_usage == BufferUsage::CopySrc ? "CopySrc" : "CopyDst"));
-  if (!has(t.texture.descriptor().usage, texture_usage))
-    fail(ErrorKind::MissingUsage, fmt::format("texture '{}' lacks usage {}", t.texture.label(),
-                                              texture_usage == TextureUsage::CopySrc ? "CopySrc" : "CopyDst"));
   const TextureDescriptor& td = t.texture.descriptor();
   const FormatInfo& f = format_info(td.format);
   if (t.mip_level >= td.mip_level_count) fail(ErrorKind::OutOfBounds, fmt::format("mip level {} does not exist", t.mip_level));
@@ -95,6 +87,25 @@ VkBufferImageCopy check_image_copy(const char* command, const std::string& encod
         !aligned(size.width, f.block_width, mip_w, t.origin.x) || !aligned(size.height, f.block_height, mip_h, t.origin.y))
       fail(ErrorKind::InvalidDescriptor, fmt::format("{} copies must cover whole {}x{} blocks", f.name, f.block_width, f.block_height));
   }
+}
+
+// Checks a buffer <-> texture copy the way WebGPU does and returns the Vulkan region.
+VkBufferImageCopy check_image_copy(const char* command, const std::string& encoder_label, const ImageCopyBuffer& b,
+                                   const ImageCopyTexture& t, Extent3d size, BufferUsage buffer_usage,
+                                   TextureUsage texture_usage) {
+  auto fail = [&](ErrorKind k, const std::string& rule) {
+    throw Error(k, "CommandEncoder", encoder_label, fmt::format("{}: {}", command, rule));
+  };
+  if (!b.buffer || !t.texture) fail(ErrorKind::InvalidDescriptor, "buffer and texture must be set");
+  if (!has(b.buffer.usage(), buffer_usage))
+    fail(ErrorKind::MissingUsage, fmt::format("buffer '{}' lacks usage {}", b.buffer.label(),
+                                              buffer_usage == BufferUsage::CopySrc ? "CopySrc" : "CopyDst"));
+  if (!has(t.texture.descriptor().usage, texture_usage))
+    fail(ErrorKind::MissingUsage, fmt::format("texture '{}' lacks usage {}", t.texture.label(),
+                                              texture_usage == TextureUsage::CopySrc ? "CopySrc" : "CopyDst"));
+  check_texture_region(command, encoder_label, t, size);
+  const TextureDescriptor& td = t.texture.descriptor();
+  const FormatInfo& f = format_info(td.format);
   const uint64_t row = bytes_per_row(td.format, size.width);
   const uint64_t stride = b.bytes_per_row ? b.bytes_per_row : row;
   if (stride < row) fail(ErrorKind::InvalidDescriptor, fmt::format("bytes_per_row {} < {} bytes per row", stride, row));
@@ -180,6 +191,67 @@ void CommandEncoder::copy_buffer_to_texture(const ImageCopyBuffer& src, const Im
 
 void CommandEncoder::copy_texture_to_buffer(const ImageCopyTexture& src, const ImageCopyBuffer& dst, Extent3d size) {
   record_image_copy(*state_, "copy_texture_to_buffer", dst, src, size, /*to_texture=*/false);
+}
+
+void CommandEncoder::copy_texture_to_texture(const ImageCopyTexture& src, const ImageCopyTexture& dst, Extent3d size) {
+  constexpr const char* command = "copy_texture_to_texture";
+  state_->check_recording(command);
+  auto fail = [&](ErrorKind k, const std::string& rule) {
+    throw Error(k, "CommandEncoder", state_->label, fmt::format("{}: {}", command, rule));
+  };
+  if (!src.texture || !dst.texture) fail(ErrorKind::InvalidDescriptor, "source and destination textures must be set");
+  if (!has(src.texture.descriptor().usage, TextureUsage::CopySrc))
+    fail(ErrorKind::MissingUsage, fmt::format("texture '{}' lacks usage CopySrc", src.texture.label()));
+  if (!has(dst.texture.descriptor().usage, TextureUsage::CopyDst))
+    fail(ErrorKind::MissingUsage, fmt::format("texture '{}' lacks usage CopyDst", dst.texture.label()));
+  const TextureDescriptor &sd = src.texture.descriptor(), &dd = dst.texture.descriptor();
+  if (sd.format != dd.format)
+    fail(ErrorKind::InvalidDescriptor, fmt::format("'{}' is {} and '{}' is {}: a copy needs one format", src.texture.label(),
+                                                   format_info(sd.format).name, dst.texture.label(), format_info(dd.format).name));
+  if (sd.sample_count != dd.sample_count)
+    fail(ErrorKind::InvalidDescriptor, fmt::format("'{}' has {} samples and '{}' {}", src.texture.label(), sd.sample_count,
+                                                   dst.texture.label(), dd.sample_count));
+  check_texture_region(command, state_->label, src, size);
+  check_texture_region(command, state_->label, dst, size);
+  const FormatInfo& f = format_info(sd.format);
+  if (f.depth) {
+    auto whole = [&](const ImageCopyTexture& t) {
+      const uint32_t w = std::max(1u, t.texture.width() >> t.mip_level), h = std::max(1u, t.texture.height() >> t.mip_level);
+      return t.origin.x == 0 && t.origin.y == 0 && size.width == w && size.height == h;
+    };
+    if (!whole(src) || !whole(dst)) fail(ErrorKind::InvalidDescriptor, fmt::format("{} copies must cover whole mip levels", f.name));
+  }
+  const uint32_t layers = size.depth_or_array_layers;
+  if (src.texture.state() == dst.texture.state() && src.mip_level == dst.mip_level && src.origin.z < dst.origin.z + layers &&
+      dst.origin.z < src.origin.z + layers)
+    fail(ErrorKind::InvalidDescriptor, fmt::format("source and destination subresources of '{}' overlap", src.texture.label()));
+  if (size.width == 0 || size.height == 0 || layers == 0) return;
+  std::vector<VkImageMemoryBarrier2> barriers;
+  state_->tracker.require(src.texture.state(), {src.mip_level, 1, src.origin.z, layers}, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                          barriers);
+  state_->tracker.require(dst.texture.state(), {dst.mip_level, 1, dst.origin.z, layers}, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                          barriers);
+  state_->barrier(barriers);
+  // A depth-stencil level is copied whole: both aspects unless one is named.
+  VkImageSubresourceLayers src_layers = layers_of(src, layers), dst_layers = layers_of(dst, layers);
+  if (src.aspect == TextureAspect::All) src_layers.aspectMask = detail::aspect_mask(sd.format);
+  if (dst.aspect == TextureAspect::All) dst_layers.aspectMask = detail::aspect_mask(dd.format);
+  const VkImageCopy region{.srcSubresource = src_layers,
+                           .srcOffset = {int32_t(src.origin.x), int32_t(src.origin.y), 0},
+                           .dstSubresource = dst_layers,
+                           .dstOffset = {int32_t(dst.origin.x), int32_t(dst.origin.y), 0},
+                           .extent = {size.width, size.height, 1}};
+  // Timed and reported like a pass, so that work measured by its passes (a probe's update) counts
+  // the copies that replaced compute passes.
+  const auto queries = state_->reserve_pass_timestamps();
+  if (queries) vkCmdWriteTimestamp2(state_->cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, state_->timestamp_pool, queries->first);
+  vkCmdCopyImage(state_->cb, src.texture.state()->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.texture.state()->image,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  if (queries) vkCmdWriteTimestamp2(state_->cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, state_->timestamp_pool, queries->second);
+  state_->reports.push_back({.label = fmt::format("copy {} to {}", src.texture.label(), dst.texture.label()), .copy = true});
+  state_->report_queries.push_back(queries ? *queries : std::pair<uint32_t, uint32_t>{0, 0});
+  state_->retained.push_back(src.texture.state());
+  state_->retained.push_back(dst.texture.state());
 }
 
 void CommandEncoder::write_timestamp(const QuerySet& query_set, uint32_t index) {

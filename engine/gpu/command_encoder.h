@@ -96,7 +96,7 @@ class CommandBuffer {
  public:
   CommandBuffer() = default;
   explicit CommandBuffer(std::shared_ptr<detail::EncoderState> state) : state_(std::move(state)) {}
-  // Counters and GPU times of every pass, in recording order. Times are read once the work is
+  // Counters and GPU times of every pass (and texture-to-texture copy), in recording order. Times are read once the work is
   // done (this call waits for it if the buffer was submitted).
   std::vector<PassReport> pass_reports() const;
   const std::shared_ptr<detail::EncoderState>& state() const { return state_; }
@@ -116,12 +116,18 @@ class CommandEncoder {
                              uint64_t size);
   void copy_buffer_to_texture(const ImageCopyBuffer& src, const ImageCopyTexture& dst, Extent3d copy_size);
   void copy_texture_to_buffer(const ImageCopyTexture& src, const ImageCopyBuffer& dst, Extent3d copy_size);
+  // WebGPU's copyTextureToTexture: `copy_size` texels (depth_or_array_layers: layers) from one mip
+  // level of `src` to one of `dst`. Both of one format and sample count, src with usage CopySrc,
+  // dst with CopyDst; the region inside both levels; depth and stencil formats whole levels only;
+  // within one texture the two regions' subresources must not overlap. Timed like a pass: it has
+  // a PassReport (`copy` true, label "copy SRC to DST").
+  void copy_texture_to_texture(const ImageCopyTexture& src, const ImageCopyTexture& dst, Extent3d copy_size);
   void write_timestamp(const QuerySet& query_set, uint32_t index);
   // Leaves a swapchain image (gpu/swapchain.h) in the layout presentation needs; the last
   // command for that image before Swapchain::present.
   void prepare_for_present(const Texture& texture);
 
-  // Passes begun so far: the index the next pass will have in CommandBuffer::pass_reports(), so
+  // Passes (and texture-to-texture copies) begun so far: the index the next pass will have in CommandBuffer::pass_reports(), so
   // that a caller can tell which reports belong to the work it recorded.
   size_t passes_recorded() const;
 

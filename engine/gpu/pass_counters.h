@@ -26,6 +26,7 @@ struct PassCounters {
 struct PassReport {
   std::string label;
   bool compute = false;
+  bool copy = false;  // a texture-to-texture copy (CommandEncoder::copy_texture_to_texture): timed, no counters
   PassCounters counters;
   double gpu_time_ms = -1.0;  // from timestamps around the pass; -1 when unavailable
 };

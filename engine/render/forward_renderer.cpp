@@ -328,7 +328,7 @@ RenderedFrame ForwardRenderer::render(const frame::FrameData& frame, const Rende
       const gpu::PassReport& pass = out.passes[i];
       if (pass.gpu_time_ms <= 0) continue;
       p.gpu_ms += pass.gpu_time_ms;
-      if (!pass.compute) p.render_gpu_ms += pass.gpu_time_ms;
+      if (!pass.compute && !pass.copy) p.render_gpu_ms += pass.gpu_time_ms;
     }
   return out;
 }
