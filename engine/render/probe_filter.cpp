@@ -16,12 +16,11 @@ namespace {
 constexpr uint32_t kGroupSide = 8;  // local_size_x/y of prefilter.comp
 
 struct PrefilterPush {
-  int32_t mode;  // 0 prefilter, 1 copy level 0
   int32_t mapping;
   int32_t samples;
   float roughness;
 };
-static_assert(sizeof(PrefilterPush) == 16);
+static_assert(sizeof(PrefilterPush) == 12);
 
 gpu::Texture empty_texture(const gpu::Device& device, const char* label, uint32_t layers) {
   return device.create_texture({.label = label, .size = {1, 1, layers}, .format = kProbeFormat,
@@ -64,6 +63,25 @@ uint32_t prefilter_levels_read(float roughness, uint32_t levels) {
   return mask;
 }
 
+int prefilter_samples(uint32_t level, uint32_t levels, envmap::Mapping mapping) {
+  // The error a level's count leaves grows with its roughness, not with the map's size: the
+  // mip-filtered lookups read the pyramid's level of the sample's solid angle, so a rough level's
+  // few samples read coarse box mips, whose blur is the error. These thresholds are where each
+  // count, measured on probes of three real scenes, stops holding kPrefilterAccuracyDb
+  // (docs/probes.md, "Glossy reflections"). The smoothest levels are the largest: most of the
+  // filter's cost is in the counts below 0.25.
+  // The sphere maps' rim spreads the back pole over the whole circle, so a lobe there covers far
+  // more texels than its solid angle says: twice the samples keep their rim texels within the
+  // analytic bound of tests/render/probe_filter_test.cpp.
+  const int rim = mapping == envmap::Mapping::Hemispherical || mapping == envmap::Mapping::Spherical ? 2 : 1;
+  const float roughness = prefilter_roughness(level, levels);
+  if (roughness < 0.125f) return 16 * rim;
+  if (roughness <= 0.25f) return 32 * rim;
+  if (roughness <= 0.75f) return 64 * rim;
+  if (roughness <= 0.9f) return 128 * rim;
+  return 256 * rim;
+}
+
 uint32_t levels_up_to(uint32_t mask) {
   return mask == 0 ? 0 : ((std::bit_floor(mask) << 1) - 1) & ~1u;
 }
@@ -71,12 +89,12 @@ uint32_t levels_up_to(uint32_t mask) {
 gpu::Texture create_prefilter_pyramid(const gpu::Device& device, const gpu::Texture& map) {
   gpu::TextureDescriptor d = map.descriptor();
   d.label = map.label() + " prefilter pyramid";
-  d.usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding;
+  d.usage = gpu::TextureUsage::TextureBinding | gpu::TextureUsage::StorageBinding | gpu::TextureUsage::CopyDst;
   return device.create_texture(d);
 }
 
 void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid,
-                         envmap::Mapping mapping, Levels which, uint32_t level_mask) {
+                         envmap::Mapping mapping, Levels which, uint32_t level_mask, int samples) {
   auto fail = [&](const std::string& rule) {
     throw gpu::Error(gpu::ErrorKind::InvalidDescriptor, "Texture", map.label(), rule);
   };
@@ -84,6 +102,7 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
   if (pyramid.width() != map.width() || pyramid.height() != map.height() || pyramid.layer_count() != map.layer_count() ||
       pyramid.mip_level_count() != map.mip_level_count())
     fail("the prefilter pyramid must have the map's size, layers and levels (create_prefilter_pyramid)");
+  if (!gpu::has(map.descriptor().usage, gpu::TextureUsage::CopySrc)) fail("probe prefiltering needs usage CopySrc (level 0 is copied)");
   const uint32_t levels = map.mip_level_count();
   const bool cube = mapping == envmap::Mapping::Cube;
   const gpu::TextureView none_cube = empty_cube_.create_view({.dimension = gpu::TextureViewDimension::Cube});
@@ -99,14 +118,7 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
   };
   if (which != Levels::FromPyramid) {
     // Level 0 into the pyramid, then its box mips: the radiance every level is filtered from.
-    const gpu::BindGroup copy = device_.create_bind_group(
-        {.label = "prefilter copy " + map.label(),
-         .layout = layout_,
-         .entries = {{0, none_cube},
-                     {1, map.create_view({.dimension = gpu::TextureViewDimension::D2Array, .mip_level_count = 1})},
-                     {2, sampler},
-                     {3, pyramid.create_view({.dimension = gpu::TextureViewDimension::D2Array, .mip_level_count = 1})}}});
-    dispatch("prefilter copy " + map.label(), copy, {.mode = 1, .mapping = int32_t(mapping)}, 0);
+    encoder.copy_texture_to_texture({.texture = map}, {.texture = pyramid}, {map.width(), map.height(), map.layer_count()});
     mips_.build(encoder, pyramid);
   }
   if (which == Levels::PyramidOnly || levels < 2) return;
@@ -123,7 +135,7 @@ void ProbeFilter::filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, 
                      {3, map.create_view({.dimension = gpu::TextureViewDimension::D2Array, .base_mip_level = level,
                                           .mip_level_count = 1})}}});
     dispatch(fmt::format("prefilter {} level {}", map.label(), level), group,
-             {.mode = 0, .mapping = int32_t(mapping), .samples = kPrefilterSamples,
+             {.mapping = int32_t(mapping), .samples = samples > 0 ? samples : prefilter_samples(level, levels, mapping),
               .roughness = prefilter_roughness(level, levels)},
              level);
   }

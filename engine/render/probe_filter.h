@@ -19,8 +19,15 @@
 
 namespace specula::render {
 
-// Lobe samples per prefiltered texel: the mip-filtered lookups keep 64 free of visible noise.
-inline constexpr int kPrefilterSamples = 64;
+// Lobe samples per texel of level `level` of a `mapping` map of `levels` mip levels: more for
+// rougher levels (docs/probes.md, "Glossy reflections": the rule, and the accuracy it was chosen from).
+int prefilter_samples(uint32_t level, uint32_t levels, envmap::Mapping mapping);
+// The accuracy prefilter_samples' counts were chosen for: each level's signal-to-error ratio
+// against the same filter at 1,024 samples, on probes of real scenes
+// (tests/render/prefilter_samples_test.cpp). 20 dB is what 64 samples, the one count every level
+// had before, left on the middle levels (r 0.5-0.7); the rule holds every level to it, which
+// lowers the smooth levels' accuracy (30 dB at 64 samples) and raises the roughest ones' (15 dB).
+inline constexpr double kPrefilterAccuracyDb = 20.0;
 
 // The roughness level k of a map with `levels` mip levels holds; the lookup's level for a
 // roughness is its inverse, roughness * (levels - 1).
@@ -54,9 +61,11 @@ class ProbeFilter {
   // Records the passes that rewrite levels 1.. of `map` (RGBA16Float, usage TextureBinding |
   // StorageBinding, `mapping`'s shape) from its level 0, through `pyramid` (create_prefilter_pyramid's);
   // level 0 is never written. `level_mask` (bit k: level k) limits the rewrite to those levels:
-  // the others keep what they held.
+  // the others keep what they held. `samples` > 0 gives every level that many lobe samples instead
+  // of prefilter_samples' (the accuracy measurement's references and candidates). The map needs
+  // usage CopySrc too: level 0 is copied into the pyramid.
   void filter(gpu::CommandEncoder& encoder, const gpu::Texture& map, const gpu::Texture& pyramid, envmap::Mapping mapping,
-              Levels levels = Levels::Prefiltered, uint32_t level_mask = kAllPrefilterLevels);
+              Levels levels = Levels::Prefiltered, uint32_t level_mask = kAllPrefilterLevels, int samples = 0);
 
  private:
   gpu::Device device_;

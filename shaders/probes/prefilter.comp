@@ -5,17 +5,15 @@
 // the level holds  sum over samples of L(l) n.l / sum of n.l,  h drawn from D(h) (n.h) (Hammersley
 // points), L read from the unfiltered map's box pyramid at the level whose texels have the
 // sample's solid angle (Křivánek and Colbert 2008: lod = 0.5 log2(omega_s / omega_p) + 1).
-// COPY (push.mode 1): level 0 of the map into level 0 of the pyramid, texel for texel.
 #extension GL_EXT_samplerless_texture_functions : require
 #include "envmap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform textureCube source_cube;        // cube maps: the pyramid, seamless
-layout(set = 0, binding = 1) uniform texture2DArray source_layers;   // other maps (and COPY's level 0)
+layout(set = 0, binding = 1) uniform texture2DArray source_layers;   // other maps
 layout(set = 0, binding = 2) uniform sampler source_sampler;         // the lookup's: wraps s for panoramas
 layout(set = 0, binding = 3, rgba16f) writeonly uniform image2DArray destination;
 layout(push_constant) uniform Push {
-  int mode;         // 0 prefilter, 1 copy
   int mapping;      // ENVMAP_*
   int samples;      // lobe samples per texel
   float roughness;  // r_k
@@ -57,10 +55,6 @@ void main() {
   const ivec3 texel = ivec3(gl_GlobalInvocationID);
   const ivec2 size = imageSize(destination).xy;
   if (texel.x >= size.x || texel.y >= size.y) return;
-  if (pc.mode == 1) {
-    imageStore(destination, texel, texelFetch(source_layers, texel, 0));
-    return;
-  }
   const vec2 uv = (vec2(texel.xy) + 0.5) / vec2(size);
   const int layer = texel.z;
   // Disc maps: alpha 0 marks the gutter outside the disc, as in level 0 (convert_cube.comp).
