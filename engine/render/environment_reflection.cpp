@@ -26,7 +26,8 @@ EnvironmentReflection::EnvironmentReflection(const Device& device, Queue& queue,
     : device_(device), queue_(queue), layout_(std::move(layout)), environment_brdf_(std::move(environment_brdf)),
       empty_layers_(std::move(empty_layers)), sampler_(std::move(sampler)) {}
 
-const BindGroup* EnvironmentReflection::update(CommandEncoder& encoder, const frame::FrameData& frame) {
+const BindGroup* EnvironmentReflection::update(CommandEncoder& encoder, const frame::FrameData& frame,
+                                               const std::function<ProbeFilter&()>& filter) {
   if (!frame.environment) return nullptr;
   const frame::EnvironmentData& env = *frame.environment;
   const std::pair<std::filesystem::path, envmap::Mapping> key{env.image_path, env.mapping};
@@ -53,8 +54,7 @@ const BindGroup* EnvironmentReflection::update(CommandEncoder& encoder, const fr
       queue_.write_texture({.texture = cube_, .origin = {0, 0, uint32_t(face)}}, std::as_bytes(std::span(texels)), {},
                            {uint32_t(image.width), uint32_t(image.height), 1});
     }
-    if (!filter_) filter_.emplace(device_);
-    filter_->filter(encoder, cube_, pyramid_, envmap::Mapping::Cube);
+    filter().filter(encoder, cube_, pyramid_, envmap::Mapping::Cube);
     made_for_ = key;
     written_rotation_.reset();
   }

@@ -7,6 +7,7 @@
 // changes; its rotation and intensity are read at lookup time. Mirrors (roughness 0) keep reading
 // the full-resolution environment image.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -36,10 +37,12 @@ class EnvironmentReflection {
                         gpu::TextureView empty_layers, gpu::Sampler sampler);
 
   // Brings the prefiltered environment up to date for `frame` (recording its filter passes into
-  // `encoder`) when a rough surface reads it; the lookup group then has mode.x 2
+  // `encoder`, through `filter`: the probes' ProbeFilter, asked for only when there is something
+  // to filter, so that a frame without probes or rough readers makes none) when a rough surface reads it; the lookup group then has mode.x 2
   // (probe_lookup.glsl). Null while there is nothing to read: no environment, or no such surface
   // yet. InputError (naming the file) for an unreadable image.
-  const gpu::BindGroup* update(gpu::CommandEncoder& encoder, const frame::FrameData& frame);
+  const gpu::BindGroup* update(gpu::CommandEncoder& encoder, const frame::FrameData& frame,
+                               const std::function<ProbeFilter&()>& filter);
 
  private:
   const gpu::Device& device_;
@@ -47,7 +50,6 @@ class EnvironmentReflection {
   gpu::BindGroupLayout layout_;
   gpu::TextureView environment_brdf_, empty_layers_;
   gpu::Sampler sampler_;
-  std::optional<ProbeFilter> filter_;
   std::optional<std::pair<std::filesystem::path, envmap::Mapping>> made_for_;
   std::optional<glm::quat> written_rotation_;  // the environment rotation the lookup uniforms hold
   gpu::Texture cube_, pyramid_;

@@ -474,7 +474,10 @@ std::vector<ProbeReport> ProbePasses::update(CommandEncoder& encoder, const fram
                                              const RenderOptions& options, const std::string& where) {
   std::vector<ProbeReport> reports;
   // Not a probe, but made the same way: only when a rough surface without a probe reads it.
-  prefiltered_environment_ = options.prefilter_environment ? environment_reflection_.update(encoder, frame) : nullptr;
+  prefiltered_environment_ =
+      options.prefilter_environment
+          ? environment_reflection_.update(encoder, frame, [this]() -> ProbeFilter& { return pipelines().filter; })
+          : nullptr;
   if (frame.probes.empty()) return reports;  // no probes, no probe work at all
   for (int p = 0; p < int(frame.probes.size()); ++p) {
     const frame::ProbeData& probe = frame.probes[size_t(p)];
