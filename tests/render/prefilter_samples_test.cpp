@@ -123,11 +123,13 @@ class PrefilterSamplesTest : public gpu::testing::GpuTest {
   }
 };
 
+#ifdef SPECULA_PREFILTER_SAMPLES_512  // test_prefilter_samples_512 (label slow)
 TEST_F(PrefilterSamplesTest, TheChosenCountsHoldTheBoundOnProbeSpheres) {
   const envmap::EnvMap map = probe_level0("scenes/probe-spheres.json", "room_probe");
   ASSERT_EQ(map.width(), 512);
   check("probe-spheres 512", measure(map));
 }
+#else
 
 TEST_F(PrefilterSamplesTest, TheChosenCountsHoldTheBoundOnCornellMirror) {
   const envmap::EnvMap map = probe_level0("scenes/cornell-mirror.json", "room_probe");
@@ -143,6 +145,7 @@ TEST_F(PrefilterSamplesTest, TheChosenCountsHoldTheBoundOnAnEnvironmentImage) {
   check("environment (cornell-mirror's sky) 128",
         measure(envmap::resample(source, Mapping::Cube, kEnvironmentReflectionSize)));
 }
+#endif
 
 }  // namespace
 }  // namespace specula::render
