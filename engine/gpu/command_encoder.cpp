@@ -242,7 +242,7 @@ void CommandEncoder::copy_texture_to_texture(const ImageCopyTexture& src, const 
                            .dstOffset = {int32_t(dst.origin.x), int32_t(dst.origin.y), 0},
                            .extent = {size.width, size.height, 1}};
   // Timed and reported like a pass, so that work measured by its passes (a probe's update) counts
-  // the copies that replaced compute passes.
+  // its copies too.
   const auto queries = state_->reserve_pass_timestamps();
   if (queries) vkCmdWriteTimestamp2(state_->cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, state_->timestamp_pool, queries->first);
   vkCmdCopyImage(state_->cb, src.texture.state()->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.texture.state()->image,

@@ -119,8 +119,8 @@ class CommandEncoder {
   // WebGPU's copyTextureToTexture: `copy_size` texels (depth_or_array_layers: layers) from one mip
   // level of `src` to one of `dst`. Both of one format and sample count, src with usage CopySrc,
   // dst with CopyDst; the region inside both levels; depth and stencil formats whole levels only;
-  // within one texture the two regions' subresources must not overlap. Timed like a pass: it has
-  // a PassReport (`copy` true, label "copy SRC to DST").
+  // within one texture the two regions' subresources must not overlap. Timed like a pass: a copy of
+  // at least one texel has a PassReport (`copy` true, label "copy SRC to DST").
   void copy_texture_to_texture(const ImageCopyTexture& src, const ImageCopyTexture& dst, Extent3d copy_size);
   void write_timestamp(const QuerySet& query_set, uint32_t index);
   // Leaves a swapchain image (gpu/swapchain.h) in the layout presentation needs; the last

@@ -42,7 +42,7 @@ TrianglePlane make_triangle_plane(const glm::vec3& p0, const glm::vec3& p1, cons
 std::optional<glm::vec2> plane_barycentrics(const TrianglePlane& plane, const Ray& ray);
 
 // plane_barycentrics of a footprint's three rays (base, dx, dy in out[0..2]), to the bit, as one
-// ray per SIMD lane: every hit of a bake needs all three, and one at a time they were the largest
+// ray per SIMD lane: every hit of a bake needs all three, which one at a time would be the largest
 // single cost of its texture footprint. False when any of them has none (out is then unspecified).
 bool footprint_plane_barycentrics(const TrianglePlane& plane, const RayFootprint& footprint, std::array<glm::vec2, 3>& out);
 

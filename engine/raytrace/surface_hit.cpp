@@ -52,8 +52,8 @@ bool corner_uvs(const scene::Primitive& p, const uint32_t* index, const scene::T
 }
 
 // triangle_setup written over `t`, every field it reads set (an array whose has_ flag is false may
-// keep old values): the cache fills its entry in place, where a returned setup was built and then
-// copied whole.
+// keep old values): the cache fills its entry in place, since building a setup and returning it
+// copies the whole structure.
 void fill_triangle_setup(const TraceInstance& instance, uint32_t instance_index, uint32_t triangle, TriangleSetup& t) {
   const scene::Primitive& p = instance.draw.geometry();
   const uint32_t* index = p.indices.data() + 3 * size_t(triangle);

@@ -29,7 +29,7 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// The camera pass's lit or reflective surface pipeline, in its face-culling variants.
+// The camera pass's lit or reflective surface pipeline, in its face-culling and shader variants.
 SurfacePipelines camera_surface(const Device& device, std::string label, PipelineLayout layout, ShaderModule vertex,
                                 ShaderModule fragment, uint32_t samples) {
   return SurfacePipelines(

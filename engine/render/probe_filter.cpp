@@ -75,10 +75,12 @@ int prefilter_samples(uint32_t level, uint32_t levels, envmap::Mapping mapping) 
   // analytic bound of tests/render/probe_filter_test.cpp.
   const int rim = mapping == envmap::Mapping::Hemispherical || mapping == envmap::Mapping::Spherical ? 2 : 1;
   const float roughness = prefilter_roughness(level, levels);
+  // A level exactly at a threshold (a 256 map's r 0.25 and 0.75) takes the higher count: the
+  // measured ratios fall to about the bound there.
   if (roughness < 0.125f) return 16 * rim;
-  if (roughness <= 0.25f) return 32 * rim;
-  if (roughness <= 0.75f) return 64 * rim;
-  if (roughness <= 0.9f) return 128 * rim;
+  if (roughness < 0.25f) return 32 * rim;
+  if (roughness < 0.75f) return 64 * rim;
+  if (roughness < 0.9f) return 128 * rim;
   return 256 * rim;
 }
 

@@ -24,9 +24,9 @@ namespace specula::render {
 int prefilter_samples(uint32_t level, uint32_t levels, envmap::Mapping mapping);
 // The accuracy prefilter_samples' counts were chosen for: each level's signal-to-error ratio
 // against the same filter at 1,024 samples, on probes of real scenes
-// (tests/render/prefilter_samples_test.cpp). 20 dB is what 64 samples, the one count every level
-// had before, left on the middle levels (r 0.5-0.7); the rule holds every level to it, which
-// lowers the smooth levels' accuracy (30 dB at 64 samples) and raises the roughest ones' (15 dB).
+// (tests/render/prefilter_samples_test.cpp). 20 dB is what 64 samples leave on the middle levels
+// (r 0.5-0.7); holding every level to it spends fewer samples on the smooth levels, which hold
+// most of the texels (30 dB at 64 samples), and more on the roughest ones (15 dB at 64).
 inline constexpr double kPrefilterAccuracyDb = 20.0;
 
 // The roughness level k of a map with `levels` mip levels holds; the lookup's level for a

@@ -1,7 +1,7 @@
 // Shader variants against the uber-shader (RenderOptions::shader_variants off): the same frame of
-// every scene that uses a feature lit.frag specializes (normal, metallic-roughness, emissive,
-// occlusion and base-colour textures, alpha mask, double-sided, lights, projectors, probes read by
-// sharp, glossy and blended mirrors) renders byte for byte the same; the pipelines a frame makes
+// every scene that uses a feature lit.frag specializes (normal, metallic-roughness, emissive and
+// base-colour textures, alpha mask, lights, projectors, probes read by sharp, glossy and blended
+// mirrors; occlusion textures and double-sided materials on an edited frame) renders byte for byte the same; the pipelines a frame makes
 // are one per feature set its materials have, with the features read from the scene's materials
 // (not from the renderer's uniforms).
 #include <gtest/gtest.h>
@@ -70,6 +70,42 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RenderShaderVariantsScene,
                            return name;
                          });
 
+// No bundled scene has an occlusion texture or a double-sided material: some of many-materials'
+// textured materials get their base-colour image as occlusion (with an ambient term for it to
+// darken), some become double-sided, and variants still draw what the uber-shader draws. The
+// edit must change the image, or the comparison would not reach those paths.
+TEST_F(RenderShaderVariants, OcclusionTexturesAndDoubleSidedMaterialsDrawAsTheUberShaderDoes) {
+  const frame::FrameData original = load("many-materials.json");
+  frame::FrameData frame = original;
+  frame.ambient = glm::vec3(0.5f);
+  size_t occluded = 0, double_sided = 0;
+  for (size_t i = 0; i < frame.draws.size(); ++i) {
+    scene::Material& m = frame.draws[i].material;
+    if (m.base_color_texture.present() && i % 2 == 0) {
+      m.occlusion_texture = m.base_color_texture;
+      ++occluded;
+    }
+    if (i % 3 == 0 && !m.double_sided) {
+      m.double_sided = true;
+      ++double_sided;
+    }
+  }
+  ASSERT_GT(occluded, 0u);
+  ASSERT_GT(double_sided, 0u);
+  ForwardRenderer specialized(device, queue), uber(device, queue), plain(device, queue);
+  const RenderedFrame on = specialized.render(frame, {.shader_variants = true});
+  EXPECT_EQ(differing_bytes(on, uber.render(frame, {.shader_variants = false})), 0u);
+  frame::FrameData lit_only = original;
+  lit_only.ambient = frame.ambient;
+  EXPECT_GT(differing_bytes(on, plain.render(lit_only, {.shader_variants = true})), 0u) << "the edit changed nothing";
+  bool occlusion_variant = false, double_sided_variant = false;
+  for (const SurfaceVariant& v : specialized.surface_variants()) {
+    occlusion_variant |= (v.variant.material_features & kOcclusionTexture) != 0;
+    double_sided_variant |= v.variant.specialized && !v.culling.cull_back;
+  }
+  EXPECT_TRUE(occlusion_variant && double_sided_variant);
+}
+
 // Batched (atlas) passes draw every material of a batch with one pipeline: it takes the frame's
 // light and projector counts and reads the features from the material table, and draws the same
 // image as the uber-shader.
@@ -112,7 +148,7 @@ TEST_F(RenderShaderVariants, PipelinesAreThoseOfTheFeatureSetsTheFrameDraws) {
     ASSERT_GE(feature_sets.size(), 2u) << scene << ": needs two kinds of material to mean something";
 
     ForwardRenderer renderer(device, queue);
-    renderer.render(frame, {.shader_variants = true});
+    const uint32_t first_frame_pipelines = renderer.render(frame, {.shader_variants = true}).stats.surface_pipelines;
     std::set<std::pair<uint32_t, uint32_t>> made;
     size_t lit = 0;
     for (const SurfaceVariant& v : renderer.surface_variants()) {
@@ -126,8 +162,7 @@ TEST_F(RenderShaderVariants, PipelinesAreThoseOfTheFeatureSetsTheFrameDraws) {
     EXPECT_EQ(made, expected) << scene;
     EXPECT_EQ(lit, expected.size()) << scene;
     // A second frame makes nothing new.
-    const uint32_t pipelines = renderer.render(frame, {.shader_variants = true}).stats.surface_pipelines;
-    EXPECT_EQ(renderer.render(frame, {.shader_variants = true}).stats.surface_pipelines, pipelines);
+    EXPECT_EQ(renderer.render(frame, {.shader_variants = true}).stats.surface_pipelines, first_frame_pipelines);
 
     ForwardRenderer uber(device, queue);
     uber.render(frame, {.shader_variants = false});

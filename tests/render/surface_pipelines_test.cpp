@@ -40,6 +40,10 @@ TEST(RenderShaderVariant, KeysAreDistinct) {
     for (uint32_t lights = 0; lights <= kMaxLights; ++lights)
       for (uint32_t projectors = 0; projectors <= kMaxProjectors; ++projectors, ++variants)
         keys.insert(ShaderVariant{.specialized = true, .material_features = f, .lights = lights, .projectors = projectors}.key());
+  // Batched variants (features read per draw) apart from every per-material one.
+  for (uint32_t lights = 0; lights <= kMaxLights; ++lights)
+    for (uint32_t projectors = 0; projectors <= kMaxProjectors; ++projectors, ++variants)
+      keys.insert(ShaderVariant{.specialized = true, .dynamic_features = true, .lights = lights, .projectors = projectors}.key());
   EXPECT_EQ(keys.size(), variants);
 }
 
