@@ -73,12 +73,13 @@ case "$mode" in
     ;;
   test)
     ctest --preset "$preset" -j2
-    # Then every libFuzzer target for 30 s under ASan and UBSan (SPECULA_FUZZ_SECONDS=0 skips them).
+    # Then every libFuzzer target for 30 s under ASan and UBSan (SPECULA_FUZZ_SECONDS=0 skips them),
+    # two at a time: each fuzzer is one process on one core, so -j2 halves the wall time, not the fuzzing.
     fuzz_seconds=${SPECULA_FUZZ_SECONDS:-30}
     if ((fuzz_seconds > 0)); then
       cmake --preset fuzz -DSPECULA_FUZZ_SECONDS="$fuzz_seconds" >/dev/null
       cmake --build --preset fuzz
-      ctest --preset fuzz
+      ctest --preset fuzz -j2
     fi
     ;;
 esac
