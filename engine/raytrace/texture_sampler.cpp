@@ -15,6 +15,9 @@ int wrap(int i, int size, scene::Wrap mode) {
   if (unsigned(i) < unsigned(size)) return i;  // inside the image every mode leaves it alone: most taps
   switch (mode) {
     case scene::Wrap::Repeat: {
+      // A power-of-two size (most textures) wraps with a mask, which is the modulo below in two's
+      // complement, negative i included, without the division.
+      if ((size & (size - 1)) == 0) return i & (size - 1);
       const int m = i % size;
       return m < 0 ? m + size : m;
     }
@@ -28,6 +31,17 @@ int wrap(int i, int size, scene::Wrap mode) {
     }
   }
   return 0;
+}
+
+// The wrapped coordinates of a bilinear pair of taps, i and i + 1: both inside, or each wrapped.
+[[gnu::always_inline]] inline void wrap_pair(int i, int size, scene::Wrap mode, int& first, int& second) {
+  if (unsigned(i) < unsigned(size - 1)) {
+    first = i;
+    second = i + 1;
+    return;
+  }
+  first = wrap(i, size, mode);
+  second = wrap(i + 1, size, mode);
 }
 
 // Inlined: a tap is a few instructions, and the call cost the bilinear filter about a fifth of its time.
@@ -47,10 +61,15 @@ int wrap(int i, int size, scene::Wrap mode) {
   if (filter == scene::Filter::Nearest) return texel(texture, level, int(std::floor(u)), int(std::floor(v)));
   const float su = u - 0.5f, sv = v - 0.5f;
   const float fu = std::floor(su), fv = std::floor(sv);
-  const int x0 = int(fu), y0 = int(fv);
   const float a = su - fu, b = sv - fv;
-  const glm::vec4 top = glm::mix(texel(texture, level, x0, y0), texel(texture, level, x0 + 1, y0), a);
-  const glm::vec4 bottom = glm::mix(texel(texture, level, x0, y0 + 1), texel(texture, level, x0 + 1, y0 + 1), a);
+  // Each column and row wrapped once for the four taps that share it.
+  int x0, x1, y0, y1;
+  wrap_pair(int(fu), level.width, texture.sampler.wrap_u, x0, x1);
+  wrap_pair(int(fv), level.height, texture.sampler.wrap_v, y0, y1);
+  const glm::vec4* row0 = level.texels.data() + size_t(y0) * size_t(level.width);
+  const glm::vec4* row1 = level.texels.data() + size_t(y1) * size_t(level.width);
+  const glm::vec4 top = glm::mix(row0[x0], row0[x1], a);
+  const glm::vec4 bottom = glm::mix(row1[x0], row1[x1], a);
   return glm::mix(top, bottom, b);
 }
 

@@ -10,6 +10,7 @@
 #include "raytrace/packet_shading.h"
 #include "raytrace/sample_hash.h"
 #include "raytrace/surface_hit.h"
+#include "raytrace/triangle_lanes.h"
 
 namespace specula::raytrace {
 namespace {
@@ -31,6 +32,10 @@ uint32_t glossy_stream(int depth) { return 0x676c0000u + uint32_t(depth); }
 // Whether a surface of `draw` mixes a reflection into its radiance.
 bool mixes_reflection(const frame::DrawItem& draw) { return draw.reflective && !(draw.reflective->reflectivity <= 0.0f); }
 
+
+// Fewer lanes on one triangle than this are resolved one by one: a lane group's setup (gathering
+// the lanes, padding them to four) costs about what one lane's resolve does.
+constexpr size_t kMinLanesOnATriangle = 2;
 
 // Continues a ray just beyond a skipped hit.
 float past(float t) { return std::nextafter(t, std::numeric_limits<float>::infinity()) * (1.0f + 1e-6f); }
@@ -202,9 +207,8 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
       rays.samples.size() != n || (!rays.sky.empty() && rays.sky.size() != n) || out.size() < n)
     throw std::invalid_argument("Tracer::radiance_packet: more rays than kCoherentRays, or spans of different sizes");
   const auto ray_of = [&](size_t i) -> const Ray& { return rays.rays.empty() ? rays.footprints[i].base : rays.rays[i]; };
-  // Each lane's surface is resolved alone (the one step that knows meshes, textures and
-  // materials); its shading inputs are gathered across lanes and shaded together.
-  // Only the lanes that see a surface are shaded, packed together (lane_of: their rays): a
+  // Each lane's surface is resolved (lanes on one triangle together), then the shading inputs of
+  // all of them are shaded together. Only the lanes that see a surface are shaded, packed together (lane_of: their rays): a
   // packet that mostly sees the sky shades no lanes for it.
   SurfacePacket packet;
   size_t lane_of[kCoherentRays];
@@ -212,14 +216,75 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
   LaneSlots<Reflection> reflections;
   LaneSlots<glm::vec3> projected_light;
   bool any_reflective = false;
-  VisibleHit visible;
   size_t lit = 0;
+  // Lanes that hit one triangle whose surface resolve_triangle_lanes computes as first_visible
+  // would (not hidden, no cut-out, normal map, mirror or projector) are resolved together; the
+  // rest, and lanes on a triangle no other lane hits, one by one below.
+  size_t one_by_one[kCoherentRays], singles = 0;
+  struct Group {
+    uint32_t instance, triangle;
+    size_t lanes[kCoherentRays];
+    size_t count;
+  };
+  Group groups[kCoherentRays];
+  size_t group_count = 0;
   for (size_t i = 0; i < n; ++i) {
     reflective[i] = false;
     // A ray with no first hit escapes (first_visible's answer) without the call: in an open
     // scene most lanes are sky.
     escaped[i] = !rays.first[i];
     if (escaped[i]) continue;
+    const Hit& hit = *rays.first[i];
+    const TraceInstance& instance = scene_.instance(hit.instance);
+    if (!projectors_.empty() || instance.draw.reads_probe(hidden_probe_) || mixes_reflection(instance.draw) ||
+        !material_resolvable_in_lanes(instance.draw.material, textures_.of(hit.instance))) {
+      one_by_one[singles++] = i;
+      continue;
+    }
+    size_t g = 0;
+    while (g < group_count && (groups[g].instance != hit.instance || groups[g].triangle != hit.triangle)) ++g;
+    if (g == group_count) {
+      groups[g].instance = hit.instance;
+      groups[g].triangle = hit.triangle;
+      groups[g].count = 0;
+      ++group_count;
+    }
+    groups[g].lanes[groups[g].count++] = i;
+  }
+  for (size_t g = 0; g < group_count; ++g) {
+    const Group& group = groups[g];
+    const TriangleSetup& triangle = cache.get(scene_, group.instance, group.triangle);
+    if (group.count < kMinLanesOnATriangle || !triangle_resolvable_in_lanes(triangle)) {
+      for (size_t k = 0; k < group.count; ++k) one_by_one[singles++] = group.lanes[k];
+      continue;
+    }
+    const TraceInstance& instance = scene_.instance(group.instance);
+    TriangleLanes lanes;  // its lane arrays left unset (an aggregate initialiser zeroed them per group)
+    lanes.triangle = &triangle;
+    lanes.material = &instance.draw.material;
+    lanes.textures = &textures_.of(group.instance);
+    for (size_t k = 0; k < group.count; ++k) {
+      const size_t i = group.lanes[k];
+      const Ray& ray = ray_of(i);
+      // surface_geometry's facing; a culled face passes the ray on, which first_visible follows.
+      const bool front = glm::dot(triangle.front_normal, ray.direction) <= 0.0f;
+      if (!front && instance.culling.cull_back) {
+        one_by_one[singles++] = i;
+        continue;
+      }
+      const size_t lane = lanes.count++;
+      lanes.hits[lane] = &*rays.first[i];
+      lanes.rays[lane] = &ray;
+      lanes.footprints[lane] = &rays.footprints[i];
+      lanes.front_face[lane] = front;
+      lane_of[lit + lane] = i;
+    }
+    resolve_triangle_lanes(lanes, packet, lit);
+    lit += lanes.count;
+  }
+  VisibleHit visible;
+  for (size_t s = 0; s < singles; ++s) {
+    const size_t i = one_by_one[s];
     const Ray& ray = ray_of(i);
     const TriangleSetup* triangle =
         first_visible(ray, rays.t_near, rays.t_far, rays.footprints[i], rays.first[i], &cache, nullptr, visible);

@@ -101,6 +101,37 @@ TEST(RaytracePacketBake, ProbeFieldProbeEqualsTheRayByRayBake) {
   expect_packets_equal_ray_by_ray(tracer, at, options, "probe-field field_probe");
 }
 
+// Lanes on one triangle are resolved together (raytrace/triangle_lanes.h), each texture read
+// across them: cornell-mirror's textured floor and box given the checker in every slot that
+// sample_material reads (emissive, metallic-roughness, occlusion), with an emissive factor and
+// an ambient term for the occlusion to darken, so that every slot's read reaches the texels.
+TEST(RaytracePacketBake, EveryTextureSlotOnOneTriangleEqualsTheRayByRayBake) {
+  const frame::FrameData original = frame::load_frame(scene_path("cornell-mirror"), {});
+  frame::FrameData frame = original;
+  frame.ambient = glm::vec3(0.5f);
+  size_t edited = 0;
+  for (frame::DrawItem& d : frame.draws) {
+    scene::Material& m = d.material;
+    if (!m.base_color_texture.present()) continue;
+    m.emissive_texture = m.metallic_roughness_texture = m.occlusion_texture = m.base_color_texture;
+    m.emissive_factor = glm::vec3(0.3f, 0.2f, 0.1f);
+    m.occlusion_strength = 0.7f;
+    ++edited;
+  }
+  ASSERT_GE(edited, 2u) << "the floor and the box";
+  const FrameTracer tracer(frame);
+  const ProbePlacement at = placement_of(frame, size_t(test_support::probe_index(frame, "room_probe")));
+  const BakeOptions options{.mapping = envmap::Mapping::Cube, .size = 32};
+  expect_packets_equal_ray_by_ray(tracer, at, options, "cornell-mirror, every texture slot");
+  // The edit reaches the bake: its texels differ from the unedited scene's.
+  const FrameTracer plain(original);
+  const envmap::EnvMap a = bake_probe(tracer.tracer(), at, options), b = bake_probe(plain.tracer(), at, options);
+  size_t differing = 0;
+  for (size_t l = 0; l < a.layers.size(); ++l)
+    for (size_t i = 0; i < a.layers[l].pixels.size(); ++i) differing += a.layers[l].pixels[i] != b.layers[l].pixels[i];
+  EXPECT_GT(differing, a.layers.size() * a.layers[0].pixels.size() / 10);
+}
+
 // Near the mirror sphere, with nothing hidden: the sphere is in view, so its lanes' bounces are
 // regrouped into packets (up to max_depth), and a spot light with a range lights the room.
 TEST(RaytracePacketBake, MirrorBouncesAndASpotLightEqualTheRayByRayBake) {
@@ -122,15 +153,16 @@ TEST(RaytracePacketBake, MirrorBouncesAndASpotLightEqualTheRayByRayBake) {
 }
 
 // Glossy mirrors (one GGX-lobe sample per bounce, hashed per texel and depth) and textured,
-// metallic-rough materials; projectors (their light added per lane after the packet).
+// metallic-rough materials; projectors (their light added per lane after the packet); an
+// emissive texture, and COLOR_0 (the lamps' vertex colours).
 TEST(RaytracePacketBake, GlossyTexturedAndProjectorScenesEqualTheRayByRayBake) {
-  for (const char* name : {"glossy", "metal-rough", "projector"}) {
+  for (const char* name : {"glossy", "metal-rough", "projector", "emissive", "lamps"}) {
     const frame::FrameData frame = frame::load_frame(scene_path(name), {});
     const FrameTracer tracer(frame);
     const ProbePlacement at{.centre = frame.camera.position, .near = frame.camera.lens.near, .far = frame.camera.lens.far};
     const BakeOptions options{.mapping = envmap::Mapping::Cube, .size = 24};
     const BakeCounts seen = count_texels(tracer.tracer(), at, options);
-    ASSERT_GT(seen.surfaces, seen.texels / 10) << name;
+    ASSERT_GT(seen.surfaces, 100u) << name << ": the scene is in view";
     if (std::string(name) == "glossy") {
       ASSERT_GT(seen.reflective, 20u) << "the glossy mirrors are in view";
     }

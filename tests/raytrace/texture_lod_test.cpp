@@ -76,6 +76,29 @@ TEST(RaytraceTextureLod, BilinearWeightsAndWrapModesFollowVulkan) {
   EXPECT_NEAR(sample_texture(decode_texture(image, nearest), {0.49f, 0.5f}, 0.0f).r, 0.0f, 1e-6f);
 }
 
+// Repeat is periodic in uv with period 1 on every image width, power of two (wrapped with a mask)
+// or not (with a modulo), far to the left of the image too: a ramp of `width` texels sampled at u
+// and at u + k, both exactly representable and exactly scaled, reads the same value; and the
+// taps wrap across the image's edge (u = 0 mixes the last texel and the first).
+TEST(RaytraceTextureLod, RepeatIsPeriodicOnEveryWidth) {
+  for (int width : {3, 4, 5, 8}) {
+    scene::ImportedImage image;
+    image.color_space = scene::ColorSpace::Linear;
+    scene::MipLevel level;
+    level.width = width;
+    level.height = 1;
+    for (int x = 0; x < width; ++x) level.rgba8.insert(level.rgba8.end(), {uint8_t(x * 255 / (width - 1)), 0, 0, 255});
+    image.mips.push_back(level);
+    const LinearTexture t = decode_texture(image, {});
+    const float last = float((width - 1) * 255 / (width - 1)) / 255.0f;
+    EXPECT_NEAR(sample_texture(t, {0.0f, 0.5f}, 0.0f).r, 0.5f * last, 1e-6f) << width;
+    for (float u : {0.0625f, 0.25f, 0.5f, 0.8125f})
+      for (float k : {-64.0f, -3.0f, -1.0f, 1.0f, 7.0f}) {
+        EXPECT_EQ(sample_texture(t, {u + k, 0.5f}, 0.0f).r, sample_texture(t, {u, 0.5f}, 0.0f).r) << width << " " << u << " " << k;
+      }
+  }
+}
+
 TEST(RaytraceTextureLod, SrgbTexelsAreDecodedBeforeFiltering) {
   const scene::ImportedImage image = two_texel_image(scene::ColorSpace::Srgb, 255, 255, 255);
   EXPECT_NEAR(sample_texture(decode_texture(image, {}), {0.5f, 0.5f}, 0.0f).g, 0.5f, 1e-6f);  // not srgb_to_linear(0.5)
