@@ -56,7 +56,7 @@ class TriangleCache {
   const TriangleSetup& get(const TraceScene& scene, uint32_t instance, uint32_t triangle);
 
  private:
-  static constexpr int kEntryBits = 6;
+  static constexpr int kEntryBits = 3;
   static constexpr size_t kEntries = size_t(1) << kEntryBits;
   std::array<TriangleSetup, kEntries> entries_{};
 };

@@ -14,12 +14,21 @@ using namespace lanes;
 constexpr size_t kMaxLanes = kCoherentRays;
 static_assert(kMaxLanes % kWidth == 0);
 
-// One float per lane, padded to whole groups of four (the padding repeats lane 0, so that it
-// computes on defined values; its results are never stored).
+// One float per lane, padded to whole groups of four, for values computed in lanes and read back
+// one lane at a time.
 struct PerLane {
   alignas(16) float v[kMaxLanes];
   Lanes at(size_t first) const { return load(v + first); }
 };
+
+// Lanes first..first+3 of a per-lane value, built in registers: four scalar stores read back as
+// one vector would wait on store forwarding. Lanes past `count` repeat lane 0, so that they
+// compute on defined values; their results are never stored.
+template <typename Value>
+[[gnu::always_inline]] inline Lanes gather(size_t first, size_t count, const Value& value) {
+  const auto at = [&](size_t k) { return first + k < count ? value(first + k) : value(0); };
+  return Lanes{at(0), at(1), at(2), at(3)};
+}
 
 // A footprint's three rays (base, dx, dy) on the triangle's plane, per lane: plane_barycentrics'
 // operations in its order (footprint_plane_barycentrics does them one lane per ray).
@@ -43,16 +52,19 @@ void footprint_lanes(const TrianglePlane& plane, const TriangleLanes& lanes, siz
   const V3 normal = splat3(plane.normal), p0 = splat3(plane.p0), g1 = splat3(plane.g1), g2 = splat3(plane.g2);
   const Lanes min_denominator = splat(1e-8f * plane.normal_length);
   LaneMask ok[kMaxLanes / kWidth];
+  const size_t count = lanes.count;
   for (size_t k = 0; k < 3; ++k) {
-    PerLane ox, oy, oz, dx, dy, dz;
-    for (size_t i = 0; i < padded; ++i) {
-      const RayFootprint& f = *lanes.footprints[i < lanes.count ? i : 0];
-      const Ray& ray = k == 0 ? f.base : k == 1 ? f.dx : f.dy;
-      ox.v[i] = ray.origin.x, oy.v[i] = ray.origin.y, oz.v[i] = ray.origin.z;
-      dx.v[i] = ray.direction.x, dy.v[i] = ray.direction.y, dz.v[i] = ray.direction.z;
-    }
+    const auto ray = [&](size_t i) -> const Ray& {
+      const RayFootprint& f = *lanes.footprints[i];
+      return k == 0 ? f.base : k == 1 ? f.dx : f.dy;
+    };
     for (size_t first = 0; first < padded; first += kWidth) {
-      const V3 origin{ox.at(first), oy.at(first), oz.at(first)}, direction{dx.at(first), dy.at(first), dz.at(first)};
+      const V3 origin{gather(first, count, [&](size_t i) { return ray(i).origin.x; }),
+                      gather(first, count, [&](size_t i) { return ray(i).origin.y; }),
+                      gather(first, count, [&](size_t i) { return ray(i).origin.z; })};
+      const V3 direction{gather(first, count, [&](size_t i) { return ray(i).direction.x; }),
+                         gather(first, count, [&](size_t i) { return ray(i).direction.y; }),
+                         gather(first, count, [&](size_t i) { return ray(i).direction.z; })};
       const Lanes denominator = dot(normal, direction);
       const Lanes numerator = dot(normal, p0 - origin);
       const LaneMask steep = abs_of(denominator) > min_denominator;
@@ -66,7 +78,7 @@ void footprint_lanes(const TrianglePlane& plane, const TriangleLanes& lanes, siz
     }
   }
   out.any_valid = false;
-  for (size_t i = 0; i < lanes.count; ++i) {
+  for (size_t i = 0; i < count; ++i) {
     out.valid[i] = lanes.footprints[i]->valid && ok[i / kWidth][i % kWidth] != 0;
     out.any_valid = out.any_valid || out.valid[i];
   }
@@ -124,14 +136,10 @@ void resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet, s
   const InstanceTextures& textures = *lanes.textures;
   const size_t count = lanes.count;
   const size_t padded = (count + kWidth - 1) / kWidth * kWidth;
-  PerLane b1, b2, rx, ry, rz, front;
-  for (size_t i = 0; i < padded; ++i) {
-    const size_t lane = i < count ? i : 0;
-    b1.v[i] = lanes.hits[lane]->u;
-    b2.v[i] = lanes.hits[lane]->v;
-    const glm::vec3& d = lanes.rays[lane]->direction;
-    rx.v[i] = d.x, ry.v[i] = d.y, rz.v[i] = d.z;
-    front.v[i] = lanes.front_face[lane] ? 1.0f : -1.0f;
+  PerLane b1, b2;  // the hits' barycentrics, which every texture read interpolates with
+  for (size_t first = 0; first < padded; first += kWidth) {
+    store(b1.v + first, gather(first, count, [&](size_t i) { return lanes.hits[i]->u; }));
+    store(b2.v + first, gather(first, count, [&](size_t i) { return lanes.hits[i]->v; }));
   }
 
   // surface_geometry: the position on the plane and the shading normal, turned to the viewer.
@@ -149,7 +157,7 @@ void resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet, s
       const Lanes length = sqrt_lanes(dot(n, n));
       normal = select3(length > splat(1e-20f), V3{n.x / length, n.y / length, n.z / length}, geometric);
     }
-    const LaneMask back = front.at(first) < splat(0.0f);
+    const LaneMask back = gather(first, count, [&](size_t i) { return lanes.front_face[i] ? 1.0f : -1.0f; }) < splat(0.0f);
     normal = select3(back, V3{-normal.x, -normal.y, -normal.z}, normal);
     store(px.v + first, position.x), store(py.v + first, position.y), store(pz.v + first, position.z);
     store(nx.v + first, normal.x), store(ny.v + first, normal.y), store(nz.v + first, normal.z);
@@ -200,7 +208,8 @@ void resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet, s
     const size_t lane = first_out + i;
     packet.px[lane] = px.v[i], packet.py[lane] = py.v[i], packet.pz[lane] = pz.v[i];
     packet.nx[lane] = nx.v[i], packet.ny[lane] = ny.v[i], packet.nz[lane] = nz.v[i];
-    packet.vx[lane] = -rx.v[i], packet.vy[lane] = -ry.v[i], packet.vz[lane] = -rz.v[i];
+    const glm::vec3& direction = lanes.rays[i]->direction;
+    packet.vx[lane] = -direction.x, packet.vy[lane] = -direction.y, packet.vz[lane] = -direction.z;
     packet.br[lane] = base[i].r, packet.bg[lane] = base[i].g, packet.bb[lane] = base[i].b;
     packet.er[lane] = emissive[i].r, packet.eg[lane] = emissive[i].g, packet.eb[lane] = emissive[i].b;
     packet.metallic[lane] = metallic[i], packet.roughness[lane] = roughness[i], packet.occlusion[lane] = occlusion[i];
