@@ -1,11 +1,14 @@
 #pragma once
 // shade_surface (lambert.h) for a whole packet of hits at once: the points in structure-of-arrays
-// form, every light evaluated for four lanes per instruction (SSE2, which every x86-64 machine
-// has; elsewhere the compiler's generic vectors). Each lane's value is shade_surface's for that
-// lane, to the bit: the same operations in the same order (IEEE arithmetic and square roots are
-// exact per lane; the raytrace library is built with -ffp-contract=off so that neither side
-// fuses a multiply-add the other does not), with the branches of the scalar code turned into
-// selects. tests/raytrace/packet_bake_test.cpp holds the two together.
+// form, every light evaluated for as many lanes per instruction as the CPU has: 16 with AVX-512F,
+// 8 with AVX2, else 4 (SSE2, which every x86-64 machine has; elsewhere the compiler's generic
+// vectors), chosen once at run time, not by build flags, so that one binary runs on any x86-64
+// machine. One kernel, packet_shading_kernel.h, is compiled for each. Each lane's value is
+// shade_surface's for that lane, to the bit: the same operations in the same order (IEEE
+// arithmetic and square roots are exact per lane in every instruction set; the raytrace library
+// is built with -ffp-contract=off so that neither side fuses a multiply-add the other does not),
+// with the branches of the scalar code turned into selects. tests/raytrace/packet_bake_test.cpp
+// holds every kernel the CPU can run to shade_surface.
 #include <glm/glm.hpp>
 
 #include <cstddef>
@@ -18,26 +21,40 @@ namespace specula::raytrace {
 
 // Up to kCoherentRays surface points, one per lane. Every lane below `count` must be set (a lane
 // whose value is not wanted may hold any sample); left uninitialised on construction, since
-// zeroing all of it per packet cost more than filling it.
+// zeroing all of it per packet cost more than filling it. Each array is one AVX-512 vector.
 struct SurfacePacket {
   static constexpr size_t kLanes = kCoherentRays;
-  alignas(16) float px[kLanes], py[kLanes], pz[kLanes];    // position
-  alignas(16) float nx[kLanes], ny[kLanes], nz[kLanes];    // unit normal, on the viewer's side
-  alignas(16) float vx[kLanes], vy[kLanes], vz[kLanes];    // unit, towards the viewer
-  alignas(16) float br[kLanes], bg[kLanes], bb[kLanes];    // base colour, linear
-  alignas(16) float er[kLanes], eg[kLanes], eb[kLanes];    // emissive radiance
-  alignas(16) float metallic[kLanes], roughness[kLanes], occlusion[kLanes];
+  alignas(64) float px[kLanes], py[kLanes], pz[kLanes];    // position
+  alignas(64) float nx[kLanes], ny[kLanes], nz[kLanes];    // unit normal, on the viewer's side
+  alignas(64) float vx[kLanes], vy[kLanes], vz[kLanes];    // unit, towards the viewer
+  alignas(64) float br[kLanes], bg[kLanes], bb[kLanes];    // base colour, linear
+  alignas(64) float er[kLanes], eg[kLanes], eb[kLanes];    // emissive radiance
+  alignas(64) float metallic[kLanes], roughness[kLanes], occlusion[kLanes];
   size_t count = 0;
 
   // Writes lane `lane` (count is the caller's to set).
   void set(size_t lane, const SurfaceSample& s);
-  // Fills the lanes from `count` up to the next multiple of four with a default sample, so that
-  // the last group of four reads defined values.
+  // Fills the lanes from `count` to kLanes with a default sample, so that a kernel of any width
+  // reads defined values in its last vector.
   void pad();
 };
 
-// out[i] = shade_surface(lane i, lights, scene_ambient) for i < packet.count.
+// out[i] = shade_surface(lane i, lights, scene_ambient) for i < packet.count, by the first of
+// packet_shading_kernels(). The packet must be padded (SurfacePacket::pad).
 void shade_surface_packet(const SurfacePacket& packet, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient,
                           std::span<glm::vec3> out);
+
+// One compiled form of the packet kernel: shade_surface_packet's contract, `width` lanes per
+// instruction, for the instruction set `name` ("avx512f", "avx2", "sse2"; "generic" off x86).
+struct PacketShadingKernel {
+  const char* name;
+  size_t width;
+  void (*shade)(const SurfacePacket& packet, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient,
+                std::span<glm::vec3> out);
+};
+
+// The kernels this CPU can run, widest first (never empty: the baseline runs anywhere), so that
+// tests can hold each of them to shade_surface, not only the one shade_surface_packet runs.
+std::span<const PacketShadingKernel> packet_shading_kernels();
 
 }  // namespace specula::raytrace

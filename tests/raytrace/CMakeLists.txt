@@ -12,3 +12,12 @@ specula_test(test_projector_parity
   SOURCES projector_parity_test.cpp cli_support.cpp
   DEPS specula_raytrace specula_test_support nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 add_dependencies(test_projector_parity specula)
+
+# The raytrace library holds no fused multiply-add, though its AVX2 and AVX-512 packet kernels
+# are compiled for instruction sets that have one (packet_shading_kernel.h).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP)
+  add_test(NAME RaytracePacketKernels.NoFusedMultiplyAdd
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DLIBRARY=$<TARGET_FILE:specula_raytrace>
+                   -P ${CMAKE_CURRENT_LIST_DIR}/check_no_fused_multiply_add.cmake)
+  set_tests_properties(RaytracePacketKernels.NoFusedMultiplyAdd PROPERTIES LABELS unit)
+endif()

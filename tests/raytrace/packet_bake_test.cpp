@@ -6,9 +6,11 @@
 // glossy bounces, culled faces and the sky, cached or looked up.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -196,7 +198,29 @@ TEST(RaytracePacketBake, NormalMappedAndRoughnessTexturedSceneEqualsTheRayByRayB
   expect_packets_equal_ray_by_ray(tracer, at, options, "normal-maps");
 }
 
-// The kernel alone against shade_surface, on points the scenes may not reach: random positions,
+// The kernels this CPU can run: the baseline always, and each wider one exactly where the CPU
+// has its instruction set, so that the test below holds every one of them (on an AVX-512 machine
+// the SSE2 and AVX2 kernels too, though shade_surface_packet runs only the widest).
+TEST(RaytracePacketBake, PacketShadingKernelsAreThoseTheCpuSupports) {
+  const std::span<const PacketShadingKernel> kernels = packet_shading_kernels();
+  ASSERT_FALSE(kernels.empty());
+  std::vector<std::string> names;
+  for (size_t k = 0; k < kernels.size(); ++k) {
+    names.emplace_back(kernels[k].name);
+    if (k > 0) {
+      EXPECT_LT(kernels[k].width, kernels[k - 1].width) << "widest first";
+    }
+  }
+  EXPECT_EQ(kernels.back().width, 4u);
+#if defined(__x86_64__)
+  const auto listed = [&](const char* name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  EXPECT_TRUE(listed("sse2"));
+  EXPECT_EQ(listed("avx2"), __builtin_cpu_supports("avx2") != 0);
+  EXPECT_EQ(listed("avx512f"), __builtin_cpu_supports("avx512f") != 0);
+#endif
+}
+
+// Each kernel alone against shade_surface, on points the scenes may not reach: random positions,
 // normals, view directions (some facing away) and materials, under every kind of light (ranged and
 // not, a spot with a soft cone and one with equal cones, lights on the surface), every packet size.
 TEST(RaytracePacketBake, PacketShadingEqualsShadeSurfaceOnRandomPoints) {
@@ -223,7 +247,9 @@ TEST(RaytracePacketBake, PacketShadingEqualsShadeSurfaceOnRandomPoints) {
   light(scene::LightType::Point, std::nullopt, 0, 45, {0.1f, 0.1f, 0.1f});  // among the points: some lie on it
   const std::vector<ShadingLight> shading = shading_lights(lights);
   const glm::vec3 ambient(0.05f, 0.07f, 0.02f);
-  size_t compared = 0, differing = 0, lit = 0;
+  const std::span<const PacketShadingKernel> kernels = packet_shading_kernels();
+  size_t compared = 0, lit = 0;
+  std::vector<size_t> differing(kernels.size(), 0);
   for (int round = 0; round < 400; ++round) {
     SurfacePacket packet;
     packet.count = 1 + size_t(round) % kCoherentRays;
@@ -242,16 +268,22 @@ TEST(RaytracePacketBake, PacketShadingEqualsShadeSurfaceOnRandomPoints) {
       packet.set(i, s);
     }
     packet.pad();
-    glm::vec3 out[kCoherentRays];
-    shade_surface_packet(packet, shading, ambient, out);
+    glm::vec3 expected[kCoherentRays];
     for (size_t i = 0; i < packet.count; ++i, ++compared) {
-      const glm::vec3 expected = shade_surface(samples[i], shading, ambient);
-      if (std::memcmp(&expected, &out[i], sizeof(glm::vec3)) != 0) ++differing;
-      if (expected != samples[i].emissive + samples[i].base_color * (ambient * samples[i].occlusion)) ++lit;
+      expected[i] = shade_surface(samples[i], shading, ambient);
+      if (expected[i] != samples[i].emissive + samples[i].base_color * (ambient * samples[i].occlusion)) ++lit;
+    }
+    for (size_t k = 0; k < kernels.size(); ++k) {
+      glm::vec3 out[kCoherentRays];
+      kernels[k].shade(packet, shading, ambient, std::span(out));
+      for (size_t i = 0; i < packet.count; ++i)
+        if (std::memcmp(&expected[i], &out[i], sizeof(glm::vec3)) != 0) ++differing[k];
     }
   }
   EXPECT_GT(lit, compared / 2) << "most points are lit by some light";
-  EXPECT_EQ(differing, 0u) << "of " << compared << " points";
+  for (size_t k = 0; k < kernels.size(); ++k)
+    EXPECT_EQ(differing[k], 0u) << "the " << kernels[k].name << " kernel (" << kernels[k].width << " lanes), of " << compared
+                                << " points";
 }
 
 }  // namespace
