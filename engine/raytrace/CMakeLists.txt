@@ -7,6 +7,6 @@ specula_module(raytrace
   DEPS specula_frame specula_envmap specula_scene specula_core embree TBB::tbb glm::glm fmt::fmt)
 # Packet shading (packet_shading.h) equals shade_surface to the bit only if neither fuses a
 # multiply and an add the other does not: with FMA in the target flags GCC would contract each
-# side its own way, and the AVX-512F kernel's target has FMA (RaytracePacketKernels.NoFusedMultiplyAdd,
+# side its own way, and the AVX-512F kernel's target has FMA (RaytracePacketKernels.MachineCode,
 # tests/raytrace, checks the built library).
 target_compile_options(specula_raytrace PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

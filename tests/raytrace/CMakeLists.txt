@@ -13,11 +13,12 @@ specula_test(test_projector_parity
   DEPS specula_raytrace specula_test_support nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 add_dependencies(test_projector_parity specula)
 
-# The raytrace library holds no fused multiply-add, though its AVX2 and AVX-512 packet kernels
-# are compiled for instruction sets that have one (packet_shading_kernel.h).
+# The raytrace library's machine code: no fused multiply-add, though its AVX2 and AVX-512 packet
+# kernels are compiled for instruction sets that have one, and no AVX instruction outside those
+# kernels (packet_shading_kernel.h), so that the library runs on any x86-64 CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP)
-  add_test(NAME RaytracePacketKernels.NoFusedMultiplyAdd
+  add_test(NAME RaytracePacketKernels.MachineCode
            COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DLIBRARY=$<TARGET_FILE:specula_raytrace>
-                   -P ${CMAKE_CURRENT_LIST_DIR}/check_no_fused_multiply_add.cmake)
-  set_tests_properties(RaytracePacketKernels.NoFusedMultiplyAdd PROPERTIES LABELS unit)
+                   -P ${CMAKE_CURRENT_LIST_DIR}/check_packet_kernel_code.cmake)
+  set_tests_properties(RaytracePacketKernels.MachineCode PROPERTIES LABELS unit)
 endif()

@@ -1,0 +1,50 @@
+# cmake -DOBJDUMP=objdump -DLIBRARY=libspecula_raytrace.a -P check_packet_kernel_code.cmake:
+# checks the machine code of the raytrace library, whose packet kernels are compiled for AVX2 and
+# AVX-512F (packet_shading_kernel.h) in a library built for baseline x86-64. Fails when
+#  - any instruction is a fused multiply-add: AVX-512F has FMA, and a fused multiply-add rounds
+#    differently from shade_surface's separate multiply and add (-ffp-contract=off must keep the
+#    compiler from fusing any);
+#  - any function other than those kernels holds an AVX instruction (VEX or EVEX encoded: its
+#    mnemonic begins with v): a shared header's inline function emitted with a kernel's
+#    instruction set could be the copy the linker keeps, and the binary would stop on a CPU
+#    without it;
+#  - the AVX-512 kernel holds no 512-bit operand (it would not be the code this check means).
+execute_process(COMMAND "${OBJDUMP}" -d --no-show-raw-insn "${LIBRARY}" OUTPUT_VARIABLE listing RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "${OBJDUMP} -d ${LIBRARY} failed: ${result}")
+endif()
+# Mangled names (no -C): they hold no character that a CMake list would read specially.
+string(REGEX MATCHALL "[0-9a-f]+ <[A-Za-z0-9_.$]+>:\n([^\n]+\n)*" functions "${listing}")
+set(wide_elsewhere "")
+set(fused "")
+set(zmm_count 0)
+foreach(function ${functions})
+  string(REGEX MATCH "<([^>]+)>" name "${function}")
+  set(name "${CMAKE_MATCH_1}")
+  string(REGEX MATCHALL "\tvfn?m(add|sub)[a-z0-9]*" function_fused "${function}")
+  if(function_fused)
+    list(APPEND fused "${name}")
+  endif()
+  if(name MATCHES "packet_kernel(4avx2|6avx512)12shade_packet")
+    if(name MATCHES "avx512")
+      string(REGEX MATCHALL "%zmm" zmm "${function}")
+      list(LENGTH zmm zmm_count)
+    endif()
+  elseif(function MATCHES "\tv[a-z]")
+    list(APPEND wide_elsewhere "${name}")
+  endif()
+endforeach()
+list(LENGTH functions function_count)
+if(fused)
+  list(JOIN fused ", " fused_text)
+  message(FATAL_ERROR "${LIBRARY}: fused multiply-adds in ${fused_text}")
+endif()
+if(wide_elsewhere)
+  list(JOIN wide_elsewhere ", " wide_text)
+  message(FATAL_ERROR "${LIBRARY}: AVX instructions outside the packet kernels, in ${wide_text}")
+endif()
+if(zmm_count EQUAL 0)
+  message(FATAL_ERROR "${LIBRARY}: no AVX-512 packet kernel with 512-bit operands among ${function_count} functions")
+endif()
+message(STATUS "${LIBRARY}: ${function_count} functions, no fused multiply-add, AVX only in the packet kernels "
+               "(${zmm_count} 512-bit operands in the AVX-512 one)")
