@@ -37,15 +37,6 @@ std::vector<PacketShadingKernel> supported_kernels() {
 
 }  // namespace
 
-void SurfacePacket::set(size_t lane, const SurfaceSample& s) {
-  px[lane] = s.position.x, py[lane] = s.position.y, pz[lane] = s.position.z;
-  nx[lane] = s.normal.x, ny[lane] = s.normal.y, nz[lane] = s.normal.z;
-  vx[lane] = s.to_viewer.x, vy[lane] = s.to_viewer.y, vz[lane] = s.to_viewer.z;
-  br[lane] = s.base_color.r, bg[lane] = s.base_color.g, bb[lane] = s.base_color.b;
-  er[lane] = s.emissive.r, eg[lane] = s.emissive.g, eb[lane] = s.emissive.b;
-  metallic[lane] = s.metallic, roughness[lane] = s.roughness, occlusion[lane] = s.occlusion;
-}
-
 void SurfacePacket::pad() {
   for (size_t lane = count; lane < kLanes; ++lane) set(lane, SurfaceSample{});
 }

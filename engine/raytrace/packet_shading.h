@@ -32,8 +32,17 @@ struct SurfacePacket {
   alignas(64) float metallic[kLanes], roughness[kLanes], occlusion[kLanes];
   size_t count = 0;
 
-  // Writes lane `lane` (count is the caller's to set).
-  void set(size_t lane, const SurfaceSample& s);
+  // Writes lane `lane` (count is the caller's to set). Inline: the caller's sample is built in
+  // registers and stored straight into the lanes, not written to the stack, read back and
+  // scattered by a call per lane.
+  void set(size_t lane, const SurfaceSample& s) {
+    px[lane] = s.position.x, py[lane] = s.position.y, pz[lane] = s.position.z;
+    nx[lane] = s.normal.x, ny[lane] = s.normal.y, nz[lane] = s.normal.z;
+    vx[lane] = s.to_viewer.x, vy[lane] = s.to_viewer.y, vz[lane] = s.to_viewer.z;
+    br[lane] = s.base_color.r, bg[lane] = s.base_color.g, bb[lane] = s.base_color.b;
+    er[lane] = s.emissive.r, eg[lane] = s.emissive.g, eb[lane] = s.emissive.b;
+    metallic[lane] = s.metallic, roughness[lane] = s.roughness, occlusion[lane] = s.occlusion;
+  }
   // Fills the lanes from `count` to kLanes with a default sample, so that a kernel of any width
   // reads defined values in its last vector.
   void pad();
