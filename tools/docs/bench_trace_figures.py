@@ -83,8 +83,9 @@ def packets(runs):
 # Stages of a bake, by the functions (perf symbols) that do them; the first match counts.
 STAGES = [
     ("traversal (Embree, filling its packets)", ["intersect_packets", "rtcIntersect", "TraceScene::intersect"]),
-    ("shading: lights and BRDF (shade_surface, or packet_shading)", ["shade_surface_packet", "SurfacePacket::", "shade_surface",
-                                                           "light_contribution"]),
+    ("shading: lights and BRDF (shade_surface, or packet_shading)", ["shade_surface_packet", "packet_kernel::",
+                                                                     "SurfacePacket::", "shade_surface",
+                                                                     "light_contribution"]),
     ("resolve: texture footprint and sampling", ["plane_barycentrics", "sample_level", "raytrace::(anonymous namespace)::texel",
                                                  "sample_texture", "raytrace::(anonymous namespace)::wrap",
                                                  "sample_at", "texture_lod", "log2f", "sample_material"]),
