@@ -18,9 +18,9 @@
 // Bits: every lane performs shade_surface's operations in its order (lambert.cpp,
 // frame/shading_model.h), the scalar code's branches turned into selects. IEEE arithmetic and
 // square roots round the same in SSE, AVX and AVX-512 registers; a target with FMA does not fuse
-// anything because the raytrace library is built with -ffp-contract=off (CMakeLists.txt, which
-// tests/raytrace/check_packet_kernel_code.cmake checks the built library for fused multiply-adds, and for
-// AVX code outside these kernels).
+// anything because the raytrace library is built with -ffp-contract=off (CMakeLists.txt).
+// tests/raytrace/check_packet_kernel_code.cmake checks the built library for fused multiply-adds,
+// and for AVX code outside these kernels.
 //
 // No include guard: one inclusion per translation unit, by the three files above.
 #include <glm/glm.hpp>
