@@ -26,7 +26,10 @@ std::vector<PacketShadingKernel> supported_kernels() {
 #if defined(__x86_64__)
   // Also true only where the operating system saves the wider registers (libgcc reads XCR0).
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) out.push_back({"avx512f", 16, packet_kernel::avx512::shade_packet});
+  // GCC's avx512f target implies AVX2 (and FMA, which -ffp-contract=off keeps unused): a virtual
+  // machine could report AVX-512F with AVX2 masked, so both are required.
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2"))
+    out.push_back({"avx512f", 16, packet_kernel::avx512::shade_packet});
   if (__builtin_cpu_supports("avx2")) out.push_back({"avx2", 8, packet_kernel::avx2::shade_packet});
   out.push_back({"sse2", 4, packet_kernel::lanes4::shade_packet});
 #else

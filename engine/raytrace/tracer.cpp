@@ -279,6 +279,7 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
       lanes.front_face[lane] = front;
       lane_of[lit + lane] = i;
     }
+    if (lanes.count == 0) continue;  // every lane saw a culled face
     resolve_triangle_lanes(lanes, packet, lit);
     lit += lanes.count;
   }

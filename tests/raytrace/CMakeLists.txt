@@ -2,7 +2,7 @@ specula_test(test_raytrace
   SOURCES test_scenes.cpp lambert_test.cpp mirror_test.cpp bake_test.cpp texture_lod_test.cpp
           scene_update_test.cpp determinism_test.cpp cli_support.cpp cli_test.cpp parity_test.cpp
           probe_rules_test.cpp coherent_rays_test.cpp glossy_test.cpp
-          packet_bake_test.cpp
+          packet_bake_test.cpp triangle_lanes_test.cpp
   DEPS specula_raytrace specula_test_support nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 # The CLI tests run the specula binary: build it first.
 add_dependencies(test_raytrace specula)

@@ -104,8 +104,9 @@ TEST(RaytracePacketBake, ProbeFieldProbeEqualsTheRayByRayBake) {
 }
 
 // Lanes on one triangle are resolved together (raytrace/triangle_lanes.h), each texture read
-// across them: cornell-mirror's textured floor and box given the checker in every slot that
-// sample_material reads (emissive, metallic-roughness, occlusion), with an emissive factor and
+// across them: cornell-mirror's textured floor and box given the checker in every slot the
+// lanes read (emissive, metallic-roughness, occlusion; a normal texture sends its lanes to the
+// one-ray resolve, which the normal-maps test covers), with an emissive factor and
 // an ambient term for the occlusion to darken, so that every slot's read reaches the texels.
 TEST(RaytracePacketBake, EveryTextureSlotOnOneTriangleEqualsTheRayByRayBake) {
   const frame::FrameData original = frame::load_frame(scene_path("cornell-mirror"), {});
@@ -216,7 +217,7 @@ TEST(RaytracePacketBake, PacketShadingKernelsAreThoseTheCpuSupports) {
   const auto listed = [&](const char* name) { return std::find(names.begin(), names.end(), name) != names.end(); };
   EXPECT_TRUE(listed("sse2"));
   EXPECT_EQ(listed("avx2"), __builtin_cpu_supports("avx2") != 0);
-  EXPECT_EQ(listed("avx512f"), __builtin_cpu_supports("avx512f") != 0);
+  EXPECT_EQ(listed("avx512f"), __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2"));
 #endif
 }
 

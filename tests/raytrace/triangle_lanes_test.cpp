@@ -1,0 +1,155 @@
+// resolve_triangle_lanes (raytrace/triangle_lanes.h) against the one-ray resolve it stands for,
+// surface_geometry then sample_material, bit for bit, on synthetic triangles and hits that the
+// bundled scenes do not reach: back faces (a double-sided material's), corner normals that cancel
+// (the geometric normal's fallback), no uv set, footprints invalid or grazing the plane (no LOD),
+// hits outside the triangle, vertex colours, every texture slot the lanes read, every lane count.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "raytrace/sample_hash.h"
+#include "raytrace/texture_sampler.h"
+#include "raytrace/triangle_lanes.h"
+
+namespace specula::raytrace {
+namespace {
+
+struct Random {
+  uint32_t counter = 0;
+  float operator()(float lo, float hi) {
+    const Uniform2 u = sample_uniform2(0x7a1eu, counter++, 0);
+    return lo + (hi - lo) * u.x;
+  }
+  bool chance(float p) { return (*this)(0, 1) < p; }
+  glm::vec3 vec3(float lo, float hi) { return {(*this)(lo, hi), (*this)(lo, hi), (*this)(lo, hi)}; }
+  glm::vec3 unit() { return glm::normalize(vec3(-1, 1) + 1e-3f); }
+  glm::vec2 uv() { return {(*this)(-2, 3), (*this)(-2, 3)}; }
+};
+
+// A 16x16 RGBA8 image with its mip chain, every byte random, and a repeat sampler with linear
+// filters and mips.
+LinearTexture random_texture(Random& random, scene::ColorSpace space) {
+  scene::ImportedImage image;
+  image.color_space = space;
+  for (int s = 16; s >= 1; s /= 2) {
+    scene::MipLevel level;
+    level.width = level.height = s;
+    for (int i = 0; i < 4 * s * s; ++i) level.rgba8.push_back(uint8_t(random(0, 255.99f)));
+    image.mips.push_back(std::move(level));
+  }
+  scene::Sampler sampler;
+  sampler.min_filter = scene::Filter::Linear;
+  sampler.mip_filter = scene::Filter::Linear;
+  return decode_texture(image, sampler);
+}
+
+TriangleSetup random_triangle(Random& random) {
+  const glm::vec3 p0 = random.vec3(-1, 1);
+  TriangleSetup t;
+  t.instance = 0;
+  t.triangle = 0;
+  t.plane = make_triangle_plane(p0, p0 + random.vec3(-1, 1), p0 + random.vec3(-1, 1));
+  t.front_normal = t.plane.normal / t.plane.normal_length * (random.chance(0.5f) ? 1.0f : -1.0f);
+  t.has_normals = random.chance(0.8f);
+  const bool cancelling = random.chance(0.1f);  // zero corner normals: the geometric normal shows
+  for (glm::vec3& n : t.normals) n = cancelling ? glm::vec3(0.0f) : random.vec3(-1, 1);
+  std::array<glm::vec2, 3>* uvs[] = {&t.base_color_uv, &t.emissive_uv, &t.metallic_roughness_uv, &t.occlusion_uv};
+  bool* has[] = {&t.has_base_color_uv, &t.has_emissive_uv, &t.has_metallic_roughness_uv, &t.has_occlusion_uv};
+  for (size_t k = 0; k < 4; ++k) {
+    *has[k] = random.chance(0.85f);
+    for (glm::vec2& uv : *uvs[k]) uv = random.uv();
+  }
+  t.has_colors = random.chance(0.4f);
+  for (glm::vec4& c : t.colors) c = glm::vec4(random.vec3(0, 1), random(0, 1));
+  return t;
+}
+
+TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
+  Random random;
+  const LinearTexture base = random_texture(random, scene::ColorSpace::Srgb),
+                      emissive = random_texture(random, scene::ColorSpace::Srgb),
+                      metallic_roughness = random_texture(random, scene::ColorSpace::Linear),
+                      occlusion = random_texture(random, scene::ColorSpace::Linear);
+  size_t compared = 0, differing = 0, back = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
+  for (int round = 0; round < 600; ++round) {
+    const TriangleSetup t = random_triangle(random);
+    ASSERT_TRUE(triangle_resolvable_in_lanes(t));
+    scene::Material m;
+    m.base_color_factor = glm::vec4(random.vec3(0, 1), random(0, 1));
+    m.emissive_factor = random.vec3(0, 2);
+    m.metallic_factor = random(0, 1);
+    m.roughness_factor = random(0, 1);
+    m.occlusion_strength = random(0, 1);
+    InstanceTextures textures;
+    if (random.chance(0.8f)) textures.base_color = &base;
+    if (random.chance(0.5f)) textures.emissive = &emissive;
+    if (random.chance(0.5f)) textures.metallic_roughness = &metallic_roughness;
+    if (random.chance(0.5f)) textures.occlusion = &occlusion;
+    ASSERT_TRUE(material_resolvable_in_lanes(m, textures));
+
+    TriangleLanes lanes;
+    lanes.triangle = &t;
+    lanes.material = &m;
+    lanes.textures = &textures;
+    lanes.count = 1 + size_t(round) % kCoherentRays;
+    Hit hits[kCoherentRays];
+    Ray rays[kCoherentRays];
+    RayFootprint footprints[kCoherentRays];
+    const glm::vec3 origin = random.vec3(-3, 3);
+    for (size_t i = 0; i < lanes.count; ++i) {
+      hits[i] = {.instance = 0, .triangle = 0, .u = random(-0.2f, 1.0f), .v = random(-0.2f, 1.0f), .t = 1.0f};
+      const glm::vec3 point = t.plane.p0 + hits[i].u * t.plane.e1 + hits[i].v * t.plane.e2;
+      rays[i] = {.origin = origin, .direction = glm::normalize(point - origin)};
+      footprints[i].base = rays[i];
+      // Neighbours a texel-sized turn away, or along the plane (no barycentrics: no LOD).
+      const float spread = random(1e-4f, 3e-2f);
+      const bool grazing = random.chance(0.1f);
+      const glm::vec3 along = glm::normalize(t.plane.e1);
+      footprints[i].dx = {.origin = origin, .direction = grazing ? along : glm::normalize(rays[i].direction + spread * random.unit())};
+      footprints[i].dy = {.origin = origin, .direction = glm::normalize(rays[i].direction + spread * random.unit())};
+      footprints[i].valid = !random.chance(0.15f);
+      lanes.hits[i] = &hits[i];
+      lanes.rays[i] = &rays[i];
+      lanes.footprints[i] = &footprints[i];
+      lanes.front_face[i] = glm::dot(t.front_normal, rays[i].direction) <= 0.0f;  // surface_geometry's test
+      back += !lanes.front_face[i];
+      std::array<glm::vec2, 3> b;
+      const bool has_lod = footprints[i].valid && footprint_plane_barycentrics(t.plane, footprints[i], b);
+      (has_lod ? footprinted : no_footprint) += 1;
+    }
+    SurfacePacket packet;
+    const size_t first = size_t(round) % 3;  // the group's lanes need not start the packet
+    if (first + lanes.count > kCoherentRays) continue;
+    resolve_triangle_lanes(lanes, packet, first);
+    for (size_t i = 0; i < lanes.count; ++i, ++compared) {
+      SurfaceHit s;
+      surface_geometry(t, hits[i], rays[i], s);
+      sample_material(s, t, m, textures, hits[i], footprints[i]);
+      if (s.shading_normal == (s.front_face ? t.front_normal : -t.front_normal) && t.has_normals) ++fallback_normal;
+      const size_t lane = first + i;
+      const float expected[] = {s.position.x, s.position.y, s.position.z, s.shading_normal.x, s.shading_normal.y,
+                                s.shading_normal.z, -rays[i].direction.x, -rays[i].direction.y, -rays[i].direction.z,
+                                s.base_color.r, s.base_color.g, s.base_color.b, s.emissive.r, s.emissive.g, s.emissive.b,
+                                s.metallic, s.roughness, s.occlusion};
+      const float got[] = {packet.px[lane], packet.py[lane], packet.pz[lane], packet.nx[lane], packet.ny[lane],
+                           packet.nz[lane], packet.vx[lane], packet.vy[lane], packet.vz[lane], packet.br[lane],
+                           packet.bg[lane], packet.bb[lane], packet.er[lane], packet.eg[lane], packet.eb[lane],
+                           packet.metallic[lane], packet.roughness[lane], packet.occlusion[lane]};
+      if (std::memcmp(expected, got, sizeof(expected)) != 0) {
+        ++differing;
+        ADD_FAILURE() << "round " << round << " lane " << i << " of " << lanes.count << " differs";
+        if (differing > 5) return;
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0u) << "of " << compared;
+  // The cases the scenes miss were reached.
+  EXPECT_GT(back, compared / 4) << "back faces";
+  EXPECT_GT(no_footprint, compared / 10) << "lanes without a LOD";
+  EXPECT_GT(footprinted, compared / 2) << "lanes with one";
+  EXPECT_GT(fallback_normal, 10u) << "corner normals that cancel";
+}
+
+}  // namespace
+}  // namespace specula::raytrace
