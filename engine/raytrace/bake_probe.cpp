@@ -127,7 +127,10 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
         } else {
           // One ray per texel, a tile per packet.
           bands.for_each_tile(band, [&](const TexelTile& tile) {
-            std::optional<Hit> hits[kCoherentRays];
+            // Not zeroed first (an array of optionals was, whole, per tile): the intersection
+            // constructs every lane it answers.
+            LaneSlots<std::optional<Hit>> tile_hits;
+            const std::span<std::optional<Hit>, kCoherentRays> hits = tile_hits.storage();
             const size_t count =
                 intersect_tile(tracer.scene(), origin, centres, tile, w, h, placement.near, placement.far, tracer.ray_mask(), hits);
             LaneSlots<RayFootprint> footprints;
@@ -144,7 +147,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
               }
             glm::vec3 values[kCoherentRays];
             if (options.shade_packets) {
-              tracer.radiance_packet({.footprints = footprints.first(count), .first = std::span(hits, count),
+              tracer.radiance_packet({.footprints = footprints.first(count), .first = hits.first(count),
                                       .samples = samples.first(count),
                                       .sky = sky ? std::span<const glm::vec3* const>(tile_sky, count)
                                                  : std::span<const glm::vec3* const>(),

@@ -25,6 +25,9 @@ class LaneSlots {
   T& emplace(size_t lane, const T& value) { return *new (bytes_ + lane * sizeof(T)) T(value); }
   // The first `count` lanes, every one of them written.
   std::span<const T> first(size_t count) const { return {&(*this)[0], count}; }
+  // Every lane's storage, for a callee that constructs each lane it answers (never assigns: an
+  // assignment reads the old object, and there is none).
+  std::span<T, kCoherentRays> storage() { return std::span<T, kCoherentRays>(&(*this)[0], kCoherentRays); }
 
  private:
   alignas(T) unsigned char bytes_[kCoherentRays * sizeof(T)];

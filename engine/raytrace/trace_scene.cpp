@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace specula::raytrace {
@@ -73,10 +74,11 @@ void intersect_packets(RTCScene scene, IntersectN intersect, const glm::vec3& or
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring texels: packet traversal pays
     intersect(valid, scene, &context, &rh);
     for (size_t i = 0; i < lanes; ++i) {
+      // Constructed, not assigned: the caller's storage may hold no object yet (LaneSlots).
       if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
-        hits[first + i].reset();
+        std::construct_at(hits + first + i);
       else
-        hits[first + i] = to_hit(rh.hit.instID[0][i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]);
+        std::construct_at(hits + first + i, to_hit(rh.hit.instID[0][i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]));
     }
   }
 }
@@ -243,7 +245,7 @@ void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm
     case 4:
       return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, origin, d, n, t_near, t_far, mask, out);
     default:
-      for (size_t i = 0; i < n; ++i) out[i] = intersect(origin, d[i], t_near, t_far, mask);
+      for (size_t i = 0; i < n; ++i) std::construct_at(out + i, intersect(origin, d[i], t_near, t_far, mask));
   }
 }
 

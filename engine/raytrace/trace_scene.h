@@ -89,6 +89,7 @@ class TraceScene {
   // the rays then walk the BVH together and share its node loads. hits[i] answers directions[i]:
   // the hit intersect() gives that ray alone, to float rounding, except where a ray meets two
   // surfaces at one distance (a box's edge on the floor), a tie a packet may break the other way.
+  // Each hits[i] is constructed anew, so its storage may hold no object yet (LaneSlots).
   void intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near, float t_far,
                           uint32_t mask, std::span<std::optional<Hit>> hits) const;
 

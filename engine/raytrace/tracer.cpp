@@ -225,6 +225,7 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
     uint32_t instance, triangle;
     size_t lanes[kCoherentRays];
     size_t count;
+    bool resolvable;  // the instance's surface is one resolve_triangle_lanes computes
   };
   Group groups[kCoherentRays];
   size_t group_count = 0;
@@ -235,39 +236,40 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
     escaped[i] = !rays.first[i];
     if (escaped[i]) continue;
     const Hit& hit = *rays.first[i];
-    const TraceInstance& instance = scene_.instance(hit.instance);
-    if (!projectors_.empty() || instance.draw.reads_probe(hidden_probe_) || mixes_reflection(instance.draw) ||
-        !material_resolvable_in_lanes(instance.draw.material, textures_.of(hit.instance))) {
-      one_by_one[singles++] = i;
-      continue;
-    }
     size_t g = 0;
     while (g < group_count && (groups[g].instance != hit.instance || groups[g].triangle != hit.triangle)) ++g;
     if (g == group_count) {
+      // Whether the lanes can take the group path is the instance's to say, once per group.
+      const TraceInstance& instance = scene_.instance(hit.instance);
       groups[g].instance = hit.instance;
       groups[g].triangle = hit.triangle;
       groups[g].count = 0;
+      groups[g].resolvable = projectors_.empty() && !instance.draw.reads_probe(hidden_probe_) &&
+                             !mixes_reflection(instance.draw) &&
+                             material_resolvable_in_lanes(instance.draw.material, textures_.of(hit.instance));
       ++group_count;
     }
     groups[g].lanes[groups[g].count++] = i;
   }
   for (size_t g = 0; g < group_count; ++g) {
     const Group& group = groups[g];
-    const TriangleSetup& triangle = cache.get(scene_, group.instance, group.triangle);
-    if (group.count < kMinLanesOnATriangle || !triangle_resolvable_in_lanes(triangle)) {
+    const TriangleSetup* triangle = group.resolvable && group.count >= kMinLanesOnATriangle
+                                        ? &cache.get(scene_, group.instance, group.triangle)
+                                        : nullptr;
+    if (!triangle || !triangle_resolvable_in_lanes(*triangle)) {
       for (size_t k = 0; k < group.count; ++k) one_by_one[singles++] = group.lanes[k];
       continue;
     }
     const TraceInstance& instance = scene_.instance(group.instance);
     TriangleLanes lanes;  // its lane arrays left unset (an aggregate initialiser zeroed them per group)
-    lanes.triangle = &triangle;
+    lanes.triangle = triangle;
     lanes.material = &instance.draw.material;
     lanes.textures = &textures_.of(group.instance);
     for (size_t k = 0; k < group.count; ++k) {
       const size_t i = group.lanes[k];
       const Ray& ray = ray_of(i);
       // surface_geometry's facing; a culled face passes the ray on, which first_visible follows.
-      const bool front = glm::dot(triangle.front_normal, ray.direction) <= 0.0f;
+      const bool front = glm::dot(triangle->front_normal, ray.direction) <= 0.0f;
       if (!front && instance.culling.cull_back) {
         one_by_one[singles++] = i;
         continue;
