@@ -127,8 +127,8 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
         } else {
           // One ray per texel, a tile per packet.
           bands.for_each_tile(band, [&](const TexelTile& tile) {
-            // Not zeroed first (an array of optionals was, whole, per tile): the intersection
-            // constructs every lane it answers.
+            // Left unconstructed: the intersection constructs every lane it answers, and an
+            // array of optionals would be zeroed whole for every tile.
             LaneSlots<std::optional<Hit>> tile_hits;
             const std::span<std::optional<Hit>, kCoherentRays> hits = tile_hits.storage();
             const size_t count =

@@ -33,8 +33,9 @@ uint32_t glossy_stream(int depth) { return 0x676c0000u + uint32_t(depth); }
 bool mixes_reflection(const frame::DrawItem& draw) { return draw.reflective && !(draw.reflective->reflectivity <= 0.0f); }
 
 
-// Fewer lanes on one triangle than this are resolved one by one: a lane group's setup (gathering
-// the lanes, padding them to four) costs about what one lane's resolve does.
+// Fewer lanes on one triangle than this are resolved one by one: a group's own setup (gathering
+// the lanes, padding them to four) outweighs the lanes it saves on a lone lane (probe-field's
+// bake, whose small boxes leave many lanes alone on a triangle, ran slower with groups of one).
 constexpr size_t kMinLanesOnATriangle = 2;
 
 // Continues a ray just beyond a skipped hit.
@@ -208,8 +209,8 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
     throw std::invalid_argument("Tracer::radiance_packet: more rays than kCoherentRays, or spans of different sizes");
   const auto ray_of = [&](size_t i) -> const Ray& { return rays.rays.empty() ? rays.footprints[i].base : rays.rays[i]; };
   // Each lane's surface is resolved (lanes on one triangle together), then the shading inputs of
-  // all of them are shaded together. Only the lanes that see a surface are shaded, packed together (lane_of: their rays): a
-  // packet that mostly sees the sky shades no lanes for it.
+  // all of them are shaded together. Only the lanes that see a surface are shaded, packed
+  // together (lane_of: their rays): a packet that mostly sees the sky shades no lanes for it.
   SurfacePacket packet;
   size_t lane_of[kCoherentRays];
   bool escaped[kCoherentRays], reflective[kCoherentRays];
@@ -261,7 +262,7 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
       continue;
     }
     const TraceInstance& instance = scene_.instance(group.instance);
-    TriangleLanes lanes;  // its lane arrays left unset (an aggregate initialiser zeroed them per group)
+    TriangleLanes lanes;  // lane arrays left unset: an aggregate initialiser would zero them per group
     lanes.triangle = triangle;
     lanes.material = &instance.draw.material;
     lanes.textures = &textures_.of(group.instance);
