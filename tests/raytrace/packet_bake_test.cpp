@@ -9,8 +9,12 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
+#include <set>
 #include <span>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -216,8 +220,17 @@ TEST(RaytracePacketBake, PacketShadingKernelsAreThoseTheCpuSupports) {
 #if defined(__x86_64__)
   const auto listed = [&](const char* name) { return std::find(names.begin(), names.end(), name) != names.end(); };
   EXPECT_TRUE(listed("sse2"));
-  EXPECT_EQ(listed("avx2"), __builtin_cpu_supports("avx2") != 0);
-  EXPECT_EQ(listed("avx512f"), __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2"));
+  // Against the operating system's report, not the cpuid query the dispatch itself makes: Linux
+  // lists a flag in /proc/cpuinfo only where it also saves that instruction set's registers.
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line) && line.rfind("flags", 0) != 0) {
+  }
+  if (line.rfind("flags", 0) != 0) GTEST_SKIP() << "no /proc/cpuinfo flags line to compare the kernels with";
+  std::istringstream words(line.substr(line.find(':') + 1));
+  std::set<std::string> flags{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+  EXPECT_EQ(listed("avx2"), flags.contains("avx2"));
+  EXPECT_EQ(listed("avx512f"), flags.contains("avx512f") && flags.contains("avx2"));
 #endif
 }
 
