@@ -9,9 +9,9 @@
 #include <stdexcept>
 
 #include "envmap/map_directions.h"
-#include "raytrace/lane_slots.h"
 #include "raytrace/parallel.h"
 #include "raytrace/progress.h"
+#include "raytrace/ray_lanes.h"
 #include "raytrace/rgb_pixel.h"
 #include "raytrace/sample_hash.h"
 #include "raytrace/texel_tiles.h"
@@ -98,7 +98,6 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
   const int layers = rays.layers(), w = rays.width(), h = rays.height();
   const uint32_t strata = std::max(options.spp, 1u);
   const glm::vec3 origin = placement.centre;
-  const std::vector<glm::vec3>& centres = rays.centres();
   Progress progress(options.label, uint64_t(layers) * uint64_t(h), options.progress);
   const TexelBands bands(layers, w, h);
   run_on_threads(options.threads, [&] {
@@ -127,39 +126,39 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
         } else {
           // One ray per texel, a tile per packet.
           bands.for_each_tile(band, [&](const TexelTile& tile) {
-            // Left unconstructed: the intersection constructs every lane it answers, and an
-            // array of optionals would be zeroed whole for every tile.
-            LaneSlots<std::optional<Hit>> tile_hits;
-            const std::span<std::optional<Hit>, kCoherentRays> hits = tile_hits.storage();
-            const size_t count =
-                intersect_tile(tracer.scene(), origin, centres, tile, w, h, placement.near, placement.far, tracer.ray_mask(), hits);
-            LaneSlots<RayFootprint> footprints;
-            LaneSlots<SampleIndex> samples;
-            // The cached sky's addresses, not its values: only lanes that escape read them.
-            const glm::vec3* tile_sky[kCoherentRays];
-            const bool sky = !rays.sky().empty();
+            PacketRays packet;
+            packet.rays_are_bases = true;
+            FootprintLanes& footprints = packet.footprints;
+            footprints.base.set_origins(origin);
+            footprints.right.set_origins(origin);
+            footprints.below.set_origins(origin);
+            packet.has_sky = !rays.sky().empty();
             size_t n = 0;
             for (int y = tile.y0; y < tile.y1; ++y)
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
-                rays.footprint(origin, layer, x, y, footprints[n]);
-                samples.emplace(n, {.item = tile.index(x, y, w, h)});
-                if (sky) tile_sky[n] = rays.sky().data() + tile.index(x, y, w, h);
+                rays.footprint_directions(layer, x, y, footprints, n);
+                packet.samples.emplace(n, {.item = tile.index(x, y, w, h)});
+                // The cached sky's address, not its value: only lanes that escape read it.
+                if (packet.has_sky) packet.sky[n] = rays.sky().data() + tile.index(x, y, w, h);
               }
+            const size_t count = n;
+            packet.count = count;
+            footprints.valid = lanes_below(count);
+            packet.t_near = placement.near;
+            packet.t_far = placement.far;
+            tracer.scene().intersect_coherent(footprints.base, count, placement.near, placement.far, tracer.ray_mask(),
+                                              packet.first);
             glm::vec3 values[kCoherentRays];
             if (options.shade_packets) {
-              tracer.radiance_packet({.footprints = footprints.first(count), .first = hits.first(count),
-                                      .samples = samples.first(count),
-                                      .sky = sky ? std::span<const glm::vec3* const>(tile_sky, count)
-                                                 : std::span<const glm::vec3* const>(),
-                                      .t_near = placement.near, .t_far = placement.far},
-                                     0, cache, values);
+              tracer.radiance_packet(packet, 0, cache, values);
             } else {
               for (n = 0; n < count; ++n) {
-                const RayFootprint& footprint = footprints[n];
-                values[n] = sky ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
-                                                        *tile_sky[n], cache, samples[n])
-                                : tracer.radiance_after(footprint.base, placement.near, placement.far, footprint, hits[n],
-                                                        cache, samples[n]);
+                const RayFootprint footprint = footprints.at(n);
+                const std::optional<Hit> hit = packet.first.at(n);
+                values[n] = packet.has_sky ? tracer.radiance_after(footprint.base, placement.near, placement.far, footprint,
+                                                                   hit, *packet.sky[n], cache, packet.samples[n])
+                                           : tracer.radiance_after(footprint.base, placement.near, placement.far, footprint,
+                                                                   hit, cache, packet.samples[n]);
               }
             }
             n = 0;

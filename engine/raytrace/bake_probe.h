@@ -19,6 +19,7 @@
 #include "envmap/env_map.h"
 #include "raytrace/frame_tracer.h"
 #include "raytrace/ray_footprint.h"
+#include "raytrace/ray_lanes.h"
 
 namespace specula::raytrace {
 
@@ -70,11 +71,14 @@ class BakeRays {
   // right and lower neighbours' centres (left and upper on the last column and row: only the length
   // of the difference matters to the LOD; half a texel past the edge for a map one texel wide).
   RayFootprint footprint(const glm::vec3& origin, int layer, int x, int y) const;  // inline below: per texel
-  // The same written into `out` field by field: a packet's footprints are built in an array, and
-  // copying a returned one into it reloaded the vectors just stored (a store-forwarding stall).
-  void footprint(const glm::vec3& origin, int layer, int x, int y, RayFootprint& out) const;
+  // Its three directions into lane `lane` of `out` (a packet's footprints), the origins left as
+  // they are: a probe's rays share one, set once per packet.
+  void footprint_directions(int layer, int x, int y, FootprintLanes& out, size_t lane) const;
 
  private:
+  // The centre directions of texel (x, y) and of its footprint's neighbours.
+  void footprint_directions(int layer, int x, int y, glm::vec3& base, glm::vec3& right, glm::vec3& below) const;
+
   envmap::Mapping mapping_;
   int size_ = 0, layers_ = 0, width_ = 0, height_ = 0;
   uint32_t spp_ = 1;
@@ -85,21 +89,27 @@ class BakeRays {
   std::vector<glm::vec3> sky_;
 };
 
-inline void BakeRays::footprint(const glm::vec3& origin, int layer, int x, int y, RayFootprint& out) const {
+inline void BakeRays::footprint_directions(int layer, int x, int y, glm::vec3& base, glm::vec3& right, glm::vec3& below) const {
   const int w = width_, h = height_;
   const glm::vec3* centre = centres_.data() + (size_t(layer) * size_t(h) + size_t(y)) * size_t(w);
-  out.base.origin = origin;
-  out.base.direction = centre[x];
-  out.dx.origin = origin;
-  out.dx.direction = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : direction(layer, (x - 0.5) / w, (y + 0.5) / h);
-  out.dy.origin = origin;
-  out.dy.direction = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : direction(layer, (x + 0.5) / w, (y - 0.5) / h);
-  out.valid = true;
+  base = centre[x];
+  right = w > 1 ? centre[x + 1 < w ? x + 1 : x - 1] : direction(layer, (x - 0.5) / w, (y + 0.5) / h);
+  below = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : direction(layer, (x + 0.5) / w, (y - 0.5) / h);
+}
+
+inline void BakeRays::footprint_directions(int layer, int x, int y, FootprintLanes& out, size_t lane) const {
+  glm::vec3 base, right, below;
+  footprint_directions(layer, x, y, base, right, below);
+  out.base.set_direction(lane, base);
+  out.right.set_direction(lane, right);
+  out.below.set_direction(lane, below);
 }
 
 inline RayFootprint BakeRays::footprint(const glm::vec3& origin, int layer, int x, int y) const {
   RayFootprint out;
-  footprint(origin, layer, x, y, out);
+  footprint_directions(layer, x, y, out.base.direction, out.dx.direction, out.dy.direction);
+  out.base.origin = out.dx.origin = out.dy.origin = origin;
+  out.valid = true;
   return out;
 }
 

@@ -6,9 +6,9 @@
 // (`specula bench-trace`), 56 Mrays/s in 4 x 4 tiles, 51 in rows of 16, 11.6 one ray at a time.
 // `bench-trace` traces its raw packets with the same tiles.
 #include <algorithm>
-#include <optional>
 #include <span>
 
+#include "raytrace/ray_lanes.h"
 #include "raytrace/trace_scene.h"
 
 namespace specula::raytrace {
@@ -52,16 +52,15 @@ class TexelBands {
   int width_, height_, per_layer_, count_;
 };
 
-// Traces the centres of `tile`'s texels (from `centres`, in BakeRays order) from `origin` as one
-// packet; hits[i] answers the tile's i-th texel in row order. Returns the tile's texel count.
-inline size_t intersect_tile(const TraceScene& scene, const glm::vec3& origin, std::span<const glm::vec3> centres,
-                             const TexelTile& tile, int width, int height, float t_near, float t_far, uint32_t mask,
-                             std::span<std::optional<Hit>, kCoherentRays> hits) {
-  glm::vec3 directions[kCoherentRays];
+// The centre rays of `tile`'s texels (directions from `centres`, in BakeRays order) from `origin`,
+// in row order, as the lanes of `rays`: one packet for TraceScene::intersect_coherent. Returns
+// the tile's texel count.
+inline size_t tile_rays(const glm::vec3& origin, std::span<const glm::vec3> centres, const TexelTile& tile, int width,
+                        int height, RayLanes& rays) {
+  rays.set_origins(origin);
   size_t n = 0;
   for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) directions[n++] = centres[tile.index(x, y, width, height)];
-  scene.intersect_coherent(origin, std::span(directions, n), t_near, t_far, mask, hits.first(n));
+    for (int x = tile.x0; x < tile.x1; ++x) rays.set_direction(n++, centres[tile.index(x, y, width, height)]);
   return n;
 }
 

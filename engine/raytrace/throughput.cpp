@@ -3,13 +3,14 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include <bit>
 #include <chrono>
 #include <ctime>
 #include <functional>
-#include <optional>
 #include <stdexcept>
 
 #include "raytrace/parallel.h"
+#include "raytrace/ray_lanes.h"
 #include "raytrace/texel_tiles.h"
 
 namespace specula::raytrace {
@@ -82,9 +83,11 @@ Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& ori
         [&](const tbb::blocked_range<int>& range, uint64_t hits) {
           for (int band = range.begin(); band < range.end(); ++band)
             bands.for_each_tile(band, [&](const TexelTile& tile) {
-              std::optional<Hit> h[kCoherentRays];
-              const size_t n = intersect_tile(scene, origin, directions, tile, width, height, t_near, t_far, mask, h);
-              for (size_t i = 0; i < n; ++i) hits += h[i].has_value() ? 1 : 0;
+              RayLanes rays;
+              HitLanes h;
+              const size_t n = tile_rays(origin, directions, tile, width, height, rays);
+              scene.intersect_coherent(rays, n, t_near, t_far, mask, h);
+              hits += uint64_t(std::popcount(h.hit & lanes_below(n)));
             });
           return hits;
         },

@@ -9,6 +9,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "raytrace/ray_lanes.h"
+
 namespace specula::raytrace {
 namespace {
 
@@ -41,25 +43,26 @@ Hit to_hit(unsigned instance, unsigned triangle, float u, float v, float t) {
   return Hit{.instance = instance, .triangle = triangle, .u = u, .v = v, .t = t};
 }
 
-// Rays from `origin` along directions[0, count) in packets of N (RTCRayHitN, rtcIntersectN), the
-// last one partial (its idle lanes masked off by `valid`).
+// Rays [0, count) of `rays` in packets of N (RTCRayHitN, rtcIntersectN), the last one partial
+// (its idle lanes masked off by `valid`, given a defined ray all the same).
 template <int N, typename RayHitN, typename IntersectN>
-void intersect_packets(RTCScene scene, IntersectN intersect, const glm::vec3& origin, const glm::vec3* directions,
-                       size_t count, float t_near, float t_far, uint32_t mask, std::optional<Hit>* hits) {
+void intersect_packets(RTCScene scene, IntersectN intersect, const RayLanes& rays, size_t count, float t_near,
+                       float t_far, uint32_t mask, HitLanes& hits) {
+  uint32_t hit = hits.hit & ~lanes_below(count);
   for (size_t first = 0; first < count; first += size_t(N)) {
     const size_t lanes = std::min(count - first, size_t(N));
     RayHitN rh;
     alignas(64) int valid[N];
     for (size_t i = 0; i < size_t(N); ++i) {
+      const size_t l = first + i;
       const bool active = i < lanes;
       valid[i] = active ? -1 : 0;
-      const glm::vec3 d = active ? directions[first + i] : glm::vec3(0.0f, 0.0f, 1.0f);
-      rh.ray.org_x[i] = origin.x;
-      rh.ray.org_y[i] = origin.y;
-      rh.ray.org_z[i] = origin.z;
-      rh.ray.dir_x[i] = d.x;
-      rh.ray.dir_y[i] = d.y;
-      rh.ray.dir_z[i] = d.z;
+      rh.ray.org_x[i] = active ? rays.ox[l] : 0.0f;
+      rh.ray.org_y[i] = active ? rays.oy[l] : 0.0f;
+      rh.ray.org_z[i] = active ? rays.oz[l] : 0.0f;
+      rh.ray.dir_x[i] = active ? rays.dx[l] : 0.0f;
+      rh.ray.dir_y[i] = active ? rays.dy[l] : 0.0f;
+      rh.ray.dir_z[i] = active ? rays.dz[l] : 1.0f;
       rh.ray.tnear[i] = t_near;
       rh.ray.tfar[i] = t_far;
       rh.ray.time[i] = 0.0f;
@@ -74,13 +77,19 @@ void intersect_packets(RTCScene scene, IntersectN intersect, const glm::vec3& or
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring texels: packet traversal pays
     intersect(valid, scene, &context, &rh);
     for (size_t i = 0; i < lanes; ++i) {
-      // Constructed, not assigned: the caller's storage may hold no object yet (LaneSlots).
-      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
-        std::construct_at(hits + first + i);
-      else
-        std::construct_at(hits + first + i, to_hit(rh.hit.instID[0][i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]));
+      const size_t l = first + i;
+      // A miss leaves Embree's hit fields unwritten; the lanes get zeros, since lane code reads
+      // whole vectors.
+      const bool found = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+      hits.instance[l] = found ? rh.hit.instID[0][i] : 0u;
+      hits.triangle[l] = found ? rh.hit.primID[i] : 0u;
+      hits.u[l] = found ? rh.hit.u[i] : 0.0f;
+      hits.v[l] = found ? rh.hit.v[i] : 0.0f;
+      hits.t[l] = found ? rh.ray.tfar[i] : 0.0f;
+      hit |= uint32_t(found) << l;
     }
   }
+  hits.hit = hit;
 }
 
 }  // namespace
@@ -234,18 +243,27 @@ void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm
                                     float t_far, uint32_t mask, std::span<std::optional<Hit>> hits) const {
   if (directions.size() > kCoherentRays || hits.size() < directions.size())
     throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays, or fewer hits than rays");
-  const glm::vec3* d = directions.data();
-  std::optional<Hit>* out = hits.data();
-  const size_t n = directions.size();
+  RayLanes rays;
+  rays.set_origins(origin);
+  for (size_t i = 0; i < directions.size(); ++i) rays.set_direction(i, directions[i]);
+  HitLanes lanes;
+  intersect_coherent(rays, directions.size(), t_near, t_far, mask, lanes);
+  // Constructed, not assigned: the caller's storage may hold no object yet (LaneSlots).
+  for (size_t i = 0; i < directions.size(); ++i) std::construct_at(hits.data() + i, lanes.at(i));
+}
+
+void TraceScene::intersect_coherent(const RayLanes& rays, size_t count, float t_near, float t_far, uint32_t mask,
+                                    HitLanes& hits) const {
+  if (count > kCoherentRays) throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays");
   switch (packet_width_) {
     case 16:
-      return intersect_packets<16, RTCRayHit16>(top_, rtcIntersect16, origin, d, n, t_near, t_far, mask, out);
+      return intersect_packets<16, RTCRayHit16>(top_, rtcIntersect16, rays, count, t_near, t_far, mask, hits);
     case 8:
-      return intersect_packets<8, RTCRayHit8>(top_, rtcIntersect8, origin, d, n, t_near, t_far, mask, out);
+      return intersect_packets<8, RTCRayHit8>(top_, rtcIntersect8, rays, count, t_near, t_far, mask, hits);
     case 4:
-      return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, origin, d, n, t_near, t_far, mask, out);
+      return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, rays, count, t_near, t_far, mask, hits);
     default:
-      for (size_t i = 0; i < n; ++i) std::construct_at(out + i, intersect(origin, d[i], t_near, t_far, mask));
+      for (size_t i = 0; i < count; ++i) hits.set(i, intersect(rays.at(i).origin, rays.at(i).direction, t_near, t_far, mask));
   }
 }
 

@@ -23,6 +23,9 @@
 
 namespace specula::raytrace {
 
+struct RayLanes;  // raytrace/ray_lanes.h
+struct HitLanes;
+
 struct TraceSceneOptions {
   // Top-level BVH for scenes whose objects move every frame: RTC_SCENE_FLAG_DYNAMIC with
   // RTC_BUILD_QUALITY_LOW commits faster and traces a little slower.
@@ -92,6 +95,11 @@ class TraceScene {
   // Each hits[i] is constructed anew, so its storage may hold no object yet (LaneSlots).
   void intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near, float t_far,
                           uint32_t mask, std::span<std::optional<Hit>> hits) const;
+  // The same for rays [0, count) of `rays` (their own origins, nearby too), answered lane by lane
+  // in `hits` (ray_lanes.h): Embree's packet is filled from the lanes and read back into them,
+  // with no per-ray Hit in between. Lanes from `count` on are left as they are.
+  void intersect_coherent(const RayLanes& rays, size_t count, float t_near, float t_far, uint32_t mask,
+                          HitLanes& hits) const;
 
   const TraceInstance& instance(uint32_t index) const { return instances_[index]; }
   size_t instance_count() const { return instances_.size(); }

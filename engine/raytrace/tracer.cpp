@@ -1,5 +1,6 @@
 #include "raytrace/tracer.h"
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -203,156 +204,108 @@ glm::vec3 Tracer::shade(const Ray& ray, const VisibleHit& visible, const Triangl
 }
 
 void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& cache, std::span<glm::vec3> out) const {
-  const size_t n = rays.footprints.size();
-  if (n > kCoherentRays || (!rays.rays.empty() && rays.rays.size() != n) || rays.first.size() != n ||
-      rays.samples.size() != n || (!rays.sky.empty() && rays.sky.size() != n) || out.size() < n)
-    throw std::invalid_argument("Tracer::radiance_packet: more rays than kCoherentRays, or spans of different sizes");
-  const auto ray_of = [&](size_t i) -> const Ray& { return rays.rays.empty() ? rays.footprints[i].base : rays.rays[i]; };
-  // Each lane's surface is resolved (lanes on one triangle together), then the shading inputs of
-  // all of them are shaded together. Only the lanes that see a surface are shaded, packed
-  // together (lane_of: their rays): a packet that mostly sees the sky shades no lanes for it.
+  const size_t n = rays.count;
+  if (n > kCoherentRays || out.size() < n)
+    throw std::invalid_argument("Tracer::radiance_packet: more rays than kCoherentRays, or fewer outputs than rays");
+  const RayLanes& ray_lanes = rays.ray_lanes();
+  const HitLanes& first = rays.first;
+  // Each lane's surface is resolved (lanes on one triangle together) into its own lane of
+  // `packet`, then the lanes that see a surface (`lit`) are shaded together; a packet that sees
+  // only the sky shades nothing.
   SurfacePacket packet;
-  size_t lane_of[kCoherentRays];
-  bool escaped[kCoherentRays], reflective[kCoherentRays];
+  uint32_t lit = 0, reflective = 0;
   LaneSlots<Reflection> reflections;
   LaneSlots<glm::vec3> projected_light;
-  bool any_reflective = false;
-  size_t lit = 0;
   // Lanes that hit one triangle whose surface resolve_triangle_lanes computes as first_visible
   // would (not hidden, no cut-out, normal map, mirror or projector) are resolved together; the
   // rest, and lanes on a triangle no other lane hits, one by one below.
-  size_t one_by_one[kCoherentRays], singles = 0;
-  struct Group {
-    uint32_t instance, triangle;
-    size_t lanes[kCoherentRays];
-    size_t count;
-    bool resolvable;  // the instance's surface is one resolve_triangle_lanes computes
-  };
-  Group groups[kCoherentRays];
-  size_t group_count = 0;
-  for (size_t i = 0; i < n; ++i) {
-    reflective[i] = false;
-    // A ray with no first hit escapes (first_visible's answer) without the call: in an open
-    // scene most lanes are sky.
-    escaped[i] = !rays.first[i];
-    if (escaped[i]) continue;
-    const Hit& hit = *rays.first[i];
-    size_t g = 0;
-    while (g < group_count && (groups[g].instance != hit.instance || groups[g].triangle != hit.triangle)) ++g;
-    if (g == group_count) {
-      // Whether the lanes can take the group path is the instance's to say, once per group.
-      const TraceInstance& instance = scene_.instance(hit.instance);
-      groups[g].instance = hit.instance;
-      groups[g].triangle = hit.triangle;
-      groups[g].count = 0;
-      groups[g].resolvable = projectors_.empty() && !instance.draw.reads_probe(hidden_probe_) &&
-                             !mixes_reflection(instance.draw) &&
-                             material_resolvable_in_lanes(instance.draw.material, textures_.of(hit.instance));
-      ++group_count;
-    }
-    groups[g].lanes[groups[g].count++] = i;
-  }
-  for (size_t g = 0; g < group_count; ++g) {
-    const Group& group = groups[g];
-    const TriangleSetup* triangle = group.resolvable && group.count >= kMinLanesOnATriangle
-                                        ? &cache.get(scene_, group.instance, group.triangle)
-                                        : nullptr;
+  uint32_t one_by_one = 0;
+  uint32_t pending = first.hit & lanes_below(n);
+  while (pending != 0) {
+    const size_t lead = size_t(std::countr_zero(pending));
+    const uint32_t instance_index = first.instance[lead], triangle_index = first.triangle[lead];
+    uint32_t group = 0;
+    for (size_t i = lead; i < n; ++i)
+      group |= uint32_t(first.instance[i] == instance_index && first.triangle[i] == triangle_index) << i;
+    group &= pending;
+    pending &= ~group;
+    const TraceInstance& instance = scene_.instance(instance_index);
+    const bool resolvable = std::popcount(group) >= int(kMinLanesOnATriangle) && projectors_.empty() &&
+                            !instance.draw.reads_probe(hidden_probe_) && !mixes_reflection(instance.draw) &&
+                            material_resolvable_in_lanes(instance.draw.material, textures_.of(instance_index));
+    const TriangleSetup* triangle = resolvable ? &cache.get(scene_, instance_index, triangle_index) : nullptr;
     if (!triangle || !triangle_resolvable_in_lanes(*triangle)) {
-      for (size_t k = 0; k < group.count; ++k) one_by_one[singles++] = group.lanes[k];
+      one_by_one |= group;
       continue;
     }
-    const TraceInstance& instance = scene_.instance(group.instance);
-    TriangleLanes lanes;  // lane arrays left unset: an aggregate initialiser would zero them per group
-    lanes.triangle = triangle;
-    lanes.material = &instance.draw.material;
-    lanes.textures = &textures_.of(group.instance);
-    for (size_t k = 0; k < group.count; ++k) {
-      const size_t i = group.lanes[k];
-      const Ray& ray = ray_of(i);
-      // surface_geometry's facing; a culled face passes the ray on, which first_visible follows.
-      const bool front = glm::dot(triangle->front_normal, ray.direction) <= 0.0f;
-      if (!front && instance.culling.cull_back) {
-        one_by_one[singles++] = i;
-        continue;
-      }
-      const size_t lane = lanes.count++;
-      lanes.hits[lane] = &*rays.first[i];
-      lanes.rays[lane] = &ray;
-      lanes.footprints[lane] = &rays.footprints[i];
-      lanes.front_face[lane] = front;
-      lane_of[lit + lane] = i;
-    }
-    if (lanes.count == 0) continue;  // every lane saw a culled face
-    resolve_triangle_lanes(lanes, packet, lit);
-    lit += lanes.count;
+    const uint32_t resolved = resolve_triangle_lanes({.triangle = triangle, .material = &instance.draw.material,
+                                                      .textures = &textures_.of(instance_index), .rays = &ray_lanes,
+                                                      .footprints = &rays.footprints, .hits = &first, .lanes = group,
+                                                      .cull_back = instance.culling.cull_back},
+                                                     packet);
+    lit |= resolved;
+    one_by_one |= group & ~resolved;  // culled faces: first_visible passes the ray on
   }
   VisibleHit visible;
-  for (size_t s = 0; s < singles; ++s) {
-    const size_t i = one_by_one[s];
-    const Ray& ray = ray_of(i);
-    const TriangleSetup* triangle =
-        first_visible(ray, rays.t_near, rays.t_far, rays.footprints[i], rays.first[i], &cache, nullptr, visible);
-    escaped[i] = triangle == nullptr;
-    if (escaped[i]) continue;
-    packet.set(lit, surface_sample(ray, visible.surface));
-    lane_of[lit++] = i;
+  for (const size_t i : each_lane(one_by_one)) {
+    const Ray ray = ray_lanes.at(i);
+    const RayFootprint footprint = rays.footprints.at(i);
+    const TriangleSetup* triangle = first_visible(ray, rays.t_near, rays.t_far, footprint, first.at(i), &cache, nullptr, visible);
+    if (!triangle) continue;
+    packet.set(i, surface_sample(ray, visible.surface));
+    lit |= 1u << i;
     if (!projectors_.empty()) projected_light.emplace(i, projected(visible.surface));
     if (mixes_reflection(scene_.instance(visible.hit.instance).draw)) {
       // Taken now: a later lane may evict `triangle` from the cache.
-      reflections.emplace(i, reflection(ray, visible, *triangle, rays.footprints[i], depth, rays.samples[i]));
-      reflective[i] = any_reflective = true;
+      reflections.emplace(i, reflection(ray, visible, *triangle, footprint, depth, rays.samples[i]));
+      reflective |= 1u << i;
     }
   }
-  if (lit > 0) {
-    packet.count = lit;
+  if (lit != 0) {
+    // Up to the last lit lane; the sky's lanes among them get a defined sample, never read back.
+    packet.count = size_t(32 - std::countl_zero(lit));
+    for (const size_t i : each_lane(lanes_below(packet.count) & ~lit)) packet.set(i, SurfaceSample{});
     packet.pad();
     glm::vec3 shaded[kCoherentRays];
-    shade_surface_packet(packet, *lights_, scene_ambient_, std::span(shaded, lit));
-    for (size_t j = 0; j < lit; ++j) out[lane_of[j]] = shaded[j];
+    shade_surface_packet(packet, *lights_, scene_ambient_, std::span(shaded, packet.count));
+    for (const size_t i : each_lane(lit)) out[i] = shaded[i];
   }
   if (!projectors_.empty())
-    for (size_t i = 0; i < n; ++i)
-      if (!escaped[i]) out[i] += projected_light[i];
+    for (const size_t i : each_lane(lit)) out[i] += projected_light[i];
 
   // The lanes' mirror bounces, gathered into one packet of their own.
   glm::vec3 incoming[kCoherentRays];
-  if (any_reflective) {
-    LaneSlots<Ray> bounce_rays;
-    LaneSlots<RayFootprint> bounce_footprints;
-    LaneSlots<std::optional<Hit>> bounce_first;
-    LaneSlots<SampleIndex> bounce_samples;
+  if (reflective != 0) {
+    PacketRays bounce;
     size_t bounce_lane[kCoherentRays];
-    size_t bounces = 0;
-    for (size_t i = 0; i < n; ++i) {
-      if (!reflective[i]) continue;
+    for (const size_t i : each_lane(reflective)) {
       const Reflection& r = reflections[i];
       if (r.weight <= 0.0f) continue;
       if (!r.traced) {
         incoming[i] = environment_(r.ray.direction);
         continue;
       }
-      bounce_rays.emplace(bounces, r.ray);
-      bounce_footprints.emplace(bounces, r.footprint);
-      bounce_first.emplace(bounces,
-                           scene_.intersect(r.ray.origin, r.ray.direction, 0.0f, std::numeric_limits<float>::infinity(), ray_mask_));
-      bounce_samples.emplace(bounces, rays.samples[i]);
-      bounce_lane[bounces++] = i;
+      const size_t b = bounce.count++;
+      bounce.rays.set(b, r.ray);
+      bounce.footprints.set(b, r.footprint);
+      bounce.first.set(b, scene_.intersect(r.ray.origin, r.ray.direction, 0.0f, std::numeric_limits<float>::infinity(), ray_mask_));
+      bounce.samples.emplace(b, rays.samples[i]);
+      bounce_lane[b] = i;
     }
-    if (bounces > 0) {
+    if (bounce.count > 0) {
+      bounce.t_near = 0.0f;
+      bounce.t_far = std::numeric_limits<float>::infinity();
       glm::vec3 bounce_radiance[kCoherentRays];
-      radiance_packet({.rays = bounce_rays.first(bounces), .footprints = bounce_footprints.first(bounces),
-                       .first = bounce_first.first(bounces), .samples = bounce_samples.first(bounces),
-                       .t_near = 0.0f, .t_far = std::numeric_limits<float>::infinity()},
-                      depth + 1, cache, bounce_radiance);
-      for (size_t b = 0; b < bounces; ++b) incoming[bounce_lane[b]] = bounce_radiance[b];
+      radiance_packet(bounce, depth + 1, cache, bounce_radiance);
+      for (size_t b = 0; b < bounce.count; ++b) incoming[bounce_lane[b]] = bounce_radiance[b];
     }
   }
   for (size_t i = 0; i < n; ++i) {
-    if (escaped[i]) {
-      out[i] = rays.sky.empty() ? environment_(ray_of(i).direction) : *rays.sky[i];
+    if ((lit >> i & 1u) == 0) {
+      out[i] = rays.has_sky ? *rays.sky[i] : environment_(glm::vec3(ray_lanes.dx[i], ray_lanes.dy[i], ray_lanes.dz[i]));
       continue;
     }
-    if (!reflective[i]) continue;
+    if ((reflective >> i & 1u) == 0) continue;
     const Reflection& r = reflections[i];
     out[i] = with_reflection(out[i], r, r.weight <= 0.0f ? glm::vec3(0.0f) : incoming[i]);
   }

@@ -15,7 +15,9 @@
 #include "frame/projector_math.h"
 #include "raytrace/environment_radiance.h"
 #include "raytrace/lambert.h"
+#include "raytrace/lane_slots.h"
 #include "raytrace/ray_footprint.h"
+#include "raytrace/ray_lanes.h"
 #include "raytrace/surface_hit.h"
 #include "raytrace/texture_cache.h"
 #include "raytrace/trace_scene.h"
@@ -41,16 +43,22 @@ struct SampleIndex {
 };
 
 // Up to kCoherentRays rays whose first intersections are known (a bake's texel tile, or the mirror
-// bounces of a packet), for Tracer::radiance_packet. All spans have one entry per ray.
+// bounces of a packet), lane by lane (ray_lanes.h), for Tracer::radiance_packet. Lanes [0, count)
+// of every member are set.
 struct PacketRays {
-  std::span<const Ray> rays;                 // unit directions; empty: each footprint's base ray (a bake's texels)
-  std::span<const RayFootprint> footprints;  // each ray's
-  std::span<const std::optional<Hit>> first;  // scene().intersect(ray, t_near, t_far, ray_mask()) of each
-  std::span<const SampleIndex> samples;
-  // Where the environment along each ray is kept, when known (a bake's cached sky); empty: looked
-  // up. Pointers, so that only the lanes that escape read it: in a room, none does.
-  std::span<const glm::vec3* const> sky;
+  size_t count = 0;
+  RayLanes rays;                // unit directions; not read when rays_are_bases
+  bool rays_are_bases = false;  // each ray is its footprint's base ray (a bake's texels)
+  FootprintLanes footprints;
+  HitLanes first;               // scene().intersect(ray, t_near, t_far, ray_mask()) of each
+  LaneSlots<SampleIndex> samples;
+  // Where the environment along each ray is kept, when has_sky (a bake's cached sky); otherwise
+  // looked up. Pointers, so that only the lanes that escape read it: in a room, none does.
+  const glm::vec3* sky[kPacketLanes];
+  bool has_sky = false;
   float t_near = 0.0f, t_far = 0.0f;
+
+  const RayLanes& ray_lanes() const { return rays_are_bases ? footprints.base : rays; }
 };
 
 // The surface a ray sees: its hit and the surface's shading inputs.

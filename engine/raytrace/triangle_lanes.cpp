@@ -11,32 +11,25 @@ namespace {
 
 using namespace lanes;
 
-constexpr size_t kMaxLanes = kCoherentRays;
-static_assert(kMaxLanes % kWidth == 0);
+static_assert(kPacketLanes % kWidth == 0);
 
-// One float per lane, padded to whole groups of four, for values computed in lanes and read back
-// one lane at a time.
-struct PerLane {
-  alignas(16) float v[kMaxLanes];
-  Lanes at(size_t first) const { return load(v + first); }
-};
-
-// Lanes first..first+3 of a per-lane value, built in registers: four scalar stores read back as
-// one vector would wait on store forwarding. Lanes past `count` repeat lane 0, so that they
-// compute on defined values; their results are never stored.
-template <typename Value>
-[[gnu::always_inline]] inline Lanes gather(size_t first, size_t count, const Value& value) {
-  const auto at = [&](size_t k) { return first + k < count ? value(first + k) : value(0); };
-  return Lanes{at(0), at(1), at(2), at(3)};
+// Bits first..first+3 of a lane mask as a comparison's result.
+LaneMask block_mask(uint32_t mask, size_t first) {
+  const uint32_t m = mask >> first;
+  return LaneMask{-int(m & 1u), -int(m >> 1 & 1u), -int(m >> 2 & 1u), -int(m >> 3 & 1u)};
 }
 
-// A footprint's three rays (base, dx, dy) on the triangle's plane, per lane: plane_barycentrics'
-// operations in its order (footprint_plane_barycentrics does them one lane per ray).
-struct FootprintLanes {
-  PerLane b1[3], b2[3];
-  bool valid[kMaxLanes];
-  bool any_valid = false;
-};
+// A comparison's result as bits first..first+3 of a lane mask.
+uint32_t mask_bits(LaneMask m, size_t first) {
+  return (uint32_t(m[0] & 1) | uint32_t(m[1] & 1) << 1 | uint32_t(m[2] & 1) << 2 | uint32_t(m[3] & 1) << 3) << first;
+}
+
+V3 load3(const float* x, const float* y, const float* z, size_t first) { return {load(x + first), load(y + first), load(z + first)}; }
+
+// Lanes `write` of packet field `field` from `value`; the others keep theirs.
+void store_lanes(float* field, size_t first, LaneMask write, Lanes value) {
+  store(field + first, select(write, value, load(field + first)));
+}
 
 // surface_hit.cpp's interpolate of one component: (1 - b1 - b2) c0 + b1 c1 + b2 c2, summed left to right.
 Lanes interpolate(float c0, float c1, float c2, Lanes w0, Lanes b1, Lanes b2) {
@@ -48,76 +41,71 @@ Lanes interpolate(const std::array<Corner, 3>& corner, int component, Lanes w0, 
   return interpolate(corner[0][component], corner[1][component], corner[2][component], w0, b1, b2);
 }
 
-void footprint_lanes(const TrianglePlane& plane, const TriangleLanes& lanes, size_t padded, FootprintLanes& out) {
+// A block's footprint rays (base, dx, dy) on the triangle's plane: plane_barycentrics' operations
+// in its order (footprint_plane_barycentrics does them one lane per ray).
+struct FootprintBlock {
+  Lanes b1[3], b2[3];
+  LaneMask valid;  // the lane has a footprint and all three rays meet the plane
+};
+
+FootprintBlock footprint_block(const TrianglePlane& plane, const FootprintLanes& footprints, size_t first) {
   const V3 normal = splat3(plane.normal), p0 = splat3(plane.p0), g1 = splat3(plane.g1), g2 = splat3(plane.g2);
   const Lanes min_denominator = splat(1e-8f * plane.normal_length);
-  LaneMask ok[kMaxLanes / kWidth];
-  const size_t count = lanes.count;
+  FootprintBlock out;
+  out.valid = block_mask(footprints.valid, first);
+  const RayLanes* rays[3] = {&footprints.base, &footprints.right, &footprints.below};
   for (size_t k = 0; k < 3; ++k) {
-    const auto ray = [&](size_t i) -> const Ray& {
-      const RayFootprint& f = *lanes.footprints[i];
-      return k == 0 ? f.base : k == 1 ? f.dx : f.dy;
-    };
-    for (size_t first = 0; first < padded; first += kWidth) {
-      const V3 origin{gather(first, count, [&](size_t i) { return ray(i).origin.x; }),
-                      gather(first, count, [&](size_t i) { return ray(i).origin.y; }),
-                      gather(first, count, [&](size_t i) { return ray(i).origin.z; })};
-      const V3 direction{gather(first, count, [&](size_t i) { return ray(i).direction.x; }),
-                         gather(first, count, [&](size_t i) { return ray(i).direction.y; }),
-                         gather(first, count, [&](size_t i) { return ray(i).direction.z; })};
-      const Lanes denominator = dot(normal, direction);
-      const Lanes numerator = dot(normal, p0 - origin);
-      const LaneMask steep = abs_of(denominator) > min_denominator;
-      const Lanes t = numerator / denominator;
-      const V3 offset = (origin + direction * t) - p0;
-      const Lanes b1 = dot(offset, g1), b2 = dot(offset, g2);
-      store(out.b1[k].v + first, b1);
-      store(out.b2[k].v + first, b2);
-      const LaneMask lane_ok = steep & finite(b1) & finite(b2);
-      ok[first / kWidth] = k == 0 ? lane_ok : ok[first / kWidth] & lane_ok;
-    }
+    const RayLanes& r = *rays[k];
+    const V3 origin = load3(r.ox, r.oy, r.oz, first), direction = load3(r.dx, r.dy, r.dz, first);
+    const Lanes denominator = dot(normal, direction);
+    const Lanes numerator = dot(normal, p0 - origin);
+    const LaneMask steep = abs_of(denominator) > min_denominator;
+    const Lanes t = numerator / denominator;
+    const V3 offset = (origin + direction * t) - p0;
+    out.b1[k] = dot(offset, g1);
+    out.b2[k] = dot(offset, g2);
+    out.valid &= steep & finite(out.b1[k]) & finite(out.b2[k]);
   }
-  out.any_valid = false;
-  for (size_t i = 0; i < count; ++i) {
-    out.valid[i] = lanes.footprints[i]->valid && ok[i / kWidth][i % kWidth] != 0;
-    out.any_valid = out.any_valid || out.valid[i];
-  }
+  return out;
 }
 
-// sample_at (surface_hit.cpp) for every lane: the uv and the footprint's rho^2 across lanes, then
-// each lane's LOD and taps.
-void sample_lanes(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv, const PerLane& b1,
-                  const PerLane& b2, const FootprintLanes& footprint, size_t count, size_t padded, glm::vec4* out) {
+struct TexelBlock {
+  Lanes r, g, b, a;
+};
+
+// sample_at (surface_hit.cpp) for the block's lanes `lanes`: the uv and the footprint's rho^2
+// across lanes, then each lane's LOD and taps. Other lanes read zero.
+TexelBlock sample_block(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv, Lanes b1,
+                        Lanes b2, const FootprintBlock& footprint, uint32_t lanes, size_t first) {
   if (!has_uv) {
     const glm::vec4 texel = sample_texture(texture, glm::vec2(0.0f), 0.0f);
-    for (size_t i = 0; i < count; ++i) out[i] = texel;
-    return;
+    return {splat(texel.r), splat(texel.g), splat(texel.b), splat(texel.a)};
   }
-  const Lanes width = splat(float(texture.levels[0].width)), height = splat(float(texture.levels[0].height));
-  PerLane u, v, rho2;
-  for (size_t first = 0; first < padded; first += kWidth) {
-    const Lanes l1 = b1.at(first), l2 = b2.at(first);
-    const Lanes w0 = (splat(1.0f) - l1) - l2;
-    store(u.v + first, interpolate(corner_uv, 0, w0, l1, l2));
-    store(v.v + first, interpolate(corner_uv, 1, w0, l1, l2));
-    if (!footprint.any_valid) continue;
+  const Lanes w0 = (splat(1.0f) - b1) - b2;
+  const Lanes u = interpolate(corner_uv, 0, w0, b1, b2), v = interpolate(corner_uv, 1, w0, b1, b2);
+  Lanes rho2 = splat(0.0f);
+  if (mask_bits(footprint.valid, 0) != 0) {
     Lanes fu[3], fv[3];
     for (size_t k = 0; k < 3; ++k) {
-      const Lanes f1 = footprint.b1[k].at(first), f2 = footprint.b2[k].at(first);
+      const Lanes f1 = footprint.b1[k], f2 = footprint.b2[k];
       const Lanes fw0 = (splat(1.0f) - f1) - f2;
       fu[k] = interpolate(corner_uv, 0, fw0, f1, f2);
       fv[k] = interpolate(corner_uv, 1, fw0, f1, f2);
     }
     // texture_sampler.cpp's rho_squared of (d uv / dx, d uv / dy) = (uv_dx - uv_base, uv_dy - uv_base)
+    const Lanes width = splat(float(texture.levels[0].width)), height = splat(float(texture.levels[0].height));
     const Lanes ax = (fu[1] - fu[0]) * width, ay = (fv[1] - fv[0]) * height;
     const Lanes bx = (fu[2] - fu[0]) * width, by = (fv[2] - fv[0]) * height;
-    store(rho2.v + first, max_of(ax * ax + ay * ay, bx * bx + by * by));
+    rho2 = max_of(ax * ax + ay * ay, bx * bx + by * by);
   }
-  for (size_t i = 0; i < count; ++i) {
+  alignas(16) float r[kWidth] = {}, g[kWidth] = {}, b[kWidth] = {}, a[kWidth] = {};
+  for (size_t i : each_lane(lanes >> first & 0xfu)) {
     // As sample_texture's derivative form: rho^2 <= 1 magnifies at level 0 without the log2.
-    const float lod = footprint.valid[i] && rho2.v[i] > 1.0f ? 0.5f * std::log2(rho2.v[i]) : 0.0f;
-    out[i] = sample_texture(texture, glm::vec2(u.v[i], v.v[i]), lod);
+    const float lod = footprint.valid[i] != 0 && rho2[i] > 1.0f ? 0.5f * std::log2(rho2[i]) : 0.0f;
+    const glm::vec4 texel = sample_texture(texture, glm::vec2(u[i], v[i]), lod);
+    r[i] = texel.r, g[i] = texel.g, b[i] = texel.b, a[i] = texel.a;
   }
+  return {load(r), load(g), load(b), load(a)};
 }
 
 }  // namespace
@@ -130,90 +118,81 @@ bool triangle_resolvable_in_lanes(const TriangleSetup& triangle) {
   return !triangle.plane.degenerate && triangle.front_normal != glm::vec3(0.0f);
 }
 
-void resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet, size_t first_out) {
+uint32_t resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet) {
   const TriangleSetup& t = *lanes.triangle;
   const scene::Material& m = *lanes.material;
   const InstanceTextures& textures = *lanes.textures;
-  const size_t count = lanes.count;
-  const size_t padded = (count + kWidth - 1) / kWidth * kWidth;
-  PerLane b1, b2;  // the hits' barycentrics, which every texture read interpolates with
-  for (size_t first = 0; first < padded; first += kWidth) {
-    store(b1.v + first, gather(first, count, [&](size_t i) { return lanes.hits[i]->u; }));
-    store(b2.v + first, gather(first, count, [&](size_t i) { return lanes.hits[i]->v; }));
-  }
-
-  // surface_geometry: the position on the plane and the shading normal, turned to the viewer.
-  PerLane px, py, pz, nx, ny, nz;
+  const bool any_texture = textures.base_color || textures.emissive || textures.metallic_roughness || textures.occlusion;
   const V3 p0 = splat3(t.plane.p0), e1 = splat3(t.plane.e1), e2 = splat3(t.plane.e2);
   const V3 geometric = splat3(t.front_normal);
-  for (size_t first = 0; first < padded; first += kWidth) {
-    const Lanes l1 = b1.at(first), l2 = b2.at(first);
-    const V3 position = (p0 + e1 * l1) + e2 * l2;
+  uint32_t resolved = 0;
+  for (size_t first = 0; first < kPacketLanes; first += kWidth) {
+    if ((lanes.lanes >> first & 0xfu) == 0) continue;
+    const Lanes b1 = load(lanes.hits->u + first), b2 = load(lanes.hits->v + first);
+    const V3 direction = load3(lanes.rays->dx, lanes.rays->dy, lanes.rays->dz, first);
+    // surface_geometry's facing; a culled back face is the caller's to pass on.
+    const LaneMask front = dot(geometric, direction) <= splat(0.0f);
+    const LaneMask write = block_mask(lanes.lanes, first) & (lanes.cull_back ? front : ~LaneMask{});
+    const uint32_t block = mask_bits(write, first);
+    if (block == 0) continue;
+    resolved |= block;
+
+    // surface_geometry: the position on the plane and the shading normal, turned to the viewer.
+    const V3 position = (p0 + e1 * b1) + e2 * b2;
+    const Lanes w0 = (splat(1.0f) - b1) - b2;
     V3 normal = geometric;
     if (t.has_normals) {
-      const Lanes w0 = (splat(1.0f) - l1) - l2;
-      const V3 n{interpolate(t.normals, 0, w0, l1, l2), interpolate(t.normals, 1, w0, l1, l2),
-                 interpolate(t.normals, 2, w0, l1, l2)};
+      const V3 n{interpolate(t.normals, 0, w0, b1, b2), interpolate(t.normals, 1, w0, b1, b2),
+                 interpolate(t.normals, 2, w0, b1, b2)};
       const Lanes length = sqrt_lanes(dot(n, n));
       normal = select3(length > splat(1e-20f), V3{n.x / length, n.y / length, n.z / length}, geometric);
     }
-    const LaneMask back = gather(first, count, [&](size_t i) { return lanes.front_face[i] ? 1.0f : -1.0f; }) < splat(0.0f);
-    normal = select3(back, V3{-normal.x, -normal.y, -normal.z}, normal);
-    store(px.v + first, position.x), store(py.v + first, position.y), store(pz.v + first, position.z);
-    store(nx.v + first, normal.x), store(ny.v + first, normal.y), store(nz.v + first, normal.z);
-  }
+    normal = select3(front, normal, V3{-normal.x, -normal.y, -normal.z});
 
-  // sample_material, in its order: factor, texture, COLOR_0.
-  FootprintLanes footprint;
-  footprint.any_valid = false;
-  for (size_t i = 0; i < count; ++i) footprint.valid[i] = false;
-  if (textures.base_color || textures.emissive || textures.metallic_roughness || textures.occlusion)
-    footprint_lanes(t.plane, lanes, padded, footprint);
-  glm::vec4 base[kMaxLanes];
-  for (size_t i = 0; i < count; ++i) base[i] = m.base_color_factor;
-  glm::vec4 texel[kMaxLanes];
-  if (textures.base_color) {
-    sample_lanes(*textures.base_color, t.base_color_uv, t.has_base_color_uv, b1, b2, footprint, count, padded, texel);
-    for (size_t i = 0; i < count; ++i) base[i] *= texel[i];
-  }
-  if (t.has_colors)
-    for (size_t first = 0; first < padded; first += kWidth) {
-      const Lanes l1 = b1.at(first), l2 = b2.at(first);
-      const Lanes w0 = (splat(1.0f) - l1) - l2;
-      PerLane channel[4];
-      for (int c = 0; c < 4; ++c) store(channel[c].v + first, interpolate(t.colors, c, w0, l1, l2));
-      for (size_t i = first; i < first + kWidth && i < count; ++i)
-        base[i] *= glm::vec4(channel[0].v[i], channel[1].v[i], channel[2].v[i], channel[3].v[i]);
+    // sample_material, in its order: factor, texture, COLOR_0.
+    FootprintBlock footprint{};
+    if (any_texture) footprint = footprint_block(t.plane, *lanes.footprints, first);
+    V3 base = splat3(glm::vec3(m.base_color_factor));
+    if (textures.base_color) {
+      const TexelBlock texel =
+          sample_block(*textures.base_color, t.base_color_uv, t.has_base_color_uv, b1, b2, footprint, block, first);
+      base = base * V3{texel.r, texel.g, texel.b};
     }
-  glm::vec3 emissive[kMaxLanes];
-  for (size_t i = 0; i < count; ++i) emissive[i] = m.emissive_factor;
-  if (textures.emissive) {
-    sample_lanes(*textures.emissive, t.emissive_uv, t.has_emissive_uv, b1, b2, footprint, count, padded, texel);
-    for (size_t i = 0; i < count; ++i) emissive[i] *= glm::vec3(texel[i]);
-  }
-  float metallic[kMaxLanes], roughness[kMaxLanes], occlusion[kMaxLanes];
-  for (size_t i = 0; i < count; ++i) metallic[i] = m.metallic_factor, roughness[i] = m.roughness_factor, occlusion[i] = 1.0f;
-  if (textures.metallic_roughness) {
-    sample_lanes(*textures.metallic_roughness, t.metallic_roughness_uv, t.has_metallic_roughness_uv, b1, b2, footprint, count,
-                 padded, texel);
-    for (size_t i = 0; i < count; ++i) roughness[i] *= texel[i].g, metallic[i] *= texel[i].b;
-  }
-  if (textures.occlusion) {
-    sample_lanes(*textures.occlusion, t.occlusion_uv, t.has_occlusion_uv, b1, b2, footprint, count, padded, texel);
-    for (size_t i = 0; i < count; ++i) occlusion[i] += m.occlusion_strength * (texel[i].r - 1.0f);
-  }
+    if (t.has_colors)
+      base = base * V3{interpolate(t.colors, 0, w0, b1, b2), interpolate(t.colors, 1, w0, b1, b2),
+                       interpolate(t.colors, 2, w0, b1, b2)};
+    V3 emissive = splat3(m.emissive_factor);
+    if (textures.emissive) {
+      const TexelBlock texel = sample_block(*textures.emissive, t.emissive_uv, t.has_emissive_uv, b1, b2, footprint, block, first);
+      emissive = emissive * V3{texel.r, texel.g, texel.b};
+    }
+    Lanes metallic = splat(m.metallic_factor), roughness = splat(m.roughness_factor), occlusion = splat(1.0f);
+    if (textures.metallic_roughness) {
+      const TexelBlock texel = sample_block(*textures.metallic_roughness, t.metallic_roughness_uv,
+                                            t.has_metallic_roughness_uv, b1, b2, footprint, block, first);
+      roughness = roughness * texel.g;
+      metallic = metallic * texel.b;
+    }
+    if (textures.occlusion) {
+      const TexelBlock texel = sample_block(*textures.occlusion, t.occlusion_uv, t.has_occlusion_uv, b1, b2, footprint, block, first);
+      occlusion = occlusion + splat(m.occlusion_strength) * (texel.r - splat(1.0f));
+    }
 
-  // Tracer::surface_sample into the packet: the viewer along the ray, the base colour's RGB.
-  for (size_t i = 0; i < count; ++i) {
-    const size_t lane = first_out + i;
-    packet.px[lane] = px.v[i], packet.py[lane] = py.v[i], packet.pz[lane] = pz.v[i];
-    packet.nx[lane] = nx.v[i], packet.ny[lane] = ny.v[i], packet.nz[lane] = nz.v[i];
-    const glm::vec3& direction = lanes.rays[i]->direction;
-    packet.vx[lane] = -direction.x, packet.vy[lane] = -direction.y, packet.vz[lane] = -direction.z;
-    packet.br[lane] = base[i].r, packet.bg[lane] = base[i].g, packet.bb[lane] = base[i].b;
-    packet.er[lane] = emissive[i].r, packet.eg[lane] = emissive[i].g, packet.eb[lane] = emissive[i].b;
-    packet.metallic[lane] = metallic[i], packet.roughness[lane] = roughness[i], packet.occlusion[lane] = occlusion[i];
+    // Tracer::surface_sample into the packet: the viewer along the ray, the base colour's RGB.
+    store_lanes(packet.px, first, write, position.x), store_lanes(packet.py, first, write, position.y);
+    store_lanes(packet.pz, first, write, position.z);
+    store_lanes(packet.nx, first, write, normal.x), store_lanes(packet.ny, first, write, normal.y);
+    store_lanes(packet.nz, first, write, normal.z);
+    store_lanes(packet.vx, first, write, -direction.x), store_lanes(packet.vy, first, write, -direction.y);
+    store_lanes(packet.vz, first, write, -direction.z);
+    store_lanes(packet.br, first, write, base.x), store_lanes(packet.bg, first, write, base.y);
+    store_lanes(packet.bb, first, write, base.z);
+    store_lanes(packet.er, first, write, emissive.x), store_lanes(packet.eg, first, write, emissive.y);
+    store_lanes(packet.eb, first, write, emissive.z);
+    store_lanes(packet.metallic, first, write, metallic), store_lanes(packet.roughness, first, write, roughness);
+    store_lanes(packet.occlusion, first, write, occlusion);
   }
+  return resolved;
 }
 
 }  // namespace specula::raytrace

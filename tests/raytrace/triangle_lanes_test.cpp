@@ -2,9 +2,11 @@
 // surface_geometry then sample_material, bit for bit, on synthetic triangles and hits that the
 // bundled scenes do not reach: back faces (a double-sided material's), corner normals that cancel
 // (the geometric normal's fallback), no uv set, footprints invalid or grazing the plane (no LOD),
-// hits outside the triangle, vertex colours, every texture slot the lanes read, every lane count.
+// hits outside the triangle, vertex colours, every texture slot the lanes read, every lane count,
+// culled back faces left to the caller and the other lanes of the packet left alone.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstring>
 #include <vector>
 
@@ -71,7 +73,7 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
                       emissive = random_texture(random, scene::ColorSpace::Srgb),
                       metallic_roughness = random_texture(random, scene::ColorSpace::Linear),
                       occlusion = random_texture(random, scene::ColorSpace::Linear);
-  size_t compared = 0, differing = 0, back = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
+  size_t compared = 0, differing = 0, back = 0, culled_lanes = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
   for (int round = 0; round < 600; ++round) {
     const TriangleSetup t = random_triangle(random);
     ASSERT_TRUE(triangle_resolvable_in_lanes(t));
@@ -88,64 +90,80 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
     if (random.chance(0.5f)) textures.occlusion = &occlusion;
     ASSERT_TRUE(material_resolvable_in_lanes(m, textures));
 
-    TriangleLanes lanes;
-    lanes.triangle = &t;
-    lanes.material = &m;
-    lanes.textures = &textures;
-    lanes.count = 1 + size_t(round) % kCoherentRays;
-    Hit hits[kCoherentRays];
-    Ray rays[kCoherentRays];
-    RayFootprint footprints[kCoherentRays];
+    // The group's lanes: some of the packet's, not always from its start, the others hitting
+    // elsewhere (their packet lanes must be left alone).
+    const size_t count = 1 + size_t(round) % kCoherentRays;
+    uint32_t group = 0;
+    while (size_t(std::popcount(group)) < count) group |= 1u << uint32_t(random(0, float(kCoherentRays) - 0.01f));
+    const bool cull_back = random.chance(0.3f);
+    RayLanes rays;
+    FootprintLanes footprints;
+    HitLanes hits;
+    Hit hit[kCoherentRays];
+    RayFootprint footprint[kCoherentRays];
     const glm::vec3 origin = random.vec3(-3, 3);
-    for (size_t i = 0; i < lanes.count; ++i) {
-      hits[i] = {.instance = 0, .triangle = 0, .u = random(-0.2f, 1.0f), .v = random(-0.2f, 1.0f), .t = 1.0f};
-      const glm::vec3 point = t.plane.p0 + hits[i].u * t.plane.e1 + hits[i].v * t.plane.e2;
-      rays[i] = {.origin = origin, .direction = glm::normalize(point - origin)};
-      footprints[i].base = rays[i];
+    for (size_t i = 0; i < kCoherentRays; ++i) {
+      hit[i] = {.instance = 0, .triangle = 0, .u = random(-0.2f, 1.0f), .v = random(-0.2f, 1.0f), .t = 1.0f};
+      const glm::vec3 point = t.plane.p0 + hit[i].u * t.plane.e1 + hit[i].v * t.plane.e2;
+      footprint[i].base = {.origin = origin, .direction = glm::normalize(point - origin)};
       // Neighbours a texel-sized turn away, or along the plane (no barycentrics: no LOD).
       const float spread = random(1e-4f, 3e-2f);
       const bool grazing = random.chance(0.1f);
       const glm::vec3 along = glm::normalize(t.plane.e1);
-      footprints[i].dx = {.origin = origin, .direction = grazing ? along : glm::normalize(rays[i].direction + spread * random.unit())};
-      footprints[i].dy = {.origin = origin, .direction = glm::normalize(rays[i].direction + spread * random.unit())};
-      footprints[i].valid = !random.chance(0.15f);
-      lanes.hits[i] = &hits[i];
-      lanes.rays[i] = &rays[i];
-      lanes.footprints[i] = &footprints[i];
-      lanes.front_face[i] = glm::dot(t.front_normal, rays[i].direction) <= 0.0f;  // surface_geometry's test
-      back += !lanes.front_face[i];
-      std::array<glm::vec2, 3> b;
-      const bool has_lod = footprints[i].valid && footprint_plane_barycentrics(t.plane, footprints[i], b);
-      (has_lod ? footprinted : no_footprint) += 1;
+      const glm::vec3 d = footprint[i].base.direction;
+      footprint[i].dx = {.origin = origin, .direction = grazing ? along : glm::normalize(d + spread * random.unit())};
+      footprint[i].dy = {.origin = origin, .direction = glm::normalize(d + spread * random.unit())};
+      footprint[i].valid = !random.chance(0.15f);
+      rays.set(i, footprint[i].base);
+      footprints.set(i, footprint[i]);
+      hits.set(i, hit[i]);
     }
     SurfacePacket packet;
-    const size_t first = size_t(round) % 3;  // the group's lanes need not start the packet
-    if (first + lanes.count > kCoherentRays) continue;
-    resolve_triangle_lanes(lanes, packet, first);
-    for (size_t i = 0; i < lanes.count; ++i, ++compared) {
+    const float untouched = -1234.5f;  // what the lanes outside the group hold before and after
+    for (size_t i = 0; i < kCoherentRays; ++i) packet.set(i, {.position = glm::vec3(untouched)});
+    const uint32_t resolved = resolve_triangle_lanes({.triangle = &t, .material = &m, .textures = &textures, .rays = &rays,
+                                                      .footprints = &footprints, .hits = &hits, .lanes = group,
+                                                      .cull_back = cull_back},
+                                                     packet);
+    for (size_t i = 0; i < kCoherentRays; ++i) {
+      const bool in_group = (group >> i & 1u) != 0;
+      const bool front = glm::dot(t.front_normal, rays.at(i).direction) <= 0.0f;  // surface_geometry's test
+      const bool culled = cull_back && !front;
+      EXPECT_EQ((resolved >> i & 1u) != 0, in_group && !culled) << "round " << round << " lane " << i;
+      culled_lanes += in_group && culled;
+      if (!in_group || culled) {
+        EXPECT_EQ(packet.px[i], untouched) << "round " << round << " lane " << i << " was written";
+        continue;
+      }
+      ++compared;
+      back += !front;
+      std::array<glm::vec2, 3> b;
+      const bool has_lod = footprint[i].valid && footprint_plane_barycentrics(t.plane, footprint[i], b);
+      (has_lod ? footprinted : no_footprint) += 1;
       SurfaceHit s;
-      surface_geometry(t, hits[i], rays[i], s);
-      sample_material(s, t, m, textures, hits[i], footprints[i]);
+      const Ray ray = rays.at(i);
+      surface_geometry(t, hit[i], ray, s);
+      sample_material(s, t, m, textures, hit[i], footprint[i]);
       if (s.shading_normal == (s.front_face ? t.front_normal : -t.front_normal) && t.has_normals) ++fallback_normal;
-      const size_t lane = first + i;
       const float expected[] = {s.position.x, s.position.y, s.position.z, s.shading_normal.x, s.shading_normal.y,
-                                s.shading_normal.z, -rays[i].direction.x, -rays[i].direction.y, -rays[i].direction.z,
+                                s.shading_normal.z, -ray.direction.x, -ray.direction.y, -ray.direction.z,
                                 s.base_color.r, s.base_color.g, s.base_color.b, s.emissive.r, s.emissive.g, s.emissive.b,
                                 s.metallic, s.roughness, s.occlusion};
-      const float got[] = {packet.px[lane], packet.py[lane], packet.pz[lane], packet.nx[lane], packet.ny[lane],
-                           packet.nz[lane], packet.vx[lane], packet.vy[lane], packet.vz[lane], packet.br[lane],
-                           packet.bg[lane], packet.bb[lane], packet.er[lane], packet.eg[lane], packet.eb[lane],
-                           packet.metallic[lane], packet.roughness[lane], packet.occlusion[lane]};
+      const float got[] = {packet.px[i], packet.py[i], packet.pz[i], packet.nx[i], packet.ny[i],
+                           packet.nz[i], packet.vx[i], packet.vy[i], packet.vz[i], packet.br[i],
+                           packet.bg[i], packet.bb[i], packet.er[i], packet.eg[i], packet.eb[i],
+                           packet.metallic[i], packet.roughness[i], packet.occlusion[i]};
       if (std::memcmp(expected, got, sizeof(expected)) != 0) {
         ++differing;
-        ADD_FAILURE() << "round " << round << " lane " << i << " of " << lanes.count << " differs";
+        ADD_FAILURE() << "round " << round << " lane " << i << " of " << count << " differs";
         if (differing > 5) return;
       }
     }
   }
   EXPECT_EQ(differing, 0u) << "of " << compared;
   // The cases the scenes miss were reached.
-  EXPECT_GT(back, compared / 4) << "back faces";
+  EXPECT_GT(back, compared / 5) << "back faces";
+  EXPECT_GT(culled_lanes, compared / 10) << "culled back faces";
   EXPECT_GT(no_footprint, compared / 10) << "lanes without a LOD";
   EXPECT_GT(footprinted, compared / 2) << "lanes with one";
   EXPECT_GT(fallback_normal, 10u) << "corner normals that cancel";
