@@ -3,8 +3,8 @@
 // form, every light evaluated for as many lanes per instruction as the CPU has: 16 with AVX-512F,
 // 8 with AVX2, else 4 (SSE2, which every x86-64 machine has; elsewhere the compiler's generic
 // vectors), chosen once at run time, not by build flags, so that one binary runs on any x86-64
-// machine. One kernel, packet_shading_kernel.h, is compiled for each. Each lane's value is
-// shade_surface's for that lane, to the bit: the same operations in the same order (IEEE
+// machine. One kernel, packet_shading_kernel.h, is compiled for each (packet_kernels.h). Each
+// lane's value is shade_surface's for that lane, to the bit: the same operations in the same order (IEEE
 // arithmetic and square roots are exact per lane in every instruction set; the raytrace library
 // is built with -ffp-contract=off so that neither side fuses a multiply-add the other does not),
 // with the branches of the scalar code turned into selects. tests/raytrace/packet_bake_test.cpp
@@ -48,22 +48,9 @@ struct SurfacePacket {
   void pad();
 };
 
-// out[i] = shade_surface(lane i, lights, scene_ambient) for i < packet.count, by the first of
-// packet_shading_kernels(). The packet must be padded (SurfacePacket::pad).
+// out[i] = shade_surface(lane i, lights, scene_ambient) for i < packet.count, by the widest of
+// packet_kernels() (packet_kernels.h). The packet must be padded (SurfacePacket::pad).
 void shade_surface_packet(const SurfacePacket& packet, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient,
                           std::span<glm::vec3> out);
-
-// One compiled form of the packet kernel: shade_surface_packet's contract, `width` lanes per
-// instruction, for the instruction set `name` ("avx512f", "avx2", "sse2"; "generic" off x86).
-struct PacketShadingKernel {
-  const char* name;
-  size_t width;
-  void (*shade)(const SurfacePacket& packet, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient,
-                std::span<glm::vec3> out);
-};
-
-// The kernels this CPU can run, widest first (never empty: the baseline runs anywhere), so that
-// tests can hold each of them to shade_surface, not only the one shade_surface_packet runs.
-std::span<const PacketShadingKernel> packet_shading_kernels();
 
 }  // namespace specula::raytrace

@@ -1,130 +1,10 @@
-// The packet kernel behind shade_surface_packet, written once for any number of lanes and
-// compiled once per instruction set: each of packet_shading_lanes4.cpp, packet_shading_avx2.cpp
-// and packet_shading_avx512.cpp defines
-//   SPECULA_PACKET_KERNEL_WIDTH      lanes per vector: 4, 8 or 16
-//   SPECULA_PACKET_KERNEL_NAMESPACE  its own namespace under packet_kernel (avx2, ...)
-//   SPECULA_PACKET_KERNEL_TARGET     optional: the instruction set, as __attribute__((target))
-//                                    spells it ("avx2", "avx512f")
-// and includes this file, which defines packet_kernel::NAMESPACE::shade_packet.
+// The packet kernel behind shade_surface_packet (packet_shading.h), between packet_kernel_begin.h
+// and packet_kernel_end.h: every lane performs shade_surface's operations in its order
+// (lambert.cpp, frame/shading_model.h), the scalar code's branches turned into selects.
 //
-// The instruction set is given to the kernel's own functions only (a target pragma around them),
-// never to the translation unit by compiler flags: the headers below are included before the
-// pragma, so any inline function of theirs that a TU emits out of line keeps the baseline
-// instruction set. Had a TU been built with -mavx512f, the linker could keep its copy of, say,
-// a glm or std::span function for every caller, and the binary would stop on a CPU without
-// AVX-512. Each kernel sits in its own namespace for the same reason: no symbol of one width is
-// a symbol of another.
-//
-// Bits: every lane performs shade_surface's operations in its order (lambert.cpp,
-// frame/shading_model.h), the scalar code's branches turned into selects. IEEE arithmetic and
-// square roots round the same in SSE, AVX and AVX-512 registers; a target with FMA does not fuse
-// anything because the raytrace library is built with -ffp-contract=off (CMakeLists.txt).
-// tests/raytrace/check_packet_kernel_code.cmake checks the built library for fused multiply-adds,
-// and for AVX code outside these kernels.
-//
-// No include guard: one inclusion per translation unit, by the three files above.
-#include <glm/glm.hpp>
-
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <cstring>
-#include <span>
-
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
-
-#include "frame/shading_model.h"
-#include "raytrace/lambert.h"
-#include "raytrace/packet_shading.h"
-
-#if !defined(SPECULA_PACKET_KERNEL_WIDTH) || !defined(SPECULA_PACKET_KERNEL_NAMESPACE)
-#error "define SPECULA_PACKET_KERNEL_WIDTH and SPECULA_PACKET_KERNEL_NAMESPACE before including packet_shading_kernel.h"
-#endif
-
-// The target's name is expanded as the argument of SPECULA_PACKET_KERNEL_BEGIN (# alone would
-// quote the macro's name).
-#define SPECULA_PACKET_KERNEL_PRAGMA(x) _Pragma(#x)
-#if defined(__clang__)
-#define SPECULA_PACKET_KERNEL_BEGIN(isa) \
-  SPECULA_PACKET_KERNEL_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
-#else
-#define SPECULA_PACKET_KERNEL_BEGIN(isa) \
-  SPECULA_PACKET_KERNEL_PRAGMA(GCC push_options) SPECULA_PACKET_KERNEL_PRAGMA(GCC target(isa))
-#endif
-#if defined(SPECULA_PACKET_KERNEL_TARGET)
-SPECULA_PACKET_KERNEL_BEGIN(SPECULA_PACKET_KERNEL_TARGET)
-#endif
-
+// No include guard: one inclusion per translation unit, by packet_kernels_*.cpp.
 namespace specula::raytrace::packet_kernel::SPECULA_PACKET_KERNEL_NAMESPACE {
 namespace {
-
-inline constexpr size_t kWidth = SPECULA_PACKET_KERNEL_WIDTH;
-static_assert(kWidth == 4 || kWidth == 8 || kWidth == 16);
-static_assert(SurfacePacket::kLanes % kWidth == 0);
-
-using Lanes = float __attribute__((vector_size(kWidth * sizeof(float))));
-using LaneMask = int32_t __attribute__((vector_size(kWidth * sizeof(int32_t))));  // a comparison: all ones where true
-
-// One broadcast (a lane-by-lane loop became up to 16 masked broadcasts per splat).
-[[gnu::always_inline]] inline Lanes splat(float x) {
-#if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)
-  return Lanes(_mm512_set1_ps(x));
-#elif SPECULA_PACKET_KERNEL_WIDTH == 8 && defined(__x86_64__)
-  return Lanes(_mm256_set1_ps(x));
-#elif SPECULA_PACKET_KERNEL_WIDTH == 4 && defined(__SSE2__)
-  return Lanes(_mm_set1_ps(x));
-#else
-  Lanes out;
-  for (size_t i = 0; i < kWidth; ++i) out[i] = x;
-  return out;
-#endif
-}
-
-[[gnu::always_inline]] inline Lanes load(const float* p) {
-  Lanes out;
-  std::memcpy(&out, p, sizeof(out));
-  return out;
-}
-
-[[gnu::always_inline]] inline void store(float* p, Lanes x) { std::memcpy(p, &x, sizeof(x)); }
-
-// The correctly rounded square root per lane, as std::sqrt gives it.
-[[gnu::always_inline]] inline Lanes sqrt_lanes(Lanes x) {
-#if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)
-  // The masked form with every lane selected: GCC 12's _mm512_sqrt_ps starts from an
-  // "undefined" vector that -Wuninitialized reports.
-  return Lanes(_mm512_mask_sqrt_ps(__m512(x), __mmask16(0xffff), __m512(x)));
-#elif SPECULA_PACKET_KERNEL_WIDTH == 8 && defined(__x86_64__)
-  return Lanes(_mm256_sqrt_ps(__m256(x)));
-#elif SPECULA_PACKET_KERNEL_WIDTH == 4 && defined(__SSE2__)
-  return Lanes(_mm_sqrt_ps(__m128(x)));
-#else
-  Lanes out;
-  for (size_t i = 0; i < kWidth; ++i) out[i] = std::sqrt(x[i]);
-  return out;
-#endif
-}
-
-[[gnu::always_inline]] inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
-// std::max(a, b) and std::clamp(v, lo, hi) exactly, NaN included: (a < b) ? b : a.
-[[gnu::always_inline]] inline Lanes max_of(Lanes a, Lanes b) { return select(a < b, b, a); }
-[[gnu::always_inline]] inline Lanes clamp_of(Lanes v, Lanes lo, Lanes hi) { return select(v < lo, lo, select(hi < v, hi, v)); }
-
-struct V3 {
-  Lanes x, y, z;
-};
-[[gnu::always_inline]] inline V3 splat3(const glm::vec3& v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
-[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-[[gnu::always_inline]] inline V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-[[gnu::always_inline]] inline V3 operator*(const V3& a, Lanes s) { return {a.x * s, a.y * s, a.z * s}; }
-[[gnu::always_inline]] inline V3 select3(LaneMask m, const V3& a, const V3& b) {
-  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
-}
-// glm::dot's order: (x + y) + z.
-[[gnu::always_inline]] inline Lanes dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // The light-independent part of brdf_response for kWidth points.
 struct BrdfLanes {
@@ -229,12 +109,3 @@ void shade_packet(const SurfacePacket& p, std::span<const ShadingLight> lights, 
 
 }  // namespace specula::raytrace::packet_kernel::SPECULA_PACKET_KERNEL_NAMESPACE
 
-#if defined(SPECULA_PACKET_KERNEL_TARGET)
-#if defined(__clang__)
-SPECULA_PACKET_KERNEL_PRAGMA(clang attribute pop)
-#else
-SPECULA_PACKET_KERNEL_PRAGMA(GCC pop_options)
-#endif
-#endif
-#undef SPECULA_PACKET_KERNEL_BEGIN
-#undef SPECULA_PACKET_KERNEL_PRAGMA

@@ -1,8 +1,9 @@
 #pragma once
 // The surfaces of a packet's lanes that hit one triangle of one instance, resolved together: what
-// surface_geometry and sample_material compute for one ray, computed for four lanes per
-// instruction (lanes.h) from the packet's lanes (ray_lanes.h) and written straight into the
-// SurfacePacket the lights are shaded from, each lane in its own place.
+// surface_geometry and sample_material compute for one ray, computed for as many lanes per
+// instruction as the CPU has (packet_kernels.h: 16 with AVX-512F, one vector per packet field)
+// from the packet's lanes (ray_lanes.h), and written straight into the SurfacePacket the lights
+// are shaded from, each lane in its own place.
 // A bake's tile mostly hits one triangle (a wall, a floor), so the triangle's setup, material and
 // textures are looked up once, and each lane's chain of dependent operations (the interpolated
 // normal's square root and division, the footprint's three plane intersections, each texture's uv

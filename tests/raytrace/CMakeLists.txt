@@ -15,7 +15,7 @@ add_dependencies(test_projector_parity specula)
 
 # The raytrace library's machine code: no fused multiply-add, though its AVX2 and AVX-512 packet
 # kernels are compiled for instruction sets that have one, and no AVX instruction outside those
-# kernels (packet_shading_kernel.h), so that the library runs on any x86-64 CPU.
+# kernels (packet_kernel_begin.h), so that the library runs on any x86-64 CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP)
   add_test(NAME RaytracePacketKernels.MachineCode
            COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DLIBRARY=$<TARGET_FILE:specula_raytrace>

@@ -1,14 +1,15 @@
 # cmake -DOBJDUMP=objdump -DLIBRARY=libspecula_raytrace.a -P check_packet_kernel_code.cmake:
 # checks the machine code of the raytrace library, whose packet kernels are compiled for AVX2 and
-# AVX-512F (packet_shading_kernel.h) in a library built for baseline x86-64. Fails when
+# AVX-512F (packet_kernel_begin.h) in a library built for baseline x86-64. Fails when
 #  - any instruction is a fused multiply-add: AVX-512F has FMA, and a fused multiply-add rounds
 #    differently from shade_surface's separate multiply and add (-ffp-contract=off must keep the
 #    compiler from fusing any);
-#  - any function other than those kernels holds an AVX instruction (VEX or EVEX encoded: its
+#  - any function outside those kernels' namespaces holds an AVX instruction (VEX or EVEX encoded: its
 #    mnemonic begins with v): a shared header's inline function emitted with a kernel's
 #    instruction set could be the copy the linker keeps, and the binary would stop on a CPU
 #    without it;
-#  - the AVX-512 kernel holds no 512-bit operand (it would not be the code this check means).
+#  - the AVX-512 kernels hold no 512-bit operand (they would not be the code this check means).
+cmake_policy(SET CMP0057 NEW)  # if(IN_LIST) in a -P script
 execute_process(COMMAND "${OBJDUMP}" -d --no-show-raw-insn "${LIBRARY}" OUTPUT_VARIABLE listing RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "${OBJDUMP} -d ${LIBRARY} failed: ${result}")
@@ -18,6 +19,7 @@ string(REGEX MATCHALL "[0-9a-f]+ <[A-Za-z0-9_.$]+>:\n([^\n]+\n)*" functions "${l
 set(wide_elsewhere "")
 set(fused "")
 set(zmm_count 0)
+set(wide_entries "")
 foreach(function ${functions})
   string(REGEX MATCH "<([^>]+)>" name "${function}")
   set(name "${CMAKE_MATCH_1}")
@@ -25,10 +27,17 @@ foreach(function ${functions})
   if(function_fused)
     list(APPEND fused "${name}")
   endif()
-  if(name MATCHES "packet_kernel(4avx2|6avx512)12shade_packet")
+  if(name MATCHES "packet_kernel(4avx2|6avx512)")
     if(name MATCHES "avx512")
       string(REGEX MATCHALL "%zmm" zmm "${function}")
-      list(LENGTH zmm zmm_count)
+      list(LENGTH zmm function_zmm)
+      math(EXPR zmm_count "${zmm_count} + ${function_zmm}")
+      # Each kernel entry point by its mangled name's tail: shade_packet, resolve_lanes.
+      foreach(entry 12shade_packet 13resolve_lanes)
+        if(name MATCHES "6avx512${entry}" AND function_zmm GREATER 0)
+          list(APPEND wide_entries "${entry}")
+        endif()
+      endforeach()
     endif()
   elseif(function MATCHES "\tv[a-z]")
     list(APPEND wide_elsewhere "${name}")
@@ -43,8 +52,10 @@ if(wide_elsewhere)
   list(JOIN wide_elsewhere ", " wide_text)
   message(FATAL_ERROR "${LIBRARY}: AVX instructions outside the packet kernels, in ${wide_text}")
 endif()
-if(zmm_count EQUAL 0)
-  message(FATAL_ERROR "${LIBRARY}: no AVX-512 packet kernel with 512-bit operands among ${function_count} functions")
-endif()
+foreach(entry 12shade_packet 13resolve_lanes)
+  if(NOT entry IN_LIST wide_entries)
+    message(FATAL_ERROR "${LIBRARY}: no AVX-512 kernel ${entry} with 512-bit operands among ${function_count} functions")
+  endif()
+endforeach()
 message(STATUS "${LIBRARY}: ${function_count} functions, no fused multiply-add, AVX only in the packet kernels "
-               "(${zmm_count} 512-bit operands in the AVX-512 one)")
+               "(${zmm_count} 512-bit operands in the AVX-512 ones)")

@@ -21,6 +21,7 @@
 #include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/frame_tracer.h"
+#include "raytrace/packet_kernels.h"
 #include "raytrace/packet_shading.h"
 #include "raytrace/sample_hash.h"
 #include "support/frame_queries.h"
@@ -206,8 +207,8 @@ TEST(RaytracePacketBake, NormalMappedAndRoughnessTexturedSceneEqualsTheRayByRayB
 // The kernels this CPU can run: the baseline always, and each wider one exactly where the CPU
 // has its instruction set, so that the test below holds every one of them (on an AVX-512 machine
 // the SSE2 and AVX2 kernels too, though shade_surface_packet runs only the widest).
-TEST(RaytracePacketBake, PacketShadingKernelsAreThoseTheCpuSupports) {
-  const std::span<const PacketShadingKernel> kernels = packet_shading_kernels();
+TEST(RaytracePacketBake, PacketKernelsAreThoseTheCpuSupports) {
+  const std::span<const PacketKernels> kernels = packet_kernels();
   ASSERT_FALSE(kernels.empty());
   std::vector<std::string> names;
   for (size_t k = 0; k < kernels.size(); ++k) {
@@ -261,7 +262,7 @@ TEST(RaytracePacketBake, PacketShadingEqualsShadeSurfaceOnRandomPoints) {
   light(scene::LightType::Point, std::nullopt, 0, 45, {0.1f, 0.1f, 0.1f});  // among the points: some lie on it
   const std::vector<ShadingLight> shading = shading_lights(lights);
   const glm::vec3 ambient(0.05f, 0.07f, 0.02f);
-  const std::span<const PacketShadingKernel> kernels = packet_shading_kernels();
+  const std::span<const PacketKernels> kernels = packet_kernels();
   size_t compared = 0, lit = 0;
   std::vector<size_t> differing(kernels.size(), 0);
   for (int round = 0; round < 400; ++round) {

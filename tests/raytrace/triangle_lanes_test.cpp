@@ -1,4 +1,5 @@
-// resolve_triangle_lanes (raytrace/triangle_lanes.h) against the one-ray resolve it stands for,
+// resolve_triangle_lanes (raytrace/triangle_lanes.h), in every kernel the CPU runs, against the
+// one-ray resolve it stands for,
 // surface_geometry then sample_material, bit for bit, on synthetic triangles and hits that the
 // bundled scenes do not reach: back faces (a double-sided material's), corner normals that cancel
 // (the geometric normal's fallback), no uv set, footprints invalid or grazing the plane (no LOD),
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "raytrace/packet_kernels.h"
 #include "raytrace/sample_hash.h"
 #include "raytrace/texture_sampler.h"
 #include "raytrace/triangle_lanes.h"
@@ -73,6 +75,7 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
                       emissive = random_texture(random, scene::ColorSpace::Srgb),
                       metallic_roughness = random_texture(random, scene::ColorSpace::Linear),
                       occlusion = random_texture(random, scene::ColorSpace::Linear);
+  const std::span<const PacketKernels> kernels = packet_kernels();
   size_t compared = 0, differing = 0, back = 0, culled_lanes = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
   for (int round = 0; round < 600; ++round) {
     const TriangleSetup t = random_triangle(random);
@@ -121,10 +124,11 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
     SurfacePacket packet;
     const float untouched = -1234.5f;  // what the lanes outside the group hold before and after
     for (size_t i = 0; i < kCoherentRays; ++i) packet.set(i, {.position = glm::vec3(untouched)});
-    const uint32_t resolved = resolve_triangle_lanes({.triangle = &t, .material = &m, .textures = &textures, .rays = &rays,
-                                                      .footprints = &footprints, .hits = &hits, .lanes = group,
-                                                      .cull_back = cull_back},
-                                                     packet);
+    // Every kernel the CPU runs (the bake runs only the widest), and the dispatch.
+    const PacketKernels& kernel = kernels[size_t(round) % kernels.size()];
+    const TriangleLanes lanes{.triangle = &t, .material = &m, .textures = &textures, .rays = &rays,
+                              .footprints = &footprints, .hits = &hits, .lanes = group, .cull_back = cull_back};
+    const uint32_t resolved = round % 5 == 0 ? resolve_triangle_lanes(lanes, packet) : kernel.resolve(lanes, packet);
     for (size_t i = 0; i < kCoherentRays; ++i) {
       const bool in_group = (group >> i & 1u) != 0;
       const bool front = glm::dot(t.front_normal, rays.at(i).direction) <= 0.0f;  // surface_geometry's test
@@ -155,7 +159,7 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
                            packet.metallic[i], packet.roughness[i], packet.occlusion[i]};
       if (std::memcmp(expected, got, sizeof(expected)) != 0) {
         ++differing;
-        ADD_FAILURE() << "round " << round << " lane " << i << " of " << count << " differs";
+        ADD_FAILURE() << "round " << round << " lane " << i << " of " << count << " differs (" << kernel.name << ")";
         if (differing > 5) return;
       }
     }

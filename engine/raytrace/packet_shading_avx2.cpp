@@ -1,8 +1,0 @@
-// The packet kernel eight lanes per instruction, for CPUs with AVX2 (chosen at run time by
-// packet_shading.cpp; the build flags stay the baseline's).
-#if defined(__x86_64__)
-#define SPECULA_PACKET_KERNEL_WIDTH 8
-#define SPECULA_PACKET_KERNEL_NAMESPACE avx2
-#define SPECULA_PACKET_KERNEL_TARGET "avx2"
-#include "raytrace/packet_shading_kernel.h"
-#endif
