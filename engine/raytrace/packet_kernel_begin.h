@@ -115,6 +115,20 @@ using LaneMask = int32_t __attribute__((vector_size(kWidth * sizeof(int32_t))));
 }
 
 [[gnu::always_inline]] inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
+// std::floor per lane, to its bits (signed zeros and values past 2^23 included).
+[[gnu::always_inline]] inline Lanes floor_lanes(Lanes x) {
+#if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)
+  // The masked form for the reason sqrt_lanes gives.
+  return Lanes(_mm512_mask_roundscale_ps(__m512(x), __mmask16(0xffff), __m512(x), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+#elif SPECULA_PACKET_KERNEL_WIDTH == 8 && defined(__x86_64__)
+  return Lanes(_mm256_floor_ps(__m256(x)));
+#else
+  Lanes out;
+  for (size_t i = 0; i < kWidth; ++i) out[i] = std::floor(x[i]);
+  return out;
+#endif
+}
+
 // std::abs: the sign bit cleared.
 [[gnu::always_inline]] inline Lanes abs_of(Lanes x) { return Lanes(LaneMask(x) & ~LaneMask(splat(-0.0f))); }
 // std::isfinite per lane (NaN compares false).

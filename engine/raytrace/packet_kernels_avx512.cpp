@@ -6,6 +6,7 @@
 #define SPECULA_PACKET_KERNEL_TARGET "avx512f"
 #include "raytrace/packet_kernel_begin.h"
 #include "raytrace/packet_shading_kernel.h"
+#include "raytrace/texture_lanes_kernel.h"
 #include "raytrace/triangle_lanes_kernel.h"
 #include "raytrace/packet_kernel_end.h"
 #endif

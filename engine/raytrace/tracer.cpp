@@ -34,11 +34,6 @@ uint32_t glossy_stream(int depth) { return 0x676c0000u + uint32_t(depth); }
 bool mixes_reflection(const frame::DrawItem& draw) { return draw.reflective && !(draw.reflective->reflectivity <= 0.0f); }
 
 
-// Fewer lanes on one triangle than this are resolved one by one: a group's own setup (gathering
-// the lanes, padding them to four) outweighs the lanes it saves on a lone lane (probe-field's
-// bake, whose small boxes leave many lanes alone on a triangle, ran slower with groups of one).
-constexpr size_t kMinLanesOnATriangle = 2;
-
 // Continues a ray just beyond a skipped hit.
 float past(float t) { return std::nextafter(t, std::numeric_limits<float>::infinity()) * (1.0f + 1e-6f); }
 
@@ -218,7 +213,7 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
   LaneSlots<glm::vec3> projected_light;
   // Lanes that hit one triangle whose surface resolve_triangle_lanes computes as first_visible
   // would (not hidden, no cut-out, normal map, mirror or projector) are resolved together; the
-  // rest, and lanes on a triangle no other lane hits, one by one below.
+  // rest one by one below.
   uint32_t one_by_one = 0;
   uint32_t pending = first.hit & lanes_below(n);
   while (pending != 0) {
@@ -230,7 +225,9 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
     group &= pending;
     pending &= ~group;
     const TraceInstance& instance = scene_.instance(instance_index);
-    const bool resolvable = std::popcount(group) >= int(kMinLanesOnATriangle) && projectors_.empty() &&
+    // A lane alone on its triangle too: a kernel pass over its lanes costs less than the one-ray
+    // resolve (measured on probe-field, whose small boxes leave many lanes alone).
+    const bool resolvable = projectors_.empty() &&
                             !instance.draw.reads_probe(hidden_probe_) && !mixes_reflection(instance.draw) &&
                             material_resolvable_in_lanes(instance.draw.material, textures_.of(instance_index));
     const TriangleSetup* triangle = resolvable ? &cache.get(scene_, instance_index, triangle_index) : nullptr;

@@ -1,8 +1,8 @@
 // resolve_triangle_lanes (triangle_lanes.h) as a packet kernel, between packet_kernel_begin.h and
 // packet_kernel_end.h: what surface_geometry and sample_material compute for one ray, kWidth
 // lanes per instruction, in the scalar code's order (glm's dot sums x, y, then z; a vector over
-// a scalar divides each component). Only each lane's log2 and texture taps stay one lane at a
-// time (sample_texture).
+// a scalar divides each component). Only each lane's log2 and its texture taps stay one lane at
+// a time (texture_lanes_kernel.h).
 //
 // No include guard: one inclusion per translation unit, by packet_kernels_*.cpp.
 namespace specula::raytrace::packet_kernel::SPECULA_PACKET_KERNEL_NAMESPACE {
@@ -82,13 +82,20 @@ TexelBlock sample_block(const LinearTexture& texture, const std::array<glm::vec2
     const Lanes bx = (fu[2] - fu[0]) * width, by = (fv[2] - fv[0]) * height;
     rho2 = max_of(ax * ax + ay * ay, bx * bx + by * by);
   }
-  alignas(sizeof(Lanes)) float r[kWidth] = {}, g[kWidth] = {}, b[kWidth] = {}, a[kWidth] = {};
-  for (size_t i : each_lane(lanes >> first & lanes_below(kWidth))) {
-    // As sample_texture's derivative form: rho^2 <= 1 magnifies at level 0 without the log2.
-    const float lod = footprint.valid[i] != 0 && rho2[i] > 1.0f ? 0.5f * std::log2(rho2[i]) : 0.0f;
-    const glm::vec4 texel = sample_texture(texture, glm::vec2(u[i], v[i]), lod);
-    r[i] = texel.r, g[i] = texel.g, b[i] = texel.b, a[i] = texel.a;
+  const uint32_t block = lanes >> first & lanes_below(kWidth);
+  // As sample_texture's derivative form: rho^2 <= 1 magnifies at level 0 without the log2.
+  alignas(sizeof(Lanes)) float lod_of[kWidth] = {};
+  for (const size_t i : each_lane(block & mask_of(footprint.valid & (rho2 > splat(1.0f)), 0)))
+    lod_of[i] = 0.5f * std::log2(rho2[i]);
+  const Lanes lod = load(lod_of);
+  glm::vec4 texel[kWidth];
+  if (texture_in_lanes(texture)) {
+    texture_lanes(texture, u, v, lod, block, texel);
+  } else {
+    for (const size_t i : each_lane(block)) texel[i] = sample_texture(texture, glm::vec2(u[i], v[i]), lod[i]);
   }
+  alignas(sizeof(Lanes)) float r[kWidth] = {}, g[kWidth] = {}, b[kWidth] = {}, a[kWidth] = {};
+  for (const size_t i : each_lane(block)) r[i] = texel[i].r, g[i] = texel[i].g, b[i] = texel[i].b, a[i] = texel[i].a;
   return {load(r), load(g), load(b), load(a)};
 }
 

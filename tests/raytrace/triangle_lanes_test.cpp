@@ -1,12 +1,13 @@
 // resolve_triangle_lanes (raytrace/triangle_lanes.h), in every kernel the CPU runs, against the
-// one-ray resolve it stands for,
-// surface_geometry then sample_material, bit for bit, on synthetic triangles and hits that the
-// bundled scenes do not reach: back faces (a double-sided material's), corner normals that cancel
-// (the geometric normal's fallback), no uv set, footprints invalid or grazing the plane (no LOD),
-// hits outside the triangle, vertex colours, every texture slot the lanes read, every lane count,
-// culled back faces left to the caller and the other lanes of the packet left alone.
+// one-ray resolve it stands for, surface_geometry then sample_material, bit for bit, on synthetic
+// triangles and hits that the bundled scenes do not reach: back faces (a double-sided material's),
+// corner normals that cancel (the geometric normal's fallback), no uv set, uvs that overflow,
+// footprints invalid or grazing the plane (no LOD), hits outside the triangle, vertex colours,
+// every texture slot the lanes read under every kind of sampler, every lane count, culled back
+// faces left to the caller and the other lanes of the packet left alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <vector>
@@ -31,21 +32,42 @@ struct Random {
   glm::vec2 uv() { return {(*this)(-2, 3), (*this)(-2, 3)}; }
 };
 
-// A 16x16 RGBA8 image with its mip chain, every byte random, and a repeat sampler with linear
-// filters and mips.
-LinearTexture random_texture(Random& random, scene::ColorSpace space) {
+// A width x height RGBA8 image with its mip chain (halved down to 1 x 1), every byte random.
+LinearTexture random_texture(Random& random, scene::ColorSpace space, int width, int height, const scene::Sampler& sampler) {
   scene::ImportedImage image;
   image.color_space = space;
-  for (int s = 16; s >= 1; s /= 2) {
+  for (int w = width, h = height;; w = std::max(w / 2, 1), h = std::max(h / 2, 1)) {
     scene::MipLevel level;
-    level.width = level.height = s;
-    for (int i = 0; i < 4 * s * s; ++i) level.rgba8.push_back(uint8_t(random(0, 255.99f)));
+    level.width = w;
+    level.height = h;
+    for (int i = 0; i < 4 * w * h; ++i) level.rgba8.push_back(uint8_t(random(0, 255.99f)));
     image.mips.push_back(std::move(level));
+    if (w == 1 && h == 1) break;
   }
-  scene::Sampler sampler;
-  sampler.min_filter = scene::Filter::Linear;
-  sampler.mip_filter = scene::Filter::Linear;
   return decode_texture(image, sampler);
+}
+
+// Textures under every sampler the lanes meet: trilinear repeats and clamps on power-of-two
+// sizes (sampled in lanes), and what they leave to sample_texture: a mirrored repeat, a repeat on
+// a size that is not a power of two, nearest filters, a single level.
+std::vector<LinearTexture> random_textures(Random& random, scene::ColorSpace space) {
+  using scene::Filter, scene::Wrap;
+  const auto sampler = [](Wrap u, Wrap v, Filter mag, Filter min, Filter mip, bool mipmaps) {
+    scene::Sampler s;
+    s.wrap_u = u, s.wrap_v = v, s.mag_filter = mag, s.min_filter = min, s.mip_filter = mip, s.use_mipmaps = mipmaps;
+    return s;
+  };
+  const Filter L = Filter::Linear, N = Filter::Nearest;
+  std::vector<LinearTexture> out;
+  out.push_back(random_texture(random, space, 16, 16, sampler(Wrap::Repeat, Wrap::Repeat, L, L, L, true)));
+  out.push_back(random_texture(random, space, 16, 8, sampler(Wrap::ClampToEdge, Wrap::Repeat, L, L, L, true)));
+  out.push_back(random_texture(random, space, 8, 32, sampler(Wrap::Repeat, Wrap::ClampToEdge, L, L, L, true)));
+  out.push_back(random_texture(random, space, 16, 16, sampler(Wrap::ClampToEdge, Wrap::ClampToEdge, L, L, L, false)));
+  out.push_back(random_texture(random, space, 12, 10, sampler(Wrap::ClampToEdge, Wrap::ClampToEdge, L, L, L, true)));
+  out.push_back(random_texture(random, space, 12, 16, sampler(Wrap::Repeat, Wrap::Repeat, L, L, L, true)));
+  out.push_back(random_texture(random, space, 16, 16, sampler(Wrap::MirroredRepeat, Wrap::Repeat, L, L, L, true)));
+  out.push_back(random_texture(random, space, 16, 16, sampler(Wrap::Repeat, Wrap::Repeat, N, L, N, true)));
+  return out;
 }
 
 TriangleSetup random_triangle(Random& random) {
@@ -63,6 +85,8 @@ TriangleSetup random_triangle(Random& random) {
   for (size_t k = 0; k < 4; ++k) {
     *has[k] = random.chance(0.85f);
     for (glm::vec2& uv : *uvs[k]) uv = random.uv();
+    // Now and then a corner far out, so that the interpolated uv overflows (texel (0, 0) is read).
+    if (random.chance(0.05f)) (*uvs[k])[size_t(random(0, 2.99f))][random.chance(0.5f) ? 0 : 1] = 3e38f;
   }
   t.has_colors = random.chance(0.4f);
   for (glm::vec4& c : t.colors) c = glm::vec4(random.vec3(0, 1), random(0, 1));
@@ -71,13 +95,12 @@ TriangleSetup random_triangle(Random& random) {
 
 TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
   Random random;
-  const LinearTexture base = random_texture(random, scene::ColorSpace::Srgb),
-                      emissive = random_texture(random, scene::ColorSpace::Srgb),
-                      metallic_roughness = random_texture(random, scene::ColorSpace::Linear),
-                      occlusion = random_texture(random, scene::ColorSpace::Linear);
+  const std::vector<LinearTexture> colour = random_textures(random, scene::ColorSpace::Srgb),
+                                  data = random_textures(random, scene::ColorSpace::Linear);
+  const auto any_of = [&](const std::vector<LinearTexture>& pool) { return &pool[size_t(random(0, float(pool.size()) - 0.01f))]; };
   const std::span<const PacketKernels> kernels = packet_kernels();
   size_t compared = 0, differing = 0, back = 0, culled_lanes = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
-  for (int round = 0; round < 600; ++round) {
+  for (int round = 0; round < 1200; ++round) {
     const TriangleSetup t = random_triangle(random);
     ASSERT_TRUE(triangle_resolvable_in_lanes(t));
     scene::Material m;
@@ -87,10 +110,10 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
     m.roughness_factor = random(0, 1);
     m.occlusion_strength = random(0, 1);
     InstanceTextures textures;
-    if (random.chance(0.8f)) textures.base_color = &base;
-    if (random.chance(0.5f)) textures.emissive = &emissive;
-    if (random.chance(0.5f)) textures.metallic_roughness = &metallic_roughness;
-    if (random.chance(0.5f)) textures.occlusion = &occlusion;
+    if (random.chance(0.8f)) textures.base_color = any_of(colour);
+    if (random.chance(0.5f)) textures.emissive = any_of(colour);
+    if (random.chance(0.5f)) textures.metallic_roughness = any_of(data);
+    if (random.chance(0.5f)) textures.occlusion = any_of(data);
     ASSERT_TRUE(material_resolvable_in_lanes(m, textures));
 
     // The group's lanes: some of the packet's, not always from its start, the others hitting
