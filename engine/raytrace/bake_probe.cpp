@@ -133,15 +133,16 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             footprints.right.set_origins(origin);
             footprints.below.set_origins(origin);
             packet.has_sky = !rays.sky().empty();
+            const size_t count = rays.tile_footprints(tile, footprints);
             size_t n = 0;
-            for (int y = tile.y0; y < tile.y1; ++y)
+            for (int y = tile.y0; y < tile.y1; ++y) {
+              const size_t row = tile.index(0, y, w, h);
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
-                rays.footprint_directions(layer, x, y, footprints, n);
-                packet.samples.emplace(n, {.item = tile.index(x, y, w, h)});
+                packet.samples.emplace(n, {.item = row + size_t(x)});
                 // The cached sky's address, not its value: only lanes that escape read it.
-                if (packet.has_sky) packet.sky[n] = rays.sky().data() + tile.index(x, y, w, h);
+                if (packet.has_sky) packet.sky[n] = rays.sky().data() + row + size_t(x);
               }
-            const size_t count = n;
+            }
             packet.count = count;
             footprints.valid = lanes_below(count);
             packet.t_near = placement.near;

@@ -20,6 +20,7 @@
 #include "raytrace/frame_tracer.h"
 #include "raytrace/ray_footprint.h"
 #include "raytrace/ray_lanes.h"
+#include "raytrace/texel_tiles.h"
 
 namespace specula::raytrace {
 
@@ -71,9 +72,10 @@ class BakeRays {
   // right and lower neighbours' centres (left and upper on the last column and row: only the length
   // of the difference matters to the LOD; half a texel past the edge for a map one texel wide).
   RayFootprint footprint(const glm::vec3& origin, int layer, int x, int y) const;  // inline below: per texel
-  // Its three directions into lane `lane` of `out` (a packet's footprints), the origins left as
-  // they are: a probe's rays share one, set once per packet.
-  void footprint_directions(int layer, int x, int y, FootprintLanes& out, size_t lane) const;
+  // The footprints' directions of `tile`'s texels into the lanes of `out` in row order (a packet's
+  // footprints), the origins left as they are: a probe's rays share one, set once per packet.
+  // Returns the tile's texel count.
+  size_t tile_footprints(const TexelTile& tile, FootprintLanes& out) const;
 
  private:
   // The centre directions of texel (x, y) and of its footprint's neighbours.
@@ -97,12 +99,31 @@ inline void BakeRays::footprint_directions(int layer, int x, int y, glm::vec3& b
   below = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : direction(layer, (x + 0.5) / w, (y - 0.5) / h);
 }
 
-inline void BakeRays::footprint_directions(int layer, int x, int y, FootprintLanes& out, size_t lane) const {
-  glm::vec3 base, right, below;
-  footprint_directions(layer, x, y, base, right, below);
-  out.base.set_direction(lane, base);
-  out.right.set_direction(lane, right);
-  out.below.set_direction(lane, below);
+inline size_t BakeRays::tile_footprints(const TexelTile& tile, FootprintLanes& out) const {
+  const int w = width_, h = height_;
+  size_t n = 0;
+  if (w < 2 || h < 2) {  // a map one texel wide or high: neighbours half a texel past the edge
+    glm::vec3 base, right, below;
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x, ++n) {
+        footprint_directions(tile.layer, x, y, base, right, below);
+        out.base.set_direction(n, base);
+        out.right.set_direction(n, right);
+        out.below.set_direction(n, below);
+      }
+    return n;
+  }
+  // footprint_directions, its row pointers made once per row: this runs for every texel of a bake.
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const glm::vec3* row = centres_.data() + tile.index(0, y, w, h);
+    const glm::vec3* below = y + 1 < h ? row + w : row - w;
+    for (int x = tile.x0; x < tile.x1; ++x, ++n) {
+      out.base.set_direction(n, row[x]);
+      out.right.set_direction(n, row[x + 1 < w ? x + 1 : x - 1]);
+      out.below.set_direction(n, below[x]);
+    }
+  }
+  return n;
 }
 
 inline RayFootprint BakeRays::footprint(const glm::vec3& origin, int layer, int x, int y) const {

@@ -24,6 +24,7 @@
 #include "raytrace/packet_kernels.h"
 #include "raytrace/packet_shading.h"
 #include "raytrace/sample_hash.h"
+#include "raytrace/texel_tiles.h"
 #include "support/frame_queries.h"
 
 namespace specula::raytrace {
@@ -106,6 +107,54 @@ TEST(RaytracePacketBake, ProbeFieldProbeEqualsTheRayByRayBake) {
   ASSERT_GT(seen.surfaces, seen.texels / 10) << "the boxes around the probe";
   ASSERT_LT(seen.surfaces, seen.texels) << "and the sky between them";
   expect_packets_equal_ray_by_ray(tracer, at, options, "probe-field field_probe");
+}
+
+// Maps whose tiles are partial (sizes that are not multiples of four) and whose last column or
+// row takes its footprint's neighbour from the other side, down to one texel a face (neighbours
+// half a texel past the edge): each tile's footprints are built row by row (BakeRays::
+// tile_footprints), the ray-by-ray bake's texel by texel.
+TEST(RaytracePacketBake, SmallAndPartialTileMapsEqualTheRayByRayBake) {
+  const frame::FrameData frame = frame::load_frame(scene_path("cornell-mirror"), {});
+  const FrameTracer tracer(frame);
+  const ProbePlacement at = placement_of(frame, size_t(test_support::probe_index(frame, "room_probe")));
+  for (int size : {1, 2, 3, 5, 7})
+    for (envmap::Mapping mapping : {envmap::Mapping::Cube, envmap::Mapping::Equirect})
+      expect_packets_equal_ray_by_ray(tracer, at, {.mapping = mapping, .size = size},
+                                      "cornell-mirror room_probe at size " + std::to_string(size));
+}
+
+// The packet bake's footprints, built a tile at a time (BakeRays::tile_footprints), are the
+// ray-by-ray bake's (BakeRays::footprint) in every lane: full and partial tiles, the last column
+// and row (whose neighbours are taken from the other side), maps one texel wide.
+TEST(RaytracePacketBake, TileFootprintsAreTheTexelFootprints) {
+  const frame::FrameData frame = frame::load_frame(scene_path("cornell-mirror"), {});
+  const FrameTracer tracer(frame);
+  const glm::vec3 origin(0.1f, 0.2f, 0.3f);
+  size_t compared = 0, differing = 0;
+  for (int size : {1, 2, 3, 5, 8})
+    for (envmap::Mapping mapping : {envmap::Mapping::Cube, envmap::Mapping::Equirect, envmap::Mapping::Octahedral}) {
+      const BakeRays rays(tracer.tracer(), {.mapping = mapping, .size = size});
+      const TexelBands bands(rays.layers(), rays.width(), rays.height());
+      for (int band = 0; band < bands.count(); ++band)
+        bands.for_each_tile(band, [&](const TexelTile& tile) {
+          FootprintLanes lanes;
+          lanes.base.set_origins(origin);
+          lanes.right.set_origins(origin);
+          lanes.below.set_origins(origin);
+          lanes.valid = ~0u;
+          const size_t count = rays.tile_footprints(tile, lanes);
+          EXPECT_EQ(count, size_t((tile.x1 - tile.x0) * (tile.y1 - tile.y0)));
+          size_t n = 0;
+          for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x, ++n, ++compared) {
+              const RayFootprint expected = rays.footprint(origin, tile.layer, x, y), got = lanes.at(n);
+              const glm::vec3 e[] = {expected.base.direction, expected.dx.direction, expected.dy.direction};
+              const glm::vec3 g[] = {got.base.direction, got.dx.direction, got.dy.direction};
+              if (std::memcmp(e, g, sizeof(e)) != 0) ++differing;
+            }
+        });
+    }
+  EXPECT_EQ(differing, 0u) << "of " << compared << " texels";
 }
 
 // Lanes on one triangle are resolved together (raytrace/triangle_lanes.h), each texture read
