@@ -39,6 +39,9 @@ BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options, Sky sky)
   height_ = extent.height;
   const size_t texels = size_t(layers_) * size_t(height_) * size_t(width_);
   centres_.resize(texels);
+  centre_x_.resize(texels);
+  centre_y_.resize(texels);
+  centre_z_.resize(texels);
   const bool cache_sky = spp_ == 1 && sky == Sky::Cached;
   if (cache_sky) sky_.resize(texels);
   run_on_threads(options.threads, [&] {
@@ -48,6 +51,7 @@ BakeRays::BakeRays(const Tracer& tracer, const BakeOptions& options, Sky sky)
         for (int x = 0; x < width_; ++x) {
           const size_t i = size_t(row) * size_t(width_) + size_t(x);
           centres_[i] = direction(layer, (x + 0.5) / width_, (y + 0.5) / height_);
+          centre_x_[i] = centres_[i].x, centre_y_[i] = centres_[i].y, centre_z_[i] = centres_[i].z;
           if (cache_sky) sky_[i] = (*environment_)(centres_[i]);
         }
       }

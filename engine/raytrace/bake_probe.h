@@ -14,6 +14,7 @@
 // probe are left out (Tracer::seen_by_probe); the rasterizer's probe pass is to share the rule.
 #include <glm/glm.hpp>
 
+#include <cstring>
 #include <vector>
 
 #include "envmap/env_map.h"
@@ -48,8 +49,8 @@ struct ProbePlacement {
 // What a bake traces before it meets any geometry: the world direction of every texel centre and,
 // for S = 1 with `Sky::Cached`, the environment along it. It depends on the mapping, size, spp,
 // world_from_map and the tracer's environment, not on the probe's position or the geometry, so a
-// probe rebaked every frame, or probes sharing mapping and size, build it once (12 bytes per
-// texel, 24 with the sky). The sky is looked up for every texel, hit or not, so it pays only when
+// probe rebaked every frame, or probes sharing mapping and size, build it once (24 bytes per
+// texel, 36 with the sky: the directions are kept twice, once by component for the packets). The sky is looked up for every texel, hit or not, so it pays only when
 // it is reused: a single bake looks it up where a ray escapes instead (Sky::OnEscape).
 class BakeRays {
  public:
@@ -72,9 +73,11 @@ class BakeRays {
   // right and lower neighbours' centres (left and upper on the last column and row: only the length
   // of the difference matters to the LOD; half a texel past the edge for a map one texel wide).
   RayFootprint footprint(const glm::vec3& origin, int layer, int x, int y) const;  // inline below: per texel
-  // The footprints' directions of `tile`'s texels into the lanes of `out` in row order (a packet's
-  // footprints), the origins left as they are: a probe's rays share one, set once per packet.
-  // Returns the tile's texel count.
+  // The centre directions of `tile`'s texels into the lanes of `out` in row order (a packet), the
+  // origins left as they are: a probe's rays share one, set once per packet. Returns the tile's
+  // texel count.
+  size_t tile_rays(const TexelTile& tile, RayLanes& out) const;
+  // The same for their footprints: each texel's centre direction and its neighbours'.
   size_t tile_footprints(const TexelTile& tile, FootprintLanes& out) const;
 
  private:
@@ -88,6 +91,9 @@ class BakeRays {
   bool rotated_ = false;
   const EnvironmentRadiance* environment_ = nullptr;
   std::vector<glm::vec3> centres_;
+  // centres_ by component: a tile's rows go into a packet's lanes as whole vectors, not one
+  // float at a time.
+  std::vector<float> centre_x_, centre_y_, centre_z_;
   std::vector<glm::vec3> sky_;
 };
 
@@ -99,28 +105,61 @@ inline void BakeRays::footprint_directions(int layer, int x, int y, glm::vec3& b
   below = h > 1 ? centre[x + (y + 1 < h ? w : -w)] : direction(layer, (x + 0.5) / w, (y - 0.5) / h);
 }
 
+namespace bake_rays_detail {
+
+// Floats [first, first + count) of `from` into lanes [lane, lane + count) of `to`; count is at most
+// kTileColumns, and a whole tile row is one fixed-size copy.
+inline void copy_lanes(const float* from, size_t first, size_t count, float* to, size_t lane) {
+  if (count == size_t(kTileColumns))
+    std::memcpy(to + lane, from + first, sizeof(float) * size_t(kTileColumns));
+  else
+    for (size_t i = 0; i < count; ++i) to[lane + i] = from[first + i];
+}
+
+}  // namespace bake_rays_detail
+
+inline size_t BakeRays::tile_rays(const TexelTile& tile, RayLanes& out) const {
+  const size_t columns = size_t(tile.x1 - tile.x0);
+  size_t lane = 0;
+  for (int y = tile.y0; y < tile.y1; ++y, lane += columns) {
+    const size_t first = tile.index(tile.x0, y, width_, height_);
+    bake_rays_detail::copy_lanes(centre_x_.data(), first, columns, out.dx, lane);
+    bake_rays_detail::copy_lanes(centre_y_.data(), first, columns, out.dy, lane);
+    bake_rays_detail::copy_lanes(centre_z_.data(), first, columns, out.dz, lane);
+  }
+  return lane;
+}
+
 inline size_t BakeRays::tile_footprints(const TexelTile& tile, FootprintLanes& out) const {
+  using bake_rays_detail::copy_lanes;
   const int w = width_, h = height_;
-  size_t n = 0;
+  const size_t n = tile_rays(tile, out.base);
   if (w < 2 || h < 2) {  // a map one texel wide or high: neighbours half a texel past the edge
     glm::vec3 base, right, below;
+    size_t lane = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x, ++n) {
+      for (int x = tile.x0; x < tile.x1; ++x, ++lane) {
         footprint_directions(tile.layer, x, y, base, right, below);
-        out.base.set_direction(n, base);
-        out.right.set_direction(n, right);
-        out.below.set_direction(n, below);
+        out.right.set_direction(lane, right);
+        out.below.set_direction(lane, below);
       }
     return n;
   }
-  // footprint_directions, its row pointers made once per row: this runs for every texel of a bake.
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    const glm::vec3* row = centres_.data() + tile.index(0, y, w, h);
-    const glm::vec3* below = y + 1 < h ? row + w : row - w;
-    for (int x = tile.x0; x < tile.x1; ++x, ++n) {
-      out.base.set_direction(n, row[x]);
-      out.right.set_direction(n, row[x + 1 < w ? x + 1 : x - 1]);
-      out.below.set_direction(n, below[x]);
+  // footprint_directions a row at a time: the right neighbours are the row shifted by one (the
+  // last column's is its left neighbour), the lower ones the next row (the last row's the one above).
+  const size_t columns = size_t(tile.x1 - tile.x0);
+  const bool last_column = tile.x1 == w;
+  const float* component[3] = {centre_x_.data(), centre_y_.data(), centre_z_.data()};
+  float* right[3] = {out.right.dx, out.right.dy, out.right.dz};
+  float* below[3] = {out.below.dx, out.below.dy, out.below.dz};
+  size_t lane = 0;
+  for (int y = tile.y0; y < tile.y1; ++y, lane += columns) {
+    const size_t first = tile.index(tile.x0, y, w, h);
+    const size_t first_below = y + 1 < h ? first + size_t(w) : first - size_t(w);
+    for (size_t c = 0; c < 3; ++c) {
+      copy_lanes(component[c], first + 1, last_column ? columns - 1 : columns, right[c], lane);
+      if (last_column) right[c][lane + columns - 1] = component[c][first + columns - 2];
+      copy_lanes(component[c], first_below, columns, below[c], lane);
     }
   }
   return n;

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <span>
 
-#include "raytrace/ray_lanes.h"
 #include "raytrace/trace_scene.h"
 
 namespace specula::raytrace {
@@ -51,17 +50,5 @@ class TexelBands {
  private:
   int width_, height_, per_layer_, count_;
 };
-
-// The centre rays of `tile`'s texels (directions from `centres`, in BakeRays order) from `origin`,
-// in row order, as the lanes of `rays`: one packet for TraceScene::intersect_coherent. Returns
-// the tile's texel count.
-inline size_t tile_rays(const glm::vec3& origin, std::span<const glm::vec3> centres, const TexelTile& tile, int width,
-                        int height, RayLanes& rays) {
-  rays.set_origins(origin);
-  size_t n = 0;
-  for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) rays.set_direction(n++, centres[tile.index(x, y, width, height)]);
-  return n;
-}
 
 }  // namespace specula::raytrace

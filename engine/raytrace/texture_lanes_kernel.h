@@ -48,9 +48,10 @@ struct BilinearLanes {
   Lanes a, b;
 };
 
-BilinearLanes bilinear_lanes(const LinearTexture& texture, IntLanes level, Lanes u, Lanes v) {
-  IntLanes width, height;
-  for (size_t i = 0; i < kWidth; ++i) {
+BilinearLanes bilinear_lanes(const LinearTexture& texture, IntLanes level, Lanes u, Lanes v, uint32_t lanes) {
+  // Level 0's size in every lane, each lane's own where it is read: a packet's lanes are often few.
+  IntLanes width = IntLanes{} + texture.levels[0].width, height = IntLanes{} + texture.levels[0].height;
+  for (const size_t i : each_lane(lanes)) {
     const LinearTexture::Level& l = texture.levels[size_t(level[i])];
     width[i] = l.width;
     height[i] = l.height;
@@ -97,10 +98,10 @@ void texture_lanes(const LinearTexture& texture, Lanes u, Lanes v, Lanes lod, ui
     t = lambda - __builtin_convertvector(low, Lanes);
     blend = minified & (t != splat(0.0f)) & (high != low);
   }
-  const BilinearLanes at_low = bilinear_lanes(texture, low, u, v);
+  const BilinearLanes at_low = bilinear_lanes(texture, low, u, v, lanes);
   const bool any_blend = (mask_of(blend, 0) & lanes) != 0;
   BilinearLanes at_high{};
-  if (any_blend) at_high = bilinear_lanes(texture, high, u, v);
+  if (any_blend) at_high = bilinear_lanes(texture, high, u, v, lanes);
   for (const size_t i : each_lane(lanes)) {
     const glm::vec4 texel = bilinear_tap(texture.levels[size_t(low[i])], at_low, i);
     out[i] = blend[i] != 0 ? glm::mix(texel, bilinear_tap(texture.levels[size_t(high[i])], at_high, i), t[i]) : texel;

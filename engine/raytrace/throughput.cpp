@@ -7,7 +7,6 @@
 #include <chrono>
 #include <ctime>
 #include <functional>
-#include <stdexcept>
 
 #include "raytrace/parallel.h"
 #include "raytrace/ray_lanes.h"
@@ -71,22 +70,20 @@ Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& or
   });
 }
 
-Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& origin,
-                                   std::span<const glm::vec3> directions, int layers, int width, int height,
-                                   float t_near, float t_far, uint32_t mask, int threads, double min_seconds) {
-  if (directions.size() != size_t(layers) * size_t(width) * size_t(height))
-    throw std::invalid_argument("raw_coherent_throughput: directions do not match the layers x width x height");
-  const TexelBands bands(layers, width, height);
-  return measure_passes(directions.size(), threads, min_seconds, [&] {
+Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& origin, const BakeRays& rays, float t_near,
+                                   float t_far, uint32_t mask, int threads, double min_seconds) {
+  const TexelBands bands(rays.layers(), rays.width(), rays.height());
+  return measure_passes(rays.centres().size(), threads, min_seconds, [&] {
     return tbb::parallel_reduce(
         tbb::blocked_range<int>(0, bands.count()), uint64_t(0),
         [&](const tbb::blocked_range<int>& range, uint64_t hits) {
           for (int band = range.begin(); band < range.end(); ++band)
             bands.for_each_tile(band, [&](const TexelTile& tile) {
-              RayLanes rays;
+              RayLanes lanes;
+              lanes.set_origins(origin);
               HitLanes h;
-              const size_t n = tile_rays(origin, directions, tile, width, height, rays);
-              scene.intersect_coherent(rays, n, t_near, t_far, mask, h);
+              const size_t n = rays.tile_rays(tile, lanes);
+              scene.intersect_coherent(lanes, n, t_near, t_far, mask, h);
               hits += uint64_t(std::popcount(h.hit & lanes_below(n)));
             });
           return hits;

@@ -24,11 +24,11 @@ Throughput raw_intersect_throughput(const TraceScene& scene, const glm::vec3& or
                                     std::span<const glm::vec3> directions, float t_near, float t_far, uint32_t mask,
                                     int threads, double min_seconds);
 
-// The same rays as packets, in the tiles a bake traces them in (texel_tiles.h): `directions` are
-// layers x height x width texel centres in BakeRays order. What traversal costs the bake itself.
-Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& origin,
-                                   std::span<const glm::vec3> directions, int layers, int width, int height,
-                                   float t_near, float t_far, uint32_t mask, int threads, double min_seconds);
+// The same rays (rays.centres()) as packets, in the tiles a bake traces them in (texel_tiles.h),
+// each packet filled as the bake fills its own (BakeRays::tile_rays). What traversal costs the
+// bake itself.
+Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& origin, const BakeRays& rays, float t_near,
+                                   float t_far, uint32_t mask, int threads, double min_seconds);
 
 // bake_probe repeated until at least `min_seconds`, with `rays` built once and the map baked in
 // place (bake_probe_into), or with `rays` nullptr as a one-off `specula bake` does: rays and map

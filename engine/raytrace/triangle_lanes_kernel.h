@@ -133,7 +133,7 @@ uint32_t resolve_lanes(const TriangleLanes& lanes, SurfacePacket& packet) {
     normal = select3(front, normal, V3{-normal.x, -normal.y, -normal.z});
 
     // sample_material, in its order: factor, texture, COLOR_0.
-    FootprintBlock footprint{};
+    FootprintBlock footprint;  // not value-initialised: zeroing it per pass took a rep stos
     if (any_texture) footprint = footprint_block(t.plane, *lanes.footprints, first);
     V3 base = splat3(glm::vec3(m.base_color_factor));
     if (textures.base_color) {

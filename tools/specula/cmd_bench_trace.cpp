@@ -118,8 +118,8 @@ int run_bench_trace(const BenchTraceArgs& a) {
         better(raw[threads - 1], rt::raw_intersect_throughput(tracer.scene(), at.centre, rays.centres(), at.near, at.far,
                                                                mask, threads, a.seconds));
       if (wanted("packet"))
-        better(packet[threads - 1], rt::raw_coherent_throughput(tracer.scene(), at.centre, rays.centres(), rays.layers(), rays.width(),
-                                                                   rays.height(), at.near, at.far, mask, threads, a.seconds));
+        better(packet[threads - 1], rt::raw_coherent_throughput(tracer.scene(), at.centre, rays, at.near, at.far, mask, threads,
+                                                                   a.seconds));
       if (wanted("bake")) better(bake[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, &rays, a.seconds));
       if (wanted("oneshot")) better(oneshot[threads - 1], rt::bake_throughput(tracer.tracer(), at, options, nullptr, a.seconds));
       // The same bake shading ray by ray (the reference the packet shading equals): on one
