@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -153,6 +154,16 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             packet.t_far = placement.far;
             tracer.scene().intersect_coherent(footprints.base, count, placement.near, placement.far, tracer.ray_mask(),
                                               packet.first);
+            if (options.shade_packets && packet.has_sky && (packet.first.hit & lanes_below(count)) == 0) {
+              // Every ray escapes at once (radiance_packet's answer, without the call): each row of
+              // the cached sky is copied whole, a packet of sky costing the bake little more than
+              // its traversal. The map's texels are 3 floats, as the sky's glm::vec3.
+              static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+              for (int y = tile.y0; y < tile.y1; ++y)
+                std::memcpy(map.layers[size_t(layer)].at(tile.x0, y), rays.sky().data() + tile.index(tile.x0, y, w, h),
+                            sizeof(glm::vec3) * size_t(tile.x1 - tile.x0));
+              return;
+            }
             glm::vec3 values[kCoherentRays];
             if (options.shade_packets) {
               tracer.radiance_packet(packet, 0, cache, values);
