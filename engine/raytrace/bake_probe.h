@@ -157,6 +157,9 @@ inline size_t BakeRays::tile_footprints(const TexelTile& tile, FootprintLanes& o
     const size_t first = tile.index(tile.x0, y, w, h);
     const size_t first_below = y + 1 < h ? first + size_t(w) : first - size_t(w);
     for (size_t c = 0; c < 3; ++c) {
+      // The row below, a cache line ahead: below the band's last row it is the next band's first,
+      // which nothing has read yet, and each of its misses stalled the packet.
+      __builtin_prefetch(component[c] + first_below + 64 / sizeof(float));
       copy_lanes(component[c], first + 1, last_column ? columns - 1 : columns, right[c], lane);
       if (last_column) right[c][lane + columns - 1] = component[c][first + columns - 2];
       copy_lanes(component[c], first_below, columns, below[c], lane);
