@@ -142,6 +142,8 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             size_t n = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
               const size_t row = tile.index(0, y, w, h);
+              // The tiles ahead's texels, to be written: a bake writes its map from memory.
+              __builtin_prefetch(map.layers[size_t(layer)].at(tile.x0, y) + 48, 1);
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
                 packet.samples.emplace(n, {.item = row + size_t(x)});
                 // The cached sky's address, not its value: only lanes that escape read it.
@@ -164,6 +166,9 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
                             sizeof(glm::vec3) * size_t(tile.x1 - tile.x0));
               return;
             }
+            // The sky of the lanes that escape, read once the surfaces are shaded: fetched meanwhile.
+            if (packet.has_sky)
+              for (const size_t i : each_lane(~packet.first.hit & lanes_below(count))) __builtin_prefetch(packet.sky[i]);
             glm::vec3 values[kCoherentRays];
             if (options.shade_packets) {
               tracer.radiance_packet(packet, 0, cache, values);
