@@ -83,23 +83,24 @@ def packets(runs):
 # Stages of a bake, by the functions (perf symbols) that do them; the first match counts.
 STAGES = [
     ("traversal (Embree, filling its packets)", ["intersect_packets", "rtcIntersect", "TraceScene::intersect"]),
-    ("shading: lights and BRDF (shade_surface, or packet_shading)", ["shade_surface_packet", "packet_kernel::",
+    ("shading: lights and BRDF (shade_surface, or packet_shading)", ["shade_surface_packet", "shade_packet",
                                                                      "SurfacePacket::", "shade_surface",
                                                                      "light_contribution"]),
     ("resolve: texture footprint and sampling", ["plane_barycentrics", "sample_level", "raytrace::(anonymous namespace)::texel",
                                                  "sample_texture", "raytrace::(anonymous namespace)::wrap",
                                                  "sample_at", "texture_lod", "log2f", "sample_material",
-                                                 "sample_lanes", "footprint_lanes"]),
+                                                 "sample_block", "bilinear_", "texture_lanes", "footprint_block"]),
     ("resolve: hit geometry (position, normal, culling, triangle setup)", ["first_visible", "surface_geometry",
                                                                          "shading_normal_at", "triangle_setup",
                                                                          "make_triangle_plane", "corner_uvs",
                                                                          "TriangleCache",
                                                                          # with what its inlined texture steps do
-                                                                         "resolve_triangle_lanes"]),
+                                                                         "resolve_lanes", "resolve_triangle_lanes"]),
     ("mirror reflections", ["Tracer::reflection", "reflect_footprint", "with_reflection", "sample_glossy"]),
     ("sky lookups", ["EnvironmentRadiance::operator()"]),
+    # memmove: a sky-only tile's rows of the cached sky, copied into the map.
     ("per-packet bookkeeping (tiles, footprints, lanes)", ["bake_probe_into", "radiance_packet", "radiance_after",
-                                                           "trace_from", "store_rgb"]),
+                                                           "trace_from", "store_rgb", "BakeRays::", "__memmove"]),
 ]
 
 
@@ -114,7 +115,7 @@ def stage_shares(path):
             continue
         share, dso, symbol = float(m.group(1)), m.group(2), m.group(3)
         stage = STAGES[0][0] if dso.startswith("libembree") else None
-        if stage is None and ("specula::raytrace" in symbol or "log2f" in symbol):
+        if stage is None and ("specula::raytrace" in symbol or "log2f" in symbol or "__memmove" in symbol):
             stage = next((name for name, keys in STAGES if any(k in symbol for k in keys)), None)
         if stage is None:
             outside += share
