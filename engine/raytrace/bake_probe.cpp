@@ -139,6 +139,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             footprints.below.set_origins(origin);
             packet.has_sky = !rays.sky().empty();
             const size_t count = rays.tile_footprints(tile, footprints);
+            if (count < kCoherentRays) footprints.repeat_first_lane_from(count);  // a partial tile
             size_t n = 0;
             for (int y = tile.y0; y < tile.y1; ++y) {
               const size_t row = tile.index(0, y, w, h);

@@ -1,12 +1,11 @@
 #pragma once
 // Per-lane storage of a packet (kCoherentRays values), left uninitialised until a lane writes it.
-// A packet's arrays of Ray, RayFootprint or Reflection, each with default member initialisers,
-// were zeroed whole for every packet (rep stos of kilobytes per 16 rays), though every lane that
-// is read is written first. Only for implicit-lifetime types (trivially copyable and destructible):
+// A packet's arrays of Reflection or SampleIndex, each with default member initialisers, would be
+// zeroed whole for every packet (rep stos of kilobytes per 16 rays), though every lane that is
+// read is written first. Only for implicit-lifetime types (trivially copyable and destructible):
 // their objects begin in the byte storage as soon as a lane is written (C++20, P0593).
 #include <cstddef>
 #include <new>
-#include <span>
 #include <type_traits>
 
 #include "raytrace/trace_scene.h"
@@ -23,11 +22,6 @@ class LaneSlots {
   const T& operator[](size_t lane) const { return *std::launder(reinterpret_cast<const T*>(bytes_ + lane * sizeof(T))); }
   // Starts lane `lane`'s object as a copy of `value`.
   T& emplace(size_t lane, const T& value) { return *new (bytes_ + lane * sizeof(T)) T(value); }
-  // The first `count` lanes, every one of them written.
-  std::span<const T> first(size_t count) const { return {&(*this)[0], count}; }
-  // Every lane's storage, for a callee that constructs each lane it answers (never assigns: an
-  // assignment reads the old object, and there is none).
-  std::span<T, kCoherentRays> storage() { return std::span<T, kCoherentRays>(&(*this)[0], kCoherentRays); }
 
  private:
   alignas(T) unsigned char bytes_[kCoherentRays * sizeof(T)];

@@ -1,5 +1,6 @@
 #include "raytrace/packet_kernels.h"
 
+#include <atomic>
 #include <vector>
 
 namespace specula::raytrace {
@@ -44,6 +45,20 @@ std::vector<PacketKernels> supported_kernels() {
 std::span<const PacketKernels> packet_kernels() {
   static const std::vector<PacketKernels> kernels = supported_kernels();
   return kernels;
+}
+
+namespace {
+std::atomic<const PacketKernels*> chosen{nullptr};  // null: the widest
+}  // namespace
+
+const PacketKernels& active_packet_kernels() {
+  const PacketKernels* kernels = chosen.load(std::memory_order_relaxed);
+  return kernels ? *kernels : packet_kernels().front();
+}
+
+const PacketKernels& use_packet_kernels(const PacketKernels& kernels) {
+  const PacketKernels* previous = chosen.exchange(&kernels);
+  return previous ? *previous : packet_kernels().front();
 }
 
 }  // namespace specula::raytrace

@@ -29,4 +29,11 @@ struct PacketKernels {
 // tests can hold each of them to the scalar code, not only the ones the bake runs.
 std::span<const PacketKernels> packet_kernels();
 
+// The kernels shade_surface_packet and resolve_triangle_lanes run: the widest, unless
+// use_packet_kernels chose others.
+const PacketKernels& active_packet_kernels();
+// Makes `kernels` (one of packet_kernels()) the ones that run, and returns those it replaces: for
+// tests that hold every kernel's bake to the ray-by-ray bake, not only the widest one's.
+const PacketKernels& use_packet_kernels(const PacketKernels& kernels);
+
 }  // namespace specula::raytrace

@@ -10,8 +10,7 @@ void SurfacePacket::pad() {
 
 void shade_surface_packet(const SurfacePacket& p, std::span<const ShadingLight> lights, const glm::vec3& scene_ambient,
                           std::span<glm::vec3> out) {
-  static const auto shade = packet_kernels().front().shade;
-  shade(p, lights, scene_ambient, out);
+  active_packet_kernels().shade(p, lights, scene_ambient, out);
 }
 
 }  // namespace specula::raytrace

@@ -4,8 +4,10 @@
 // (RTCRayHit16), so a bake's tile goes from its texels to Embree and on to the resolve without
 // one Ray, RayFootprint or std::optional<Hit> per lane; those are built only for the lanes the
 // one-ray resolve takes. Lane i of every array is ray i. Arrays are left uninitialised on
-// construction: a packet writes the lanes it uses, and zeroing kilobytes per packet cost more
-// than filling them. Each array is one AVX-512 vector.
+// construction, since zeroing kilobytes per packet cost more than filling them: a packet sets
+// all its lanes, those past its rays too (repeat_first_lane_from, and misses from
+// TraceScene::intersect_coherent), because lane code reads whole vectors. Each array is one
+// AVX-512 vector.
 #include <glm/glm.hpp>
 
 #include <bit>
@@ -39,6 +41,11 @@ struct RayLanes {
   void set_origins(const glm::vec3& o) {
     for (size_t i = 0; i < kPacketLanes; ++i) set_origin(i, o);
   }
+  // Lanes from `count` (at least 1) on as copies of lane 0, so that lane code reading whole
+  // vectors reads set values.
+  void repeat_first_lane_from(size_t count) {
+    for (size_t i = count; i < kPacketLanes; ++i) set(i, at(0));
+  }
 };
 
 // Each ray's footprint (ray_footprint.h): base, dx and dy of RayFootprint, lane by lane.
@@ -55,6 +62,13 @@ struct FootprintLanes {
     below.set(i, f.dy);
     valid = f.valid ? valid | 1u << i : valid & ~(1u << i);
   }
+  // Lanes from `count` (at least 1) on as copies of lane 0's rays, without a footprint.
+  void repeat_first_lane_from(size_t count) {
+    base.repeat_first_lane_from(count);
+    right.repeat_first_lane_from(count);
+    below.repeat_first_lane_from(count);
+    valid &= lanes_below(count);
+  }
 };
 
 // The first hits of a packet's rays; a lane's fields hold a hit only where `hit` has its bit.
@@ -68,10 +82,14 @@ struct HitLanes {
     if (!hits(i)) return std::nullopt;
     return Hit{.instance = instance[i], .triangle = triangle[i], .u = u[i], .v = v[i], .t = t[i]};
   }
+  // Lanes from `count` on as misses.
+  void miss_from(size_t count) {
+    for (size_t i = count; i < kPacketLanes; ++i) set(i, std::nullopt);
+  }
   void set(size_t i, const std::optional<Hit>& h) {
     if (!h) {
       hit &= ~(1u << i);
-      instance[i] = triangle[i] = 0, u[i] = v[i] = t[i] = 0.0f;  // defined: lane code reads whole vectors
+      instance[i] = triangle[i] = 0, u[i] = v[i] = t[i] = 0.0f;  // set: lane code reads whole vectors
       return;
     }
     hit |= 1u << i;

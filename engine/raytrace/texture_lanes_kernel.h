@@ -20,11 +20,19 @@ bool texture_in_lanes(const LinearTexture& texture) {
       s.mip_filter != scene::Filter::Linear)
     return false;
   const auto wraps_in_lanes = [](scene::Wrap mode, int size) {
-    return mode == scene::Wrap::ClampToEdge || (mode == scene::Wrap::Repeat && size > 0 && (size & (size - 1)) == 0);
+    return size > 0 && (mode == scene::Wrap::ClampToEdge || (mode == scene::Wrap::Repeat && (size & (size - 1)) == 0));
   };
   for (const LinearTexture::Level& level : texture.levels)
     if (!wraps_in_lanes(s.wrap_u, level.width) || !wraps_in_lanes(s.wrap_v, level.height)) return false;
   return true;
+}
+
+// texture_sampler.cpp's texel_coordinate per lane: int(f) of a whole f, INT_MIN outside int's
+// range or for NaN (the conversion of such a lane would be undefined: it is given 0 instead).
+IntLanes texel_coordinates(Lanes f) {
+  const LaneMask in_range = (f >= splat(-2147483648.0f)) & (f < splat(2147483648.0f));
+  const IntLanes whole = __builtin_convertvector(select(in_range, f, splat(0.0f)), IntLanes);
+  return in_range ? whole : IntLanes{} + std::numeric_limits<int32_t>::min();
 }
 
 // wrap_pair: columns (or rows) i and i + 1 of a bilinear footprint, wrapped by `mode` (one of
@@ -64,9 +72,8 @@ BilinearLanes bilinear_lanes(const LinearTexture& texture, IntLanes level, Lanes
   BilinearLanes out;
   out.a = su - fu;
   out.b = sv - fv;
-  // int(): truncation, as the scalar conversion (floor made the values whole already).
-  wrap_pair_lanes(__builtin_convertvector(fu, IntLanes), width, texture.sampler.wrap_u, out.x0, out.x1);
-  wrap_pair_lanes(__builtin_convertvector(fv, IntLanes), height, texture.sampler.wrap_v, out.y0, out.y1);
+  wrap_pair_lanes(texel_coordinates(fu), width, texture.sampler.wrap_u, out.x0, out.x1);
+  wrap_pair_lanes(texel_coordinates(fv), height, texture.sampler.wrap_v, out.y0, out.y1);
   return out;
 }
 

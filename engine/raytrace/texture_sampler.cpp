@@ -10,6 +10,13 @@
 namespace specula::raytrace {
 namespace {
 
+// int(f) of a whole float f, or INT_MIN where f lies outside int's range or is NaN (a uv far
+// outside the texture): what x86's conversion gives there, without the undefined behaviour of
+// converting such a float. texture_lanes_kernel.h does the same across lanes.
+int texel_coordinate(float f) {
+  return f >= -2147483648.0f && f < 2147483648.0f ? int(f) : std::numeric_limits<int>::min();
+}
+
 // Vulkan's wrapping of an integer texel coordinate (spec "Wrapping Operation").
 int wrap(int i, int size, scene::Wrap mode) {
   if (unsigned(i) < unsigned(size)) return i;  // inside the image every mode leaves it alone: most taps
@@ -58,14 +65,15 @@ int wrap(int i, int size, scene::Wrap mode) {
   // Non-finite uvs (degenerate triangles) read texel (0, 0) rather than overflow the index.
   const bool finite = std::isfinite(uv.x) && std::isfinite(uv.y);
   const float u = finite ? uv.x * float(level.width) : 0.0f, v = finite ? uv.y * float(level.height) : 0.0f;
-  if (filter == scene::Filter::Nearest) return texel(texture, level, int(std::floor(u)), int(std::floor(v)));
+  if (filter == scene::Filter::Nearest)
+    return texel(texture, level, texel_coordinate(std::floor(u)), texel_coordinate(std::floor(v)));
   const float su = u - 0.5f, sv = v - 0.5f;
   const float fu = std::floor(su), fv = std::floor(sv);
   const float a = su - fu, b = sv - fv;
   // Each column and row wrapped once for the four taps that share it.
   int x0, x1, y0, y1;
-  wrap_pair(int(fu), level.width, texture.sampler.wrap_u, x0, x1);
-  wrap_pair(int(fv), level.height, texture.sampler.wrap_v, y0, y1);
+  wrap_pair(texel_coordinate(fu), level.width, texture.sampler.wrap_u, x0, x1);
+  wrap_pair(texel_coordinate(fv), level.height, texture.sampler.wrap_v, y0, y1);
   const glm::vec4* row0 = level.texels.data() + size_t(y0) * size_t(level.width);
   const glm::vec4* row1 = level.texels.data() + size_t(y1) * size_t(level.width);
   const glm::vec4 top = glm::mix(row0[x0], row0[x1], a);

@@ -48,7 +48,7 @@ Hit to_hit(unsigned instance, unsigned triangle, float u, float v, float t) {
 template <int N, typename RayHitN, typename IntersectN>
 void intersect_packets(RTCScene scene, IntersectN intersect, const RayLanes& rays, size_t count, float t_near,
                        float t_far, uint32_t mask, HitLanes& hits) {
-  uint32_t hit = hits.hit & ~lanes_below(count);
+  uint32_t hit = 0;
   for (size_t first = 0; first < count; first += size_t(N)) {
     const size_t lanes = std::min(count - first, size_t(N));
     RayHitN rh;
@@ -78,8 +78,7 @@ void intersect_packets(RTCScene scene, IntersectN intersect, const RayLanes& ray
     intersect(valid, scene, &context, &rh);
     for (size_t i = 0; i < lanes; ++i) {
       const size_t l = first + i;
-      // A miss leaves Embree's hit fields unwritten; the lanes get zeros, since lane code reads
-      // whole vectors.
+      // A miss leaves Embree's hit fields unwritten; its lane gets zeros.
       const bool found = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
       hits.instance[l] = found ? rh.hit.instID[0][i] : 0u;
       hits.triangle[l] = found ? rh.hit.primID[i] : 0u;
@@ -90,6 +89,7 @@ void intersect_packets(RTCScene scene, IntersectN intersect, const RayLanes& ray
     }
   }
   hits.hit = hit;
+  for (size_t l = count; l < kPacketLanes; ++l) hits.instance[l] = hits.triangle[l] = 0, hits.u[l] = hits.v[l] = hits.t[l] = 0.0f;
 }
 
 }  // namespace
@@ -239,19 +239,6 @@ std::optional<Hit> TraceScene::intersect(const glm::vec3& origin, const glm::vec
   return to_hit(rh.hit.instID[0], rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar);
 }
 
-void TraceScene::intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near,
-                                    float t_far, uint32_t mask, std::span<std::optional<Hit>> hits) const {
-  if (directions.size() > kCoherentRays || hits.size() < directions.size())
-    throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays, or fewer hits than rays");
-  RayLanes rays;
-  rays.set_origins(origin);
-  for (size_t i = 0; i < directions.size(); ++i) rays.set_direction(i, directions[i]);
-  HitLanes lanes;
-  intersect_coherent(rays, directions.size(), t_near, t_far, mask, lanes);
-  // Constructed, not assigned: the caller's storage may hold no object yet (LaneSlots).
-  for (size_t i = 0; i < directions.size(); ++i) std::construct_at(hits.data() + i, lanes.at(i));
-}
-
 void TraceScene::intersect_coherent(const RayLanes& rays, size_t count, float t_near, float t_far, uint32_t mask,
                                     HitLanes& hits) const {
   if (count > kCoherentRays) throw std::invalid_argument("TraceScene::intersect_coherent: more rays than kCoherentRays");
@@ -263,7 +250,8 @@ void TraceScene::intersect_coherent(const RayLanes& rays, size_t count, float t_
     case 4:
       return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, rays, count, t_near, t_far, mask, hits);
     default:
-      for (size_t i = 0; i < count; ++i) hits.set(i, intersect(rays.at(i).origin, rays.at(i).direction, t_near, t_far, mask));
+      for (size_t i = 0; i < kPacketLanes; ++i)
+        hits.set(i, i < count ? intersect(rays.at(i).origin, rays.at(i).direction, t_near, t_far, mask) : std::nullopt);
   }
 }
 

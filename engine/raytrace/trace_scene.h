@@ -86,18 +86,15 @@ class TraceScene {
   // mask shares a bit with `mask`; direction need not be unit.
   std::optional<Hit> intersect(const glm::vec3& origin, const glm::vec3& direction, float t_near, float t_far,
                                uint32_t mask = kMaskAll) const;
-  // The closest hits of up to kCoherentRays rays that share `origin` and point in nearby
-  // directions (a tile of a probe's texels), traced together as one Embree packet
-  // (rtcIntersect16, 8 or 4, the widest the CPU runs natively; one by one where none is):
-  // the rays then walk the BVH together and share its node loads. hits[i] answers directions[i]:
-  // the hit intersect() gives that ray alone, to float rounding, except where a ray meets two
-  // surfaces at one distance (a box's edge on the floor), a tie a packet may break the other way.
-  // Each hits[i] is constructed anew, so its storage may hold no object yet (LaneSlots).
-  void intersect_coherent(const glm::vec3& origin, std::span<const glm::vec3> directions, float t_near, float t_far,
-                          uint32_t mask, std::span<std::optional<Hit>> hits) const;
-  // The same for rays [0, count) of `rays` (their own origins, nearby too), answered lane by lane
-  // in `hits` (ray_lanes.h): Embree's packet is filled from the lanes and read back into them,
-  // with no per-ray Hit in between. Lanes from `count` on are left as they are.
+  // The closest hits of rays [0, count) of `rays` (count at most kCoherentRays), answered lane by
+  // lane in `hits` (ray_lanes.h): rays from one origin or nearby ones, in nearby directions (a
+  // tile of a probe's texels), traced together as one Embree packet (rtcIntersect16, 8 or 4, the
+  // widest the CPU runs natively; one by one where none is), so that they walk the BVH together
+  // and share its node loads. Embree's packet is filled from the lanes and read back into them,
+  // with no per-ray Hit in between. Lane i answers ray i: the hit intersect() gives that ray
+  // alone, to float rounding, except where a ray meets two surfaces at one distance (a box's edge
+  // on the floor), a tie a packet may break the other way. Lanes from `count` on are set as
+  // misses (zero fields), so that lane code may read whole vectors.
   void intersect_coherent(const RayLanes& rays, size_t count, float t_near, float t_far, uint32_t mask,
                           HitLanes& hits) const;
 

@@ -290,6 +290,9 @@ void Tracer::radiance_packet(const PacketRays& rays, int depth, TriangleCache& c
       bounce_lane[b] = i;
     }
     if (bounce.count > 0) {
+      bounce.rays.repeat_first_lane_from(bounce.count);
+      bounce.footprints.repeat_first_lane_from(bounce.count);
+      bounce.first.miss_from(bounce.count);
       bounce.t_near = 0.0f;
       bounce.t_far = std::numeric_limits<float>::infinity();
       glm::vec3 bounce_radiance[kCoherentRays];

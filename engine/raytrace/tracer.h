@@ -44,7 +44,8 @@ struct SampleIndex {
 
 // Up to kCoherentRays rays whose first intersections are known (a bake's texel tile, or the mirror
 // bounces of a packet), lane by lane (ray_lanes.h), for Tracer::radiance_packet. Lanes [0, count)
-// of every member are set.
+// of every member hold the rays; the lanes of rays, footprints and first past them are set too
+// (ray_lanes.h), those of samples and sky need not be.
 struct PacketRays {
   size_t count = 0;
   RayLanes rays;                // unit directions; not read when rays_are_bases

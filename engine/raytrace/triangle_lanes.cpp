@@ -13,8 +13,7 @@ bool triangle_resolvable_in_lanes(const TriangleSetup& triangle) {
 }
 
 uint32_t resolve_triangle_lanes(const TriangleLanes& lanes, SurfacePacket& packet) {
-  static const auto resolve = packet_kernels().front().resolve;
-  return resolve(lanes, packet);
+  return active_packet_kernels().resolve(lanes, packet);
 }
 
 }  // namespace specula::raytrace

@@ -7,8 +7,8 @@
 // A bake's tile mostly hits one triangle (a wall, a floor), so the triangle's setup, material and
 // textures are looked up once, and each lane's chain of dependent operations (the interpolated
 // normal's square root and division, the footprint's three plane intersections, each texture's uv
-// and rho^2) runs beside its neighbours' instead of after them. Only each lane's log2 and texture
-// taps stay one lane at a time (sample_texture).
+// and rho^2, its mip levels and bilinear coordinates) runs beside its neighbours' instead of after
+// them. Only each lane's log2 and texture taps stay one lane at a time (texture_lanes_kernel.h).
 //
 // Every lane gets the bits surface_geometry and sample_material give its ray: the same operations
 // in the same order (glm's dot sums x, y, then z; a vector over a scalar divides each component),

@@ -10,10 +10,9 @@ namespace {
 
 V3 load3(const float* x, const float* y, const float* z, size_t first) { return {load(x + first), load(y + first), load(z + first)}; }
 
-// Lanes `write` of packet field `field` from `value`; the others keep theirs.
-void store_lanes(float* field, size_t first, LaneMask write, Lanes value) {
-  store(field + first, select(write, value, load(field + first)));
-}
+// Lanes `write` of packet field `field` from `value`; the others are left as they are (set by
+// other groups, or not yet).
+void store_lanes(float* field, size_t first, LaneMask write, Lanes value) { store_where(field + first, write, value); }
 
 // surface_hit.cpp's interpolate of one component: (1 - b1 - b2) c0 + b1 c1 + b2 c2, summed left to right.
 Lanes interpolate(float c0, float c1, float c2, Lanes w0, Lanes b1, Lanes b2) {
@@ -58,7 +57,8 @@ struct TexelBlock {
 };
 
 // sample_at (surface_hit.cpp) for the block's lanes `lanes`: the uv and the footprint's rho^2
-// across lanes, then each lane's LOD and taps. Other lanes read zero.
+// across lanes, then each lane's LOD and taps. Other lanes read zero, or the one texel read
+// without a uv set.
 TexelBlock sample_block(const LinearTexture& texture, const std::array<glm::vec2, 3>& corner_uv, bool has_uv, Lanes b1,
                         Lanes b2, const FootprintBlock& footprint, uint32_t lanes, size_t first) {
   if (!has_uv) {

@@ -8,7 +8,8 @@
 #    mnemonic begins with v): a shared header's inline function emitted with a kernel's
 #    instruction set could be the copy the linker keeps, and the binary would stop on a CPU
 #    without it;
-#  - the AVX-512 kernels hold no 512-bit operand (they would not be the code this check means).
+#  - an AVX-512 or AVX2 entry point holds no 512-bit or 256-bit operand (it would not be the code
+#    this check means).
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST) in a -P script
 execute_process(COMMAND "${OBJDUMP}" -d --no-show-raw-insn "${LIBRARY}" OUTPUT_VARIABLE listing RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
@@ -28,6 +29,13 @@ foreach(function ${functions})
     list(APPEND fused "${name}")
   endif()
   if(name MATCHES "packet_kernel(4avx2|6avx512)")
+    # Each AVX2 entry point holds 256-bit operands (it would not be the code this check means).
+    if(name MATCHES "4avx2(12shade_packet|13resolve_lanes)")
+      set(entry "${CMAKE_MATCH_1}")
+      if(function MATCHES "%ymm")
+        list(APPEND wide_entries "avx2${entry}")
+      endif()
+    endif()
     if(name MATCHES "avx512")
       string(REGEX MATCHALL "%zmm" zmm "${function}")
       list(LENGTH zmm function_zmm)
@@ -55,6 +63,9 @@ endif()
 foreach(entry 12shade_packet 13resolve_lanes)
   if(NOT entry IN_LIST wide_entries)
     message(FATAL_ERROR "${LIBRARY}: no AVX-512 kernel ${entry} with 512-bit operands among ${function_count} functions")
+  endif()
+  if(NOT "avx2${entry}" IN_LIST wide_entries)
+    message(FATAL_ERROR "${LIBRARY}: no AVX2 kernel ${entry} with 256-bit operands among ${function_count} functions")
   endif()
 endforeach()
 message(STATUS "${LIBRARY}: ${function_count} functions, no fused multiply-add, AVX only in the packet kernels "

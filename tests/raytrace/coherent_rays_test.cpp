@@ -13,6 +13,7 @@
 #include "frame/scene_frames.h"
 #include "raytrace/bake_probe.h"
 #include "raytrace/frame_tracer.h"
+#include "raytrace/ray_lanes.h"
 #include "test_scenes.h"
 
 namespace specula::raytrace {
@@ -49,26 +50,36 @@ TEST(RaytraceCoherentRays, PacketsFindTheHitsOfSingleRays) {
       const BakeRays rays(tracer.tracer(), {.mapping = envmap::Mapping::Cube, .size = 32}, BakeRays::Sky::OnEscape);
       const std::vector<glm::vec3>& d = rays.centres();
       size_t hits = 0, ties = 0;
-      // Packets of every length from 1 to kCoherentRays, in turn, over all texels in order.
+      // Packets of every length from 1 to kCoherentRays, in turn, over all texels in order, each
+      // lane from an origin of its own a little off the probe's (a bounce packet's rays have one each).
       for (size_t start = 0, length = 1; start < d.size(); start += length, length = length % kCoherentRays + 1) {
         const size_t n = std::min(length, d.size() - start);
-        std::optional<Hit> packet[kCoherentRays];
-        tracer.scene().intersect_coherent(probe.at.centre, std::span(d.data() + start, n), probe.at.near, probe.at.far,
-                                          mask, std::span(packet, n));
+        RayLanes lanes;
+        HitLanes packet;
+        for (size_t i = 0; i < n; ++i)
+          lanes.set(i, {.origin = probe.at.centre + 1e-3f * glm::vec3(float(i % 3), float(i % 5), -float(i % 2)),
+                        .direction = d[start + i]});
+        tracer.scene().intersect_coherent(lanes, n, probe.at.near, probe.at.far, mask, packet);
+        EXPECT_EQ(packet.hit & ~lanes_below(n), 0u) << "lanes from the count on are misses";
+        for (size_t i = n; i < kCoherentRays; ++i)
+          EXPECT_TRUE(packet.u[i] == 0.0f && packet.v[i] == 0.0f && packet.t[i] == 0.0f && packet.instance[i] == 0 &&
+                      packet.triangle[i] == 0);
         for (size_t i = 0; i < n; ++i) {
-          const std::optional<Hit> single = tracer.scene().intersect(probe.at.centre, d[start + i], probe.at.near, probe.at.far, mask);
-          ASSERT_EQ(packet[i].has_value(), single.has_value()) << scene << " width " << width << " ray " << start + i;
+          const Ray ray = lanes.at(i);
+          const std::optional<Hit> single = tracer.scene().intersect(ray.origin, ray.direction, probe.at.near, probe.at.far, mask);
+          const std::optional<Hit> lane = packet.at(i);
+          ASSERT_EQ(lane.has_value(), single.has_value()) << scene << " width " << width << " ray " << start + i;
           if (!single) continue;
           ++hits;
-          EXPECT_NEAR(packet[i]->t, single->t, 1e-5f * single->t) << scene << " width " << width << " ray " << start + i;
-          if (packet[i]->instance != single->instance) {
+          EXPECT_NEAR(lane->t, single->t, 1e-5f * single->t) << scene << " width " << width << " ray " << start + i;
+          if (lane->instance != single->instance) {
             // The same distance on another object: only where two objects meet.
-            EXPECT_TRUE(test::between_objects(seen, probe.at.centre, d[start + i], probe.at.near, probe.at.far))
+            EXPECT_TRUE(test::between_objects(seen, ray.origin, ray.direction, probe.at.near, probe.at.far))
                 << scene << " width " << width << " ray " << start + i;
             ++ties;
-          } else if (packet[i]->triangle == single->triangle) {
-            EXPECT_NEAR(packet[i]->u, single->u, 1e-4f);
-            EXPECT_NEAR(packet[i]->v, single->v, 1e-4f);
+          } else if (lane->triangle == single->triangle) {
+            EXPECT_NEAR(lane->u, single->u, 1e-4f);
+            EXPECT_NEAR(lane->v, single->v, 1e-4f);
           }
         }
       }
@@ -80,9 +91,10 @@ TEST(RaytraceCoherentRays, PacketsFindTheHitsOfSingleRays) {
 TEST(RaytraceCoherentRays, MoreRaysThanAPacketAreRefused) {
   const Probe probe = first_probe(kCornell);
   const FrameTracer tracer(probe.frame);
-  std::vector<glm::vec3> d(kCoherentRays + 1, glm::vec3(0, 0, 1));
-  std::vector<std::optional<Hit>> hits(d.size());
-  EXPECT_THROW(tracer.scene().intersect_coherent(glm::vec3(0), d, 0.0f, 1.0f, kMaskAll, hits), std::invalid_argument);
+  RayLanes rays;
+  rays.set_origins(glm::vec3(0.0f));
+  HitLanes hits;
+  EXPECT_THROW(tracer.scene().intersect_coherent(rays, kCoherentRays + 1, 0.0f, 1.0f, kMaskAll, hits), std::invalid_argument);
 }
 
 // The bake traced the slow way: Tracer::radiance per texel centre, one ray at a time, no cache.

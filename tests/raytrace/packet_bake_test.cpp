@@ -60,31 +60,48 @@ BakeCounts count_texels(const Tracer& full, const ProbePlacement& at, const Bake
   return out;
 }
 
-// Bakes `at` with packets and ray by ray, with the sky cached and looked up on escape, and
-// expects the same bits in every channel of every texel.
+// The packet kernels chosen for a scope (packet_kernels.h), the previous ones back after it.
+class ScopedPacketKernels {
+ public:
+  explicit ScopedPacketKernels(const PacketKernels& kernels) : previous_(use_packet_kernels(kernels)) {}
+  ~ScopedPacketKernels() { use_packet_kernels(previous_); }
+  ScopedPacketKernels(const ScopedPacketKernels&) = delete;
+  ScopedPacketKernels& operator=(const ScopedPacketKernels&) = delete;
+
+ private:
+  const PacketKernels& previous_;
+};
+
+// Bakes `at` with packets, in every kernel the CPU runs (the bake itself runs only the widest),
+// and ray by ray, with the sky cached and looked up on escape, and expects the same bits in every
+// channel of every texel.
 void expect_packets_equal_ray_by_ray(const FrameTracer& tracer, const ProbePlacement& at, BakeOptions options,
                                      const std::string& what) {
   for (BakeRays::Sky sky : {BakeRays::Sky::Cached, BakeRays::Sky::OnEscape}) {
     const BakeRays rays(tracer.tracer(), options, sky);
-    options.shade_packets = true;
-    const envmap::EnvMap packets = bake_probe(tracer.tracer(), at, options, rays);
     options.shade_packets = false;
     const envmap::EnvMap ray_by_ray = bake_probe(tracer.tracer(), at, options, rays);
-    ASSERT_EQ(packets.layers.size(), ray_by_ray.layers.size());
-    size_t differing = 0, values = 0;
-    float largest = 0.0f;
-    for (size_t l = 0; l < packets.layers.size(); ++l) {
-      const std::vector<float>& a = packets.layers[l].pixels;
-      const std::vector<float>& b = ray_by_ray.layers[l].pixels;
-      ASSERT_EQ(a.size(), b.size());
-      for (size_t i = 0; i < a.size(); ++i, ++values)
-        if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) {
-          ++differing;
-          largest = std::max(largest, std::abs(a[i] - b[i]));
-        }
+    options.shade_packets = true;
+    for (const PacketKernels& kernels : packet_kernels()) {
+      const ScopedPacketKernels chosen(kernels);
+      const envmap::EnvMap packets = bake_probe(tracer.tracer(), at, options, rays);
+      ASSERT_EQ(packets.layers.size(), ray_by_ray.layers.size());
+      size_t differing = 0, values = 0;
+      float largest = 0.0f;
+      for (size_t l = 0; l < packets.layers.size(); ++l) {
+        const std::vector<float>& a = packets.layers[l].pixels;
+        const std::vector<float>& b = ray_by_ray.layers[l].pixels;
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t i = 0; i < a.size(); ++i, ++values)
+          if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) {
+            ++differing;
+            largest = std::max(largest, std::abs(a[i] - b[i]));
+          }
+      }
+      EXPECT_EQ(differing, 0u) << what << (sky == BakeRays::Sky::Cached ? " (sky cached, " : " (sky on escape, ")
+                               << kernels.name << " kernels): " << differing << " of " << values
+                               << " values differ, by up to " << largest;
     }
-    EXPECT_EQ(differing, 0u) << what << (sky == BakeRays::Sky::Cached ? " (sky cached)" : " (sky on escape)") << ": "
-                             << differing << " of " << values << " values differ, by up to " << largest;
   }
 }
 
@@ -112,7 +129,7 @@ TEST(RaytracePacketBake, ProbeFieldProbeEqualsTheRayByRayBake) {
 // Maps whose tiles are partial (sizes that are not multiples of four) and whose last column or
 // row takes its footprint's neighbour from the other side, down to one texel a face (neighbours
 // half a texel past the edge): each tile's footprints are built row by row (BakeRays::
-// tile_footprints), the ray-by-ray bake's texel by texel.
+// tile_footprints), the ray-by-ray bake's texel by texel; and partial tiles of sky.
 TEST(RaytracePacketBake, SmallAndPartialTileMapsEqualTheRayByRayBake) {
   const frame::FrameData frame = frame::load_frame(scene_path("cornell-mirror"), {});
   const FrameTracer tracer(frame);
@@ -121,6 +138,29 @@ TEST(RaytracePacketBake, SmallAndPartialTileMapsEqualTheRayByRayBake) {
     for (envmap::Mapping mapping : {envmap::Mapping::Cube, envmap::Mapping::Equirect})
       expect_packets_equal_ray_by_ray(tracer, at, {.mapping = mapping, .size = size},
                                       "cornell-mirror room_probe at size " + std::to_string(size));
+  // Probe-field's open sky: tiles whose rays all escape, partial ones among them, which the
+  // packet bake copies from the cached sky row by row.
+  const frame::FrameData field = frame::load_frame(scene_path("probe-field"), {});
+  const FrameTracer field_tracer(field);
+  const ProbePlacement field_at = placement_of(field, size_t(test_support::probe_index(field, "field_probe")));
+  const Tracer seen = field_tracer.tracer().seen_by_probe(field_at.probe);
+  for (int size : {5, 30}) {
+    const BakeOptions options{.mapping = envmap::Mapping::Cube, .size = size};
+    const BakeRays rays(seen, options);
+    const TexelBands bands(rays.layers(), rays.width(), rays.height());
+    size_t partial_sky_tiles = 0;
+    for (int band = 0; band < bands.count(); ++band)
+      bands.for_each_tile(band, [&](const TexelTile& tile) {
+        RayLanes lanes;
+        lanes.set_origins(field_at.centre);
+        HitLanes hits;
+        const size_t n = rays.tile_rays(tile, lanes);
+        seen.scene().intersect_coherent(lanes, n, field_at.near, field_at.far, seen.ray_mask(), hits);
+        partial_sky_tiles += hits.hit == 0 && n < kCoherentRays;
+      });
+    EXPECT_GT(partial_sky_tiles, 0u) << "size " << size;
+    expect_packets_equal_ray_by_ray(field_tracer, field_at, options, "probe-field field_probe at size " + std::to_string(size));
+  }
 }
 
 // The packet bake's footprints, built a tile at a time (BakeRays::tile_footprints), are the

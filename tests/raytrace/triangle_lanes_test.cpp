@@ -8,8 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "raytrace/packet_kernels.h"
@@ -47,9 +50,11 @@ LinearTexture random_texture(Random& random, scene::ColorSpace space, int width,
   return decode_texture(image, sampler);
 }
 
-// Textures under every sampler the lanes meet: trilinear repeats and clamps on power-of-two
-// sizes (sampled in lanes), and what they leave to sample_texture: a mirrored repeat, a repeat on
-// a size that is not a power of two, nearest filters, a single level.
+// Textures under every sampler the lanes meet: trilinear repeats and clamps, on power-of-two
+// sizes and a clamp on one that is not, and a single level (the first kTexturesInLanes, sampled
+// in lanes), then what the lanes leave to sample_texture: a repeat on a size that is not a power
+// of two, a mirrored repeat, nearest filters.
+constexpr size_t kTexturesInLanes = 5;
 std::vector<LinearTexture> random_textures(Random& random, scene::ColorSpace space) {
   using scene::Filter, scene::Wrap;
   const auto sampler = [](Wrap u, Wrap v, Filter mag, Filter min, Filter mip, bool mipmaps) {
@@ -93,6 +98,30 @@ TriangleSetup random_triangle(Random& random) {
   return t;
 }
 
+// Every field of packet lane i, in surface_sample's order.
+std::array<float, 18> lane_fields(const SurfacePacket& p, size_t i) {
+  return {p.px[i], p.py[i], p.pz[i], p.nx[i], p.ny[i], p.nz[i], p.vx[i], p.vy[i], p.vz[i],
+          p.br[i], p.bg[i], p.bb[i], p.er[i], p.eg[i], p.eb[i], p.metallic[i], p.roughness[i], p.occlusion[i]};
+}
+
+// Which of sample_texture's cases a base-colour read at lane `footprint` meets: magnified
+// (lambda <= 0), blended between two levels, clamped to the last level, or minified on a texture
+// of one level; computed as sample_material computes the LOD.
+enum class LodCase { Magnified, Blended, LastLevel, OneLevel, None };
+LodCase lod_case(const TriangleSetup& t, const LinearTexture& texture, const RayFootprint& footprint) {
+  std::array<glm::vec2, 3> b;
+  if (!t.has_base_color_uv || !footprint.valid || !footprint_plane_barycentrics(t.plane, footprint, b)) return LodCase::None;
+  const auto uv = [&](const glm::vec2& at) {
+    return (1.0f - at.x - at.y) * t.base_color_uv[0] + at.x * t.base_color_uv[1] + at.y * t.base_color_uv[2];
+  };
+  const float lod = texture_lod(texture, uv(b[1]) - uv(b[0]), uv(b[2]) - uv(b[0]));
+  const float last = float(texture.levels.size() - 1);
+  if (!(lod > 0.0f)) return LodCase::Magnified;
+  if (last == 0.0f) return LodCase::OneLevel;
+  if (lod >= last) return LodCase::LastLevel;
+  return lod != std::floor(lod) ? LodCase::Blended : LodCase::None;
+}
+
 TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
   Random random;
   const std::vector<LinearTexture> colour = random_textures(random, scene::ColorSpace::Srgb),
@@ -100,6 +129,7 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
   const auto any_of = [&](const std::vector<LinearTexture>& pool) { return &pool[size_t(random(0, float(pool.size()) - 0.01f))]; };
   const std::span<const PacketKernels> kernels = packet_kernels();
   size_t compared = 0, differing = 0, back = 0, culled_lanes = 0, no_footprint = 0, footprinted = 0, fallback_normal = 0;
+  std::array<size_t, 5> lod_cases{};
   for (int round = 0; round < 1200; ++round) {
     const TriangleSetup t = random_triangle(random);
     ASSERT_TRUE(triangle_resolvable_in_lanes(t));
@@ -129,6 +159,20 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
     RayFootprint footprint[kCoherentRays];
     const glm::vec3 origin = random.vec3(-3, 3);
     for (size_t i = 0; i < kCoherentRays; ++i) {
+      if ((group >> i & 1u) == 0) {
+        // Another triangle's lane, as wild as a packet's can be: the kernel must neither read a
+        // texel nor write a field for it.
+        const float wild[] = {std::numeric_limits<float>::quiet_NaN(), 3e38f, -7.0f, 1e6f};
+        hit[i] = {.instance = 1, .triangle = 7, .u = wild[i % 4], .v = wild[(i + 1) % 4], .t = 2.0f};
+        footprint[i] = {.base = {.origin = random.vec3(-1e4f, 1e4f), .direction = random.unit()},
+                        .dx = {.origin = glm::vec3(wild[i % 4]), .direction = random.unit()},
+                        .dy = {.origin = random.vec3(-3, 3), .direction = glm::vec3(wild[(i + 2) % 4])},
+                        .valid = true};
+        rays.set(i, footprint[i].base);
+        footprints.set(i, footprint[i]);
+        hits.set(i, hit[i]);
+        continue;
+      }
       hit[i] = {.instance = 0, .triangle = 0, .u = random(-0.2f, 1.0f), .v = random(-0.2f, 1.0f), .t = 1.0f};
       const glm::vec3 point = t.plane.p0 + hit[i].u * t.plane.e1 + hit[i].v * t.plane.e2;
       footprint[i].base = {.origin = origin, .direction = glm::normalize(point - origin)};
@@ -146,7 +190,10 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
     }
     SurfacePacket packet;
     const float untouched = -1234.5f;  // what the lanes outside the group hold before and after
-    for (size_t i = 0; i < kCoherentRays; ++i) packet.set(i, {.position = glm::vec3(untouched)});
+    const glm::vec3 u3(untouched);
+    for (size_t i = 0; i < kCoherentRays; ++i)
+      packet.set(i, {.position = u3, .normal = u3, .to_viewer = u3, .base_color = u3, .metallic = untouched,
+                     .roughness = untouched, .occlusion = untouched, .emissive = u3});
     // Every kernel the CPU runs (the bake runs only the widest), and the dispatch.
     const PacketKernels& kernel = kernels[size_t(round) % kernels.size()];
     const TriangleLanes lanes{.triangle = &t, .material = &m, .textures = &textures, .rays = &rays,
@@ -159,7 +206,8 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
       EXPECT_EQ((resolved >> i & 1u) != 0, in_group && !culled) << "round " << round << " lane " << i;
       culled_lanes += in_group && culled;
       if (!in_group || culled) {
-        EXPECT_EQ(packet.px[i], untouched) << "round " << round << " lane " << i << " was written";
+        for (const float value : lane_fields(packet, i))
+          EXPECT_EQ(value, untouched) << "round " << round << " lane " << i << " was written";
         continue;
       }
       ++compared;
@@ -167,6 +215,9 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
       std::array<glm::vec2, 3> b;
       const bool has_lod = footprint[i].valid && footprint_plane_barycentrics(t.plane, footprint[i], b);
       (has_lod ? footprinted : no_footprint) += 1;
+      // Reads of the textures sampled in lanes (the first five of each pool).
+      if (textures.base_color && textures.base_color < colour.data() + kTexturesInLanes)
+        ++lod_cases[size_t(lod_case(t, *textures.base_color, footprint[i]))];
       SurfaceHit s;
       const Ray ray = rays.at(i);
       surface_geometry(t, hit[i], ray, s);
@@ -176,11 +227,8 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
                                 s.shading_normal.z, -ray.direction.x, -ray.direction.y, -ray.direction.z,
                                 s.base_color.r, s.base_color.g, s.base_color.b, s.emissive.r, s.emissive.g, s.emissive.b,
                                 s.metallic, s.roughness, s.occlusion};
-      const float got[] = {packet.px[i], packet.py[i], packet.pz[i], packet.nx[i], packet.ny[i],
-                           packet.nz[i], packet.vx[i], packet.vy[i], packet.vz[i], packet.br[i],
-                           packet.bg[i], packet.bb[i], packet.er[i], packet.eg[i], packet.eb[i],
-                           packet.metallic[i], packet.roughness[i], packet.occlusion[i]};
-      if (std::memcmp(expected, got, sizeof(expected)) != 0) {
+      const std::array<float, 18> got = lane_fields(packet, i);
+      if (std::memcmp(expected, got.data(), sizeof(expected)) != 0) {
         ++differing;
         ADD_FAILURE() << "round " << round << " lane " << i << " of " << count << " differs (" << kernel.name << ")";
         if (differing > 5) return;
@@ -194,6 +242,8 @@ TEST(RaytraceTriangleLanes, ResolvedLanesEqualTheOneRayResolveOnRandomHits) {
   EXPECT_GT(no_footprint, compared / 10) << "lanes without a LOD";
   EXPECT_GT(footprinted, compared / 2) << "lanes with one";
   EXPECT_GT(fallback_normal, 10u) << "corner normals that cancel";
+  const char* case_names[] = {"magnified", "blended between levels", "clamped to the last level", "minified, one level"};
+  for (size_t c = 0; c < 4; ++c) EXPECT_GT(lod_cases[c], 20u) << "texture reads in lanes: " << case_names[c];
 }
 
 }  // namespace
