@@ -97,18 +97,6 @@ using LaneMask = int32_t __attribute__((vector_size(kWidth * sizeof(int32_t))));
 
 [[gnu::always_inline]] inline void store(float* p, Lanes x) { std::memcpy(p, &x, sizeof(x)); }
 
-// The lanes of x where m is true into p, the others of p neither read nor written.
-[[gnu::always_inline]] inline void store_where(float* p, LaneMask m, Lanes x) {
-#if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)
-  _mm512_mask_storeu_ps(p, _mm512_cmpneq_epi32_mask(__m512i(m), _mm512_setzero_si512()), __m512(x));
-#elif SPECULA_PACKET_KERNEL_WIDTH == 8 && defined(__x86_64__)
-  _mm256_maskstore_ps(p, __m256i(m), __m256(x));
-#else
-  for (size_t i = 0; i < kWidth; ++i)
-    if (m[i] != 0) p[i] = x[i];
-#endif
-}
-
 // The correctly rounded square root per lane, as std::sqrt gives it.
 [[gnu::always_inline]] inline Lanes sqrt_lanes(Lanes x) {
 #if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)

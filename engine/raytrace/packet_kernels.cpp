@@ -1,6 +1,5 @@
 #include "raytrace/packet_kernels.h"
 
-#include <atomic>
 #include <vector>
 
 namespace specula::raytrace {
@@ -47,18 +46,12 @@ std::span<const PacketKernels> packet_kernels() {
   return kernels;
 }
 
-namespace {
-std::atomic<const PacketKernels*> chosen{nullptr};  // null: the widest
-}  // namespace
-
-const PacketKernels& active_packet_kernels() {
-  const PacketKernels* kernels = chosen.load(std::memory_order_relaxed);
-  return kernels ? *kernels : packet_kernels().front();
-}
+namespace packet_kernels_detail {
+std::atomic<const PacketKernels*> active{&packet_kernels().front()};
+}  // namespace packet_kernels_detail
 
 const PacketKernels& use_packet_kernels(const PacketKernels& kernels) {
-  const PacketKernels* previous = chosen.exchange(&kernels);
-  return previous ? *previous : packet_kernels().front();
+  return *packet_kernels_detail::active.exchange(&kernels);
 }
 
 }  // namespace specula::raytrace

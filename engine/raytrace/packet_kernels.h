@@ -6,6 +6,7 @@
 // not by build flags, so that one binary runs on any x86-64 machine. One source per kernel
 // (packet_shading_kernel.h, triangle_lanes_kernel.h) is compiled for each width by
 // packet_kernels_*.cpp.
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -29,9 +30,15 @@ struct PacketKernels {
 // tests can hold each of them to the scalar code, not only the ones the bake runs.
 std::span<const PacketKernels> packet_kernels();
 
+namespace packet_kernels_detail {
+extern std::atomic<const PacketKernels*> active;  // the widest of packet_kernels() from start-up
+}  // namespace packet_kernels_detail
+
 // The kernels shade_surface_packet and resolve_triangle_lanes run: the widest, unless
-// use_packet_kernels chose others.
-const PacketKernels& active_packet_kernels();
+// use_packet_kernels chose others. Inline, one load: it is called for every packet.
+inline const PacketKernels& active_packet_kernels() {
+  return *packet_kernels_detail::active.load(std::memory_order_relaxed);
+}
 // Makes `kernels` (one of packet_kernels()) the ones that run, and returns those it replaces: for
 // tests that hold every kernel's bake to the ray-by-ray bake, not only the widest one's.
 const PacketKernels& use_packet_kernels(const PacketKernels& kernels);

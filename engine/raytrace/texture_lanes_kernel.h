@@ -28,11 +28,21 @@ bool texture_in_lanes(const LinearTexture& texture) {
 }
 
 // texture_sampler.cpp's texel_coordinate per lane: int(f) of a whole f, INT_MIN outside int's
-// range or for NaN (the conversion of such a lane would be undefined: it is given 0 instead).
-IntLanes texel_coordinates(Lanes f) {
+// range or for NaN. x86's truncating conversion gives exactly that, as its intrinsics define;
+// elsewhere such a lane is given 0 to convert (its C conversion would be undefined).
+[[gnu::always_inline]] inline IntLanes texel_coordinates(Lanes f) {
+#if SPECULA_PACKET_KERNEL_WIDTH == 16 && defined(__x86_64__)
+  // The masked form for the reason sqrt_lanes gives.
+  return IntLanes(_mm512_mask_cvttps_epi32(_mm512_setzero_si512(), __mmask16(0xffff), __m512(f)));
+#elif SPECULA_PACKET_KERNEL_WIDTH == 8 && defined(__x86_64__)
+  return IntLanes(_mm256_cvttps_epi32(__m256(f)));
+#elif SPECULA_PACKET_KERNEL_WIDTH == 4 && defined(__SSE2__)
+  return IntLanes(_mm_cvttps_epi32(__m128(f)));
+#else
   const LaneMask in_range = (f >= splat(-2147483648.0f)) & (f < splat(2147483648.0f));
   const IntLanes whole = __builtin_convertvector(select(in_range, f, splat(0.0f)), IntLanes);
   return in_range ? whole : IntLanes{} + std::numeric_limits<int32_t>::min();
+#endif
 }
 
 // wrap_pair: columns (or rows) i and i + 1 of a bilinear footprint, wrapped by `mode` (one of

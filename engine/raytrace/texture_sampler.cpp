@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/image.h"
 
 namespace specula::raytrace {
@@ -14,7 +18,11 @@ namespace {
 // outside the texture): what x86's conversion gives there, without the undefined behaviour of
 // converting such a float. texture_lanes_kernel.h does the same across lanes.
 int texel_coordinate(float f) {
+#if defined(__SSE2__)
+  return _mm_cvttss_si32(_mm_set_ss(f));  // x86's conversion, as its intrinsic defines it
+#else
   return f >= -2147483648.0f && f < 2147483648.0f ? int(f) : std::numeric_limits<int>::min();
+#endif
 }
 
 // Vulkan's wrapping of an integer texel coordinate (spec "Wrapping Operation").

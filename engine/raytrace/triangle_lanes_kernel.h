@@ -10,9 +10,13 @@ namespace {
 
 V3 load3(const float* x, const float* y, const float* z, size_t first) { return {load(x + first), load(y + first), load(z + first)}; }
 
-// Lanes `write` of packet field `field` from `value`; the others are left as they are (set by
-// other groups, or not yet).
-void store_lanes(float* field, size_t first, LaneMask write, Lanes value) { store_where(field + first, write, value); }
+// Lanes `write` of packet field `field` from `value`, the others read back and left as they are
+// (another group's, or lanes that hold nothing yet and are set before they are shaded: the select
+// passes them through unused). A whole-vector store: a masked one stalled the shading's loads of
+// the same vector (no store forwarding), and tracking which lanes hold a value cost the bake 2%.
+void store_lanes(float* field, size_t first, LaneMask write, Lanes value) {
+  store(field + first, select(write, value, load(field + first)));
+}
 
 // surface_hit.cpp's interpolate of one component: (1 - b1 - b2) c0 + b1 c1 + b2 c2, summed left to right.
 Lanes interpolate(float c0, float c1, float c2, Lanes w0, Lanes b1, Lanes b2) {
@@ -162,18 +166,13 @@ uint32_t resolve_lanes(const TriangleLanes& lanes, SurfacePacket& packet) {
     }
 
     // Tracer::surface_sample into the packet: the viewer along the ray, the base colour's RGB.
-    store_lanes(packet.px, first, write, position.x), store_lanes(packet.py, first, write, position.y);
-    store_lanes(packet.pz, first, write, position.z);
-    store_lanes(packet.nx, first, write, normal.x), store_lanes(packet.ny, first, write, normal.y);
-    store_lanes(packet.nz, first, write, normal.z);
-    store_lanes(packet.vx, first, write, -direction.x), store_lanes(packet.vy, first, write, -direction.y);
-    store_lanes(packet.vz, first, write, -direction.z);
-    store_lanes(packet.br, first, write, base.x), store_lanes(packet.bg, first, write, base.y);
-    store_lanes(packet.bb, first, write, base.z);
-    store_lanes(packet.er, first, write, emissive.x), store_lanes(packet.eg, first, write, emissive.y);
-    store_lanes(packet.eb, first, write, emissive.z);
-    store_lanes(packet.metallic, first, write, metallic), store_lanes(packet.roughness, first, write, roughness);
-    store_lanes(packet.occlusion, first, write, occlusion);
+    const auto put = [&](float* field, Lanes value) { store_lanes(field, first, write, value); };
+    put(packet.px, position.x), put(packet.py, position.y), put(packet.pz, position.z);
+    put(packet.nx, normal.x), put(packet.ny, normal.y), put(packet.nz, normal.z);
+    put(packet.vx, -direction.x), put(packet.vy, -direction.y), put(packet.vz, -direction.z);
+    put(packet.br, base.x), put(packet.bg, base.y), put(packet.bb, base.z);
+    put(packet.er, emissive.x), put(packet.eg, emissive.y), put(packet.eb, emissive.z);
+    put(packet.metallic, metallic), put(packet.roughness, roughness), put(packet.occlusion, occlusion);
   }
   return resolved;
 }
