@@ -144,7 +144,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             for (int y = tile.y0; y < tile.y1; ++y) {
               const size_t row = tile.index(0, y, w, h);
               // The tiles ahead's texels, to be written: a bake writes its map from memory.
-              __builtin_prefetch(map.layers[size_t(layer)].at(tile.x0, y) + 48, 1);
+              if (tile.x0 + 16 < w) __builtin_prefetch(map.layers[size_t(layer)].at(tile.x0 + 16, y), 1);
               for (int x = tile.x0; x < tile.x1; ++x, ++n) {
                 packet.samples.emplace(n, {.item = row + size_t(x)});
                 // The cached sky's address, not its value: only lanes that escape read it.

@@ -149,6 +149,7 @@ inline size_t BakeRays::tile_footprints(const TexelTile& tile, FootprintLanes& o
   // last column's is its left neighbour), the lower ones the next row (the last row's the one above).
   const size_t columns = size_t(tile.x1 - tile.x0);
   const bool last_column = tile.x1 == w;
+  constexpr size_t kAhead = 64 / sizeof(float);  // one cache line of a row
   const float* component[3] = {centre_x_.data(), centre_y_.data(), centre_z_.data()};
   float* right[3] = {out.right.dx, out.right.dy, out.right.dz};
   float* below[3] = {out.below.dx, out.below.dy, out.below.dz};
@@ -159,7 +160,7 @@ inline size_t BakeRays::tile_footprints(const TexelTile& tile, FootprintLanes& o
     for (size_t c = 0; c < 3; ++c) {
       // The row below, a cache line ahead: below the band's last row it is the next band's first,
       // which nothing has read yet, and each of its misses stalled the packet.
-      __builtin_prefetch(component[c] + first_below + 64 / sizeof(float));
+      if (first_below + kAhead < centre_x_.size()) __builtin_prefetch(component[c] + first_below + kAhead);
       copy_lanes(component[c], first + 1, last_column ? columns - 1 : columns, right[c], lane);
       if (last_column) right[c][lane + columns - 1] = component[c][first + columns - 2];
       copy_lanes(component[c], first_below, columns, below[c], lane);
