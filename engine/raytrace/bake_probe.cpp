@@ -108,6 +108,16 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
   run_on_threads(options.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, bands.count()), [&](const tbb::blocked_range<int>& range) {
       TriangleCache cache;  // neighbouring texels mostly hit the triangle the last one hit
+      // One packet for the task's tiles, its origins set once: every ray of the bake starts at
+      // the probe, and each tile sets the rest (directions, footprints, hits, samples).
+      PacketRays packet;
+      packet.rays_are_bases = true;
+      packet.footprints.base.set_origins(origin);
+      packet.footprints.right.set_origins(origin);
+      packet.footprints.below.set_origins(origin);
+      packet.has_sky = !rays.sky().empty();
+      packet.t_near = placement.near;
+      packet.t_far = placement.far;
       for (int band = range.begin(); band < range.end(); ++band) {
         const TexelTile rows = bands.rows(band);
         const int layer = rows.layer;
@@ -131,13 +141,7 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
         } else {
           // One ray per texel, a tile per packet.
           bands.for_each_tile(band, [&](const TexelTile& tile) {
-            PacketRays packet;
-            packet.rays_are_bases = true;
             FootprintLanes& footprints = packet.footprints;
-            footprints.base.set_origins(origin);
-            footprints.right.set_origins(origin);
-            footprints.below.set_origins(origin);
-            packet.has_sky = !rays.sky().empty();
             const size_t count = rays.tile_footprints(tile, footprints);
             if (count < kCoherentRays) footprints.repeat_first_lane_from(count);  // a partial tile
             size_t n = 0;
@@ -153,8 +157,6 @@ void bake_probe_into(const Tracer& full_tracer, const ProbePlacement& placement,
             }
             packet.count = count;
             footprints.valid = lanes_below(count);
-            packet.t_near = placement.near;
-            packet.t_far = placement.far;
             tracer.scene().intersect_coherent(footprints.base, count, placement.near, placement.far, tracer.ray_mask(),
                                               packet.first);
             if (options.shade_packets && packet.has_sky && (packet.first.hit & lanes_below(count)) == 0) {

@@ -77,10 +77,10 @@ Throughput raw_coherent_throughput(const TraceScene& scene, const glm::vec3& ori
     return tbb::parallel_reduce(
         tbb::blocked_range<int>(0, bands.count()), uint64_t(0),
         [&](const tbb::blocked_range<int>& range, uint64_t hits) {
+          RayLanes lanes;  // the origins set once, as the bake sets its packet's
+          lanes.set_origins(origin);
           for (int band = range.begin(); band < range.end(); ++band)
             bands.for_each_tile(band, [&](const TexelTile& tile) {
-              RayLanes lanes;
-              lanes.set_origins(origin);
               HitLanes h;
               const size_t n = rays.tile_rays(tile, lanes);
               scene.intersect_coherent(lanes, n, t_near, t_far, mask, h);

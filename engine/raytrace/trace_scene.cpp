@@ -89,7 +89,7 @@ void intersect_packets(RTCScene scene, IntersectN intersect, const RayLanes& ray
     }
   }
   hits.hit = hit;
-  for (size_t l = count; l < kPacketLanes; ++l) hits.instance[l] = hits.triangle[l] = 0, hits.u[l] = hits.v[l] = hits.t[l] = 0.0f;
+  hits.miss_from(count);
 }
 
 }  // namespace
@@ -250,8 +250,8 @@ void TraceScene::intersect_coherent(const RayLanes& rays, size_t count, float t_
     case 4:
       return intersect_packets<4, RTCRayHit4>(top_, rtcIntersect4, rays, count, t_near, t_far, mask, hits);
     default:
-      for (size_t i = 0; i < kPacketLanes; ++i)
-        hits.set(i, i < count ? intersect(rays.at(i).origin, rays.at(i).direction, t_near, t_far, mask) : std::nullopt);
+      for (size_t i = 0; i < count; ++i) hits.set(i, intersect(rays.at(i).origin, rays.at(i).direction, t_near, t_far, mask));
+      hits.miss_from(count);
   }
 }
 
